@@ -1,0 +1,151 @@
+"""The `slinky-mj` command line: parses options and calls the library. Nothing else lives here."""
+
+import argparse
+import dataclasses
+import sys
+from typing import Optional, Sequence
+
+from slinky_mj import __version__, presets
+from slinky_mj.errors import SlinkyInputError
+from slinky_mj.params import BACKENDS, CircularSection, Material, ModelOptions, RibbonSection, Slinky
+
+MM = 1e-3
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage mistake is one line and exit code 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def add_model_arguments(parser: argparse.ArgumentParser) -> None:
+    """The option names of `generate`; a contract that scripts rely on."""
+    g = parser.add_argument_group("spring (start from --preset, then override)")
+    g.add_argument("--preset", default="mini", help=f"one of {', '.join(presets.PRESETS)} (default: mini)")
+    g.add_argument("--mean-radius-mm", type=float)
+    g.add_argument("--outer-diameter-mm", type=float)
+    g.add_argument("--inner-diameter-mm", type=float)
+    g.add_argument("--wire-diameter-mm", type=float, help="round wire")
+    g.add_argument("--ribbon-width-mm", type=float, help="flat ribbon: radial width b")
+    g.add_argument("--ribbon-thickness-mm", type=float, help="flat ribbon: axial thickness h")
+    g.add_argument("--turns", type=float)
+    g.add_argument("--pitch-mm", type=float, help="default: stacked, coils touching")
+    g.add_argument("--material", help=f"one of {', '.join(presets.MATERIALS)}")
+    g.add_argument("--young-pa", type=float)
+    g.add_argument("--shear-pa", type=float)
+    g.add_argument("--poisson", type=float)
+    g.add_argument("--density-kg-m3", type=float)
+    m = parser.add_argument_group("model")
+    m.add_argument("--segments-per-turn", type=int, default=ModelOptions.segments_per_turn)
+    m.add_argument("--gravity", action=argparse.BooleanOptionalAction, default=ModelOptions.gravity)
+    m.add_argument("--contact", action=argparse.BooleanOptionalAction, default=ModelOptions.contact,
+                   help="coil-to-coil and coil-to-floor contact")
+    m.add_argument("--friction", type=float, default=ModelOptions.friction)
+    m.add_argument("--material-damping-s", type=float, default=ModelOptions.material_damping_s,
+                   help="Kelvin-Voigt retardation time of the wire (internal friction)")
+    m.add_argument("--air-damping-per-s", type=float, default=ModelOptions.air_damping_per_s,
+                   help="absolute damping gamma of seed eq. 19 (air drag)")
+    m.add_argument("--fixed-base-turns", type=float, default=ModelOptions.fixed_base_turns,
+                   help="turns at the base taped to the world (0: only the base end is clamped)")
+    m.add_argument("--backend", choices=BACKENDS, default=ModelOptions.backend)
+    m.add_argument("--timestep-s", type=float, help="override the step chosen from the physics")
+
+
+def _mutually_exclusive(args, first: str, others: Sequence[str]) -> None:
+    if getattr(args, first) is not None and any(getattr(args, o) is not None for o in others):
+        flags = "/".join("--" + o.replace("_", "-") for o in others)
+        raise SlinkyInputError(f"--{first.replace('_', '-')} and {flags} both given; pass one of them")
+
+
+def slinky_from_args(args) -> Slinky:
+    base = presets.preset(args.preset)
+    _mutually_exclusive(args, "mean_radius_mm", ("outer_diameter_mm", "inner_diameter_mm"))
+    _mutually_exclusive(args, "wire_diameter_mm", ("ribbon_width_mm", "ribbon_thickness_mm"))
+    _mutually_exclusive(args, "material", ("young_pa",))
+    _mutually_exclusive(args, "shear_pa", ("poisson",))
+
+    section = base.section
+    if args.wire_diameter_mm is not None:
+        section = CircularSection(wire_diameter_m=args.wire_diameter_mm * MM)
+    elif args.ribbon_width_mm is not None or args.ribbon_thickness_mm is not None:
+        width = args.ribbon_width_mm if args.ribbon_width_mm is not None else getattr(section, "radial_width_m", 0) / MM
+        thick = (args.ribbon_thickness_mm if args.ribbon_thickness_mm is not None
+                 else getattr(section, "axial_thickness_m", 0) / MM)
+        if not isinstance(section, RibbonSection) and None in (args.ribbon_width_mm, args.ribbon_thickness_mm):
+            raise SlinkyInputError("a ribbon needs both --ribbon-width-mm and --ribbon-thickness-mm")
+        section = RibbonSection(radial_width_m=width * MM, axial_thickness_m=thick * MM)
+
+    material = presets.material(args.material) if args.material else base.material
+    if args.young_pa is not None:
+        density = args.density_kg_m3 if args.density_kg_m3 is not None else base.material.density_kg_m3
+        if args.shear_pa is not None:
+            material = Material(name="custom", young_pa=args.young_pa, shear_pa=args.shear_pa, density_kg_m3=density)
+        elif args.poisson is not None:
+            material = Material.from_poisson(name="custom", young_pa=args.young_pa, poisson=args.poisson,
+                                             density_kg_m3=density)
+        else:
+            raise SlinkyInputError("--young-pa needs --shear-pa or --poisson as well")
+    elif args.shear_pa is not None or args.poisson is not None:
+        raise SlinkyInputError("--shear-pa/--poisson need --young-pa as well (or use --material)")
+    elif args.density_kg_m3 is not None:
+        material = dataclasses.replace(material, name=f"{material.name}-custom-density",
+                                       density_kg_m3=args.density_kg_m3)
+
+    turns = args.turns if args.turns is not None else base.turns
+    pitch = args.pitch_mm * MM if args.pitch_mm is not None else base.pitch_m
+    custom = any(getattr(args, k) is not None for k in (
+        "mean_radius_mm", "outer_diameter_mm", "inner_diameter_mm", "wire_diameter_mm", "ribbon_width_mm",
+        "ribbon_thickness_mm", "turns", "pitch_mm"))
+    name = f"{base.name}-custom" if custom else base.name
+    if args.outer_diameter_mm is not None or args.inner_diameter_mm is not None:
+        if None in (args.outer_diameter_mm, args.inner_diameter_mm):
+            raise SlinkyInputError("--outer-diameter-mm and --inner-diameter-mm go together; pass both")
+        return Slinky.from_diameters(name=name, outer_diameter_m=args.outer_diameter_mm * MM,
+                                     inner_diameter_m=args.inner_diameter_mm * MM, turns=turns, section=section,
+                                     material=material, pitch_m=pitch)
+    radius = args.mean_radius_mm * MM if args.mean_radius_mm is not None else base.mean_radius_m
+    return Slinky(name=name, mean_radius_m=radius, turns=turns, section=section, material=material, pitch_m=pitch)
+
+
+def options_from_args(args) -> ModelOptions:
+    return ModelOptions(segments_per_turn=args.segments_per_turn, gravity=args.gravity, contact=args.contact,
+                        friction=args.friction, material_damping_s=args.material_damping_s,
+                        air_damping_per_s=args.air_damping_per_s, fixed_base_turns=args.fixed_base_turns,
+                        backend=args.backend, timestep_s=args.timestep_s)
+
+
+def _cmd_generate(args) -> int:
+    from slinky_mj import generator
+
+    written = generator.write_mjcf(slinky_from_args(args), options_from_args(args), args.output)
+    for path in written:
+        print(path)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="slinky-mj", description=__doc__)
+    parser.add_argument("--version", action="version", version=f"slinky-mj {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    gen = sub.add_parser("generate", help="write the MJCF of a spring (and scene.xml beside it)")
+    add_model_arguments(gen)
+    gen.add_argument("-o", "--output", required=True, help="PATH.xml to write; scene.xml goes beside it")
+    gen.set_defaults(func=_cmd_generate)
+    return parser
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except SlinkyInputError as exc:
+        print(f"slinky-mj {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"slinky-mj {args.command}: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,275 @@
+"""The parameter model: frozen, validated dataclasses in SI units.
+
+A `Slinky` is the physical spring (coil geometry, wire section, material). `ModelOptions` are the
+choices made when turning it into a MuJoCo model (discretisation, gravity, contact, damping, backend,
+time step). Both validate on construction and raise `SlinkyInputError` with a message that says how
+to fix the input. Sweeps vary them with `dataclasses.replace`, which re-validates.
+"""
+
+import dataclasses
+import math
+from typing import Optional, Union
+
+from slinky_mj import derived
+from slinky_mj.errors import SlinkyInputError
+
+# A segment that spans more than 1/6 of a turn no longer approximates the circle: its chord is 5 %
+# shorter than the arc and the bending springs see a polygon, not a coil.
+MIN_SEGMENTS_PER_TURN = 6
+
+
+def _positive(name: str, value: float, flag: str) -> None:
+    if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+        shown = f"{value * 1e3:g} mm" if flag.endswith("-mm") and isinstance(value, (int, float)) else repr(value)
+        raise SlinkyInputError(f"{name} must be a positive number (got {shown}); pass a value > 0 to {flag}")
+
+
+@dataclasses.dataclass(frozen=True)
+class CircularSection:
+    """Round wire of diameter `wire_diameter_m`."""
+
+    wire_diameter_m: float
+
+    def __post_init__(self):
+        _positive("wire diameter", self.wire_diameter_m, "--wire-diameter-mm")
+
+    @property
+    def radial_width_m(self) -> float:
+        return self.wire_diameter_m
+
+    @property
+    def axial_thickness_m(self) -> float:
+        return self.wire_diameter_m
+
+    @property
+    def area_m2(self) -> float:
+        return math.pi * self.wire_diameter_m**2 / 4.0
+
+    @property
+    def second_moments_m4(self) -> tuple[float, float, float]:
+        """(I_inplane, I_out, J) in m^4."""
+        return derived.circle_second_moments(self.wire_diameter_m)
+
+    @property
+    def polar_radius_of_gyration_m(self) -> float:
+        """sqrt((I1 + I2) / A): the section's radius of gyration about the wire tangent."""
+        return self.wire_diameter_m / (2.0 * math.sqrt(2.0))
+
+
+@dataclasses.dataclass(frozen=True)
+class RibbonSection:
+    """Flat ribbon (as real Slinkys are made): radial width b, axial thickness h."""
+
+    radial_width_m: float
+    axial_thickness_m: float
+
+    def __post_init__(self):
+        _positive("ribbon width", self.radial_width_m, "--ribbon-width-mm")
+        _positive("ribbon thickness", self.axial_thickness_m, "--ribbon-thickness-mm")
+
+    @property
+    def area_m2(self) -> float:
+        return self.radial_width_m * self.axial_thickness_m
+
+    @property
+    def second_moments_m4(self) -> tuple[float, float, float]:
+        """(I_inplane, I_out, J) in m^4."""
+        return derived.ribbon_second_moments(self.radial_width_m, self.axial_thickness_m)
+
+    @property
+    def polar_radius_of_gyration_m(self) -> float:
+        return math.sqrt((self.radial_width_m**2 + self.axial_thickness_m**2) / 12.0)
+
+
+Section = Union[CircularSection, RibbonSection]
+
+
+@dataclasses.dataclass(frozen=True)
+class Material:
+    """Linear elastic, isotropic material."""
+
+    name: str
+    young_pa: float
+    shear_pa: float
+    density_kg_m3: float
+
+    def __post_init__(self):
+        _positive("Young's modulus", self.young_pa, "--young-pa")
+        _positive("shear modulus", self.shear_pa, "--shear-pa")
+        _positive("density", self.density_kg_m3, "--density-kg-m3")
+        nu = self.poisson
+        if not 0.0 <= nu < 0.5:
+            raise SlinkyInputError(
+                f"E = {self.young_pa:.4g} Pa and G = {self.shear_pa:.4g} Pa imply Poisson's ratio {nu:.3f}, "
+                "outside [0, 0.5); give G between E/3 and E/2, or pass --poisson instead of --shear-pa")
+
+    @classmethod
+    def from_poisson(cls, *, name: str, young_pa: float, poisson: float, density_kg_m3: float) -> "Material":
+        """G = E / (2 (1 + nu))."""
+        if not (isinstance(poisson, (int, float)) and 0.0 <= poisson < 0.5):
+            raise SlinkyInputError(f"Poisson's ratio must be in [0, 0.5) (got {poisson!r}); fix --poisson")
+        _positive("Young's modulus", young_pa, "--young-pa")
+        return cls(name=name, young_pa=young_pa, shear_pa=young_pa / (2.0 * (1.0 + poisson)),
+                   density_kg_m3=density_kg_m3)
+
+    @property
+    def poisson(self) -> float:
+        return self.young_pa / (2.0 * self.shear_pa) - 1.0
+
+
+@dataclasses.dataclass(frozen=True)
+class Slinky:
+    """A helical spring: mean coil radius, turns, pitch, wire section and material.
+
+    `pitch_m=None` means a stacked slinky whose coils touch: pitch = axial thickness of the wire.
+    """
+
+    name: str
+    mean_radius_m: float
+    turns: float
+    section: Section
+    material: Material
+    pitch_m: Optional[float] = None
+
+    def __post_init__(self):
+        _positive("mean coil radius", self.mean_radius_m, "--mean-radius-mm")
+        _positive("number of turns", self.turns, "--turns")
+        if self.pitch_m is not None:
+            _positive("pitch", self.pitch_m, "--pitch-mm")
+            if self.pitch_m < self.section.axial_thickness_m * (1 - 1e-9):
+                raise SlinkyInputError(
+                    f"pitch {self.pitch_m * 1e3:.3g} mm is smaller than the wire's axial thickness "
+                    f"{self.section.axial_thickness_m * 1e3:.3g} mm, so coils would overlap; "
+                    "raise --pitch-mm or omit it for a stacked slinky")
+        if self.section.radial_width_m >= self.mean_radius_m:
+            raise SlinkyInputError(
+                f"wire radial width {self.section.radial_width_m * 1e3:.3g} mm is not smaller than the mean coil "
+                f"radius {self.mean_radius_m * 1e3:.3g} mm; the coil would close on its axis. "
+                "Use a thinner wire or a larger radius")
+
+    @classmethod
+    def from_diameters(cls, *, name: str, outer_diameter_m: float, inner_diameter_m: float, turns: float,
+                       section: Section, material: Material, pitch_m: Optional[float] = None) -> "Slinky":
+        """Mean radius from outer and inner diameter: R = (OD + ID) / 4."""
+        _positive("outer diameter", outer_diameter_m, "--outer-diameter-mm")
+        _positive("inner diameter", inner_diameter_m, "--inner-diameter-mm")
+        if inner_diameter_m >= outer_diameter_m:
+            raise SlinkyInputError(
+                f"inner diameter {inner_diameter_m * 1e3:.4g} mm must be smaller than outer diameter "
+                f"{outer_diameter_m * 1e3:.4g} mm; swap or fix --inner-diameter-mm/--outer-diameter-mm")
+        return cls(name=name, mean_radius_m=(outer_diameter_m + inner_diameter_m) / 4.0, turns=turns,
+                   section=section, material=material, pitch_m=pitch_m)
+
+    # Derived quantities; each defers to a cited pure function in `derived`.
+    @property
+    def effective_pitch_m(self) -> float:
+        return self.section.axial_thickness_m if self.pitch_m is None else self.pitch_m
+
+    @property
+    def stacked(self) -> bool:
+        return self.pitch_m is None or math.isclose(self.pitch_m, self.section.axial_thickness_m, rel_tol=1e-9)
+
+    @property
+    def axial_length_m(self) -> float:
+        """Axial extent of the wire centreline, N p (the seed's L0 for a stacked slinky)."""
+        return self.turns * self.effective_pitch_m
+
+    @property
+    def wire_length_m(self) -> float:
+        return derived.wire_length_m(mean_radius_m=self.mean_radius_m, pitch_m=self.effective_pitch_m,
+                                     turns=self.turns)
+
+    @property
+    def helix_angle_rad(self) -> float:
+        return derived.helix_angle_rad(mean_radius_m=self.mean_radius_m, pitch_m=self.effective_pitch_m)
+
+    @property
+    def mass_kg(self) -> float:
+        return derived.mass_kg(density_kg_m3=self.material.density_kg_m3, area_m2=self.section.area_m2,
+                               wire_length_m=self.wire_length_m)
+
+    @property
+    def torsion_rate_n_m_per_rad(self) -> float:
+        return derived.torsion_rate_n_m_per_rad(
+            young_pa=self.material.young_pa, inplane_second_moment_m4=self.section.second_moments_m4[0],
+            wire_length_m=self.wire_length_m)
+
+    @property
+    def axial_rate_n_per_m(self) -> float:
+        return derived.axial_rate_n_per_m(
+            shear_pa=self.material.shear_pa, torsion_constant_m4=self.section.second_moments_m4[2],
+            wire_length_m=self.wire_length_m, mean_radius_m=self.mean_radius_m)
+
+    @property
+    def wire_wave_speed_m_s(self) -> float:
+        return derived.wire_wave_speed_m_s(
+            young_pa=self.material.young_pa, inplane_second_moment_m4=self.section.second_moments_m4[0],
+            density_kg_m3=self.material.density_kg_m3, area_m2=self.section.area_m2,
+            mean_radius_m=self.mean_radius_m)
+
+    def twisted_radius_m(self, twist_turns: float) -> float:
+        return derived.twisted_radius_m(radius_m=self.mean_radius_m, turns=self.turns, twist_turns=twist_turns)
+
+    def twisted_length_m(self, twist_turns: float) -> float:
+        return derived.twisted_length_m(length_m=self.axial_length_m, turns=self.turns, twist_turns=twist_turns)
+
+
+BACKENDS = ("chain",)
+# MuJoCo's XML parser (tinyxml2) refuses elements nested deeper than 500, and a serial chain nests one
+# body per segment inside <mujoco><worldbody>; keep a margin for the enclosing elements.
+MAX_CHAIN_SEGMENTS = 480
+
+
+@dataclasses.dataclass(frozen=True)
+class ModelOptions:
+    """How a `Slinky` becomes a MuJoCo model.
+
+    Damping, physically:
+      material_damping_s: Kelvin-Voigt internal friction of the wire, as a retardation time tau. Every
+        joint spring k gets damping k * tau, so it acts on relative motion only, and a mode of angular
+        frequency w loses energy at a loss factor eta = w * tau (higher modes decay faster).
+      air_damping_per_s: absolute damping gamma of seed eq. 19, like air drag on each coil: a
+        linear drag on each segment's velocity and angular velocity relative to the world, scaled so
+        every mode of the rigid-ring rotation decays as exp(-gamma t / 2) (seed eq. 21).
+      friction: Coulomb coefficient of coil-to-coil (and coil-to-floor) contact. Takes a fixed
+        amplitude per half swing, so the envelope decays linearly (PHYSICS §4).
+    """
+
+    segments_per_turn: int = 24
+    gravity: bool = True
+    contact: bool = True
+    friction: float = 0.3
+    material_damping_s: float = 0.0
+    air_damping_per_s: float = 0.0
+    fixed_base_turns: float = 0.0
+    backend: str = "chain"
+    timestep_s: Optional[float] = None
+
+    def __post_init__(self):
+        if not isinstance(self.segments_per_turn, int) or self.segments_per_turn < MIN_SEGMENTS_PER_TURN:
+            raise SlinkyInputError(
+                f"segments per turn must be an integer >= {MIN_SEGMENTS_PER_TURN} (got {self.segments_per_turn!r}); "
+                "fewer cannot represent a coil. Raise --segments-per-turn")
+        if not (math.isfinite(self.friction) and self.friction >= 0):
+            raise SlinkyInputError(f"friction must be >= 0 (got {self.friction!r}); fix --friction")
+        for name, value, flag in (("material damping", self.material_damping_s, "--material-damping-s"),
+                                  ("air damping", self.air_damping_per_s, "--air-damping-per-s"),
+                                  ("fixed base turns", self.fixed_base_turns, "--fixed-base-turns")):
+            if not (math.isfinite(value) and value >= 0):
+                raise SlinkyInputError(f"{name} must be >= 0 (got {value!r}); fix {flag}")
+        if self.backend not in BACKENDS:
+            raise SlinkyInputError(f"unknown backend {self.backend!r}; choose one of {', '.join(BACKENDS)}")
+        if self.timestep_s is not None:
+            _positive("time step", self.timestep_s, "--timestep-s")
+
+    def check_against(self, slinky: Slinky) -> None:
+        """Validate options that depend on the spring."""
+        nseg = round(slinky.turns * self.segments_per_turn)
+        if self.backend == "chain" and nseg > MAX_CHAIN_SEGMENTS:
+            raise SlinkyInputError(
+                f"the chain backend nests one body per segment and MJCF allows at most {MAX_CHAIN_SEGMENTS} "
+                f"(this spring needs {nseg}); choose a faster --backend or fewer --segments-per-turn")
+        if self.fixed_base_turns > slinky.turns - 1:
+            raise SlinkyInputError(
+                f"--fixed-base-turns {self.fixed_base_turns:g} leaves less than one free turn of a "
+                f"{slinky.turns:g}-turn spring; use at most {slinky.turns - 1:g}")
