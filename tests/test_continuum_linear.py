@@ -13,6 +13,10 @@ HAND_RTOL = 1e-4
 """Hand-worked values are quoted to 5 significant figures."""
 FD_RTOL = 1e-5
 """Central differences with steps of 1e-4 of a length/period leave ~1e-7 relative error."""
+FREE_END_SLOPE_TOL = 1e-6
+"""Relative to Theta / S; the slope is exactly 0 unless the kink is within the 1e-6 S step."""
+QUADRATURE_RTOL = 1e-6
+"""Midpoint rule, 4000 cells, on sines: O(h^2) ~ 1e-7 relative."""
 
 E, RHO, NU = 1.2e9, 900.0, 0.4
 """PP copolymer (PHYSICS.md §6)."""
@@ -98,7 +102,7 @@ def test_closed_form_boundary_conditions():
     top = linear.theta_closed_form_rad(np.array([S - h, S]), t, **kw)
     # Free top: theta_s = 0, i.e. the one-sided difference vanishes (up to the kink's passage).
     slope = (top[:, 1] - top[:, 0]) / h
-    assert np.median(np.abs(slope)) < 1e-6 * THETA / S
+    assert np.median(np.abs(slope)) < FREE_END_SLOPE_TOL * THETA / S
 
 
 def test_top_angle_is_a_triangle_wave():
@@ -162,7 +166,7 @@ def test_absolute_damping_decays_every_mode_at_half_gamma_and_kelvin_voigt_faste
     theta = linear.theta_series_rad(s, t, twist_rad=THETA, wire_length_m=S, wave_speed_wire_m_s=C_WIRE, n_modes=50, damping_per_s=gamma)
     mode1 = 2 / S * (theta * np.sin(omega[0] / C_WIRE * s)).sum(axis=1) * (S / 4000)
     b1 = linear.mode_coefficients_rad(twist_rad=THETA, n_modes=1)[0]
-    assert_allclose(mode1, b1 * np.exp(-gamma * t / 2), rtol=1e-6)
+    assert_allclose(mode1, b1 * np.exp(-gamma * t / 2), rtol=QUADRATURE_RTOL)
 
 
 def test_theta_rad_switches_between_exact_and_series():

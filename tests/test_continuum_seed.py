@@ -14,6 +14,12 @@ SERIES_ATOL = 2e-3
 """Eq. 11's coefficients fall like 1/k, so 2000 terms leave ~1e-3 of theta0 away from the ends."""
 FD_RTOL = 1e-5
 """Central second differences with steps of 1e-4 of a period/length leave ~1e-7 relative; 1e-5 is safe."""
+QUOTED4_RTOL = 5e-4
+"""Values quoted to 4 significant figures."""
+QUOTED3_RTOL = 3e-3
+"""Values quoted to 3 significant figures."""
+QUOTED_RESIDUAL_ATOL = 5e-4
+"""Residuals quoted to 4 decimals."""
 
 PP_SHEAR_PA = 0.43e9
 """PP copolymer: E = 1.2 GPa, nu = 0.4 -> G = E / (2 (1 + nu)) = 0.43 GPa (PHYSICS.md §6)."""
@@ -108,13 +114,13 @@ def test_table1_not_reproduced_by_eq9_for_pp_or_steel():
     table = np.asarray(seed.TABLE1_THEORETICAL_SPEED_M_S)
     pp = seed.wave_speed_eq9_m_s(shear_modulus_pa=PP_SHEAR_PA, wire_diameter_m=D, density_kg_m3=PP_DENSITY, radius0_m=R0, turns0=N0, extra_turns=n)
     steel = seed.wave_speed_eq9_m_s(shear_modulus_pa=STEEL_SHEAR_PA, wire_diameter_m=D, density_kg_m3=STEEL_DENSITY, radius0_m=R0, turns0=N0, extra_turns=n)
-    assert_allclose(pp, [21.45, 23.40, 25.35, 27.30], rtol=5e-4)
-    assert_allclose(steel, [99.08, 108.09, 117.09, 126.10], rtol=5e-4)
+    assert_allclose(pp, [21.45, 23.40, 25.35, 27.30], rtol=QUOTED4_RTOL)
+    assert_allclose(steel, [99.08, 108.09, 117.09, 126.10], rtol=QUOTED4_RTOL)
     assert np.all(pp / table > 30) and np.all(steel / table > 150)  # 35-51x and 160-236x
     # Even projected on the axis (x L / S with eq. 4's L) PP misses Table 1 by 13 to 38 %.
     s = seed.wire_length_eq1_m(radius_m=R0, pitch_m=L0 / N0, turns=N0)
     projected = pp * seed.axial_length_eq4_m(length0_m=L0, turns0=N0, extra_turns=n) / s
-    assert_allclose(projected, [0.300, 0.357, 0.418, 0.485], rtol=3e-3)
+    assert_allclose(projected, [0.300, 0.357, 0.418, 0.485], rtol=QUOTED3_RTOL)
     # Shape: eq. 9 is proportional to N0 + n, Table 1 is not.
     assert_allclose(pp[-1] / pp[0], 14 / 11, rtol=1e-12)
     assert table[-1] / table[0] > 1.8
@@ -122,8 +128,8 @@ def test_table1_not_reproduced_by_eq9_for_pp_or_steel():
 
 def test_table1_best_single_material_fit():
     fit = seed.table1_eq9_fit()
-    assert_allclose(fit.shear_over_density_m2_s2, 301.2, rtol=1e-3)
-    assert_allclose(fit.relative_residuals, [0.2825, 0.0684, -0.0499, -0.1211], atol=5e-4)
+    assert_allclose(fit.shear_over_density_m2_s2, 301.2, rtol=QUOTED4_RTOL)
+    assert_allclose(fit.relative_residuals, [0.2825, 0.0684, -0.0499, -0.1211], atol=QUOTED_RESIDUAL_ATOL)
     # The least-squares optimum: perturbing G/rho either way raises the squared error.
     table = np.asarray(seed.TABLE1_THEORETICAL_SPEED_M_S)
     base = np.sum((fit.speeds_m_s - table) ** 2)

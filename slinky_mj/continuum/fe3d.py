@@ -38,6 +38,7 @@ import scipy.sparse.linalg
 from slinky_mj.continuum.section import Section
 
 __all__ = [
+    "DOFS_PER_NODE",
     "FrameModel",
     "ReleaseResponse",
     "helix_nodes_m",
@@ -51,9 +52,14 @@ __all__ = [
     "helix_model",
     "modes",
     "static_couple_response",
+    "static_tangential_force_response",
     "couple_rotation_exact_rad",
     "top_angle_rad",
     "release_response",
+    "release_displacements",
+    "node_arc_length_m",
+    "node_rotations_z_rad",
+    "node_positions_m",
     "one_d_frequency_hz",
 ]
 
@@ -311,6 +317,22 @@ def static_couple_response(model: FrameModel, *, couple_n_m: float, node: int = 
     return scipy.sparse.linalg.spsolve(model.stiffness, _couple_load(model, couple_n_m, node))
 
 
+def static_tangential_force_response(model: FrameModel, *, force_n: float, node: int = -1) -> np.ndarray:
+    """Static displacements (m, rad) under a force (N) at ``node`` along the horizontal tangent of the
+    circle through it (counter-clockwise about +z), shape (n_free,).
+
+    F R about the axis, but not a couple (PHYSICS.md §2): it also bends the coils out of plane.
+    """
+    x, y, _ = model.nodes_m[node]
+    radius = math.hypot(x, y)
+    if radius == 0:
+        raise ValueError("the node lies on the z axis; its tangential direction is undefined.")
+    load = np.zeros(model.stiffness.shape[0])
+    load[model.dof(node, 0)] = -force_n * y / radius
+    load[model.dof(node, 1)] = force_n * x / radius
+    return scipy.sparse.linalg.spsolve(model.stiffness, load)
+
+
 def couple_rotation_exact_rad(
     *, couple_n_m: float, wire_length_m: float, helix_angle_rad: float, youngs_modulus_pa: float,
     shear_modulus_pa: float, section: Section
@@ -364,6 +386,7 @@ class ReleaseResponse:
         frequencies_hz: kept modes, shape (n_modes,).
         contributions_rad: a_j, each mode's amplitude in the top angle, shape (n_modes,).
         observable: "rotation" or "position".
+        wire_length_m: the model's wire length S (m).
     """
 
     t_s: np.ndarray
@@ -372,6 +395,7 @@ class ReleaseResponse:
     frequencies_hz: np.ndarray
     contributions_rad: np.ndarray
     observable: str
+    wire_length_m: float
 
     @property
     def shares(self) -> np.ndarray:
@@ -397,6 +421,11 @@ class ReleaseResponse:
     def dominant_share(self) -> float:
         """Share of the response carried by the dominant rotational mode."""
         return float(self.shares[self.dominant_index])
+
+    @property
+    def equivalent_wave_speed_m_s(self) -> float:
+        """4 S f_dominant (m/s): the c_wire a 1D model would need to match the dominant mode."""
+        return 4.0 * self.wire_length_m * self.dominant_frequency_hz
 
 
 def release_response(
@@ -425,8 +454,42 @@ def release_response(
     angle = np.cos(np.multiply.outer(t, omega)) @ contributions
     return ReleaseResponse(
         t_s=t, top_angle_rad=angle, static_angle_rad=static, frequencies_hz=frequencies,
-        contributions_rad=contributions, observable=observable,
+        contributions_rad=contributions, observable=observable, wire_length_m=model.wire_length_m,
     )
+
+
+def release_displacements(model: FrameModel, *, couple_n_m: float, t_s, n_modes: int | None = 30, node: int = -1):
+    """Whole-model release from the static couple state by modal superposition, shape (nt, n_free).
+
+    u(t) = sum_j phi_j (phi_j^T f / omega_j^2) cos(omega_j t) over the kept modes (m, rad).
+    """
+    frequencies, shapes = modes(model, n_modes=n_modes)
+    omega = 2.0 * math.pi * frequencies
+    amplitudes = (_couple_load(model, couple_n_m, node) @ shapes) / omega**2
+    return (np.cos(np.multiply.outer(np.asarray(t_s, dtype=float), omega)) * amplitudes) @ shapes.T
+
+
+def node_arc_length_m(model: FrameModel) -> np.ndarray:
+    """Wire coordinate s of each node along the chain of chords (m), shape (n_nodes,), s = 0 at the base."""
+    return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(model.nodes_m, axis=0), axis=1))])
+
+
+def _full_field(model: FrameModel, displacements) -> np.ndarray:
+    u = np.atleast_2d(np.asarray(displacements, dtype=float))
+    full = np.zeros((u.shape[0], model.nodes_m.shape[0] * DOFS_PER_NODE))
+    full[:, model.free_dofs] = u
+    return full.reshape(u.shape[0], model.nodes_m.shape[0], DOFS_PER_NODE)
+
+
+def node_rotations_z_rad(model: FrameModel, displacements) -> np.ndarray:
+    """theta(s, t): each node's rotational dof about z (rad), shape (nt, n_nodes) for u of shape (nt, n_free)."""
+    return _full_field(model, displacements)[:, :, 5]
+
+
+def node_positions_m(model: FrameModel, displacements) -> np.ndarray:
+    """Displaced node positions x0 + u (m), shape (nt, n_nodes, 3); their y column is the side view
+    seen by a camera looking along x, at heights given by the z column."""
+    return model.nodes_m[None, :, :] + _full_field(model, displacements)[:, :, :3]
 
 
 def one_d_frequency_hz(

@@ -26,6 +26,7 @@ import scipy.stats
 from slinky_mj.continuum._modal import released_mode_response
 
 __all__ = [
+    "MIN_ZERO_PAD_FACTOR",
     "DampedSineFit",
     "EnvelopeFit",
     "EnvelopeComparison",
@@ -142,44 +143,49 @@ def _damped_sine_jacobian(t, amplitude, decay, omega, phase):
     ])
 
 
-def envelope_extrema(t_s, signal, *, baseline=0.0):
+def envelope_extrema(t_s, signal, *, baseline=0.0, hysteresis=0.0):
     """Successive extrema of an oscillation: the largest |signal - baseline| in each half cycle.
 
-    Half cycles are the runs between sign changes of signal - baseline; each extremum is refined by a
-    parabola through its sample and two neighbours.  The incomplete first and last runs are dropped.
+    Half cycles are the runs between sign changes of signal - baseline; with ``hysteresis`` h > 0 a
+    sign change counts only once the signal passes -h or +h on the other side, so noise around a zero
+    crossing does not split a half cycle (choose h a few noise standard deviations).  Each extremum is
+    the vertex of a least-squares parabola through the samples within 1/6 of a half cycle of the
+    largest one.  The incomplete first and last runs are dropped.
 
     Args:
         t_s: sample times (s), shape (n,), increasing.
         signal: shape (n,).
         baseline: the value the signal oscillates about (same units).
+        hysteresis: h >= 0 (same units).
 
     Returns:
         (times_s, magnitudes), each shape (n_extrema,); magnitudes are |signal - baseline| >= 0.
     """
+    if hysteresis < 0:
+        raise ValueError(f"hysteresis must be >= 0, got {hysteresis!r}.")
     t = np.asarray(t_s, dtype=float)
     y = np.asarray(signal, dtype=float) - baseline
-    sign = np.sign(y)
-    nonzero = np.flatnonzero(sign != 0)
-    sign_filled = sign.copy()
-    if nonzero.size:
-        # Carry the last nonzero sign through exact zeros so that a sample at 0 does not split a run.
-        idx = np.maximum.accumulate(np.where(sign != 0, np.arange(y.size), 0))
-        sign_filled = sign[idx]
-    edges = np.flatnonzero(np.diff(sign_filled) != 0) + 1
+    state = np.where(y > hysteresis, 1, np.where(y < -hysteresis, -1, 0))
+    # Carry the last definite side through the band |y| <= h (and exact zeros).
+    last = np.maximum.accumulate(np.where(state != 0, np.arange(y.size), 0))
+    side = state[last]
+    edges = np.flatnonzero(np.diff(side) != 0) + 1
     times, magnitudes = [], []
     for start, stop in zip(edges[:-1], edges[1:]):
-        run = np.abs(y[start:stop])
-        i = start + int(np.argmax(run))
+        i = start + int(np.argmax(np.abs(y[start:stop])))
+        # Least-squares parabola over +-1/6 of the half cycle (+-30 degrees of phase) around the top
+        # sample: it averages the noise instead of picking its maximum, and its shape bias (~3e-4 of a
+        # sinusoid's peak) is the same for every half cycle, so decay rates come out unbiased.
+        half_width = max(1, (stop - start) // 6)
+        lo, hi = max(start, i - half_width), min(stop, i + half_width + 1)
         ti, ai = t[i], abs(y[i])
-        if 0 < i < y.size - 1:
-            a0, a1, a2 = abs(y[i - 1]), abs(y[i]), abs(y[i + 1])
-            denom = a0 - 2.0 * a1 + a2
-            if denom < 0:
-                shift = 0.5 * (a0 - a2) / denom
-                if abs(shift) <= 1.0:
-                    dt = t[i + 1] - t[i] if shift > 0 else t[i] - t[i - 1]
-                    ti = t[i] + shift * dt
-                    ai = a1 - 0.25 * (a0 - a2) * shift
+        if hi - lo >= 3:
+            dt = t[lo:hi] - t[i]
+            c2, c1, c0 = np.polyfit(dt, np.abs(y[lo:hi]), 2)
+            if c2 < 0:
+                vertex = -c1 / (2.0 * c2)
+                if dt[0] <= vertex <= dt[-1]:
+                    ti, ai = t[i] + vertex, c0 - c1**2 / (4.0 * c2)
         times.append(ti)
         magnitudes.append(ai)
     return np.asarray(times), np.asarray(magnitudes)

@@ -21,8 +21,9 @@ which reduces to the physical energy (rho A R0^2 v^2 + E I w^2) / 2 at small twi
 physical energy at large twist: the equation drops terms of order v^2 that a variational model with
 kinetic energy rho A v^2 / (2 kappa^2) would carry; they vanish at rest, so wave speeds agree.)
 
-Damping (optional): absolute, - gamma theta_t (seed eq. 19: every linear mode decays at gamma / 2);
-Kelvin-Voigt, (kappa^2 / rho A) d/ds (E I tau theta_st) (linear mode k decays at tau omega_k^2 / 2).
+Damping (optional), added to theta_tt: absolute, - gamma theta_t (seed eq. 19: every linear mode
+decays at gamma / 2); Kelvin-Voigt, (kappa^2 / rho A) d/ds (E I tau theta_st) (linear mode k then
+decays at (gamma + tau omega_k^2) / 2).
 
 Numerics (method of lines):
 * space: staggered grid, theta and v on the n + 1 nodes s_i = i S / n, w and sigma on the n cells;
@@ -32,10 +33,22 @@ Numerics (method of lines):
   Strang-split half step on each side (exact exponential for gamma, Crank-Nicolson for tau), so the
   scheme stays second order.  The step is ``courant`` h / c(kappa0 + max |w0|); it is checked against
   the live maximum speed at every output and the run stops with an error if the CFL limit is crossed.
-Measured against exact solutions (see ``tests/test_continuum_nonlinear.py``): order 2.0 for a
-smooth initial shape; for the uniform-strain release, whose strain jumps at the top at t = 0, about
-order 1 for theta in the max norm at small twist, and order 1.5 in L1 against the exact large-twist
-rarefaction.
+
+Measured orders (``tests/test_continuum_nonlinear.py``): theta converges at order 2.0 for a smooth
+initial shape.  The uniform-strain release has a strain jump at the top at t = 0, and the scheme
+has no numerical dissipation, so a grid-scale ripple follows the jump: at small twist theta then
+converges at order ~1.25 in L1 and ~0.65 in the max norm (against the linear closed form); against
+the exact large-twist rarefaction at order ~1.05 (theta, L1) and ~0.55 (strain, L1).
+
+Shocks.  sigma'' > 0, so only expansions spread: a release with Theta > 0 is a rarefaction, but the
+wave that the free top reflects after the first round trip is compressive and steepens into a strain
+shock (for 2 turns on 10, within the first period), and a release with Theta < 0 is a shock at once.
+The semi-discrete scheme conserves H exactly (Verlet to O(dt^2), without drift), so it rings at a shock; to study
+times past shock formation, add ``kelvin_voigt_time_s`` of order h / c as a physical regularisation.
+
+Range.  The base reflection leaves the strain w_b of :func:`base_reflection_strain_per_m`, more negative
+than -Theta / S, so the curvature falls to kappa0 + w_b (0.2 kappa0 for 4 turns on 10) and reaches zero
+at the twist :func:`max_reflectable_twist_rad`; the solver stops with an error if kappa reaches 0.
 """
 
 from __future__ import annotations
