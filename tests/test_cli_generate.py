@@ -1,0 +1,59 @@
+"""`slinky-mj generate`: the option contract, and bad input as one line, exit 2, nothing written."""
+
+import subprocess
+import sys
+
+import mujoco
+import pytest
+
+from slinky_mj import cli
+
+
+def _run(*args):
+    return subprocess.run([sys.executable, "-m", "slinky_mj.cli", *args], capture_output=True, text=True)
+
+
+def test_generate_writes_a_loadable_spring_and_scene(tmp_path):
+    out = tmp_path / "mini.xml"
+    assert cli.main(["generate", "--preset", "mini", "--segments-per-turn", "12", "-o", str(out)]) == 0
+    assert mujoco.MjModel.from_xml_path(str(out)).nbody == 121
+    assert mujoco.MjModel.from_xml_path(str(tmp_path / "scene.xml")).ngeom == 121
+
+
+def test_every_contract_option_is_accepted(tmp_path):
+    out = tmp_path / "custom.xml"
+    assert cli.main(["generate", "--outer-diameter-mm", "60", "--inner-diameter-mm", "54", "--ribbon-width-mm", "3",
+                     "--ribbon-thickness-mm", "0.8", "--turns", "4", "--pitch-mm", "2", "--segments-per-turn", "8",
+                     "--young-pa", "2e9", "--poisson", "0.35", "--density-kg-m3", "1100", "--no-gravity",
+                     "--no-contact", "--friction", "0.2", "-o", str(out)]) == 0
+    m = mujoco.MjModel.from_xml_path(str(out))
+    assert m.nbody == 33 and m.opt.gravity[2] == 0
+    assert cli.main(["generate", "--mean-radius-mm", "30", "--wire-diameter-mm", "2", "--material", "steel",
+                     "--shear-pa", "1e9", "--young-pa", "2.5e9", "-o", str(out)]) == 2  # --material with --young-pa
+
+
+@pytest.mark.parametrize("args, fragment", [
+    (["--wire-diameter-mm", "0"], "wire diameter"),
+    (["--mean-radius-mm", "-3"], "mean coil radius"),
+    (["--outer-diameter-mm", "70", "--inner-diameter-mm", "75"], "inner diameter"),
+    (["--wire-diameter-mm", "40"], "radial width"),
+    (["--young-pa", "1e9", "--poisson", "0.5"], "Poisson"),
+    (["--segments-per-turn", "5"], "segments per turn"),
+    (["--pitch-mm", "2"], "pitch"),
+    (["--preset", "bogus"], "unknown preset"),
+    (["--material", "bogus"], "unknown material"),
+    (["--turns", "30", "--segments-per-turn", "24"], "chain backend"),
+])
+def test_bad_input_is_one_line_exit_2_and_no_file(tmp_path, args, fragment):
+    out = tmp_path / "m.xml"
+    result = _run("generate", *args, "-o", str(out))
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and fragment in lines[0], result.stderr
+    assert "Traceback" not in result.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_missing_output_folder_is_reported(tmp_path):
+    result = _run("generate", "-o", str(tmp_path / "nope" / "m.xml"))
+    assert result.returncode == 2 and "does not exist" in result.stderr
