@@ -231,6 +231,8 @@ class ModelOptions:
       air_damping_per_s: absolute damping gamma of seed eq. 19, like air drag on each coil: a
         linear drag on each segment's velocity and angular velocity relative to the world, scaled so
         every mode of the rigid-ring rotation decays as exp(-gamma t / 2) (seed eq. 21).
+      fixed_base_turns: turns at the base taped to the world (seed §2.2); 0 clamps only the base end.
+      free_base: the base segment gets a free joint instead of the clamp (for hang-and-drop).
       friction: Coulomb coefficient of coil-to-coil (and coil-to-floor) contact. Takes a fixed
         amplitude per half swing, so the envelope decays linearly (PHYSICS §4).
     """
@@ -242,6 +244,7 @@ class ModelOptions:
     material_damping_s: float = 0.0
     air_damping_per_s: float = 0.0
     fixed_base_turns: float = 0.0
+    free_base: bool = False
     backend: str = "chain"
     timestep_s: Optional[float] = None
 
@@ -269,6 +272,8 @@ class ModelOptions:
             raise SlinkyInputError(
                 f"the chain backend nests one body per segment and MJCF allows at most {MAX_CHAIN_SEGMENTS} "
                 f"(this spring needs {nseg}); choose a faster --backend or fewer --segments-per-turn")
+        if self.free_base and self.fixed_base_turns > 0:
+            raise SlinkyInputError("a free base cannot have --fixed-base-turns; set it to 0")
         if self.fixed_base_turns > slinky.turns - 1:
             raise SlinkyInputError(
                 f"--fixed-base-turns {self.fixed_base_turns:g} leaves less than one free turn of a "

@@ -35,7 +35,10 @@ def add_spring(spec: mujoco.MjSpec, slinky: Slinky, options: ModelOptions,
         body.pos = parent_rot.T @ (pos_w - parent_pos)
         body.quat = common.mat_to_quat(parent_rot.T @ rot_w)
         common.set_segment_inertial(body, seg, helix.chord_lengths_m[i])
-        common.add_segment_joints(body, seg, i)
+        if options.free_base and i == 0:
+            body.add_freejoint(name=f"{common.segment_name(i)}_free")
+        else:
+            common.add_segment_joints(body, seg, i)
         common.add_segment_geom(body, seg, i, helix)
         bodies.append(body)
         parent, parent_pos, parent_rot = body, pos_w, rot_w

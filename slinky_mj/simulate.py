@@ -1,0 +1,446 @@
+"""The experiments: twist-and-release with a fixed base (the dancing slinky), and hang-and-drop.
+
+Twist-and-release (seed §5.2-5.3): a top clamp, like the seed's servo, is welded to the top segment. It
+can slide freely along the spring axis (twisting changes the length, seed eq. 4) and a stiff position
+servo turns it about the axis by n turns at a set rate. The spring then settles: preparation ends when
+the kinetic energy falls below `settle_kinetic_ratio` times the stored elastic energy. At t = 0 the weld
+is switched off and the run goes on for `duration_s`.
+
+Hang-and-drop: the base is free, the top segment is welded to the world, the spring settles to its
+hanging equilibrium, and at t = 0 the weld is switched off.
+
+While preparing, extra Kelvin-Voigt damping (`settle_damping_s`, default: critical for the fundamental)
+shortens the wait; it is removed at release, so the run after t = 0 has only the model's own damping.
+
+Angles about the axis are unwrapped every `track interval`, short enough that no point turns by more
+than pi/4 between two readings, even at the top's fastest spin (c_wire Theta / S, PHYSICS §3).
+"""
+
+import dataclasses
+import json
+import math
+import time
+from typing import Callable, Optional, Union
+
+import mujoco
+import numpy as np
+
+from slinky_mj import generator, recording
+from slinky_mj.continuum import fitting
+from slinky_mj.errors import SlinkyInputError
+from slinky_mj.generator import BuiltModel
+from slinky_mj.observe import AngleUnwrapper, SpringObserver
+from slinky_mj.params import ModelOptions, Slinky
+
+# Position servo of the clamp: stiff enough that the clamp lags the commanded angle by less than 1e-3 of
+# the twist at the spring's static torque, critically damped. Both are implicit under `discrete`.
+CLAMP_STIFFNESS_FACTOR = 1e3
+# The clamp's inertia about the axis, as a fraction of the spring's m R^2: small against the spring.
+CLAMP_INERTIA_FRACTION = 1e-2
+# Time constant of the clamp and hanger welds (see `_weld`).
+WELD_TIMECONST_S = 1e-5
+# The wave front has arrived at a coil when its rotation departs by this fraction of the twist.
+FRONT_THRESHOLD_FRACTION = 0.05
+# Drop: the bottom has started to move when it is this many wire thicknesses from where it hung.
+DROP_ONSET_THICKNESSES = 0.5
+# Drop: collapsed when the axial extent is within this many wire thicknesses of the stacked extent.
+COLLAPSE_THICKNESSES = 2.0
+
+
+@dataclasses.dataclass(frozen=True)
+class TwistRelease:
+    """The dancing slinky: base fixed, top twisted `twist_turns` (any real) at a rate, released."""
+
+    twist_turns: float = 3.0
+    twist_rate_turns_s: float = 2.0
+    duration_s: float = 2.0
+    fps: float = 60.0
+    settle_kinetic_ratio: float = 1e-4
+    max_settle_s: float = 5.0
+    settle_damping_s: Optional[float] = None
+
+    name = "twist"
+
+    def __post_init__(self):
+        _check_common(self)
+        if not math.isfinite(self.twist_turns):
+            raise SlinkyInputError(f"twist turns must be a finite number (got {self.twist_turns!r})")
+        if not (math.isfinite(self.twist_rate_turns_s) and self.twist_rate_turns_s > 0):
+            raise SlinkyInputError(f"twist rate must be > 0 turns/s (got {self.twist_rate_turns_s!r}); "
+                                   "fix --twist-rate-turns-s")
+
+
+@dataclasses.dataclass(frozen=True)
+class HangDrop:
+    """The falling slinky: hung from its top end, settled, released."""
+
+    duration_s: float = 1.0
+    fps: float = 240.0
+    settle_kinetic_ratio: float = 1e-4
+    max_settle_s: float = 10.0
+    settle_damping_s: Optional[float] = None
+
+    name = "drop"
+
+    def __post_init__(self):
+        _check_common(self)
+
+
+Protocol = Union[TwistRelease, HangDrop]
+PROTOCOLS = {"twist": TwistRelease, "drop": HangDrop}
+
+
+def _check_common(p) -> None:
+    if not (math.isfinite(p.duration_s) and p.duration_s > 0):
+        raise SlinkyInputError(f"duration must be > 0 s (got {p.duration_s!r}); fix --duration-s")
+    if not (math.isfinite(p.fps) and p.fps > 0):
+        raise SlinkyInputError(f"frame rate must be > 0 (got {p.fps!r}); fix --fps")
+    if not (p.settle_kinetic_ratio > 0 and p.max_settle_s > 0):
+        raise SlinkyInputError("settling needs a positive kinetic-energy ratio and a positive longest wait")
+
+
+@dataclasses.dataclass
+class RunResult:
+    """What a run produced. `frames` maps each `recording.FRAME_FIELDS` name to an array (nframes, ...)."""
+
+    summary: dict
+    frames: dict
+    built: BuiltModel
+    truncated: bool = False
+
+
+def options_for(protocol: Protocol, options: ModelOptions) -> ModelOptions:
+    """The model options a protocol needs (drop: free base)."""
+    if isinstance(protocol, HangDrop):
+        if not options.gravity:
+            raise SlinkyInputError("a drop needs gravity; remove --no-gravity")
+        return dataclasses.replace(options, free_base=True, fixed_base_turns=0.0)
+    return options
+
+
+def build_for(slinky: Slinky, options: ModelOptions, protocol: Protocol) -> tuple[BuiltModel, dict]:
+    """Builds the model with the protocol's fixture (clamp or hanger). Returns (built, fixture ids)."""
+    options = options_for(protocol, options)
+    spec, helix, layout, step = generator.build_spec(slinky, options, scene=True)
+    top_body = layout.segment_bodies[-1]
+    fixture = {}
+    if isinstance(protocol, TwistRelease):
+        z_top = helix.vertices_m[-1][2]
+        clamp = spec.worldbody.add_body(name="clamp", pos=[0.0, 0.0, z_top], gravcomp=1.0)
+        inertia = CLAMP_INERTIA_FRACTION * slinky.mass_kg * slinky.mean_radius_m**2
+        clamp.explicitinertial = True
+        clamp.mass = slinky.mass_kg * CLAMP_INERTIA_FRACTION
+        clamp.inertia = [inertia, inertia, inertia]
+        clamp.add_joint(name="clamp_slide", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
+        clamp.add_joint(name="clamp_turn", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+        kp = CLAMP_STIFFNESS_FACTOR * slinky.torsion_rate_n_m_per_rad
+        servo = spec.add_actuator(name="clamp_servo", target="clamp_turn", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        servo.set_to_position(kp=kp, kv=2.0 * math.sqrt(kp * inertia))
+        _weld(spec, "clamp_weld", "clamp", top_body.name)
+    else:
+        # Hang from the world; the floor goes far below the longest hanging length.
+        _weld(spec, "hanger", top_body.name, "world")
+        stretch = slinky.mass_kg * generator.GRAVITY_M_S2 / slinky.axial_rate_n_per_m
+        floor = spec.geom("floor")
+        floor.pos = [0.0, 0.0, -(1.5 * stretch + 10 * slinky.axial_length_m)]
+    try:
+        model = spec.compile()
+    except ValueError as exc:
+        raise SlinkyInputError(f"MuJoCo could not compile the model: {exc}") from exc
+    built = BuiltModel(slinky=slinky, options=options, spec=spec, model=model, helix=helix, layout=layout, step=step)
+    fixture["equality"] = 0  # the protocol's weld is the model's only equality
+    if isinstance(protocol, TwistRelease):
+        fixture["clamp_turn_qpos"] = model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "clamp_turn")]
+        fixture["servo"] = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, "clamp_servo")
+    return built, fixture
+
+
+def _weld(spec: mujoco.MjSpec, name: str, body1: str, body2: str) -> None:
+    """A weld holding the bodies' pose at qpos0: anchor at body1's origin, relpose from qpos0.
+
+    MjSpec's default `data` starts with the connect anchor (0, 1, 0), which for a weld would measure the
+    constraint 1 m away from the body; the XML defaults (anchor 0, relpose from qpos0) are written out.
+    """
+    eq = spec.add_equality(name=name, type=mujoco.mjtEq.mjEQ_WELD, objtype=mujoco.mjtObj.mjOBJ_BODY,
+                           name1=body1, name2=body2)
+    eq.data = [0.0] * 10 + [1.0, 0.0]
+    # A clamp, not a spring: MuJoCo scales a row's stiffness by the effective mass behind it, and one
+    # segment's mass at the default timeconst (20 ms) gives way to the spring's torque by tenths of a
+    # radian. Under the `discrete` integrator equality rows are stable at any timeconst, so use the
+    # stiffest the solver allows: the violation is removed within about one step.
+    eq.solref = [WELD_TIMECONST_S, 1.0]
+    eq.solimp = [0.9999, 0.9999, 0.001, 0.5, 2.0]
+
+
+def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
+        writer_factory: Optional[Callable[[BuiltModel, dict], recording.RunWriter]] = None,
+        progress: bool = False) -> RunResult:
+    """Runs the protocol. Frames go to memory and, if given, to the writer that `writer_factory` makes.
+
+    Ctrl-C (KeyboardInterrupt) ends the run early: the frames so far are kept, the result says
+    `truncated`, and the writer is closed as a valid, truncated recording.
+    """
+    built, fixture = build_for(slinky, options, protocol)
+    m = built.model
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    obs = SpringObserver(built)
+    base_damping = m.dof_damping.copy()
+    settle_tau = protocol.settle_damping_s
+    if settle_tau is None:
+        # Kelvin-Voigt damping ratio of mode w is w tau / 2: critical for the fundamental.
+        settle_tau = 2.0 / built.step.fundamental_rad_s
+    spring_dofs = _spring_dofs(m)
+    prep_damping = base_damping.copy()
+    prep_damping[spring_dofs] += _spring_stiffness_per_dof(m)[spring_dofs] * settle_tau
+
+    dt = m.opt.timestep
+    frame_dt = 1.0 / protocol.fps
+    twist_rad = 2.0 * math.pi * getattr(protocol, "twist_turns", 0.0)
+    spin = slinky.wire_wave_speed_m_s * max(abs(twist_rad), 1.0) / slinky.wire_length_m * 2.0
+    track_steps = max(1, min(int(frame_dt / dt), int((math.pi / 4.0) / (spin * dt))))
+    frame_steps = max(track_steps, int(round(frame_dt / dt / track_steps)) * track_steps)
+
+    unwrap = AngleUnwrapper(obs.wire_azimuth_rad(d), obs.rest_azimuth_rad)
+    marker_vertices = np.array([int(v) for v in _marker_vertices(built)])
+    writer = None
+    frames = {name: [] for name in recording.FRAME_FIELDS}
+    energy0 = [None]
+    state = {"released": False, "t_release": 0.0}
+
+    def record():
+        theta = unwrap.value - obs.rest_azimuth_rad
+        pts = obs.wire_points_m(d)
+        e_el, e_k, e_g = obs.elastic_energy_j(d), obs.kinetic_energy_j(d), obs.gravity_energy_j(d)
+        if energy0[0] is None:
+            energy0[0] = e_el + e_k + e_g
+        ncon, pen = obs.contact_stats(d)
+        frame = {
+            "time_s": d.time,
+            "released": state["released"], "qpos": d.qpos.copy(), "body_pos_m": d.xpos.copy(),
+            "body_quat": d.xquat.copy(), "marker_pos_m": obs.marker_points_m(d).copy(),
+            "wire_theta_rad": theta.copy(), "wire_height_m": pts[:, 2].copy(),
+            "wire_radius_m": np.hypot(pts[:, 0], pts[:, 1]),
+            "coil_theta_rad": theta[marker_vertices], "coil_height_m": pts[marker_vertices, 2],
+            "top_angle_rad": theta[-1], "energy_elastic_j": e_el, "energy_kinetic_j": e_k,
+            "energy_gravity_j": e_g, "energy_dissipated_j": energy0[0] - (e_el + e_k + e_g),
+            "contact_count": ncon, "max_penetration_m": pen, "com_m": obs.centre_of_mass_m(d),
+        }
+        for k, v in frame.items():
+            frames[k].append(v)
+        if writer is not None:
+            writer.append(frame)
+
+    twist_s = abs(twist_rad) / (2.0 * math.pi * getattr(protocol, "twist_rate_turns_s", 1.0))
+    truncated = False
+    steps_after = 0
+    wall_after = 0.0
+    prepared = {}
+    bar = _progress(progress, protocol.duration_s + twist_s)
+    t0 = time.perf_counter()
+    try:
+        if writer_factory is not None:
+            writer = writer_factory(built, _run_attrs(built, protocol))
+        # Preparation: twist (or hang) with extra damping, then settle.
+        m.dof_damping[:] = prep_damping
+        settle_start = None
+        steps = 0
+        while True:
+            if isinstance(protocol, TwistRelease):
+                target = math.copysign(min(abs(twist_rad), 2.0 * math.pi * protocol.twist_rate_turns_s * d.time),
+                                       twist_rad)
+                d.ctrl[fixture["servo"]] = target
+                twisting = abs(target) < abs(twist_rad)
+            else:
+                twisting = False
+            mujoco.mj_step(m, d, nstep=track_steps)
+            steps += track_steps
+            unwrap.update(obs.wire_azimuth_rad(d))
+            if steps % frame_steps == 0:
+                record()
+                bar.update(min(frame_steps * dt, max(0.0, twist_s - bar.n)) if twisting else 0.0)
+            if twisting:
+                continue
+            if settle_start is None:
+                settle_start = d.time
+            stored = obs.elastic_energy_j(d)
+            if stored > 0 and obs.kinetic_energy_j(d) < protocol.settle_kinetic_ratio * stored:
+                break
+            if d.time - settle_start > protocol.max_settle_s:
+                break
+        settled_s = d.time - settle_start
+        # Observables of the prepared state.
+        pts = obs.wire_points_m(d)
+        moving = pts[obs.num_fixed:]
+        prepared = {
+            "radius_after_twist_m": float(np.mean(np.hypot(moving[:, 0], moving[:, 1]))),
+            "length_after_twist_m": float(pts[-1, 2] - pts[0, 2]),
+            "top_angle_after_twist_rad": float(unwrap.value[-1] - obs.rest_azimuth_rad[-1]),
+            "settle_s": settled_s,
+            "settled": bool(settled_s <= protocol.max_settle_s),
+            "elastic_energy_at_release_j": obs.elastic_energy_j(d),
+        }
+        if isinstance(protocol, TwistRelease):
+            prepared["clamp_torque_at_release_n_m"] = float(-d.qfrc_actuator[m.jnt_dofadr[
+                mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "clamp_turn")]])
+        # Release.
+        m.dof_damping[:] = base_damping
+        d.eq_active[fixture["equality"]] = 0
+        if isinstance(protocol, TwistRelease):
+            # The servo stops where it is; the clamp, now disconnected, no longer moves.
+            clamp_dofs = [m.jnt_dofadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j)]
+                          for j in ("clamp_slide", "clamp_turn")]
+            d.qvel[clamp_dofs] = 0.0
+            d.ctrl[fixture["servo"]] = d.qpos[fixture["clamp_turn_qpos"]]
+        state["released"], state["t_release"] = True, d.time
+        energy0[0] = None
+        record()
+        n_after = int(round(protocol.duration_s / dt))
+        t0 = time.perf_counter()
+        while steps_after < n_after:
+            n = min(track_steps, n_after - steps_after)
+            mujoco.mj_step(m, d, nstep=n)
+            steps_after += n
+            unwrap.update(obs.wire_azimuth_rad(d))
+            if steps_after % frame_steps == 0:
+                record()
+                bar.update(frame_steps * dt)
+        wall_after = time.perf_counter() - t0
+    except KeyboardInterrupt:
+        truncated = True
+        wall_after = wall_after or (time.perf_counter() - t0)
+    finally:
+        bar.close()
+        m.dof_damping[:] = base_damping
+    arrays = {k: np.asarray(v) for k, v in frames.items()}
+    t_release = state["t_release"] if state["released"] else d.time
+    arrays["time_s"] = arrays["time_s"] - t_release
+    summary = _summary(built, protocol, arrays, prepared, steps_after, wall_after, truncated)
+    if writer is not None:
+        writer.close(truncated=truncated, time_offset_s=t_release)
+    return RunResult(summary=summary, frames=arrays, built=built, truncated=truncated)
+
+
+def _marker_vertices(built: BuiltModel):
+    from slinky_mj.helix import marker_vertex_indices
+
+    return marker_vertex_indices(built.slinky, built.options.segments_per_turn)
+
+
+def _spring_dofs(m: mujoco.MjModel) -> np.ndarray:
+    return np.array([m.jnt_dofadr[j] for j in range(m.njnt) if m.jnt_stiffness[j] > 0], dtype=int)
+
+
+def _spring_stiffness_per_dof(m: mujoco.MjModel) -> np.ndarray:
+    k = np.zeros(m.nv)
+    for j in range(m.njnt):
+        if m.jnt_stiffness[j] > 0:
+            k[m.jnt_dofadr[j]] = m.jnt_stiffness[j]
+    return k
+
+
+def _run_attrs(built: BuiltModel, protocol: Protocol) -> dict:
+    return {
+        "protocol": protocol.name,
+        "params_json": json.dumps(params_dict(built, protocol), default=str),
+        "step_json": json.dumps(built.step.as_dict()),
+        "model_xml": built.spec.to_xml(),
+    }
+
+
+def params_dict(built: BuiltModel, protocol: Protocol) -> dict:
+    return {"slinky": _asdict(built.slinky), "options": dataclasses.asdict(built.options),
+            "protocol": {"name": protocol.name, **dataclasses.asdict(protocol)}}
+
+
+def _asdict(slinky: Slinky) -> dict:
+    d = dataclasses.asdict(slinky)
+    d["section"]["kind"] = type(slinky.section).__name__
+    return d
+
+
+def _summary(built, protocol, frames, prepared, steps_after, wall_after, truncated) -> dict:
+    m = built.model
+    after = frames["released"].astype(bool) if len(frames["released"]) else np.zeros(0, bool)
+    t = frames["time_s"][after] if after.any() else np.zeros(0)
+    summary = {key: None for key in (
+        "radius_after_twist_m", "length_after_twist_m", "top_angle_after_twist_rad", "f1_hz",
+        "front_speed_axial_m_s", "collapse_time_s", "bottom_onset_s", "hanging_length_m",
+        "com_free_fall_max_error_m", "max_penetration_m")}
+    summary.update(prepared)
+    summary.update({
+        "protocol": protocol.name, "truncated": truncated, "bodies": int(m.nbody - 1), "dofs": int(m.nv),
+        "segments": int(built.helix.num_segments), "backend": built.options.backend,
+        "mujoco_version": mujoco.__version__, "timestep_s": float(m.opt.timestep),
+        "integrator": built.step.integrator_name, "step_choice": built.step.as_dict(),
+        "us_per_step": 1e6 * wall_after / steps_after if steps_after else None,
+        "sim_seconds_per_wall_second": steps_after * m.opt.timestep / wall_after if wall_after > 0 else None,
+        "frames": int(len(frames["time_s"])),
+    })
+    if after.sum() >= 8:
+        summary["max_penetration_m"] = float(frames["max_penetration_m"][after].max())
+        dt_frame = float(np.median(np.diff(t)))
+        if protocol.name == "twist":
+            top = frames["top_angle_rad"][after]
+            summary["f1_hz"] = fitting.dominant_frequency_hz(top - top.mean(), sample_interval_s=dt_frame)
+            summary["front_speed_axial_m_s"] = _front_speed(frames, after, protocol)
+        else:
+            summary.update(_drop_observables(built, frames, after))
+    return summary
+
+
+def _front_speed(frames, after, protocol) -> Optional[float]:
+    twist = 2.0 * math.pi * protocol.twist_turns
+    if twist == 0:
+        return None
+    t = frames["time_s"][after]
+    theta = frames["coil_theta_rad"][after]
+    heights = frames["coil_height_m"][after][0]
+    arrivals = fitting.arrival_times_s(t, theta, threshold=FRONT_THRESHOLD_FRACTION * abs(twist))
+    ok = np.isfinite(arrivals)
+    # The first wave runs down from the top: fit arrival against distance from the top.
+    if ok.sum() < 3:
+        return None
+    fit = fitting.front_speed_m_s(heights.max() - heights[ok], arrivals[ok])
+    return float(abs(fit.speed_m_s))
+
+
+def _drop_observables(built, frames, after) -> dict:
+    slinky = built.slinky
+    t = frames["time_s"][after]
+    z = frames["wire_height_m"][after]
+    bottom, top = z[:, 0], z[:, -1]
+    thickness = slinky.section.axial_thickness_m
+    moved = np.abs(bottom - bottom[0]) > DROP_ONSET_THICKNESSES * thickness
+    extent = top - bottom
+    collapsed = extent <= slinky.axial_length_m + COLLAPSE_THICKNESSES * thickness
+    collapse = float(t[np.argmax(collapsed)]) if collapsed.any() else None
+    # Free fall of the centre of mass holds until the collapsed spring lands on anything; compare up to collapse.
+    com_z = frames["com_m"][after][:, 2]
+    window = t <= (collapse if collapse is not None else t[-1])
+    free_fall = com_z[0] - 0.5 * generator.GRAVITY_M_S2 * t**2
+    return {
+        "bottom_onset_s": float(t[np.argmax(moved)]) if moved.any() else None,
+        "collapse_time_s": collapse,
+        "hanging_length_m": float(extent[0]),
+        "com_free_fall_max_error_m": float(np.abs(com_z - free_fall)[window].max()),
+    }
+
+
+class _NoBar:
+    n = 0.0
+
+    def update(self, _):
+        pass
+
+    def close(self):
+        pass
+
+
+def _progress(enabled: bool, total_s: float):
+    if not enabled:
+        return _NoBar()
+    from tqdm import tqdm
+
+    return tqdm(total=round(total_s, 3), unit="sim s", bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} sim s "
+                "[{elapsed}<{remaining}]", leave=False)
