@@ -7,8 +7,10 @@ npz cannot append and holds no attributes; zarr is a folder of many files.
 
 Layout of `run.h5` (frames along the first axis; time is 0 at release, negative while preparing):
   attrs: format, slinky_mj_version, mujoco_version, protocol, params_json, step_json, units_json,
-         model_xml (the scene that was simulated; `mujoco.MjModel.from_xml_string` rebuilds it),
-         truncated (True if the run was interrupted), complete.
+         model_xml (the scene that was simulated, as MJCF, for people and other tools),
+         truncated (True if the run was interrupted), complete, release_time_in_model_s.
+  model_mjb: the compiled model, bytes of MuJoCo's binary format. MJCF keeps 6 significant digits,
+         which shifts the middle of a 36-segment chain by 30 um; the binary reloads it exactly.
   datasets: see `FRAME_FIELDS` for names, per-frame shapes and units.
 """
 
@@ -54,7 +56,7 @@ FRAME_FIELDS = {
 class RunWriter:
     """Appends frames to `DIR/run.h5.partial`; `close()` renames it to `DIR/run.h5`."""
 
-    def __init__(self, out_dir: os.PathLike, *, attrs: dict, frame_shapes: dict):
+    def __init__(self, out_dir: os.PathLike, *, attrs: dict, frame_shapes: dict, model: mujoco.MjModel):
         self.out_dir = pathlib.Path(out_dir)
         self.path = self.out_dir / RUN_FILE
         self.partial = self.out_dir / (RUN_FILE + ".partial")
@@ -67,6 +69,9 @@ class RunWriter:
         self._file.attrs["complete"] = False
         for key, value in attrs.items():
             self._file.attrs[key] = value
+        mjb = np.zeros(mujoco.mj_sizeModel(model), dtype=np.uint8)
+        mujoco.mj_saveModel(model, None, mjb)
+        self._file.create_dataset("model_mjb", data=mjb)
         self._datasets = {}
         for name, shape in frame_shapes.items():
             dtype = bool if name == "released" else (np.int32 if name == "contact_count" else np.float64)
@@ -128,7 +133,8 @@ class Run:
                 if f.attrs.get("format") != FORMAT:
                     raise SlinkyInputError(f"{str(path)!r} is not a slinky_mj run (format {f.attrs.get('format')!r})")
                 self.attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
-                self.arrays = {name: f[name][()] for name in f.keys()}
+                self.arrays = {name: f[name][()] for name in f.keys() if name != "model_mjb"}
+                self._mjb = f["model_mjb"][()].tobytes() if "model_mjb" in f else None
         except OSError as exc:
             raise SlinkyInputError(f"cannot read {str(path)!r} ({exc}); the file is corrupt, rerun the simulation") \
                 from exc
@@ -146,4 +152,7 @@ class Run:
         return self["released"].astype(bool)
 
     def model(self) -> mujoco.MjModel:
-        return mujoco.MjModel.from_xml_string(self.attrs["model_xml"])
+        """The model that was simulated, exactly (from the binary copy)."""
+        if self._mjb is None:
+            raise SlinkyInputError(f"run {str(self.dir)!r} carries no model; rerun it with this slinky_mj version")
+        return mujoco.MjModel.from_binary_path("model.mjb", {"model.mjb": self._mjb})

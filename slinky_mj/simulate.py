@@ -131,6 +131,7 @@ def build_for(slinky: Slinky, options: ModelOptions, protocol: Protocol) -> tupl
         clamp.explicitinertial = True
         clamp.mass = slinky.mass_kg * CLAMP_INERTIA_FRACTION
         clamp.inertia = [inertia, inertia, inertia]
+        clamp.ipos, clamp.iquat = [0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0]
         clamp.add_joint(name="clamp_slide", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
         clamp.add_joint(name="clamp_turn", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
         kp = CLAMP_STIFFNESS_FACTOR * slinky.torsion_rate_n_m_per_rad
@@ -444,3 +445,41 @@ def _progress(enabled: bool, total_s: float):
 
     return tqdm(total=round(total_s, 3), unit="sim s", bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} sim s "
                 "[{elapsed}<{remaining}]", leave=False)
+
+
+def run_to_dir(slinky: Slinky, options: ModelOptions, protocol: Protocol, out_dir, *,
+               progress: bool = False) -> RunResult:
+    """`run`, writing `out_dir/run.h5` and `out_dir/summary.json` (the folder is created if needed).
+
+    Nothing is half-written: the recording is `run.h5.partial` until it closes, and an interrupted run
+    closes it as a valid recording marked truncated.
+    """
+    import pathlib
+
+    out = pathlib.Path(out_dir)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise SlinkyInputError(f"cannot create output folder {str(out)!r}: {exc.strerror}; choose another --out") \
+            from exc
+
+    def writer(built: BuiltModel, attrs: dict) -> recording.RunWriter:
+        shapes = frame_shapes(built)
+        return recording.RunWriter(out, attrs=attrs, frame_shapes=shapes, model=built.model)
+
+    result = run(slinky, options, protocol, writer_factory=writer, progress=progress)
+    recording.write_summary(out, result.summary)
+    return result
+
+
+def frame_shapes(built: BuiltModel) -> dict:
+    """Per-frame shape of every recorded field, for this model."""
+    m = built.model
+    nvert = built.helix.num_segments + 1
+    ncoil = len(_marker_vertices(built))
+    return {"time_s": (), "released": (), "qpos": (m.nq,), "body_pos_m": (m.nbody, 3),
+            "body_quat": (m.nbody, 4), "marker_pos_m": (ncoil, 3), "wire_theta_rad": (nvert,),
+            "wire_height_m": (nvert,), "wire_radius_m": (nvert,), "coil_theta_rad": (ncoil,),
+            "coil_height_m": (ncoil,), "top_angle_rad": (), "energy_elastic_j": (), "energy_kinetic_j": (),
+            "energy_gravity_j": (), "energy_dissipated_j": (), "contact_count": (), "max_penetration_m": (),
+            "com_m": (3,)}
