@@ -255,6 +255,8 @@ def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
             else:
                 twisting = False
             mujoco.mj_step(m, d, nstep=track_steps)
+            # mj_step leaves positions derived at the start of its last step; bring them to the new qpos.
+            mujoco.mj_kinematics(m, d)
             steps += track_steps
             unwrap.update(obs.wire_azimuth_rad(d))
             if steps % frame_steps == 0:
@@ -301,6 +303,7 @@ def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
         while steps_after < n_after:
             n = min(track_steps, n_after - steps_after)
             mujoco.mj_step(m, d, nstep=n)
+            mujoco.mj_kinematics(m, d)
             steps_after += n
             unwrap.update(obs.wire_azimuth_rad(d))
             if steps_after % frame_steps == 0:
