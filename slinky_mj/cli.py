@@ -124,6 +124,55 @@ def _cmd_generate(args) -> int:
     return 0
 
 
+def add_protocol_arguments(parser: argparse.ArgumentParser) -> None:
+    from slinky_mj import simulate
+
+    g = parser.add_argument_group("experiment")
+    g.add_argument("--protocol", default="twist", help="twist (dancing slinky) or drop (falling slinky)")
+    g.add_argument("--twist-turns", type=float, default=simulate.TwistRelease.twist_turns,
+                   help="turns of twist at the top; any real number")
+    g.add_argument("--twist-rate-turns-s", type=float, default=simulate.TwistRelease.twist_rate_turns_s)
+    g.add_argument("--duration-s", type=float, help="time recorded after release (default: protocol's)")
+    g.add_argument("--fps", type=float, help="recorded frames per second (default: protocol's)")
+    g.add_argument("--settle-kinetic-ratio", type=float, help="settled when kinetic < ratio x elastic energy")
+
+
+def protocol_from_args(args):
+    from slinky_mj import simulate
+
+    if args.protocol not in simulate.PROTOCOLS:
+        raise SlinkyInputError(f"unknown protocol {args.protocol!r}; choose one of {', '.join(simulate.PROTOCOLS)}")
+    cls = simulate.PROTOCOLS[args.protocol]
+    kwargs = {k: v for k, v in (("duration_s", args.duration_s), ("fps", args.fps),
+                                ("settle_kinetic_ratio", args.settle_kinetic_ratio)) if v is not None}
+    if cls is simulate.TwistRelease:
+        kwargs.update(twist_turns=args.twist_turns, twist_rate_turns_s=args.twist_rate_turns_s)
+    return cls(**kwargs)
+
+
+def _cmd_simulate(args) -> int:
+    from slinky_mj import simulate
+
+    protocol = protocol_from_args(args)
+    result = simulate.run_to_dir(slinky_from_args(args), options_from_args(args), protocol, args.out, progress=True)
+    _print_summary(result.summary)
+    if result.truncated:
+        print(f"interrupted: {args.out}/run.h5 holds the {result.summary['frames']} frames recorded so far "
+              "(marked truncated)", file=sys.stderr)
+        return 130
+    return 0
+
+
+def _print_summary(summary: dict) -> None:
+    keys = ("radius_after_twist_m", "length_after_twist_m", "top_angle_after_twist_rad", "f1_hz",
+            "front_speed_axial_m_s", "bottom_onset_s", "collapse_time_s", "hanging_length_m", "us_per_step",
+            "sim_seconds_per_wall_second", "bodies", "timestep_s")
+    for key in keys:
+        value = summary.get(key)
+        if value is not None:
+            print(f"{key:30s} {value:.6g}" if isinstance(value, float) else f"{key:30s} {value}")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="slinky-mj", description=__doc__)
     parser.add_argument("--version", action="version", version=f"slinky-mj {__version__}")
@@ -132,6 +181,11 @@ def build_parser() -> argparse.ArgumentParser:
     add_model_arguments(gen)
     gen.add_argument("-o", "--output", required=True, help="PATH.xml to write; scene.xml goes beside it")
     gen.set_defaults(func=_cmd_generate)
+    sim = sub.add_parser("simulate", help="run an experiment and record it (run.h5, summary.json)")
+    add_model_arguments(sim)
+    add_protocol_arguments(sim)
+    sim.add_argument("--out", required=True, help="output folder")
+    sim.set_defaults(func=_cmd_simulate)
     return parser
 
 

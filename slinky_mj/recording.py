@@ -90,6 +90,11 @@ class RunWriter:
         if self.frames % 64 == 0:
             self._file.flush()
 
+    def abort(self) -> None:
+        """Drops the partial file (a run that failed, not one that was interrupted)."""
+        self._file.close()
+        self.partial.unlink(missing_ok=True)
+
     def close(self, *, truncated: bool = False, time_offset_s: float = 0.0) -> pathlib.Path:
         """Marks the file complete or truncated, shifts time so that 0 is the release, and renames it."""
         if self.frames:

@@ -313,6 +313,10 @@ def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
     except KeyboardInterrupt:
         truncated = True
         wall_after = wall_after or (time.perf_counter() - t0)
+    except BaseException:
+        if writer is not None:
+            writer.abort()
+        raise
     finally:
         bar.close()
         m.dof_damping[:] = base_damping
@@ -460,6 +464,7 @@ def run_to_dir(slinky: Slinky, options: ModelOptions, protocol: Protocol, out_di
     import pathlib
 
     out = pathlib.Path(out_dir)
+    options_for(protocol, options).check_against(slinky)  # fail before anything touches the disk
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
