@@ -40,7 +40,9 @@ class SpringObserver:
         self.hinge_stiffness = np.array([m.jnt_stiffness[j] for j in range(m.njnt)
                                          if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE
                                          and m.jnt_stiffness[j] > 0])
-        spring_bodies = self.body_ids
+        # Segments and the dummies that carry half a segment across a cut (subtree backend).
+        spring_bodies = np.array([b for b in range(1, m.nbody) if m.body(b).name.startswith("seg_")], dtype=int)
+        self.spring_bodies = spring_bodies
         self.spring_dofs = np.array([dof for dof in range(m.nv) if m.dof_bodyid[dof] in set(spring_bodies)], dtype=int)
         self.spring_mass = m.body_mass[spring_bodies]
         self.gravity = m.opt.gravity.copy()
@@ -66,11 +68,11 @@ class SpringObserver:
 
     def gravity_energy_j(self, d: mujoco.MjData) -> float:
         """-sum m g . x of the spring's bodies (zero at z = 0)."""
-        return -float(np.dot(self.spring_mass, d.xipos[self.body_ids] @ self.gravity))
+        return -float(np.dot(self.spring_mass, d.xipos[self.spring_bodies] @ self.gravity))
 
     def centre_of_mass_m(self, d: mujoco.MjData) -> np.ndarray:
         """(3,) centre of mass of the spring's moving segments."""
-        return self.spring_mass @ d.xipos[self.body_ids] / self.spring_mass.sum()
+        return self.spring_mass @ d.xipos[self.spring_bodies] / self.spring_mass.sum()
 
     def kinetic_energy_j(self, d: mujoco.MjData) -> float:
         """1/2 v' M v of the spring's own dofs, from MuJoCo's mass matrix (includes armature).

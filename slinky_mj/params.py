@@ -214,7 +214,7 @@ class Slinky:
         return derived.twisted_length_m(length_m=self.axial_length_m, turns=self.turns, twist_turns=twist_turns)
 
 
-BACKENDS = ("chain",)
+BACKENDS = ("subtree", "chain")
 # MuJoCo's XML parser (tinyxml2) refuses elements nested deeper than 500, and a serial chain nests one
 # body per segment inside <mujoco><worldbody>; keep a margin for the enclosing elements.
 MAX_CHAIN_SEGMENTS = 480
@@ -245,7 +245,7 @@ class ModelOptions:
     air_damping_per_s: float = 0.0
     fixed_base_turns: float = 0.0
     free_base: bool = False
-    backend: str = "chain"
+    backend: str = "subtree"
     timestep_s: Optional[float] = None
 
     def __post_init__(self):

@@ -149,7 +149,8 @@ def build_for(slinky: Slinky, options: ModelOptions, protocol: Protocol) -> tupl
     except ValueError as exc:
         raise SlinkyInputError(f"MuJoCo could not compile the model: {exc}") from exc
     built = BuiltModel(slinky=slinky, options=options, spec=spec, model=model, helix=helix, layout=layout, step=step)
-    fixture["equality"] = 0  # the protocol's weld is the model's only equality
+    fixture["equality"] = mujoco.mj_name2id(
+        model, mujoco.mjtObj.mjOBJ_EQUALITY, "clamp_weld" if isinstance(protocol, TwistRelease) else "hanger")
     if isinstance(protocol, TwistRelease):
         fixture["clamp_turn_qpos"] = model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "clamp_turn")]
         fixture["servo"] = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, "clamp_servo")

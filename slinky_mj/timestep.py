@@ -20,9 +20,10 @@ import mujoco
 from slinky_mj.helix import HelixDiscretisation
 from slinky_mj.params import ModelOptions, Slinky
 
-# Fraction of amplitude the fundamental may lose per period to the integrator's numerical damping.
-# 0.2 % per period keeps a 15-period dance within 3 % of an exact integration.
-NUMERICAL_DECAY_BUDGET = 2e-3
+# Fraction of amplitude the fundamental may lose per period to the integrator's numerical damping
+# (measured zeta ~ omega h / 2, so pi omega h per period). 1 % per period keeps a 5-period record within
+# 5 % of an exact integration; smaller budgets cost proportionally more steps.
+NUMERICAL_DECAY_BUDGET = 1e-2
 # Contact between coils (one wire thickness apart) needs a step that resolves a collision at the
 # wave's particle speeds; 1 ms is the largest step at which the stacked slinky settled without
 # visible chatter in trials.

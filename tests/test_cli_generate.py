@@ -15,7 +15,8 @@ def _run(*args):
 
 def test_generate_writes_a_loadable_spring_and_scene(tmp_path):
     out = tmp_path / "mini.xml"
-    assert cli.main(["generate", "--preset", "mini", "--segments-per-turn", "12", "-o", str(out)]) == 0
+    assert cli.main(["generate", "--preset", "mini", "--segments-per-turn", "12", "--backend", "chain",
+                     "-o", str(out)]) == 0
     assert mujoco.MjModel.from_xml_path(str(out)).nbody == 121
     assert mujoco.MjModel.from_xml_path(str(tmp_path / "scene.xml")).ngeom == 121
 
@@ -25,7 +26,7 @@ def test_every_contract_option_is_accepted(tmp_path):
     assert cli.main(["generate", "--outer-diameter-mm", "60", "--inner-diameter-mm", "54", "--ribbon-width-mm", "3",
                      "--ribbon-thickness-mm", "0.8", "--turns", "4", "--pitch-mm", "2", "--segments-per-turn", "8",
                      "--young-pa", "2e9", "--poisson", "0.35", "--density-kg-m3", "1100", "--no-gravity",
-                     "--no-contact", "--friction", "0.2", "-o", str(out)]) == 0
+                     "--no-contact", "--friction", "0.2", "--backend", "chain", "-o", str(out)]) == 0
     m = mujoco.MjModel.from_xml_path(str(out))
     assert m.nbody == 33 and m.opt.gravity[2] == 0
     assert cli.main(["generate", "--mean-radius-mm", "30", "--wire-diameter-mm", "2", "--material", "steel",
@@ -42,7 +43,7 @@ def test_every_contract_option_is_accepted(tmp_path):
     (["--pitch-mm", "2"], "pitch"),
     (["--preset", "bogus"], "unknown preset"),
     (["--material", "bogus"], "unknown material"),
-    (["--turns", "30", "--segments-per-turn", "24"], "chain backend"),
+    (["--turns", "30", "--segments-per-turn", "24", "--backend", "chain"], "chain backend"),
 ])
 def test_bad_input_is_one_line_exit_2_and_no_file(tmp_path, args, fragment):
     out = tmp_path / "m.xml"

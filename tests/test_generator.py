@@ -33,8 +33,13 @@ def _spread():
 SPREAD = list(_spread())
 
 
+BACKENDS = ("subtree", "chain")
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("label, slinky, options", SPREAD, ids=[s[0] for s in SPREAD])
-def test_compiles_and_steps_without_warnings(label, slinky, options):
+def test_compiles_and_steps_without_warnings(label, slinky, options, backend):
+    options = dataclasses.replace(options, backend=backend)
     built = generator.build(slinky, options)
     data = mujoco.MjData(built.model)
     for _ in range(STEPS):
@@ -43,15 +48,19 @@ def test_compiles_and_steps_without_warnings(label, slinky, options):
     assert np.all(np.isfinite(data.qpos))
 
 
+@pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("label, slinky, options", SPREAD, ids=[s[0] for s in SPREAD])
-def test_compiled_model_matches_parameters(label, slinky, options):
+def test_compiled_model_matches_parameters(label, slinky, options, backend):
+    options = dataclasses.replace(options, backend=backend)
     built = generator.build(slinky, options, scene=False)
     m = built.model
     nseg = helix.num_segments(slinky, options.segments_per_turn)
     nfixed = built.layout.num_fixed_segments
-    assert m.nbody - 1 == nseg - nfixed
-    assert m.njnt == 3 * (nseg - nfixed)
-    # Mass of the moving segments is rho A S of their share of the wire.
+    names = [m.body(b).name for b in range(1, m.nbody)]
+    assert sum(1 for n in names if not n.endswith("_dummy")) == nseg - nfixed
+    # Three hinge springs per moving junction, however the chain is cut.
+    assert sum(1 for j in range(m.njnt) if m.jnt_stiffness[j] > 0) == 3 * (nseg - nfixed)
+    # Mass of the moving segments (dummies carry half a segment across each cut) is rho A S of their share.
     assert m.body_mass.sum() == pytest.approx(slinky.mass_kg * (nseg - nfixed) / nseg, rel=GEOMETRY_REL)
     data = mujoco.MjData(m)
     mujoco.mj_forward(m, data)
@@ -77,7 +86,7 @@ def test_compiled_model_matches_parameters(label, slinky, options):
 
 def test_stiffness_and_damping_follow_the_material():
     slinky = presets.preset("mini")
-    options = ModelOptions(segments_per_turn=12, material_damping_s=2e-3)
+    options = ModelOptions(segments_per_turn=12, material_damping_s=2e-3, backend="chain")
     m = generator.build(slinky, options, scene=False).model
     l = slinky.wire_length_m / (12 * 10)
     i_in, i_out, j = slinky.section.second_moments_m4

@@ -5,6 +5,6 @@ generator adds everything else (options, markers, cameras, scene) the same way f
 backend is one swappable decision.
 """
 
-from slinky_mj.backends import chain
+from slinky_mj.backends import chain, subtree
 
-BACKENDS = {"chain": chain}
+BACKENDS = {"chain": chain, "subtree": subtree}

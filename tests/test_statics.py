@@ -22,10 +22,13 @@ SETTLED_QVEL = 1e-8
 MAX_SETTLE_STEPS = 20000
 
 
-def _settled(slinky, spt, load):
+BACKENDS = ("subtree", "chain")
+
+
+def _settled(slinky, spt, load, backend="chain"):
     """Steps a damped, gravity-free model under `load(model, data, top)` until it stops; returns the model."""
     options = ModelOptions(segments_per_turn=spt, gravity=False, contact=False,
-                           material_damping_s=SETTLE_DAMPING_S, timestep_s=1e-3)
+                           material_damping_s=SETTLE_DAMPING_S, timestep_s=1e-3, backend=backend)
     built = generator.build(slinky, options, scene=False)
     m, d = built.model, mujoco.MjData(built.model)
     mujoco.mj_forward(m, d)
@@ -59,21 +62,23 @@ SECTIONS = {
 }
 
 
+@pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("section", SECTIONS, ids=list(SECTIONS))
-def test_end_couple_rotates_the_top_by_t_s_over_e_i(section):
+def test_end_couple_rotates_the_top_by_t_s_over_e_i(section, backend):
     slinky = dataclasses.replace(presets.preset("mini"), turns=3, section=SECTIONS[section])
     torque = 1e-4 if section == "circle" else 5e-5
     expected = torque / slinky.torsion_rate_n_m_per_rad
     errors = []
     for spt in (6, 12, 24):
-        _, d, top, rest = _settled(slinky, spt, _end_couple(torque))
+        _, d, top, rest = _settled(slinky, spt, _end_couple(torque), backend)
         errors.append(_rotation_about_z(d, top, rest) / expected - 1.0)
     assert max(abs(e) for e in errors) < TORSION_REL, errors
     # Refinement does not make it worse (the residual is the helix-angle term, not discretisation).
     assert abs(errors[-1]) <= abs(errors[0]) + 1e-6, errors
 
 
-def test_axial_force_stretches_an_open_spring_as_g_j_over_s_r2():
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_axial_force_stretches_an_open_spring_as_g_j_over_s_r2(backend):
     slinky = dataclasses.replace(presets.preset("mini"), turns=5, pitch_m=10e-3)
     force = 1e-3
 
@@ -86,7 +91,7 @@ def test_axial_force_stretches_an_open_spring_as_g_j_over_s_r2():
     expected = force / slinky.axial_rate_n_per_m
     errors = {}
     for spt in (12, 24):
-        built, d, top, rest = _settled(slinky, spt, axial_through_the_axis)
+        built, d, top, rest = _settled(slinky, spt, axial_through_the_axis, backend)
         rest_point = np.array([0.0, 0.0, built.helix.vertices_m[-1][2]])
         errors[spt] = (_axis_point(built, d, top, rest)[2] - rest_point[2]) / expected - 1.0
     assert abs(errors[24]) < AXIAL_REL_AT_24, errors
