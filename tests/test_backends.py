@@ -1,0 +1,46 @@
+"""Accuracy parity: the fast sub-tree backend against the single-chain reference (issue bar, PHYSICS §5)."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from slinky_mj import presets, simulate
+from slinky_mj.params import ModelOptions
+
+# The issue's accuracy bar for a fast backend, against the converged chain reference.
+F1_REL = 1e-2
+TOP_ANGLE_RMS_OF_AMPLITUDE = 2e-2
+RADIUS_REL = 1e-2
+
+
+def _pair(slinky, spt, twist_turns, duration_s):
+    out = {}
+    for backend in ("subtree", "chain"):
+        options = ModelOptions(segments_per_turn=spt, gravity=False, contact=False, backend=backend)
+        protocol = simulate.TwistRelease(twist_turns=twist_turns, twist_rate_turns_s=2.0, duration_s=duration_s,
+                                         fps=1000)
+        out[backend] = simulate.run(slinky, options, protocol)
+    return out["subtree"], out["chain"]
+
+
+def _check_parity(fast, ref, periods=2):
+    assert fast.summary["f1_hz"] == pytest.approx(ref.summary["f1_hz"], rel=F1_REL)
+    assert fast.summary["radius_after_twist_m"] == pytest.approx(ref.summary["radius_after_twist_m"], rel=RADIUS_REL)
+    a, b = (r.frames["top_angle_rad"][r.frames["released"]] for r in (fast, ref))
+    t = ref.frames["time_s"][ref.frames["released"]]
+    window = t <= periods / ref.summary["f1_hz"]
+    n = min(len(a), len(b), window.sum())
+    rms = np.sqrt(np.mean((a[:n] - b[:n]) ** 2)) / np.abs(b[:n]).max()
+    assert rms < TOP_ANGLE_RMS_OF_AMPLITUDE, rms
+    return rms
+
+
+def test_subtree_matches_chain_on_a_short_spring():
+    slinky = dataclasses.replace(presets.preset("mini"), turns=3)
+    _check_parity(*_pair(slinky, 12, twist_turns=0.5, duration_s=0.3))
+
+
+@pytest.mark.slow
+def test_subtree_matches_chain_on_the_mini_slinky_after_a_3_turn_twist():
+    _check_parity(*_pair(presets.preset("mini"), 12, twist_turns=3.0, duration_s=1.0))
