@@ -173,6 +173,23 @@ def _print_summary(summary: dict) -> None:
             print(f"{key:30s} {value:.6g}" if isinstance(value, float) else f"{key:30s} {value}")
 
 
+def _cmd_bench(args) -> int:
+    import pathlib
+
+    from slinky_mj import bench
+
+    out = pathlib.Path(args.out)
+    if not out.is_dir():
+        raise SlinkyInputError(f"output folder {str(out)!r} does not exist; create it or pass another --out")
+    turns = tuple(int(t) for t in args.scaling_turns.split(","))
+    report = bench.run(backends=tuple(args.backends.split(",")), quick=args.quick, steps=args.steps,
+                       repeats=args.repeats, scaling_turns=turns,
+                       progress=lambda label, be: print(f"timing {be}: {label}", file=sys.stderr, flush=True))
+    bench.write(report, out / "bench.json", out / "bench.md")
+    print(bench.markdown(report))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="slinky-mj", description=__doc__)
     parser.add_argument("--version", action="version", version=f"slinky-mj {__version__}")
@@ -186,6 +203,14 @@ def build_parser() -> argparse.ArgumentParser:
     add_protocol_arguments(sim)
     sim.add_argument("--out", required=True, help="output folder")
     sim.set_defaults(func=_cmd_simulate)
+    ben = sub.add_parser("bench", help="time each backend; writes bench.json and bench.md")
+    ben.add_argument("--out", default=".", help="folder for bench.json and bench.md (default: .)")
+    ben.add_argument("--backends", default="subtree,chain")
+    ben.add_argument("--quick", action="store_true", help="the two mini cases only, few steps (CI-sized)")
+    ben.add_argument("--steps", type=int, help="steps per timing sample")
+    ben.add_argument("--repeats", type=int, default=5, help="samples per case; the median is reported")
+    ben.add_argument("--scaling-turns", default=",".join(str(t) for t in (10, 20, 40, 80)))
+    ben.set_defaults(func=_cmd_bench)
     return parser
 
 

@@ -1,0 +1,212 @@
+"""Rendering: real MuJoCo, real OpenGL (Mesa's software EGL works without a GPU or display)."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from slinky_mj import presets, recording, render, simulate
+from slinky_mj.errors import SlinkyInputError
+from slinky_mj.params import ModelOptions
+
+# Small images keep software rendering fast; the camera still resolves every coil.
+WIDTH, HEIGHT = 240, 160
+# A channel this far above both others (0-255) is that marker's colour, not the grey wire or the floor.
+COLOUR_MARGIN = 60
+# Pixels of each marker colour that must show: a marker sphere is ~4 px across at this size.
+MIN_MARKER_PIXELS = 3
+# The spring is light grey (0.72-0.78 rgba, lit); the floor and sky are dark blue and black.
+BRIGHT_LEVEL = 120
+# The slinky covers a few percent of the side view; fewer changed pixels would mean nothing moved.
+MIN_CHANGED_FRACTION = 0.002
+# Per-pixel difference (0-255) that counts as a change, above H.264 and MSAA noise.
+CHANGE_LEVEL = 40
+# Mean absolute difference allowed between a tile and the same view rendered alone (identical GL state).
+TILE_MEAN_DIFF = 1.0
+# Frame-rate goal of the project: a 10 s 30 fps 720p side video in under a minute on 2 cores.
+GOAL_FPS = 5.0
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    slinky = dataclasses.replace(presets.preset("mini"), turns=3)
+    options = ModelOptions(segments_per_turn=12, gravity=False, contact=False, timestep_s=2e-4)
+    protocol = simulate.TwistRelease(twist_turns=0.5, duration_s=0.3, fps=60)
+    out = tmp_path_factory.mktemp("run_small")
+    simulate.run_to_dir(slinky, options, protocol, out)
+    return recording.Run(out)
+
+
+@pytest.fixture(scope="module")
+def backend():
+    try:
+        return render.select_backend()
+    except SlinkyInputError as exc:
+        pytest.skip(f"no OpenGL backend works on this machine: {exc}")
+
+
+def _frames(run, **kwargs):
+    kwargs.setdefault("width", WIDTH)
+    kwargs.setdefault("height", HEIGHT)
+    return render.render_frames(run, **kwargs)
+
+
+def test_output_times_are_real_time_and_stretched_by_slowmo():
+    recorded = np.linspace(-0.2, 0.3, 31)
+    real = render.output_times_s(recorded, fps=30, slowmo=1.0)
+    np.testing.assert_allclose(np.diff(real), 1 / 30)
+    assert real[0] == recorded[0] and real[-1] <= recorded[-1] < real[-1] + 1 / 30
+    slow = render.output_times_s(recorded, fps=30, slowmo=4.0)
+    np.testing.assert_allclose(np.diff(slow), 1 / 120)
+    assert len(slow) == 4 * (len(real) - 1) + 1
+
+
+def test_nearest_frame_matches_brute_force():
+    rng = np.random.default_rng(0)
+    recorded = np.sort(rng.uniform(-1, 1, 50))
+    queries = rng.uniform(-1.2, 1.2, 200)
+    reference = np.argmin(np.abs(recorded[None, :] - queries[:, None]), axis=1)
+    got = render.nearest_frame_indices(recorded, queries)
+    np.testing.assert_allclose(np.abs(recorded[got] - queries), np.abs(recorded[reference] - queries))
+
+
+def test_frames_show_spring_and_markers_and_the_side_view_changes(run, backend):
+    t = run["time_s"]
+    first, last = list(_frames(run, times_s=[t[0], t[-1]], overlay=False))
+    assert first.shape == (HEIGHT, WIDTH, 3) and first.dtype == np.uint8
+    bright = (first.min(axis=2) > BRIGHT_LEVEL).sum()
+    assert bright > MIN_CHANGED_FRACTION * first[..., 0].size, "no light-grey spring pixels in the side view"
+    # Markers 0, 1, 2 of three coils are red, green and blue (hues 0, 1/3, 2/3) and face the side camera.
+    img = first.astype(int)
+    for channel in range(3):
+        others = np.delete(img, channel, axis=2).max(axis=2)
+        assert (img[..., channel] - others > COLOUR_MARGIN).sum() >= MIN_MARKER_PIXELS, f"marker {channel} hidden"
+    changed = (np.abs(first.astype(int) - last.astype(int)).max(axis=2) > CHANGE_LEVEL).mean()
+    assert changed > MIN_CHANGED_FRACTION, "the twisted and released states look the same"
+
+
+def test_tiled_views_are_side_by_side(run, backend):
+    t0 = run["time_s"][0]
+    frames = _frames(run, views="all", times_s=[t0], overlay=False)
+    assert frames.shape == (HEIGHT, 3 * WIDTH, 3)
+    tiled = next(iter(frames))
+    assert tiled.shape == frames.shape
+    side = next(iter(_frames(run, views=("side",), times_s=[t0], overlay=False)))
+    assert np.abs(tiled[:, :WIDTH].astype(int) - side.astype(int)).mean() < TILE_MEAN_DIFF
+    assert frames.backend == backend
+
+
+def test_overlay_draws_text(run, backend):
+    t0 = run["time_s"][0]
+    plain, text = (next(iter(_frames(run, times_s=[t0], overlay=o))) for o in (False, True))
+    corner = (slice(0, HEIGHT // 6), slice(0, WIDTH // 2))
+    assert np.abs(plain[corner].astype(int) - text[corner].astype(int)).max() > CHANGE_LEVEL
+
+
+def test_slow_motion_draws_each_recorded_frame_once(run, backend):
+    frames = _frames(run, fps=30, slowmo=4.0, width=64, height=48)
+    images = list(frames)
+    assert len(images) == len(render.output_times_s(run["time_s"], fps=30, slowmo=4.0))
+    assert frames.rendered == len(np.unique(frames.frame_indices)) < len(images)
+
+
+def test_ghost_markers_are_drawn(run, backend):
+    t = run["time_s"]
+    ghost = run["marker_pos_m"] + np.array([0.0, 0.0, 0.01])
+    plain, ghosted = (next(iter(_frames(run, times_s=[t[0]], overlay=False, ghost_marker_pos_m=g)))
+                      for g in (None, ghost))
+    assert (np.abs(plain.astype(int) - ghosted.astype(int)).max(axis=2) > CHANGE_LEVEL).sum() >= MIN_MARKER_PIXELS
+    from_function = next(iter(_frames(run, times_s=[t[0]], overlay=False,
+                                      ghost_marker_pos_m=lambda time_s: ghost[0])))
+    assert np.abs(from_function.astype(int) - ghosted.astype(int)).mean() < TILE_MEAN_DIFF
+    with pytest.raises(SlinkyInputError, match="nframes, ncoil, 3"):
+        list(_frames(run, times_s=[t[0]], ghost_marker_pos_m=ghost[:, :1]))
+
+
+@pytest.mark.parametrize("suffix", [".mp4", ".gif"])
+def test_video_decodes_with_frame_count_size_and_rate(run, backend, tmp_path, suffix):
+    import mediapy
+
+    frames = _frames(run, fps=30)
+    path = render.write_video(frames, tmp_path / f"clip{suffix}", fps=frames.fps)
+    video = mediapy.read_video(path)
+    assert video.shape == (len(frames), HEIGHT, WIDTH, 3)
+    if suffix == ".mp4":
+        # GIF stores delays in 1/100 s, so only MP4 keeps 30 fps exactly.
+        assert video.metadata.fps == pytest.approx(30.0)
+        assert len(video) / video.metadata.fps == pytest.approx(len(frames) / 30.0)
+    assert [p.name for p in tmp_path.iterdir()] == [path.name]
+
+
+def test_render_video_and_still(run, backend, tmp_path):
+    from PIL import Image
+
+    frames = render.render_video(run, path=tmp_path / "v.mp4", views="all", width=64, height=48, slowmo=0.5)
+    assert frames.backend == backend and (tmp_path / "v.mp4").stat().st_size > 0
+    still = render.write_still(run, time_s=0.0, path=tmp_path / "s.png", view="iso", width=WIDTH, height=HEIGHT)
+    assert Image.open(still).size == (WIDTH, HEIGHT)
+
+
+def test_interrupted_video_leaves_no_file(run, backend, tmp_path):
+    def interrupted():
+        for k, image in enumerate(_frames(run)):
+            if k == 3:
+                raise KeyboardInterrupt
+            yield image
+
+    with pytest.raises(KeyboardInterrupt):
+        render.write_video(interrupted(), tmp_path / "clip.mp4", fps=30)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_measure_fps_reports_parts(run, backend):
+    report = render.measure_fps(run, width=64, height=48, frames=6)
+    assert report.frames == 6 and report.backend == backend
+    assert report.render_s > 0 and report.wall_s >= report.render_s and report.render_fps > 0
+
+
+def test_unknown_view_lists_valid_views(run):
+    with pytest.raises(SlinkyInputError, match="choose from side, top, iso or all"):
+        render.render_frames(run, views=("front",))
+
+
+def test_unwritable_output_is_refused_before_rendering(run, tmp_path):
+    not_a_folder = tmp_path / "file.txt"
+    not_a_folder.write_text("")
+    for bad, message in ((not_a_folder / "out.mp4", "is not a folder"),
+                         (tmp_path / "missing" / "out.mp4", "does not exist"),
+                         (tmp_path / "out.avi", "must end in .mp4 or .gif")):
+        with pytest.raises(SlinkyInputError, match=message):
+            render.render_video(run, path=bad)
+    with pytest.raises(SlinkyInputError, match="must end in .png"):
+        render.write_still(run, time_s=0.0, path=tmp_path / "still.jpg")
+
+
+def test_no_backend_names_what_was_tried(run):
+    with pytest.raises(SlinkyInputError, match=r"tried bogus: unknown.*; nogl: unknown"):
+        render.select_backend(candidates=("bogus", "nogl"))
+    with pytest.raises(SlinkyInputError, match="bogus"):
+        render.render_frames(run, backends=("bogus",))
+
+
+def test_bad_sizes_times_and_rates(run):
+    with pytest.raises(SlinkyInputError, match="offscreen framebuffer 1920x1080"):
+        render.render_frames(run, width=2560, height=1440)
+    with pytest.raises(SlinkyInputError, match="positive whole number"):
+        render.render_frames(run, width=0)
+    with pytest.raises(SlinkyInputError, match="outside the run"):
+        render.render_frames(run, times_s=[100.0])
+    with pytest.raises(SlinkyInputError, match="fps must be"):
+        render.render_frames(run, fps=0)
+    with pytest.raises(SlinkyInputError, match="slowmo must be"):
+        render.render_frames(run, slowmo=float("nan"))
+
+
+@pytest.mark.slow
+def test_mini_side_video_meets_the_frame_rate_goal(tmp_path, backend):
+    """The 10-turn mini slinky at 1280x720: rendering and encoding a 10 s 30 fps video in under a minute."""
+    options = ModelOptions(segments_per_turn=24, gravity=False, contact=False, timestep_s=2e-4)
+    protocol = simulate.TwistRelease(twist_turns=1.0, duration_s=0.2, fps=30)
+    simulate.run_to_dir(presets.preset("mini"), options, protocol, tmp_path)
+    report = render.measure_fps(recording.Run(tmp_path), width=1280, height=720, frames=300)
+    assert report.overall_fps >= GOAL_FPS, report
