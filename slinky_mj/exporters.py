@@ -37,6 +37,7 @@ import scipy.interpolate
 from slinky_mj import helix as helix_lib
 from slinky_mj.continuum import fe3d, fitting, linear, nonlinear, seed
 from slinky_mj.continuum import section as section_lib
+from slinky_mj.continuum._modal import released_mode_response
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.params import CircularSection, Material, ModelOptions, RibbonSection, Slinky
 
@@ -589,44 +590,55 @@ def _position_angles_rad(model: fe3d.FrameModel, displacements) -> np.ndarray:
 
 
 def predict_fe3d(
-    geometry: RunGeometry, *, time_s, wire_coordinate_m, elements_per_turn: int = FE3D_ELEMENTS_PER_TURN,
-    n_modes: int = FE3D_MODES
+    geometry: RunGeometry, *, time_s, wire_coordinate_m, damping_per_s: float = 0.0,
+    kelvin_voigt_time_s: float = 0.0, elements_per_turn: int = FE3D_ELEMENTS_PER_TURN, n_modes: int = FE3D_MODES
 ) -> ModelPrediction:
-    """The linear 3D frame model of the free turns (:mod:`slinky_mj.continuum.fe3d`), undamped.
+    """The linear 3D frame model of the free turns (:mod:`slinky_mj.continuum.fe3d`).
 
     Released from the static state under a pure couple about the axis at the top, scaled so that the
     top's position angle at t = 0 is the run's twist Theta (the observable the simulation records:
-    each vertex's azimuth).  theta(s, t) is the linearised azimuth change of each node, interpolated
-    to the run's s.  f1 is the dominant mode of the top's position angle, and ``c_wire_m_s`` the speed
-    4 S f1 a 1D model would need for it (the front axially at that times L / S).  ``extra`` holds the
-    dominant mode's share of the response and the share the kept modes capture.
+    each vertex's azimuth), by superposition of ``n_modes`` modes.  Damping is Rayleigh,
+    C = gamma M + tau K, which keeps the modes uncoupled and gives mode j the coefficient
+    gamma + tau omega_j^2: absolute damping ``damping_per_s`` (seed eq. 19) and Kelvin-Voigt
+    ``kelvin_voigt_time_s``, as in the 1D models.  theta(s, t) is the linearised azimuth change of each
+    node, interpolated to the run's s.  f1 is the dominant mode of the top's position angle, and
+    ``c_wire_m_s`` the speed 4 S f1 a 1D model would need for it (on the axis, that times L / S).
+    ``extra`` holds the dominant mode's share of the response and the share the kept modes capture.
     """
     t, s = _check_points(time_s, wire_coordinate_m, geometry)
     slinky = geometry.free_slinky
+    section = _continuum_section(slinky)
     model = fe3d.helix_model(
         radius_m=slinky.mean_radius_m, pitch_m=slinky.effective_pitch_m, turns=geometry.free_turns,
         elements_per_turn=elements_per_turn, youngs_modulus_pa=slinky.material.young_pa,
-        shear_modulus_pa=slinky.material.shear_pa, density_kg_m3=slinky.material.density_kg_m3,
-        section=_continuum_section(slinky),
+        shear_modulus_pa=slinky.material.shear_pa, density_kg_m3=slinky.material.density_kg_m3, section=section,
     )
-    unit = fe3d.release_response(model, couple_n_m=1.0, t_s=t, n_modes=n_modes, observable="position")
-    scale = geometry.twist_rad / unit.static_angle_rad
-    angles = _position_angles_rad(model, fe3d.release_displacements(model, couple_n_m=scale, t_s=t, n_modes=n_modes))
+    unit = fe3d.release_response(model, couple_n_m=1.0, t_s=[0.0], n_modes=n_modes, observable="position")
+    couple = geometry.twist_rad / unit.static_angle_rad
+    frequencies, shapes = fe3d.modes(model, n_modes=n_modes)
+    omega = 2.0 * math.pi * frequencies
+    load = np.zeros(model.stiffness.shape[0])
+    load[model.dof(-1, 5)] = couple
+    gammas = linear.modal_damping_per_s(omega, damping_per_s=damping_per_s, kelvin_voigt_time_s=kelvin_voigt_time_s)
+    # u(t) = sum_j phi_j (phi_j . f / omega_j^2) q_j(t): the static state K^-1 f in modal form, released.
+    amplitudes = (load @ shapes) / omega**2
+    displacements = (released_mode_response(t[:, None], omega[None, :], gammas[None, :]) * amplitudes) @ shapes.T
+    angles = _position_angles_rad(model, displacements)
     node_s = fe3d.node_arc_length_m(model)
     node_s = node_s * geometry.wire_length_m / node_s[-1]
     theta = np.stack([np.interp(s, node_s, row) for row in angles])
     f1 = unit.dominant_frequency_hz
     speed = 4.0 * geometry.wire_length_m * f1
     return ModelPrediction(
-        name="fe3d", time_s=t, top_angle_rad=scale * unit.top_angle_rad, theta_rad=theta, radius_m=None,
-        c_wire_m_s=speed, front_speed_axial_m_s=speed * geometry.axial_length_m / geometry.wire_length_m, f1_hz=f1,
-        damping={}, notes=("undamped (a modal superposition of the linear frame model)",),
+        name="fe3d", time_s=t, top_angle_rad=angles[:, -1], theta_rad=theta, radius_m=None, c_wire_m_s=speed,
+        front_speed_axial_m_s=speed * geometry.axial_length_m / geometry.wire_length_m, f1_hz=f1,
+        damping={"damping_per_s": damping_per_s, "kelvin_voigt_time_s": kelvin_voigt_time_s}, notes=(),
         extra={
             "dominant_share": unit.dominant_share, "captured_share": unit.captured_share,
             "elements_per_turn": float(elements_per_turn), "modes": float(n_modes),
             "one_d_f1_hz": fe3d.one_d_frequency_hz(
                 radius_m=slinky.mean_radius_m, pitch_m=slinky.effective_pitch_m, turns=geometry.free_turns,
                 youngs_modulus_pa=slinky.material.young_pa, density_kg_m3=slinky.material.density_kg_m3,
-                section=_continuum_section(slinky)),
+                section=section),
         },
     )

@@ -175,6 +175,7 @@ def _atomic_write(path: pathlib.Path, text: str) -> None:
     try:
         with os.fdopen(fd, "w") as f:
             f.write(text)
+        os.chmod(tmp, 0o644)  # mkstemp makes files private; a model file is for everyone
         os.replace(tmp, path)
     except BaseException:
         os.unlink(tmp)

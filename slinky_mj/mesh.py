@@ -174,7 +174,8 @@ def side_silhouette(mesh: trimesh.Trimesh, *, axis: str = "y", resolution_m: flo
     tri = mesh.vertices[mesh.faces]  # (nface, 3 corners, 3)
     lat, h = tri[:, :, lateral_axis], tri[:, :, 2]
     (lat0, h0), (lat1, h1) = mesh.bounds[:, [lateral_axis, 2]]
-    nrow, ncol = max(1, int(np.ceil((h1 - h0) / res))), max(1, int(np.ceil((lat1 - lat0) / res)))
+    # Round-off must not add a row or column beyond the mesh (a size of exactly n pixels gives n).
+    nrow, ncol = (max(1, int(np.ceil(extent / res - 1e-9))) for extent in (h1 - h0, lat1 - lat0))
     if nrow * ncol > MAX_SILHOUETTE_PIXELS:
         raise SlinkyInputError(f"resolution {res:g} m gives {nrow} x {ncol} pixels; choose a coarser resolution_m")
     heights = h0 + (np.arange(nrow) + 0.5) * res

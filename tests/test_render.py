@@ -123,18 +123,30 @@ def test_ghost_markers_are_drawn(run, backend):
         list(_frames(run, times_s=[t[0]], ghost_marker_pos_m=ghost[:, :1]))
 
 
+def _decode(path):
+    """(meta, frames (n, H, W, 3) uint8) through imageio-ffmpeg's reader.
+
+    Not mediapy.read_video: it passes -vsync, which the ffmpeg 9 that imageio-ffmpeg ships refuses.
+    """
+    import imageio_ffmpeg
+
+    reader = imageio_ffmpeg.read_frames(str(path))
+    meta = next(reader)
+    width, height = meta["size"]
+    frames = np.stack([np.frombuffer(b, dtype=np.uint8).reshape(height, width, 3) for b in reader])
+    return meta, frames
+
+
 @pytest.mark.parametrize("suffix", [".mp4", ".gif"])
 def test_video_decodes_with_frame_count_size_and_rate(run, backend, tmp_path, suffix):
-    import mediapy
-
     frames = _frames(run, fps=30)
     path = render.write_video(frames, tmp_path / f"clip{suffix}", fps=frames.fps)
-    video = mediapy.read_video(path)
+    meta, video = _decode(path)
     assert video.shape == (len(frames), HEIGHT, WIDTH, 3)
     if suffix == ".mp4":
         # GIF stores delays in 1/100 s, so only MP4 keeps 30 fps exactly.
-        assert video.metadata.fps == pytest.approx(30.0)
-        assert len(video) / video.metadata.fps == pytest.approx(len(frames) / 30.0)
+        assert meta["fps"] == pytest.approx(30.0)
+        assert meta["duration"] == pytest.approx(len(frames) / 30.0, abs=1 / 30)
     assert [p.name for p in tmp_path.iterdir()] == [path.name]
 
 

@@ -1,0 +1,12 @@
+<mujoco model="slinky_plastic scene">
+  <include file="slinky_plastic.xml"/>
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.2 0.3 0.4" rgb2="0.1 0.2 0.3" width="512" height="512"/>
+    <material name="grid" texture="grid" texrepeat="8 8" reflectance="0.1"/>
+  </asset>
+  <worldbody>
+    <geom name="floor" type="plane" size="0.28 0.28 0.05" material="grid"/>
+    <light name="key" pos="0 -0.14 0.28" dir="0 0.45 -0.9" castshadow="false"/>
+    <light name="top" pos="0 0 0.35" dir="0 0 -1" castshadow="false"/>
+  </worldbody>
+</mujoco>
