@@ -24,8 +24,9 @@ def _pair(slinky, spt, twist_turns, duration_s):
     return out["subtree"], out["chain"]
 
 
-def _check_parity(fast, ref, periods=2):
-    assert fast.summary["f1_hz"] == pytest.approx(ref.summary["f1_hz"], rel=F1_REL)
+def _check_parity(fast, ref, periods=2, *, check_f1=True):
+    if check_f1:
+        assert fast.summary["f1_hz"] == pytest.approx(ref.summary["f1_hz"], rel=F1_REL)
     assert fast.summary["radius_after_twist_m"] == pytest.approx(ref.summary["radius_after_twist_m"], rel=RADIUS_REL)
     a, b = (r.frames["top_angle_rad"][r.frames["released"]] for r in (fast, ref))
     t = ref.frames["time_s"][ref.frames["released"]]
@@ -42,5 +43,9 @@ def test_subtree_matches_chain_on_a_short_spring():
 
 
 @pytest.mark.slow
-def test_subtree_matches_chain_on_the_mini_slinky_after_a_3_turn_twist():
-    _check_parity(*_pair(presets.preset("mini"), 12, twist_turns=3.0, duration_s=1.0))
+def test_subtree_matches_chain_on_the_mini_slinky():
+    # f1 at small twist, from a record of 6 periods (a 2-period record of a 3-turn release has no
+    # single dominant spectral peak: the nonlinear response spreads over several).
+    _check_parity(*_pair(presets.preset("mini"), 12, twist_turns=0.1, duration_s=2.5))
+    # Radius after twisting and the top angle after a 3-turn release.
+    _check_parity(*_pair(presets.preset("mini"), 12, twist_turns=3.0, duration_s=1.0), check_f1=False)
