@@ -554,14 +554,34 @@ def predict_nonlinear(
             "would drive the coil curvature to zero; no time history",), **values)
     cells = n_cells or max(NONLINEAR_MIN_CELLS, int(round(NONLINEAR_CELLS_PER_TURN * geometry.free_turns)))
     interval = float(np.median(np.diff(t))) if t.size > 1 else 1.0
-    try:
-        solution = nonlinear.solve_release(
+    notes = []
+
+    def solve(tau):
+        return nonlinear.solve_release(
             wire_length_m=length, radius0_m=r0, twist_rad=twist, duration_s=float(t[-1]) + interval,
             output_interval_s=interval, n_cells=cells, courant=NONLINEAR_COURANT, damping_per_s=damping_per_s,
-            kelvin_voigt_time_s=kelvin_voigt_time_s, **material,
+            kelvin_voigt_time_s=tau, **material,
         )
+
+    try:
+        solution = solve(kelvin_voigt_time_s)
     except (ValueError, FloatingPointError) as exc:
-        return _unavailable("nonlinear", t, (f"the 1D nonlinear solver stopped: {exc}",), **values)
+        # The wave the free top reflects steepens into a strain shock, where the undamped scheme rings
+        # until a cell's curvature or Courant number leaves the valid range; Kelvin-Voigt damping of a
+        # cell's crossing time is the regularisation the solver documents.
+        regular = length / cells / max(front, speed0)
+        if kelvin_voigt_time_s >= regular:
+            return _unavailable("nonlinear", t, (f"the 1D nonlinear solver stopped: {exc}",), **values)
+        try:
+            solution = solve(regular)
+        except (ValueError, FloatingPointError) as again:
+            return _unavailable("nonlinear", t, (
+                f"the 1D nonlinear solver stopped ({exc}), and again with Kelvin-Voigt regularisation "
+                f"{regular:.3g} s ({again})",), **values)
+        notes.append(
+            f"solved with Kelvin-Voigt time {regular:.3g} s (one cell's crossing time) instead of "
+            f"{kelvin_voigt_time_s:.3g} s, to carry it past shock formation ({exc})")
+        damping = {**damping, "kelvin_voigt_time_s": regular}
     on_points = scipy.interpolate.interp1d(solution.t_s, nonlinear.theta_at_rad(solution, s), axis=0)(t)
     top = np.interp(t, solution.t_s, solution.top_angle_rad)
     radius_nodes = nonlinear.radius_nodes_m(solution)
@@ -572,7 +592,7 @@ def predict_nonlinear(
     return ModelPrediction(
         name="nonlinear", time_s=t, top_angle_rad=top, theta_rad=on_points, radius_m=radius,
         c_wire_m_s=front, front_speed_axial_m_s=values["front_speed_axial_m_s"], f1_hz=f1, damping=damping,
-        notes=(), extra=extra,
+        notes=tuple(notes), extra=extra,
     )
 
 

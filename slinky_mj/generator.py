@@ -29,6 +29,7 @@ from slinky_mj.params import ModelOptions, Slinky
 
 GRAVITY_M_S2 = 9.81
 CAMERAS = ("side", "top", "iso")
+CONTACT_TIMECONST_STEPS = 2.0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -70,6 +71,11 @@ def build_spec(slinky: Slinky, options: ModelOptions, *, scene: bool = True):
     _set_visual(spec, slinky)
 
     layout = backends.BACKENDS[options.backend].add_spring(spec, slinky, options, helix)
+    # Coils are one wire thickness apart: MuJoCo's default contact time constant (20 ms) lets a coil
+    # that hits the next at the wave's speeds sink through a whole thickness. Use the stiffest contact
+    # the step resolves (2 steps, critically damped; `discrete` would replace anything stiffer anyway).
+    for geom in spec.geoms:
+        geom.solref = [CONTACT_TIMECONST_STEPS * step.timestep_s, 1.0]
     if options.air_damping_per_s > 0:
         seg = common.SegmentProperties.of(slinky, options, helix)
         r_eq = common.equivalent_sphere_radius_m(seg, float(np.median(helix.chord_lengths_m)))

@@ -3,7 +3,8 @@
 Twist-and-release (seed §5.2-5.3): a top clamp, like the seed's servo, is welded to the top segment. It
 can slide freely along the spring axis (twisting changes the length, seed eq. 4) and a stiff position
 servo turns it about the axis by n turns at a set rate. The spring then settles: preparation ends when
-the kinetic energy falls below `settle_kinetic_ratio` times the stored elastic energy. At t = 0 the weld
+the kinetic energy is below `settle_kinetic_ratio` times the stored elastic energy *and* the stored
+energy changed by less than that fraction over the last period of the fundamental. At t = 0 the weld
 is switched off and the run goes on for `duration_s`.
 
 Hang-and-drop: the base is free, the top segment is welded to the world, the spring settles to its
@@ -16,6 +17,7 @@ Angles about the axis are unwrapped every `track interval`, short enough that no
 than pi/4 between two readings, even at the top's fastest spin (c_wire Theta / S, PHYSICS §3).
 """
 
+import collections
 import dataclasses
 import json
 import math
@@ -247,6 +249,12 @@ def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
         m.dof_damping[:] = prep_damping
         settle_start = None
         steps = 0
+        # Settled: kinetic energy below ratio x stored energy, and the stored energy changed by less
+        # than that ratio over the last fundamental period (a heavily damped spring can creep with
+        # almost no kinetic energy, so the first test alone ends too early).
+        period_s = 2.0 * math.pi / built.step.fundamental_rad_s
+        history = collections.deque()
+        past = (0.0, math.inf)
         while True:
             if isinstance(protocol, TwistRelease):
                 target = math.copysign(min(abs(twist_rad), 2.0 * math.pi * protocol.twist_rate_turns_s * d.time),
@@ -268,7 +276,12 @@ def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
             if settle_start is None:
                 settle_start = d.time
             stored = obs.elastic_energy_j(d)
-            if stored > 0 and obs.kinetic_energy_j(d) < protocol.settle_kinetic_ratio * stored:
+            history.append((d.time, stored))
+            while history and history[0][0] < d.time - period_s:
+                past = history.popleft()
+            if (stored > 0 and obs.kinetic_energy_j(d) < protocol.settle_kinetic_ratio * stored
+                    and d.time - settle_start >= period_s
+                    and abs(stored - past[1]) < protocol.settle_kinetic_ratio * stored):
                 break
             if d.time - settle_start > protocol.max_settle_s:
                 break

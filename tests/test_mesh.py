@@ -21,6 +21,9 @@ TESSELLATION_FRACTION = 1.0 - math.cos(2.0 * math.pi / mesh.CAPSULE_COUNT[1])
 VOLUME_DEFICIT_MAX = 0.05
 # Round-off of float32 vertex storage in GLB/STL, relative to the ~0.08 m size of the mesh.
 FILE_ROUNDOFF_M = 1e-7
+# Stadium area from the pixel count: the inscribed outline is short by < 1 %, and pixels along the 33 mm
+# perimeter add at most half a pixel (0.05 mm) each side, 1.6 mm^2 = 3 % of the 52.6 mm^2.
+AREA_REL_TOL = 0.04
 # Pixels whose centre lies on a triangle edge can go either way; allow them in the raster comparison.
 RASTER_MISMATCH_FRACTION = 0.01
 
@@ -120,17 +123,19 @@ def test_box_silhouette_is_exact():
 
 
 def test_capsule_silhouette_is_a_stadium():
-    """A capsule along x, half-length L, radius r: |x| <= L + sqrt(r^2 - z^2) at height z."""
+    """A capsule along x, half-length L, radius r: its silhouette's edge lies at distance r from the axis segment."""
     r, half = 2e-3, 5e-3
     capsule = trimesh.creation.capsule(height=2 * half, radius=r, count=list(mesh.CAPSULE_COUNT))
     capsule.apply_translation(-capsule.bounds.mean(axis=0))
     capsule.apply_transform(trimesh.transformations.rotation_matrix(math.pi / 2, [0, 1, 0]))
     sil = mesh.side_silhouette(capsule, resolution_m=1e-4)
-    exact = half + np.sqrt(np.maximum(r**2 - sil.heights_m**2, 0.0))
-    tol = r * TESSELLATION_FRACTION
-    assert np.all(sil.lateral_max_m <= exact + 1e-12)
-    assert np.all(sil.lateral_max_m >= exact - tol)
+    assert np.all(np.isfinite(sil.width_m))
+    # Distance of the right edge from the nearest point of the axis segment |x| <= L, z = 0.
+    distance = np.hypot(np.maximum(sil.lateral_max_m - half, 0.0), sil.heights_m)
+    assert np.all(distance <= r + 1e-12)
+    assert np.all(distance >= r * (1 - TESSELLATION_FRACTION))
     np.testing.assert_allclose(sil.lateral_min_m, -sil.lateral_max_m, atol=1e-12)
+    assert sil.occupancy.sum() * sil.resolution_m**2 == pytest.approx(4 * r * half + math.pi * r**2, rel=AREA_REL_TOL)
 
 
 def test_silhouette_raster_matches_per_triangle_reference(model):

@@ -1,0 +1,934 @@
+"""How well continuum theory explains a simulated dancing slinky: metrics.json, figures and report.md.
+
+:func:`compare` reads a twist-and-release run, measures the simulation, evaluates the four continuum
+models of :mod:`slinky_mj.exporters` on the run's points and times, and writes
+
+* ``metrics.json``: one entry for ``simulation`` and one per model (``seed``, ``linear``, ``nonlinear``,
+  ``fe3d``), each with ``c_wire_m_s``, ``front_speed_axial_m_s``, ``f1_hz`` and ``decay``, and for the
+  models their ``relative_error`` against the simulation and their top-angle RMS error;
+* ``kymograph.png`` (theta(x, t), simulation and each model side by side), ``top_angle.png`` (every
+  model over the simulation), ``side_view.png`` (the side camera's marker positions at chosen times) and
+  ``envelope.png`` (amplitude extrema with the exponential and the linear envelope fits);
+* ``report.md``, which embeds the figures, tabulates the numbers and ends with a short verdict.
+
+Measurements of the simulation (:func:`measure`), all with :mod:`slinky_mj.continuum.fitting`:
+
+* f1: the dominant peak of the top angle's spectrum (PHYSICS.md §3: the 1D mode is not the whole story
+  for short springs, so "f1 of a run" is this peak);
+* front speed: arrival times of the first departure of each point's rotation by
+  :data:`FRONT_THRESHOLD_FRACTION` of the twist, regressed on distance from the top
+  (:func:`tracked_front`); the wave speed along the wire is that times S / L;
+* decay: the seed's Appendix E damped sine A exp(-lambda t) sin(omega t + phi) fitted to the top angle,
+  and the exponential and linear envelopes fitted to its half-cycle extrema (PHYSICS.md §4);
+* seed eq. 20: least squares of gamma and c of the damped wave (eq. 19) against the side view
+  y = R theta(x_i, t_j) (eq. 10), with standard errors, set against the material prediction;
+* the top-to-bottom wavelength ratio (:func:`wavelength_ratio`).
+
+Every model gets the same measurements where they apply (front tracking, spectral f1, wavelength ratio),
+so model and simulation are compared with one yardstick; the models' own closed-form numbers are the
+headline entries, with the measured ones beside them.
+
+Damping given to the models: the run's own absolute damping gamma (``air_damping_per_s``) and
+Kelvin-Voigt time (``material_damping_s``), plus, by default, the Kelvin-Voigt time equivalent to the
+integrator's numerical damping (:func:`slinky_mj.exporters.integrator_kelvin_voigt_time_s`); the seed
+model instead takes the gamma fitted to the simulation's envelope, as the seed calibrates it (§7.3).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import io
+import json
+import math
+import os
+import pathlib
+import tempfile
+from typing import Optional
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from slinky_mj import exporters, helix, recording
+from slinky_mj.continuum import fitting
+from slinky_mj.errors import SlinkyInputError
+
+__all__ = [
+    "FORMAT",
+    "METRICS_FILE",
+    "REPORT_FILE",
+    "FIGURE_FILES",
+    "MIN_RELEASED_FRAMES",
+    "MIN_PERIODS_RECORDED",
+    "MIN_FRAMES_PER_PERIOD",
+    "FRONT_THRESHOLD_FRACTION",
+    "WAVELENGTH_REGION_FRACTION",
+    "SEED_WAVELENGTH_RATIO",
+    "EQ20_MAX_FRAMES",
+    "EQ20_MODES",
+    "Comparison",
+    "tracked_front",
+    "wavelength_ratio",
+    "decay_fits",
+    "fit_eq20",
+    "measure",
+    "analyse",
+    "compare",
+    "render_markdown",
+]
+
+FORMAT = "slinky_mj.compare/1"
+METRICS_FILE = "metrics.json"
+REPORT_FILE = "report.md"
+FIGURE_FILES = {
+    "kymograph": "kymograph.png",
+    "top_angle": "top_angle.png",
+    "side_view": "side_view.png",
+    "envelope": "envelope.png",
+}
+
+MIN_RELEASED_FRAMES = 32
+"""Below this the spectrum, the damped-sine fit and the front regression have too few samples to mean much."""
+MIN_PERIODS_RECORDED = 2.0
+"""A spectral peak needs about two periods under a Hann window to be resolved from its neighbours
+(main-lobe half width 2 / T); the period is the linear model's 4 S / c_wire."""
+MIN_FRAMES_PER_PERIOD = 8.0
+"""Frames per linear period: below 8 the triangle-wave top angle and the front's passage are aliased."""
+FRONT_THRESHOLD_FRACTION = 0.05
+"""A point's rotation counts as reached by the front when it departs by 5 % of the twist, as in
+:mod:`slinky_mj.simulate`: well above the chain's ripple and early in the front's ramp."""
+WAVELENGTH_REGION_FRACTION = 1.0 / 3.0
+"""Top and bottom regions of :func:`wavelength_ratio`: the upper and lower third of the axis."""
+SEED_WAVELENGTH_RATIO = (1.38, 0.12)
+"""Seed §9.2: observed top-to-bottom wavelength ratio 1.38 +- 0.12 (model: about 1.4)."""
+EQ20_MAX_FRAMES = 400
+"""Frames used by the eq. 20 fit (evenly subsampled): enough to resolve the front, cheap to refit."""
+EQ20_MODES = 100
+"""Modes of the eq. 20 damped-wave model; the uniform-strain series converges like 1/k^2."""
+ENVELOPE_HYSTERESIS_FRACTION = 0.02
+"""Extrema of the top angle: a zero crossing counts once the angle passes 2 % of the twist beyond it."""
+SIDE_VIEW_FRAMES = 6
+"""Panels of the side-view figure, spread over the first linear period."""
+
+_MODEL_COLOURS = {"seed": "tab:red", "linear": "tab:blue", "nonlinear": "tab:orange", "fe3d": "tab:green"}
+
+
+# ----------------------------------------------------------------------------------------------------
+# Measurements (pure functions of arrays)
+
+
+def tracked_front(
+    time_s, theta_rad, axial_coordinate_m, *, twist_rad: float, threshold_fraction: float = FRONT_THRESHOLD_FRACTION
+) -> Optional[fitting.FrontSpeedFit]:
+    """Speed of the released front along the axis from first-arrival times, or None if unmeasurable.
+
+    A point's arrival is the first time its rotation departs from its value at release by
+    ``threshold_fraction`` |Theta| (:func:`slinky_mj.continuum.fitting.arrival_times_s`); arrival times
+    are regressed on the distance below the top, x_top - x, so ``direction_sign`` is +1 for a front
+    that runs down from the released top (-1 for one that starts at the base, as the seed's eq. 11
+    state makes it).
+
+    Args:
+        time_s: shape (nt,), release-relative (s).
+        theta_rad: shape (nt, n).
+        axial_coordinate_m: shape (n,), the points' heights (m).
+        twist_rad: Theta (rad), sets the threshold.
+
+    Returns:
+        the regression (:class:`~slinky_mj.continuum.fitting.FrontSpeedFit`), or None where fewer than
+        three points are reached or the arrivals do not vary with height.
+    """
+    x = np.asarray(axial_coordinate_m, dtype=float)
+    arrivals = fitting.arrival_times_s(time_s, theta_rad, threshold=threshold_fraction * abs(twist_rad))
+    keep = np.isfinite(arrivals)
+    if keep.sum() < 3 or np.ptp(arrivals[keep]) == 0:
+        return None
+    return fitting.front_speed_m_s(x.max() - x[keep], arrivals[keep])
+
+
+def wavelength_ratio(theta_rad, axial_coordinate_m, *, region_fraction: float = WAVELENGTH_REGION_FRACTION):
+    """Top-to-bottom ratio of the side-view wavelength, lambda_top / lambda_bottom.
+
+    Definition.  A marker at height x is seen at R sin(theta(x, t)) (PHYSICS.md §3), so the side-view
+    pattern repeats where theta changes by 2 pi: its local wavelength is lambda = 2 pi / |theta_x|.  Here
+    theta_x is the finite-difference strain between neighbouring points, and a region's wavelength is
+    2 pi over the root-mean-square strain of all point pairs in the region over all frames given.  The
+    regions are the top and the bottom ``region_fraction`` of the axis (by the pairs' midpoints).  The
+    ratio is lambda_top / lambda_bottom = rms strain (bottom) / rms strain (top): above 1 when the
+    wavelength shrinks with distance from the released top, the trend of seed §9.2 and its
+    1.38 +- 0.12 : 1 (§5.5.2 states the opposite trend, which would read below 1).
+
+    Reference value.  For the undamped linear model over whole periods the strain at s is +-Theta / S a
+    fraction 1 - s / S of the time and 0 otherwise, so for thirds the ratio is sqrt(5) = 2.236 whatever
+    the twist; nonlinear and 3D effects move it.
+
+    Args:
+        theta_rad: shape (nt, n).
+        axial_coordinate_m: shape (n,), increasing (m).
+
+    Returns:
+        the ratio (float), NaN if either region has no strain.
+    """
+    theta = np.asarray(theta_rad, dtype=float)
+    x = np.asarray(axial_coordinate_m, dtype=float)
+    if not 0.0 < region_fraction <= 0.5:
+        raise ValueError(f"region_fraction must be in (0, 0.5], got {region_fraction!r}.")
+    strain = np.diff(theta, axis=1) / np.diff(x)[None, :]
+    mid = 0.5 * (x[1:] + x[:-1])
+    length = x.max() - x.min()
+    bottom = mid <= x.min() + region_fraction * length
+    top = mid >= x.max() - region_fraction * length
+    if not bottom.any() or not top.any():
+        return float("nan")
+    rms_bottom = math.sqrt(float(np.mean(strain[:, bottom] ** 2)))
+    rms_top = math.sqrt(float(np.mean(strain[:, top] ** 2)))
+    if rms_top == 0.0 or rms_bottom == 0.0:
+        return float("nan")
+    return rms_bottom / rms_top
+
+
+def decay_fits(time_s, top_angle_rad, *, twist_rad: float) -> dict:
+    """Damped-sine fit (seed Appendix E) and exponential vs linear envelopes of a top angle.
+
+    The envelope's extrema are the largest |theta_top| of each half cycle about the rest angle 0
+    (:func:`slinky_mj.continuum.fitting.envelope_extrema`, hysteresis
+    :data:`ENVELOPE_HYSTERESIS_FRACTION` |Theta|), the release frame included as the first.
+
+    Args:
+        time_s, top_angle_rad: shape (nt,).
+        twist_rad: Theta (rad).
+
+    Returns:
+        dict with ``damped_sine`` (amplitude, decay rate lambda, angular frequency, phase, their standard
+        errors, R^2, gamma = 2 lambda), ``exponential`` and ``linear`` envelope fits (A0, rate, standard
+        errors, R^2), ``better`` (the envelope with the higher R^2), ``extrema_t_s`` and
+        ``extrema_rad``; entries that could not be fitted are None, with the reason in ``notes``.
+    """
+    t = np.asarray(time_s, dtype=float)
+    y = np.asarray(top_angle_rad, dtype=float)
+    notes = []
+    result = {"damped_sine": None, "exponential": None, "linear": None, "better": None}
+    try:
+        sine = fitting.fit_damped_sine(t, y)
+        result["damped_sine"] = {
+            "amplitude_rad": sine.amplitude, "decay_rate_per_s": sine.decay_rate_per_s,
+            "angular_frequency_rad_s": sine.angular_frequency_rad_s, "phase_rad": sine.phase_rad,
+            "stderr": [float(v) for v in sine.stderr], "r_squared": sine.r_squared,
+            "damping_per_s": sine.damping_per_s, "frequency_hz": sine.angular_frequency_rad_s / (2.0 * math.pi),
+        }
+    except (RuntimeError, ValueError) as exc:
+        notes.append(f"damped-sine fit failed: {exc}")
+    peak_t, peak_a = fitting.envelope_extrema(t, y, hysteresis=ENVELOPE_HYSTERESIS_FRACTION * abs(twist_rad))
+    peak_t = np.concatenate([[t[0]], peak_t])
+    peak_a = np.concatenate([[abs(y[0])], peak_a])
+    result["extrema_t_s"] = peak_t.tolist()
+    result["extrema_rad"] = peak_a.tolist()
+    if peak_t.size >= 3:
+        try:
+            both = fitting.compare_envelopes(peak_t, peak_a)
+        except (RuntimeError, ValueError) as exc:
+            notes.append(f"envelope fits failed: {exc}")
+        else:
+            for fit in (both.exponential, both.linear):
+                result[fit.kind] = {
+                    "initial_amplitude_rad": fit.initial_amplitude,
+                    "rate": fit.rate,
+                    "rate_unit": "s (time constant tau)" if fit.kind == "exponential" else "rad/s",
+                    "stderr": [float(v) for v in fit.stderr], "r_squared": fit.r_squared,
+                }
+            result["exponential"]["damping_per_s"] = 2.0 / both.exponential.rate
+            result["better"] = both.better.kind
+    else:
+        notes.append(f"only {peak_t.size} amplitude extrema in the record; envelope fits need 3 (record longer)")
+    result["notes"] = notes
+    return result
+
+
+def fit_eq20(
+    time_s, theta_rad, axial_coordinate_m, *, axial_length_m: float, radius_m: float, twist_rad: float,
+    speed_guesses_m_s, damping_guess_per_s: float = 0.0, max_frames: int = EQ20_MAX_FRAMES, n_modes: int = EQ20_MODES
+) -> Optional[fitting.DampedWaveFit]:
+    """Seed eq. 20: least-squares gamma and c of eq. 19 against the side view y = R theta (eq. 10).
+
+    y_exp is R times the tracked rotation of each point, not the raw marker coordinate R sin(theta),
+    because eq. 10 is the small-angle form: fitting eq. 12 to R sin(theta) would make the fitted speed
+    depend on the twist through the projection alone.  The model is
+    :func:`slinky_mj.continuum.fitting.damped_wave_model` with the uniform-strain initial state (the
+    consistent one; eq. 11's uniform angle cannot start from a quasi-static twist).  The fit is
+    started from each of ``speed_guesses_m_s`` (its cost has aliased minima) and the lowest residual
+    kept.
+
+    Args:
+        time_s: shape (nt,); at most ``max_frames`` evenly spaced frames are used.
+        theta_rad: shape (nt, n).
+        axial_coordinate_m: shape (n,) (m).
+        axial_length_m, radius_m, twist_rad: L, R, Theta, held fixed.
+        speed_guesses_m_s: axial speeds to start from (m/s), e.g. the tracked front and c_wire L / S.
+        damping_guess_per_s: gamma to start from (1/s).
+
+    Returns:
+        the best :class:`~slinky_mj.continuum.fitting.DampedWaveFit`, or None if every start failed.
+    """
+    t = np.asarray(time_s, dtype=float)
+    stride = max(1, int(math.ceil(t.size / max_frames)))
+    t, theta = t[::stride], np.asarray(theta_rad, dtype=float)[::stride]
+    best = None
+    for speed in speed_guesses_m_s:
+        if speed is None or not (math.isfinite(speed) and speed > 0):
+            continue
+        try:
+            fit = fitting.fit_damped_wave(
+                axial_coordinate_m, t, radius_m * theta, axial_length_m=axial_length_m, radius_m=radius_m,
+                twist_rad=twist_rad, initial_guess=(max(damping_guess_per_s, 0.0), speed), n_modes=n_modes,
+            )
+        except (RuntimeError, ValueError, np.linalg.LinAlgError):
+            continue
+        if best is None or fit.residual_rms_m < best.residual_rms_m:
+            best = fit
+    return best
+
+
+# ----------------------------------------------------------------------------------------------------
+# The comparison
+
+
+@dataclasses.dataclass(frozen=True)
+class Comparison:
+    """Everything :func:`compare` computed, before anything is written.
+
+    Attributes:
+        metrics: the JSON-ready dict written to ``metrics.json``.
+        geometry: the run's :class:`~slinky_mj.exporters.RunGeometry`.
+        profile: theta(x, t) of the simulation on the wire vertices.
+        side: the simulation's side view.
+        top: the simulation's top angle.
+        predictions: model name -> :class:`~slinky_mj.exporters.ModelPrediction` on ``profile``'s points.
+        decay: :func:`decay_fits` of the simulation's top angle.
+    """
+
+    metrics: dict
+    geometry: exporters.RunGeometry
+    profile: exporters.RotationProfile
+    side: exporters.SideView
+    top: exporters.TopAngle
+    predictions: dict
+    decay: dict
+
+
+def _check_record(run, geometry: exporters.RunGeometry, top: exporters.TopAngle) -> None:
+    frames = top.time_s.size
+    where = str(run.dir)
+    if frames < MIN_RELEASED_FRAMES:
+        raise SlinkyInputError(
+            f"run {where!r} has {frames} frames after release, fewer than the {MIN_RELEASED_FRAMES} a comparison "
+            "needs; rerun it with a longer --duration-s or a higher --fps"
+        )
+    if geometry.twist_rad == 0.0:
+        raise SlinkyInputError(f"run {where!r} was released from zero twist; rerun it with --twist-turns other than 0")
+    period = 4.0 * geometry.wire_length_m / geometry.wire_wave_speed_m_s
+    duration = float(top.time_s[-1])
+    if duration < MIN_PERIODS_RECORDED * period * (1.0 - 1e-6):
+        raise SlinkyInputError(
+            f"run {where!r} records {duration:.4g} s after release, less than {MIN_PERIODS_RECORDED:g} periods "
+            f"4 S / c_wire = {period:.4g} s; rerun it with --duration-s {MIN_PERIODS_RECORDED * period * 1.05:.3g} or more"
+        )
+    interval = duration / (frames - 1)
+    if period / interval < MIN_FRAMES_PER_PERIOD:
+        raise SlinkyInputError(
+            f"run {where!r} has {period / interval:.3g} frames per period 4 S / c_wire = {period:.4g} s, fewer than "
+            f"{MIN_FRAMES_PER_PERIOD:g}; rerun it with --fps {MIN_FRAMES_PER_PERIOD * 1.25 / period:.3g} or more"
+        )
+
+
+def measure(geometry: exporters.RunGeometry, profile: exporters.RotationProfile, top: exporters.TopAngle) -> dict:
+    """The simulation's numbers (module docstring): f1, tracked front, decay fits, wavelength ratio.
+
+    Returns the ``simulation`` entry of ``metrics.json`` (without the eq. 20 fit, which needs the
+    models' speeds as starting points).
+    """
+    t = top.time_s
+    interval = float(np.median(np.diff(t)))
+    f1 = fitting.dominant_frequency_hz(top.angle_rad - top.angle_rad.mean(), sample_interval_s=interval)
+    front = tracked_front(t, profile.theta_rad, profile.axial_coordinate_m, twist_rad=geometry.twist_rad)
+    decay = decay_fits(t, top.angle_rad, twist_rad=geometry.twist_rad)
+    scale = geometry.wire_length_m / geometry.axial_length_m
+    entry = {
+        "c_wire_m_s": None if front is None else front.speed_m_s * scale,
+        "front_speed_axial_m_s": None if front is None else front.speed_m_s,
+        "front_speed_axial_stderr_m_s": None if front is None else front.speed_stderr_m_s,
+        "front_regression_r_squared": None if front is None else front.r_squared,
+        "front_direction": None if front is None else ("down" if front.direction_sign > 0 else "up"),
+        "f1_hz": f1,
+        "c_wire_from_f1_m_s": 4.0 * geometry.wire_length_m * f1,
+        "decay": decay,
+        "wavelength_ratio_top_to_bottom": wavelength_ratio(profile.theta_rad, profile.axial_coordinate_m),
+        "notes": list(decay["notes"]) + ([] if front is not None else [
+            "the front could not be tracked (fewer than 3 points departed by "
+            f"{FRONT_THRESHOLD_FRACTION:.0%} of the twist); raise --fps"]),
+    }
+    return entry
+
+
+def _rms(a, b) -> float:
+    return float(np.sqrt(np.mean((np.asarray(a) - np.asarray(b)) ** 2)))
+
+
+def _relative(model_value, sim_value) -> Optional[float]:
+    if model_value is None or sim_value is None or sim_value == 0 or not math.isfinite(sim_value):
+        return None
+    return float(model_value / sim_value - 1.0)
+
+
+def _model_entry(
+    prediction: exporters.ModelPrediction, simulation: dict, geometry: exporters.RunGeometry,
+    profile: exporters.RotationProfile, top: exporters.TopAngle
+) -> dict:
+    entry = {
+        "available": prediction.available,
+        "c_wire_m_s": prediction.c_wire_m_s,
+        "front_speed_axial_m_s": prediction.front_speed_axial_m_s,
+        "f1_hz": prediction.f1_hz,
+        "decay": {"model_damping": prediction.damping},
+        "notes": list(prediction.notes),
+        "extra": dict(prediction.extra),
+    }
+    period = 4.0 * geometry.wire_length_m / geometry.wire_wave_speed_m_s
+    if prediction.available:
+        t = prediction.time_s
+        interval = float(np.median(np.diff(t)))
+        first = t <= period
+        entry["top_angle_rms_rad"] = _rms(prediction.top_angle_rad, top.angle_rad)
+        entry["top_angle_rms_first_period_rad"] = _rms(prediction.top_angle_rad[first], top.angle_rad[first])
+        entry["top_angle_rms_over_twist"] = entry["top_angle_rms_rad"] / abs(geometry.twist_rad)
+        entry["theta_field_rms_rad"] = _rms(prediction.theta_rad, profile.theta_rad)
+        entry["f1_spectral_hz"] = fitting.dominant_frequency_hz(
+            prediction.top_angle_rad - prediction.top_angle_rad.mean(), sample_interval_s=interval)
+        front = tracked_front(t, prediction.theta_rad, profile.axial_coordinate_m, twist_rad=geometry.twist_rad)
+        entry["front_speed_axial_tracked_m_s"] = None if front is None else front.speed_m_s
+        entry["front_direction"] = None if front is None else ("down" if front.direction_sign > 0 else "up")
+        entry["wavelength_ratio_top_to_bottom"] = wavelength_ratio(prediction.theta_rad, profile.axial_coordinate_m)
+        model_decay = decay_fits(t, prediction.top_angle_rad, twist_rad=geometry.twist_rad)
+        entry["decay"].update({k: model_decay[k] for k in ("damped_sine", "exponential", "linear", "better")})
+    else:
+        for key in ("top_angle_rms_rad", "top_angle_rms_first_period_rad", "top_angle_rms_over_twist",
+                    "theta_field_rms_rad", "f1_spectral_hz", "front_speed_axial_tracked_m_s", "front_direction",
+                    "wavelength_ratio_top_to_bottom"):
+            entry[key] = None
+    entry["relative_error"] = {
+        key: _relative(entry[key], simulation[sim_key]) for key, sim_key in (
+            ("c_wire_m_s", "c_wire_m_s"), ("front_speed_axial_m_s", "front_speed_axial_m_s"), ("f1_hz", "f1_hz"),
+            ("f1_spectral_hz", "f1_hz"), ("front_speed_axial_tracked_m_s", "front_speed_axial_m_s"),
+        )
+    }
+    return entry
+
+
+def _material_prediction(geometry: exporters.RunGeometry, damping: dict) -> dict:
+    omega1 = 2.0 * math.pi * geometry.wire_wave_speed_m_s / (4.0 * geometry.wire_length_m)
+    physical = geometry.options.air_damping_per_s + geometry.options.material_damping_s * omega1**2
+    with_integrator = damping["damping_per_s"] + damping["kelvin_voigt_time_s"] * omega1**2
+    return {
+        "wave_speed_axial_m_s": geometry.wire_wave_speed_m_s * geometry.axial_length_m / geometry.wire_length_m,
+        "damping_per_s": physical,
+        "damping_with_integrator_per_s": with_integrator,
+    }
+
+
+def _eq20_entry(fit: Optional[fitting.DampedWaveFit], material: dict) -> dict:
+    if fit is None:
+        return {"fitted": False, "notes": ["the eq. 20 least-squares fit did not converge from any start"]}
+    speed_err, gamma_err = float(fit.stderr[1]), float(fit.stderr[0])
+
+    def sigmas(value, reference, err):
+        return None if not (err > 0 and math.isfinite(err)) else (value - reference) / err
+
+    return {
+        "fitted": True,
+        "damping_per_s": fit.damping_per_s,
+        "damping_stderr_per_s": gamma_err,
+        "wave_speed_axial_m_s": fit.wave_speed_m_s,
+        "wave_speed_stderr_m_s": speed_err,
+        "r_squared": fit.r_squared,
+        "residual_rms_m": fit.residual_rms_m,
+        "material": material,
+        "speed_relative_to_material": fit.wave_speed_m_s / material["wave_speed_axial_m_s"] - 1.0,
+        "speed_sigmas_from_material": sigmas(fit.wave_speed_m_s, material["wave_speed_axial_m_s"], speed_err),
+        "damping_minus_material_per_s": fit.damping_per_s - material["damping_per_s"],
+        "damping_sigmas_from_material": sigmas(fit.damping_per_s, material["damping_per_s"], gamma_err),
+        "damping_sigmas_from_material_with_integrator": sigmas(
+            fit.damping_per_s, material["damping_with_integrator_per_s"], gamma_err),
+        "notes": [
+            "standard errors assume independent residuals; the residuals of a model that misses the 3D "
+            "motion are correlated, so the true uncertainty is larger",
+        ],
+    }
+
+
+def _closest(entries: dict, key: str, *, absolute: bool) -> Optional[str]:
+    scores = {}
+    for name in exporters.MODEL_NAMES:
+        value = entries[name]["relative_error"].get(key) if not absolute else entries[name].get(key)
+        if value is not None and math.isfinite(value):
+            scores[name] = abs(value)
+    return min(scores, key=scores.get) if scores else None
+
+
+def _verdict(entries: dict, simulation: dict) -> dict:
+    closest = {
+        "f1_hz": _closest(entries, "f1_hz", absolute=False),
+        "front_speed_axial_m_s": _closest(entries, "front_speed_axial_m_s", absolute=False),
+        "top_angle_rms_rad": _closest(entries, "top_angle_rms_rad", absolute=True),
+    }
+    lines = []
+    labels = {"f1_hz": "f1", "front_speed_axial_m_s": "the axial front speed", "top_angle_rms_rad": "the top angle"}
+    for key, name in closest.items():
+        if name is None:
+            lines.append(f"No model could be compared on {labels[key]}.")
+            continue
+        entry = entries[name]
+        if key == "top_angle_rms_rad":
+            lines.append(
+                f"Closest on {labels[key]}: {name} (RMS error {entry[key]:.3g} rad, "
+                f"{100 * entry['top_angle_rms_over_twist']:.1f} % of the twist).")
+        else:
+            lines.append(
+                f"Closest on {labels[key]}: {name} ({entry[key]:.4g} vs simulated {simulation[key]:.4g}, "
+                f"{100 * entry['relative_error'][key]:+.1f} %).")
+    seed = entries["seed"]["relative_error"].get("f1_hz")
+    if seed is not None:
+        lines.append(
+            f"The seed's eq. 22 puts f1 {100 * seed:+.0f} % off the simulation: it divides a speed along the "
+            "wire (eq. 9, with G where E belongs) by the axial length.")
+    ratio = simulation.get("wavelength_ratio_top_to_bottom")
+    if ratio is not None and math.isfinite(ratio):
+        lines.append(
+            f"Top-to-bottom wavelength ratio: {ratio:.3g} in the simulation against the seed's "
+            f"{SEED_WAVELENGTH_RATIO[0]} +- {SEED_WAVELENGTH_RATIO[1]} (linear theory over whole periods: 2.24).")
+    better = simulation["decay"].get("better")
+    if better is not None:
+        lines.append(
+            f"The amplitude envelope is better fitted by the {better} law "
+            f"(R^2 exponential {simulation['decay']['exponential']['r_squared']:.3f}, "
+            f"linear {simulation['decay']['linear']['r_squared']:.3f}).")
+    return {"closest": closest, "text": lines}
+
+
+def analyse(run, *, integrator_damping: bool = True) -> Comparison:
+    """Measure a loaded run and evaluate every model on it; nothing is written.
+
+    Args:
+        run: a :class:`slinky_mj.recording.Run` of the twist protocol.
+        integrator_damping: give the linear, nonlinear and fe3d models the Kelvin-Voigt time equivalent
+            to the integrator's numerical damping (module docstring); False compares against the
+            physical damping only.
+
+    Raises:
+        SlinkyInputError: the run is not a twist-and-release run, or is too short or too sparse.
+    """
+    geometry = exporters.run_geometry(run)
+    top = exporters.top_angle(run)
+    _check_record(run, geometry, top)
+    profile = exporters.rotation_profile(run, points="wire", geometry=geometry)
+    side = exporters.side_view(run, geometry=geometry)
+    simulation = measure(geometry, profile, top)
+
+    tau_integrator = exporters.integrator_kelvin_voigt_time_s(geometry) if integrator_damping else 0.0
+    damping = {
+        "damping_per_s": geometry.options.air_damping_per_s,
+        "kelvin_voigt_time_s": geometry.options.material_damping_s + tau_integrator,
+    }
+    decay = simulation["decay"]
+    seed_gamma, seed_source = 0.0, "none (no envelope could be fitted)"
+    if decay["exponential"] is not None and decay["exponential"]["damping_per_s"] > 0:
+        seed_gamma, seed_source = decay["exponential"]["damping_per_s"], "2 / tau of the simulation's exponential envelope"
+    elif decay["damped_sine"] is not None and decay["damped_sine"]["damping_per_s"] > 0:
+        seed_gamma, seed_source = decay["damped_sine"]["damping_per_s"], "2 lambda of the simulation's damped-sine fit"
+    points = dict(time_s=profile.time_s, wire_coordinate_m=profile.wire_coordinate_m)
+    predictions = {
+        "seed": exporters.predict_seed(geometry, damping_per_s=seed_gamma, **points),
+        "linear": exporters.predict_linear(geometry, **damping, **points),
+        "nonlinear": exporters.predict_nonlinear(geometry, **damping, **points),
+        "fe3d": exporters.predict_fe3d(geometry, **damping, **points),
+    }
+
+    material = _material_prediction(geometry, damping)
+    eq20 = fit_eq20(
+        profile.time_s, profile.theta_rad, profile.axial_coordinate_m, axial_length_m=geometry.axial_length_m,
+        radius_m=geometry.radius_at_release_m, twist_rad=geometry.twist_rad,
+        speed_guesses_m_s=(simulation["front_speed_axial_m_s"], material["wave_speed_axial_m_s"]),
+        damping_guess_per_s=seed_gamma,
+    )
+    simulation["eq20_fit"] = _eq20_entry(eq20, material)
+    entries = {name: _model_entry(p, simulation, geometry, profile, top) for name, p in predictions.items()}
+    entries["seed"]["decay"]["gamma_source"] = seed_source
+    entries["seed"]["decay"]["envelope_eq21"] = {"damping_per_s": seed_gamma, "time_constant_s": (
+        2.0 / seed_gamma if seed_gamma > 0 else None)}
+
+    notes = []
+    if geometry.options.gravity or geometry.options.contact:
+        notes.append("the run has gravity or contact; the continuum models leave both out")
+    if bool(run.attrs.get("truncated", False)):
+        notes.append("the run was interrupted (truncated); the comparison uses the frames it has")
+    if abs(geometry.twist_turns) > 0.1 * geometry.free_turns:
+        notes.append(
+            f"the twist ({geometry.twist_turns:.3g} turns on {geometry.free_turns:.3g}) is not small: the linear "
+            "models hold for |n| << N0")
+    metrics = {
+        "format": FORMAT,
+        "run": _run_entry(run, geometry, top, integrator_damping, tau_integrator),
+        "simulation": simulation,
+        **entries,
+        "verdict": _verdict(entries, simulation),
+        "notes": notes,
+    }
+    return Comparison(
+        metrics=_json_ready(metrics), geometry=geometry, profile=profile, side=side, top=top,
+        predictions=predictions, decay=decay,
+    )
+
+
+def _run_entry(run, geometry, top, integrator_damping, tau_integrator) -> dict:
+    slinky = geometry.slinky
+    return {
+        "dir": str(run.dir),
+        "spring": slinky.name,
+        "turns": slinky.turns,
+        "free_turns": geometry.free_turns,
+        "mean_radius_m": slinky.mean_radius_m,
+        "section": type(slinky.section).__name__,
+        "material": dataclasses.asdict(slinky.material),
+        "twist_turns_commanded": geometry.twist_turns_commanded,
+        "twist_turns_at_release": geometry.twist_turns,
+        "wire_length_m": geometry.wire_length_m,
+        "axial_length_at_release_m": geometry.axial_length_m,
+        "radius_at_release_m": geometry.radius_at_release_m,
+        "options": dataclasses.asdict(geometry.options),
+        "timestep_s": geometry.timestep_s,
+        "integrator": geometry.integrator,
+        "integrator_damping_in_models": integrator_damping,
+        "integrator_kelvin_voigt_time_s": tau_integrator,
+        "frames_after_release": int(top.time_s.size),
+        "duration_after_release_s": float(top.time_s[-1]),
+        "linear_period_s": 4.0 * geometry.wire_length_m / geometry.wire_wave_speed_m_s,
+        "truncated": bool(run.attrs.get("truncated", False)),
+    }
+
+
+def _json_ready(value):
+    """Plain JSON types; NaN and infinities become None."""
+    if isinstance(value, dict):
+        return {str(k): _json_ready(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_json_ready(v) for v in value]
+    if isinstance(value, (np.floating, float)):
+        value = float(value)
+        return value if math.isfinite(value) else None
+    if isinstance(value, (np.integer,)):
+        return int(value)
+    if isinstance(value, np.bool_):
+        return bool(value)
+    if isinstance(value, np.ndarray):
+        return _json_ready(value.tolist())
+    return value
+
+
+# ----------------------------------------------------------------------------------------------------
+# Figures (matplotlib's object API on the Agg canvas: no global pyplot state, no display needed)
+
+
+def _new_figure(width_in: float, height_in: float) -> Figure:
+    figure = Figure(figsize=(width_in, height_in), dpi=110, layout="constrained")
+    FigureCanvasAgg(figure)
+    return figure
+
+
+def _png(figure: Figure) -> bytes:
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png")
+    return buffer.getvalue()
+
+
+def figure_kymographs(comparison: Comparison) -> Figure:
+    """theta(x, t) of the simulation and of each model, side by side on one colour scale."""
+    profile = comparison.profile
+    panels = [("simulation", profile.theta_rad, "")] + [
+        (name, p.theta_rad, "; ".join(p.notes)) for name, p in comparison.predictions.items()]
+    limit = abs(comparison.geometry.twist_rad)
+    figure = _new_figure(3.0 * len(panels) + 1.0, 3.6)
+    axes = figure.subplots(1, len(panels), sharey=True)
+    x_mm = 1e3 * profile.axial_coordinate_m
+    image = None
+    for ax, (name, theta, note) in zip(axes, panels):
+        ax.set_title(name)
+        ax.set_xlabel("time after release (s)")
+        if theta is None:
+            ax.text(0.5, 0.5, "not evaluated:\n" + _wrap(note, 32), ha="center", va="center", transform=ax.transAxes,
+                    fontsize=7)
+            continue
+        image = ax.pcolormesh(profile.time_s, x_mm, theta.T, cmap="RdBu_r", vmin=-limit, vmax=limit, shading="auto")
+    axes[0].set_ylabel("axial coordinate x = s L / S (mm)")
+    if image is not None:
+        figure.colorbar(image, ax=axes, label="theta (rad)", shrink=0.9)
+    return figure
+
+
+def _wrap(text: str, width: int) -> str:
+    words, lines, line = text.split(), [], ""
+    for word in words:
+        if len(line) + len(word) + 1 > width and line:
+            lines.append(line)
+            line = word
+        else:
+            line = f"{line} {word}".strip()
+    return "\n".join(lines + [line])
+
+
+def figure_top_angle(comparison: Comparison) -> Figure:
+    """The simulated top angle with every model's overlaid."""
+    figure = _new_figure(8.0, 4.2)
+    ax = figure.subplots()
+    ax.plot(comparison.top.time_s, comparison.top.angle_rad, color="black", lw=2.2, label="simulation")
+    for name, p in comparison.predictions.items():
+        if p.available:
+            rms = comparison.metrics[name]["top_angle_rms_rad"]
+            ax.plot(p.time_s, p.top_angle_rad, color=_MODEL_COLOURS[name], lw=1.2, label=f"{name} (RMS {rms:.3g} rad)")
+    ax.set_xlabel("time after release (s)")
+    ax.set_ylabel("top angle (rad)")
+    ax.legend(fontsize=8, loc="upper right")
+    ax.grid(alpha=0.3)
+    return figure
+
+
+def _side_view_times(comparison: Comparison) -> np.ndarray:
+    t = comparison.top.time_s
+    period = comparison.metrics["run"]["linear_period_s"]
+    wanted = np.linspace(0.0, min(period, t[-1]), SIDE_VIEW_FRAMES)
+    return np.unique(np.searchsorted(t, wanted).clip(0, t.size - 1))
+
+
+def figure_side_view(comparison: Comparison) -> Figure:
+    """The side camera's view (lateral = world x) at chosen times: wire and markers, and each model's markers.
+
+    A model's marker at the coil's vertex sits at R sin(theta_model), R the radius at release (the
+    nonlinear model: its local radius 1 / kappa).
+    """
+    side, profile, geometry = comparison.side, comparison.profile, comparison.geometry
+    frames = _side_view_times(comparison)
+    markers = helix.marker_vertex_indices(geometry.slinky, geometry.segments_per_turn)
+    columns = np.array([int(np.flatnonzero(profile.vertex_index == v)[0]) if v in profile.vertex_index else -1
+                        for v in markers])
+    figure = _new_figure(2.2 * frames.size + 1.0, 4.0)
+    axes = np.atleast_1d(figure.subplots(1, frames.size, sharey=True, sharex=True))
+    for ax, frame in zip(axes, frames):
+        ax.plot(1e3 * side.wire_lateral_m[frame], 1e3 * side.wire_height_m[frame], color="0.75", lw=1)
+        ax.plot(1e3 * side.marker_lateral_m[frame], 1e3 * side.marker_height_m[frame], "o", color="black", ms=5,
+                label="simulation")
+        for name, p in comparison.predictions.items():
+            if not p.available:
+                continue
+            ok = columns >= 0
+            radius = geometry.radius_at_release_m if p.radius_m is None else p.radius_m[frame, columns[ok]]
+            lateral = radius * np.sin(p.theta_rad[frame, columns[ok]])
+            ax.plot(1e3 * lateral, 1e3 * profile.axial_coordinate_m[columns[ok]], "x", color=_MODEL_COLOURS[name],
+                    ms=5, label=name)
+        ax.set_title(f"t = {side.time_s[frame]:.3g} s", fontsize=9)
+        ax.set_xlabel("lateral x (mm)")
+    axes[0].set_ylabel("height above base (mm)")
+    axes[-1].legend(fontsize=7, loc="upper right")
+    return figure
+
+
+def figure_envelope(comparison: Comparison) -> Figure:
+    """|top angle| extrema of the simulation with the exponential and linear envelope fits."""
+    decay, top = comparison.decay, comparison.top
+    figure = _new_figure(7.0, 4.0)
+    ax = figure.subplots()
+    ax.plot(top.time_s, np.abs(top.angle_rad), color="0.8", lw=1, label="|top angle|")
+    ax.plot(decay["extrema_t_s"], decay["extrema_rad"], "o", color="black", label="half-cycle extrema")
+    t = np.linspace(0.0, top.time_s[-1], 200)
+    for kind, colour in (("exponential", "tab:purple"), ("linear", "tab:brown")):
+        fit = decay[kind]
+        if fit is None:
+            continue
+        a0, rate = fit["initial_amplitude_rad"], fit["rate"]
+        curve = a0 * np.exp(-t / rate) if kind == "exponential" else a0 - rate * t
+        ax.plot(t, curve, color=colour, label=f"{kind} fit, R^2 = {fit['r_squared']:.3f}")
+    ax.set_xlabel("time after release (s)")
+    ax.set_ylabel("amplitude (rad)")
+    ax.set_ylim(bottom=0.0)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return figure
+
+
+# ----------------------------------------------------------------------------------------------------
+# Markdown
+
+
+def _fmt(value, spec: str = ".4g") -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, str):
+        return value
+    return format(value, spec)
+
+
+def _pct(value) -> str:
+    return "-" if value is None else f"{100 * value:+.1f} %"
+
+
+def render_markdown(metrics: dict, figures: dict) -> str:
+    """report.md from the metrics and {figure key: file name}."""
+    run, sim = metrics["run"], metrics["simulation"]
+    lines = [
+        "# Dancing slinky: simulation against continuum theory",
+        "",
+        f"Run `{run['dir']}`: spring `{run['spring']}`, {run['free_turns']:g} free turns, R0 = "
+        f"{1e3 * run['mean_radius_m']:.4g} mm, {run['section']}, {run['material']['name']} "
+        f"(E = {run['material']['young_pa']:.3g} Pa, rho = {run['material']['density_kg_m3']:.4g} kg/m^3).",
+        f"Twist {run['twist_turns_at_release']:.4g} turns at release (commanded {run['twist_turns_commanded']:.4g}); "
+        f"S = {run['wire_length_m']:.4g} m, L = {1e3 * run['axial_length_at_release_m']:.4g} mm, "
+        f"R at release = {1e3 * run['radius_at_release_m']:.4g} mm.",
+        f"{run['frames_after_release']} frames over {run['duration_after_release_s']:.4g} s after release "
+        f"({run['duration_after_release_s'] / run['linear_period_s']:.3g} linear periods); backend "
+        f"`{run['options']['backend']}`, integrator `{run['integrator']}`, step {_fmt(run['timestep_s'])} s; "
+        f"gravity {run['options']['gravity']}, contact {run['options']['contact']}.",
+        "",
+        "## Verdict",
+        "",
+        *[f"- {line}" for line in metrics["verdict"]["text"]],
+        "",
+        "## Numbers",
+        "",
+        "c_wire is the speed of the released front along the wire; the front speed is the same front on the "
+        "axis. Models: their own prediction (closed form, or the dominant mode for fe3d), then the same "
+        "front tracking and spectral f1 applied to the model's theta(x, t) as to the simulation's.",
+        "",
+        "| | c_wire (m/s) | front, axial (m/s) | f1 (Hz) | f1 error | front error | tracked front (m/s) "
+        "| spectral f1 (Hz) | top-angle RMS (rad) | RMS / twist | wavelength ratio |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        f"| simulation | {_fmt(sim['c_wire_m_s'])} | {_fmt(sim['front_speed_axial_m_s'])} | {_fmt(sim['f1_hz'])} "
+        f"| | | | | | | {_fmt(sim['wavelength_ratio_top_to_bottom'], '.3g')} |",
+    ]
+    for name in exporters.MODEL_NAMES:
+        m = metrics[name]
+        err = m["relative_error"]
+        lines.append(
+            f"| {name} | {_fmt(m['c_wire_m_s'])} | {_fmt(m['front_speed_axial_m_s'])} | {_fmt(m['f1_hz'])} "
+            f"| {_pct(err['f1_hz'])} | {_pct(err['front_speed_axial_m_s'])} "
+            f"| {_fmt(m['front_speed_axial_tracked_m_s'])} | {_fmt(m['f1_spectral_hz'])} "
+            f"| {_fmt(m['top_angle_rms_rad'], '.3g')} | {_fmt(m['top_angle_rms_over_twist'], '.3g')} "
+            f"| {_fmt(m['wavelength_ratio_top_to_bottom'], '.3g')} |")
+    lines += [
+        "",
+        f"Wavelength ratio: lambda_top / lambda_bottom from the RMS strain of the upper and lower third "
+        f"(`report.wavelength_ratio`); the seed reports {SEED_WAVELENGTH_RATIO[0]} +- {SEED_WAVELENGTH_RATIO[1]}.",
+        "",
+        "## Decay of the simulated top angle",
+        "",
+    ]
+    decay = sim["decay"]
+    sine = decay["damped_sine"]
+    if sine is not None:
+        lines.append(
+            f"- Damped sine (seed Appendix E): A = {sine['amplitude_rad']:.4g} rad, lambda = "
+            f"{sine['decay_rate_per_s']:.4g} +- {sine['stderr'][1]:.2g} 1/s (gamma = 2 lambda = "
+            f"{sine['damping_per_s']:.4g} 1/s), omega = {sine['angular_frequency_rad_s']:.4g} rad/s "
+            f"({sine['frequency_hz']:.4g} Hz), R^2 = {sine['r_squared']:.3f}.")
+    for kind in ("exponential", "linear"):
+        fit = decay[kind]
+        if fit is not None:
+            unit = "s" if kind == "exponential" else "rad/s"
+            name = "tau" if kind == "exponential" else "rate"
+            lines.append(
+                f"- {kind.capitalize()} envelope: A0 = {fit['initial_amplitude_rad']:.4g} rad, {name} = "
+                f"{fit['rate']:.4g} +- {fit['stderr'][1]:.2g} {unit}, R^2 = {fit['r_squared']:.3f}.")
+    if decay["better"] is not None:
+        lines.append(f"- Better envelope: **{decay['better']}**.")
+    lines += [f"- {note}" for note in decay["notes"]]
+    eq20 = sim["eq20_fit"]
+    lines += ["", "## Seed eq. 20: fitted gamma and c", ""]
+    if eq20["fitted"]:
+        mat = eq20["material"]
+        lines += [
+            f"- c = {eq20['wave_speed_axial_m_s']:.4g} +- {eq20['wave_speed_stderr_m_s']:.2g} m/s on the axis; "
+            f"material prediction c_wire L / S = {mat['wave_speed_axial_m_s']:.4g} m/s "
+            f"({_pct(eq20['speed_relative_to_material'])}, {_fmt(eq20['speed_sigmas_from_material'], '.3g')} sigma).",
+            f"- gamma = {eq20['damping_per_s']:.4g} +- {eq20['damping_stderr_per_s']:.2g} 1/s; material "
+            f"{mat['damping_per_s']:.4g} 1/s ({_fmt(eq20['damping_sigmas_from_material'], '.3g')} sigma), with the "
+            f"integrator's damping {mat['damping_with_integrator_per_s']:.4g} 1/s "
+            f"({_fmt(eq20['damping_sigmas_from_material_with_integrator'], '.3g')} sigma).",
+            f"- R^2 = {eq20['r_squared']:.3f}, residual RMS {1e3 * eq20['residual_rms_m']:.3g} mm.",
+        ]
+    lines += [f"- {note}" for note in eq20["notes"]]
+    lines += ["", "## Figures", ""]
+    captions = {
+        "kymograph": "theta(x, t): simulation and models",
+        "top_angle": "Top angle after release",
+        "side_view": "Side view (camera along +y): wire (grey), simulated markers (dots), model markers (crosses)",
+        "envelope": "Amplitude envelope and its two fits",
+    }
+    for key, file_name in figures.items():
+        lines += [f"![{captions[key]}]({file_name})", "", f"*{captions[key]}.*", ""]
+    model_notes = [(name, note) for name in exporters.MODEL_NAMES for note in metrics[name]["notes"]]
+    if metrics["notes"] or model_notes:
+        lines += ["## Notes", ""]
+        lines += [f"- {note}" for note in metrics["notes"]]
+        lines += [f"- {name}: {note}" for name, note in model_notes]
+        lines.append("")
+    return "\n".join(lines)
+
+
+# ----------------------------------------------------------------------------------------------------
+# Files
+
+
+def _write_atomic(path: pathlib.Path, data: bytes) -> None:
+    handle, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".partial")
+    try:
+        with os.fdopen(handle, "wb") as f:
+            f.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        pathlib.Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def compare(run_dir, out_dir, *, integrator_damping: bool = True) -> dict:
+    """Compare the run in ``run_dir`` with the continuum models; write the report into ``out_dir``.
+
+    Everything is computed and every figure rendered before the first file is written; each file is
+    then written to a temporary name and renamed, so a reader never sees a half-written file and a
+    failed comparison leaves ``out_dir`` as it was.
+
+    Args:
+        run_dir: the ``--out`` folder of ``slinky-mj simulate --protocol twist``.
+        out_dir: folder for metrics.json, report.md and the PNG figures (created if needed).
+        integrator_damping: see :func:`analyse`.
+
+    Returns:
+        the metrics dict, as written to metrics.json.
+
+    Raises:
+        SlinkyInputError: missing or corrupt run, a run of another protocol, too few released frames, or an
+            output folder that cannot be created.
+    """
+    run = recording.Run(run_dir)
+    comparison = analyse(run, integrator_damping=integrator_damping)
+    figures = {}
+    for key, draw in (("kymograph", figure_kymographs), ("top_angle", figure_top_angle),
+                      ("side_view", figure_side_view), ("envelope", figure_envelope)):
+        figures[key] = _png(draw(comparison))
+    markdown = render_markdown(comparison.metrics, FIGURE_FILES)
+    metrics_text = json.dumps(comparison.metrics, indent=2, sort_keys=False) + "\n"
+    out = pathlib.Path(out_dir)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise SlinkyInputError(f"cannot create output folder {str(out)!r}: {exc.strerror}; choose another --out") \
+            from exc
+    for key, data in figures.items():
+        _write_atomic(out / FIGURE_FILES[key], data)
+    _write_atomic(out / METRICS_FILE, metrics_text.encode())
+    _write_atomic(out / REPORT_FILE, markdown.encode())
+    return comparison.metrics
