@@ -7,7 +7,7 @@ from typing import Optional, Sequence
 
 from slinky_mj import __version__, presets
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.params import BACKENDS, CircularSection, Material, ModelOptions, RibbonSection, Slinky
+from slinky_mj.params import BACKENDS, INTEGRATORS, CircularSection, Material, ModelOptions, RibbonSection, Slinky
 
 MM = 1e-3
 
@@ -49,6 +49,8 @@ def add_model_arguments(parser: argparse.ArgumentParser) -> None:
     m.add_argument("--fixed-base-turns", type=float, default=ModelOptions.fixed_base_turns,
                    help="turns at the base taped to the world (0: only the base end is clamped)")
     m.add_argument("--backend", choices=BACKENDS, default=ModelOptions.backend)
+    m.add_argument("--integrator", choices=INTEGRATORS, default=ModelOptions.integrator,
+                   help="discrete (implicit, large steps) or euler (conservative, small steps)")
     m.add_argument("--timestep-s", type=float, help="override the step chosen from the physics")
 
 
@@ -112,7 +114,7 @@ def options_from_args(args) -> ModelOptions:
     return ModelOptions(segments_per_turn=args.segments_per_turn, gravity=args.gravity, contact=args.contact,
                         friction=args.friction, material_damping_s=args.material_damping_s,
                         air_damping_per_s=args.air_damping_per_s, fixed_base_turns=args.fixed_base_turns,
-                        backend=args.backend, timestep_s=args.timestep_s)
+                        backend=args.backend, integrator=args.integrator, timestep_s=args.timestep_s)
 
 
 def _cmd_generate(args) -> int:

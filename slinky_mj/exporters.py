@@ -28,6 +28,7 @@ form R theta).
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 from typing import Optional
 
@@ -215,8 +216,8 @@ def run_geometry(run) -> RunGeometry:
     num_segments = heights.size - 1
     num_fixed = int(round(options.fixed_base_turns / slinky.turns * num_segments))
     free_turns = slinky.turns * (num_segments - num_fixed) / num_segments
-    step = run.summary.get("step_choice") or {}
-    timestep = run.summary.get("timestep_s", step.get("timestep_s"))
+    step = _step_choice(run)
+    timestep = step.get("timestep_s", run.summary.get("timestep_s"))
     return RunGeometry(
         slinky=slinky, options=options, free_turns=free_turns,
         wire_length_m=slinky.wire_length_m * (num_segments - num_fixed) / num_segments,
@@ -226,8 +227,19 @@ def run_geometry(run) -> RunGeometry:
         radius_at_release_m=float(np.mean(run["wire_radius_m"][first][num_fixed + 1:])),
         base_vertex=num_fixed, num_segments=num_segments, segments_per_turn=options.segments_per_turn,
         timestep_s=None if timestep is None else float(timestep),
-        integrator=run.summary.get("integrator", step.get("integrator")),
+        integrator=step.get("integrator", run.summary.get("integrator")),
     )
+
+
+def _step_choice(run) -> dict:
+    """The recorded time-step choice (``step_json``), or {} for a run that does not carry it."""
+    text = getattr(run, "attrs", {}).get("step_json")
+    if not text:
+        return run.summary.get("step_choice") or {}
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise SlinkyInputError(f"run {str(run.dir)!r} has an unreadable step record ({exc}); rerun it") from exc
 
 
 @dataclasses.dataclass(frozen=True)
@@ -358,8 +370,9 @@ class ModelPrediction:
         theta_rad: theta at the requested points (rad), shape (nt, n), or None.
         radius_m: the model's local coil radius at the points (m), shape (nt, n), or None where the model
             has a constant radius.
-        c_wire_m_s: speed of the released front along the wire (m/s), the model's prediction.
-        front_speed_axial_m_s: the same front's speed along the spring axis (m/s).
+        c_wire_m_s: speed of the released front along the wire (m/s), the model's closed-form prediction;
+            None where the model has none (fe3d).
+        front_speed_axial_m_s: the same front's speed along the spring axis (m/s), or None.
         f1_hz: the model's fundamental (Hz).
         damping: the damping the model was run with (name -> value, SI).
         notes: plain-language caveats, e.g. why a model was not evaluated.
@@ -547,6 +560,10 @@ def predict_nonlinear(
         c_wire_m_s=front, front_speed_axial_m_s=front * geometry.axial_length_m / length, damping=damping, extra=extra,
     )
     limit = nonlinear.max_reflectable_twist_rad(radius0_m=r0, wire_length_m=length)
+    if 1.0 / r0 + twist / length <= 0.0:
+        return _unavailable("nonlinear", t, (
+            f"twist {geometry.twist_turns:.3g} turns unwinds the {geometry.free_turns:.3g} free turns completely "
+            "(zero curvature): outside the 1D nonlinear model; no time history",), **values)
     if twist > limit:
         return _unavailable("nonlinear", t, (
             f"twist {geometry.twist_turns:.3g} turns exceeds the 1D nonlinear model's range "
@@ -621,9 +638,10 @@ def predict_fe3d(
     C = gamma M + tau K, which keeps the modes uncoupled and gives mode j the coefficient
     gamma + tau omega_j^2: absolute damping ``damping_per_s`` (seed eq. 19) and Kelvin-Voigt
     ``kelvin_voigt_time_s``, as in the 1D models.  theta(s, t) is the linearised azimuth change of each
-    node, interpolated to the run's s.  f1 is the dominant mode of the top's position angle, and
-    ``c_wire_m_s`` the speed 4 S f1 a 1D model would need for it (on the axis, that times L / S).
-    ``extra`` holds the dominant mode's share of the response and the share the kept modes capture.
+    node, interpolated to the run's s.  f1 is the dominant mode of the top's position angle.  The frame
+    model has no closed-form front, so ``c_wire_m_s`` and ``front_speed_axial_m_s`` are None (the report
+    tracks the front on theta(s, t) instead); ``extra`` holds the speed 4 S f1 a 1D model would need for
+    the dominant mode, that mode's share of the response and the share the kept modes capture.
     """
     t, s = _check_points(time_s, wire_coordinate_m, geometry)
     slinky = geometry.free_slinky
@@ -648,12 +666,12 @@ def predict_fe3d(
     node_s = node_s * geometry.wire_length_m / node_s[-1]
     theta = np.stack([np.interp(s, node_s, row) for row in angles])
     f1 = unit.dominant_frequency_hz
-    speed = 4.0 * geometry.wire_length_m * f1
     return ModelPrediction(
-        name="fe3d", time_s=t, top_angle_rad=angles[:, -1], theta_rad=theta, radius_m=None, c_wire_m_s=speed,
-        front_speed_axial_m_s=speed * geometry.axial_length_m / geometry.wire_length_m, f1_hz=f1,
+        name="fe3d", time_s=t, top_angle_rad=angles[:, -1], theta_rad=theta, radius_m=None, c_wire_m_s=None,
+        front_speed_axial_m_s=None, f1_hz=f1,
         damping={"damping_per_s": damping_per_s, "kelvin_voigt_time_s": kelvin_voigt_time_s}, notes=(),
         extra={
+            "equivalent_wave_speed_m_s": 4.0 * geometry.wire_length_m * f1,
             "dominant_share": unit.dominant_share, "captured_share": unit.captured_share,
             "elements_per_turn": float(elements_per_turn), "modes": float(n_modes),
             "one_d_f1_hz": fe3d.one_d_frequency_hz(

@@ -13,8 +13,7 @@ import dataclasses
 import os
 import pathlib
 import re
-import tempfile
-from typing import Union
+from typing import Optional, Union
 
 import mujoco
 import numpy as np
@@ -22,7 +21,7 @@ import trimesh
 
 from slinky_mj import recording
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.render import nearest_frame_indices
+from slinky_mj.render import check_output_path, nearest_frame_indices, temp_beside
 
 SEGMENT_GEOM = re.compile(r"seg_\d{4}_geom")
 # Capsule tessellation (latitude sections over both caps, sections around the axis): around the axis a
@@ -76,7 +75,7 @@ def segment_meshes(model: mujoco.MjModel, qpos: np.ndarray) -> list:
     return [_piece(model, data, g) for g in spring_geom_ids(model)]
 
 
-def _model_and_qpos(source: Source, time_s):
+def _model_and_qpos(source: Source, time_s: Optional[float]):
     if isinstance(source, recording.Run):
         if time_s is None:
             raise SlinkyInputError("a run needs the time of the frame to mesh; pass --time-s")
@@ -98,7 +97,7 @@ def _interval(times: np.ndarray) -> float:
     return float(np.median(np.diff(times))) if len(times) > 1 else 0.0
 
 
-def surface_mesh(source: Source, *, time_s: float = None) -> trimesh.Trimesh:
+def surface_mesh(source: Source, *, time_s: Optional[float] = None) -> trimesh.Trimesh:
     """The spring's surface, in m: a run at the recorded frame nearest `time_s` (s, 0 at release), or a
     (model, qpos (nq,)) pair. Segment pieces are each watertight; the whole is not (see module doc)."""
     model, qpos = _model_and_qpos(source, time_s)
@@ -107,25 +106,14 @@ def surface_mesh(source: Source, *, time_s: float = None) -> trimesh.Trimesh:
 
 def export_mesh(run: recording.Run, *, time_s: float, path: os.PathLike) -> pathlib.Path:
     """Writes the surface at `time_s` to `path`, GLB, OBJ or STL by extension, in m; whole or not at all."""
-    path = pathlib.Path(path)
-    suffix = path.suffix.lower()
-    if suffix not in MESH_SUFFIXES:
-        raise SlinkyInputError(f"mesh file {str(path)!r} must end in {', '.join(MESH_SUFFIXES)}; "
-                               "pass --out NAME.glb")
-    if not path.parent.is_dir():
-        raise SlinkyInputError(f"output folder {str(path.parent)!r} does not exist; create it or choose another --out")
+    path = check_output_path(path, suffixes=MESH_SUFFIXES)
     mesh = surface_mesh(run, time_s=time_s)
+    tmp = temp_beside(path)
     try:
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=f".partial{suffix}")
-    except OSError as exc:
-        raise SlinkyInputError(f"cannot write to folder {str(path.parent)!r} ({exc.strerror}); "
-                               "choose another --out") from exc
-    os.close(fd)
-    try:
-        mesh.export(tmp, file_type=suffix[1:])
+        mesh.export(tmp, file_type=path.suffix.lower()[1:])
         os.replace(tmp, path)
     except BaseException:
-        pathlib.Path(tmp).unlink(missing_ok=True)
+        tmp.unlink(missing_ok=True)
         raise
     return path
 

@@ -215,6 +215,10 @@ class Slinky:
 
 
 BACKENDS = ("subtree", "chain")
+# `implicitfast`: explicit in the springs (no numerical damping) with armature on the stiff local modes;
+# `discrete`: implicit in joint stiffness and constraints (large steps, dissipates unresolved modes);
+# `euler`: MuJoCo's semi-implicit Euler, conservative, needs a step below the explicit stability limit.
+INTEGRATORS = ("implicitfast", "discrete", "euler")
 # MuJoCo's XML parser (tinyxml2) refuses elements nested deeper than 500, and a serial chain nests one
 # body per segment inside <mujoco><worldbody>; keep a margin for the enclosing elements.
 MAX_CHAIN_SEGMENTS = 480
@@ -233,6 +237,7 @@ class ModelOptions:
         every mode of the rigid-ring rotation decays as exp(-gamma t / 2) (seed eq. 21).
       fixed_base_turns: turns at the base taped to the world (seed §2.2); 0 clamps only the base end.
       free_base: the base segment gets a free joint instead of the clamp (for hang-and-drop).
+      integrator: see `INTEGRATORS` and `slinky_mj.timestep`.
       friction: Coulomb coefficient of coil-to-coil (and coil-to-floor) contact. Takes a fixed
         amplitude per half swing, so the envelope decays linearly (PHYSICS §4).
     """
@@ -246,6 +251,7 @@ class ModelOptions:
     fixed_base_turns: float = 0.0
     free_base: bool = False
     backend: str = "subtree"
+    integrator: str = "implicitfast"
     timestep_s: Optional[float] = None
 
     def __post_init__(self):
@@ -260,6 +266,8 @@ class ModelOptions:
                                   ("fixed base turns", self.fixed_base_turns, "--fixed-base-turns")):
             if not (math.isfinite(value) and value >= 0):
                 raise SlinkyInputError(f"{name} must be >= 0 (got {value!r}); fix {flag}")
+        if self.integrator not in INTEGRATORS:
+            raise SlinkyInputError(f"unknown integrator {self.integrator!r}; choose one of {', '.join(INTEGRATORS)}")
         if self.backend not in BACKENDS:
             raise SlinkyInputError(f"unknown backend {self.backend!r}; choose one of {', '.join(BACKENDS)}")
         if self.timestep_s is not None:
@@ -267,6 +275,9 @@ class ModelOptions:
 
     def check_against(self, slinky: Slinky) -> None:
         """Validate options that depend on the spring."""
+        if self.backend == "subtree" and self.integrator == "euler":
+            raise SlinkyInputError("the subtree backend's welds need the discrete integrator; "
+                                   "use --backend chain for --integrator euler")
         nseg = round(slinky.turns * self.segments_per_turn)
         if self.backend == "chain" and nseg > MAX_CHAIN_SEGMENTS:
             raise SlinkyInputError(

@@ -7,10 +7,12 @@ of the backend it chose, instead of `mujoco.Renderer`, and chooses the backend b
 in a child process (`select_backend`): the first that creates a context and a MuJoCo render context
 there is the one used here. Candidates: `$MUJOCO_GL` if set, else EGL then OSMesa (both headless).
 
-Speed (software Mesa, 2 cores): floor reflection draws the scene twice and costs more than everything
-else together, so it is off by default (`reflection=False`); 4x multisampling roughly doubles the time
-of a frame at 1280x720 (`msaa_samples`). Each recorded frame is drawn once, however many output frames
-show it (slow motion), and one GL context serves every frame of a video.
+Speed (software Mesa on 2 cores, 240-segment mini slinky, 1280x720): the cost is in rasterising, not in
+MuJoCo. Its default capsule tessellation (28 slices x 16 stacks, for 240 capsules) is far finer than a
+wire ~15 px wide needs; `Quality` lowers it to 12 x 6, which looks the same and draws 2-3x faster.
+Floor reflection draws the scene twice and is off; 4x multisampling is kept (`msaa_samples=0` is
+about 2x faster again, with jagged edges). Each recorded frame is drawn once, however many output
+frames show it (slow motion), and one GL context serves every frame of a video.
 
 Files are written whole or not at all: to a temporary file beside the target, renamed at the end.
 """
@@ -43,23 +45,64 @@ VIDEO_SUFFIXES = (".mp4", ".gif")
 STILL_SUFFIXES = (".png",)
 # Creating a context takes about a second with software Mesa; a minute means the driver hangs.
 PROBE_TIMEOUT_S = 60.0
+# Enough of a failing backend's reason to say what is missing, short enough for a one-line error.
+PROBE_REASON_CHARS = 200
 # Requested times may fall this fraction of a recorded frame interval outside the run.
 TIME_SLACK_FRAMES = 0.5
 # Ghost spheres are this much larger than the markers, so a matching prediction shows as a halo.
 GHOST_SCALE = 1.6
+# Opacity of the ghosts: the simulated marker stays visible through its ghost.
 GHOST_ALPHA = 0.35
 # Extra scene slots beyond the model's geoms and sites (MuJoCo adds a few decorative ones).
 SCENE_MARGIN = 64
+# x264's default constant-quality setting: no visible artefacts on these flat-shaded scenes.
 H264_CRF = 23
 
 GhostSource = Union[np.ndarray, Callable[[float], np.ndarray]]
 
+
+@dataclasses.dataclass(frozen=True)
+class Quality:
+    """Rendering settings that trade looks for speed (see the module doc for measurements).
+
+    Attributes:
+      msaa_samples: offscreen multisampling, 0-16; 0 is fastest, with jagged edges.
+      capsule_slices, capsule_stacks: tessellation of capsules and spheres around and along the axis
+        (MuJoCo's numslices / numstacks, default 28 / 16).
+      reflection: draw the floor's reflection (the scene is drawn twice).
+    """
+
+    msaa_samples: int = 4
+    capsule_slices: int = 12
+    capsule_stacks: int = 6
+    reflection: bool = False
+
+    def __post_init__(self):
+        for name, lo, hi in (("msaa_samples", 0, 16), ("capsule_slices", 3, 64), ("capsule_stacks", 1, 64)):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, np.integer)) and lo <= value <= hi):
+                raise SlinkyInputError(f"{name} must be a whole number from {lo} to {hi} (got {value!r})")
+
+    def apply(self, model: mujoco.MjModel) -> None:
+        """Sets the model's visual quality; call before its MjrContext is made."""
+        model.vis.quality.offsamples = self.msaa_samples
+        model.vis.quality.numslices = self.capsule_slices
+        model.vis.quality.numstacks = self.capsule_stacks
+
+# Prints why a backend fails as one line; os._exit skips the GL objects' noisy destructors.
 _PROBE = """
-import importlib, sys
-import mujoco
-context = importlib.import_module("mujoco." + sys.argv[1]).GLContext(16, 16)
-context.make_current()
-mujoco.MjrContext(mujoco.MjModel.from_xml_string("<mujoco/>"), mujoco.mjtFontScale.mjFONTSCALE_100.value)
+import importlib, os, sys, warnings
+with warnings.catch_warnings(record=True) as caught:
+    warnings.simplefilter("always")
+    try:
+        import mujoco
+        context = importlib.import_module("mujoco." + sys.argv[1]).GLContext(16, 16)
+        context.make_current()
+        mujoco.MjrContext(mujoco.MjModel.from_xml_string("<mujoco/>"), mujoco.mjtFontScale.mjFONTSCALE_100.value)
+    except Exception as exc:
+        first_warning = f"{caught[0].message}, then " if caught else ""
+        print(f"{first_warning}{type(exc).__name__}: {exc}".replace(chr(10), " "), flush=True)
+        os._exit(1)
 """
 
 
@@ -82,8 +125,8 @@ def _probe(name: str) -> Optional[str]:
         return f"no context within {PROBE_TIMEOUT_S:g} s"
     if proc.returncode == 0:
         return None
-    lines = [line.strip() for line in proc.stderr.splitlines() if line.strip()]
-    return (lines[-1] if lines else f"exit code {proc.returncode}")[:160]
+    lines = [line.strip() for line in (proc.stdout + proc.stderr).splitlines() if line.strip()]
+    return (lines[0] if lines else f"exit code {proc.returncode}")[:PROBE_REASON_CHARS]
 
 
 def _platform_conflict(name: str) -> Optional[str]:
@@ -137,15 +180,14 @@ def _context_class(name: str):
 class _Offscreen:
     """One GL context, MuJoCo render context and scene, reused for every frame of a model.
 
-    Owns `model` (a private copy): its offscreen multisampling is set here before the render context is
-    made from it.
+    Owns `model` (a private copy): `quality` is applied to it before the render context is made from it.
     """
 
-    def __init__(self, model: mujoco.MjModel, *, width: int, height: int, backend: str, msaa_samples: int,
-                 reflection: bool, extra_geoms: int):
+    def __init__(self, model: mujoco.MjModel, *, width: int, height: int, backend: str, quality: Quality,
+                 extra_geoms: int):
         self.model = model
         self.width, self.height = width, height
-        model.vis.quality.offsamples = msaa_samples
+        quality.apply(model)
         context_class = _context_class(backend)
         try:
             self._gl = context_class(width, height)
@@ -154,10 +196,14 @@ class _Offscreen:
             raise SlinkyInputError(f"OpenGL backend {backend!r} could not make a context ({exc}); "
                                    "set MUJOCO_GL to another backend") from exc
         font = mujoco.mjtFontScale.mjFONTSCALE_100 if height < 600 else mujoco.mjtFontScale.mjFONTSCALE_150
-        self._con = mujoco.MjrContext(model, font.value)
+        try:
+            self._con = mujoco.MjrContext(model, font.value)
+        except BaseException:
+            self._gl.free()
+            raise
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN.value, self._con)
         self.scene = mujoco.MjvScene(model, maxgeom=model.ngeom + model.nsite + extra_geoms + SCENE_MARGIN)
-        self.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = reflection
+        self.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = quality.reflection
         self.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
         self.option = mujoco.MjvOption()
         # The coil markers are group-0 sites; MuJoCo shows groups 0-2 by default, but say so.
@@ -266,7 +312,8 @@ def _check_times(recorded_times_s: np.ndarray, times_s: np.ndarray) -> np.ndarra
 def _caption(run: recording.Run) -> Callable[[int], str]:
     """Overlay text for recorded frame i: time since release, the protocol's twist and the phase."""
     protocol = run.params.get("protocol", {})
-    what = (f"twist {protocol['twist_turns']:g} turns" if "twist_turns" in protocol
+    turns = protocol.get("twist_turns")
+    what = (f"twist {turns:g} turn{'' if abs(turns) == 1 else 's'}" if turns is not None
             else str(protocol.get("name", run.attrs.get("protocol", ""))))
     times, released = run["time_s"], run.released
     return lambda i: f"t = {times[i]:.3f} s   {what}   {'released' if released[i] else 'held'}"
@@ -310,6 +357,7 @@ class Frames:
       fps: output frame rate, 1 / s.
       views, width, height: what is rendered; the image is the views side by side, each width x height.
       backend: the OpenGL backend that renders.
+      quality: the `Quality` it renders with.
       setup_s, render_s: wall time of the last iteration spent creating the GL and MuJoCo render
         contexts, and drawing frames (kinematics, scene, GL, read-back); `rendered` counts the frames
         drawn, which is fewer than `len(self)` when output frames repeat a recorded one.
@@ -319,14 +367,14 @@ class Frames:
 
     def __init__(self, run: recording.Run, *, views: tuple, width: int, height: int, fps: float,
                  times_s: np.ndarray, overlay: bool, ghost: Optional[GhostSource], progress: bool, backend: str,
-                 msaa_samples: int, reflection: bool):
+                 quality: Quality):
         self._run = run
         self.views, self.width, self.height, self.fps = views, width, height, fps
         self.times_s = times_s
         self.frame_indices = nearest_frame_indices(run["time_s"], times_s)
         self.backend = backend
         self._overlay, self._progress = overlay, progress
-        self._msaa_samples, self._reflection = msaa_samples, reflection
+        self.quality = quality
         self._ghost = ghost
         self.setup_s = self.render_s = 0.0
         self.rendered = 0
@@ -350,8 +398,7 @@ class Frames:
         self.rendered = 0
         t0 = time.perf_counter()
         with _Offscreen(model, width=self.width, height=self.height, backend=self.backend,
-                        msaa_samples=self._msaa_samples, reflection=self._reflection,
-                        extra_geoms=model.nsite) as gl, _bar(self._progress, len(self)) as bar:
+                        quality=self.quality, extra_geoms=model.nsite) as gl, _bar(self._progress, len(self)) as bar:
             self.setup_s = time.perf_counter() - t0
             last, image = None, None
             for i in self.frame_indices:
@@ -394,8 +441,7 @@ def render_frames(run: recording.Run, *, views: Union[str, Sequence[str]] = ("si
                   height: int = 720, fps: Optional[float] = None, slowmo: float = 1.0,
                   times_s: Optional[Sequence[float]] = None, overlay: bool = True,
                   ghost_marker_pos_m: Optional[GhostSource] = None, progress: bool = False,
-                  backends: Optional[Sequence[str]] = None, msaa_samples: int = 4,
-                  reflection: bool = False) -> Frames:
+                  backends: Optional[Sequence[str]] = None, quality: Quality = Quality()) -> Frames:
     """Frames of `run` from the model's cameras, one output frame per 1 / fps s of video.
 
     Args:
@@ -412,8 +458,7 @@ def render_frames(run: recording.Run, *, views: Union[str, Sequence[str]] = ("si
         in s returning (ncoil, 3); NaN rows are not drawn.
       progress: tqdm bar over output frames.
       backends: OpenGL backends to try, in order (default `default_backends()`).
-      msaa_samples: offscreen multisampling (0 is fastest, jagged edges).
-      reflection: draw the floor's reflection (doubles the drawing).
+      quality: tessellation, multisampling and reflection (`Quality`).
 
     Returns:
       `Frames`, lazy: nothing is drawn until it is iterated. The inputs and the backend are checked here.
@@ -422,17 +467,16 @@ def render_frames(run: recording.Run, *, views: Union[str, Sequence[str]] = ("si
     recorded = run["time_s"]
     if len(recorded) == 0:
         raise SlinkyInputError(f"run {str(run.dir)!r} has no frames; rerun the simulation")
-    _check_size(run.model(), width, height)
+    model = run.model()
+    _check_size(model, width, height)
+    _ghost_source(run, ghost_marker_pos_m, model)
     fps = _positive("fps", DEFAULT_FPS if fps is None else fps)
     slowmo = _positive("slowmo", slowmo)
-    if not (isinstance(msaa_samples, (int, np.integer)) and 0 <= msaa_samples <= 16):
-        raise SlinkyInputError(f"msaa_samples must be a whole number from 0 to 16 (got {msaa_samples!r})")
     times = (output_times_s(recorded, fps=fps, slowmo=slowmo) if times_s is None
              else _check_times(recorded, times_s))
     backend = select_backend(candidates=backends)
     return Frames(run, views=views, width=int(width), height=int(height), fps=fps, times_s=times, overlay=overlay,
-                  ghost=ghost_marker_pos_m, progress=progress, backend=backend, msaa_samples=int(msaa_samples),
-                  reflection=reflection)
+                  ghost=ghost_marker_pos_m, progress=progress, backend=backend, quality=quality)
 
 
 def check_output_path(path: os.PathLike, *, suffixes: Sequence[str]) -> pathlib.Path:
@@ -456,10 +500,17 @@ def check_output_path(path: os.PathLike, *, suffixes: Sequence[str]) -> pathlib.
     return path
 
 
-def _temp_beside(path: pathlib.Path) -> pathlib.Path:
-    """An empty temporary file in path's folder, with path's suffix (ffmpeg and trimesh go by it)."""
+def temp_beside(path: pathlib.Path) -> pathlib.Path:
+    """An empty temporary file in path's folder, with path's suffix (ffmpeg and trimesh go by it).
+
+    Its permissions are those a plain open() would give, not mkstemp's owner-only ones, since it is
+    renamed into place as the output.
+    """
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=f".partial{path.suffix}")
     os.close(fd)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)
     return pathlib.Path(tmp)
 
 
@@ -482,7 +533,7 @@ def write_video(frames: Iterator[np.ndarray], path: os.PathLike, *, fps: float) 
         raise SlinkyInputError("no frames to write; check the times asked for") from None
     gif = path.suffix.lower() == ".gif"
     rate = {} if gif else {"crf": H264_CRF}
-    tmp = _temp_beside(path)
+    tmp = temp_beside(path)
     try:
         with mediapy.VideoWriter(tmp, shape=first.shape[:2], fps=fps, codec="gif" if gif else "h264",
                                  **rate) as writer:
@@ -521,7 +572,7 @@ def write_still(run: recording.Run, *, time_s: float, path: os.PathLike, view: s
     path = check_output_path(path, suffixes=STILL_SUFFIXES)
     frames = render_frames(run, views=view, width=width, height=height, times_s=[time_s], **options)
     image = next(iter(frames))
-    tmp = _temp_beside(path)
+    tmp = temp_beside(path)
     try:
         Image.fromarray(image).save(tmp, format="PNG")
         os.replace(tmp, path)
@@ -543,6 +594,8 @@ class FpsReport:
       render_s: drawing (kinematics, scene update, GL, read-back), summed over frames.
       encode_s: the rest of the wall time: handing frames to ffmpeg and H.264 encoding (0 if not encoded).
       wall_s: all of it, from the first frame asked for to the file renamed in place.
+      cpu_s: CPU time of this process meanwhile, all threads (software GL's included, ffmpeg's not); on a
+        shared machine wall_s grows with the load, cpu_s much less.
     """
 
     backend: str
@@ -554,6 +607,7 @@ class FpsReport:
     render_s: float
     encode_s: float
     wall_s: float
+    cpu_s: float
 
     @property
     def render_fps(self) -> float:
@@ -576,14 +630,15 @@ def measure_fps(run: recording.Run, *, views: Union[str, Sequence[str]] = ("side
     unique = np.unique(recorded)
     times = np.resize(unique, frames)
     out = render_frames(run, views=views, width=width, height=height, times_s=times, **options)
-    t0 = time.perf_counter()
+    t0, cpu0 = time.perf_counter(), time.process_time()
     if encode:
         with tempfile.TemporaryDirectory() as folder:
             write_video(out, pathlib.Path(folder) / "measure.mp4", fps=DEFAULT_FPS)
     else:
         for _ in out:
             pass
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - cpu0
     return FpsReport(backend=out.backend, width=width, height=height, views=out.views, frames=len(out),
                      setup_s=out.setup_s, render_s=out.render_s,
-                     encode_s=max(0.0, wall - out.render_s - out.setup_s) if encode else 0.0, wall_s=wall)
+                     encode_s=max(0.0, wall - out.render_s - out.setup_s) if encode else 0.0, wall_s=wall,
+                     cpu_s=cpu)

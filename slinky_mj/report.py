@@ -42,7 +42,6 @@ import json
 import math
 import os
 import pathlib
-import tempfile
 from typing import Optional
 
 import numpy as np
@@ -62,6 +61,7 @@ __all__ = [
     "MIN_PERIODS_RECORDED",
     "MIN_FRAMES_PER_PERIOD",
     "FRONT_THRESHOLD_FRACTION",
+    "FRONT_MIN_INITIAL_FRACTION",
     "WAVELENGTH_REGION_FRACTION",
     "SEED_WAVELENGTH_RATIO",
     "EQ20_MAX_FRAMES",
@@ -97,6 +97,11 @@ MIN_FRAMES_PER_PERIOD = 8.0
 FRONT_THRESHOLD_FRACTION = 0.05
 """A point's rotation counts as reached by the front when it departs by 5 % of the twist, as in
 :mod:`slinky_mj.simulate`: well above the chain's ripple and early in the front's ramp."""
+FRONT_MIN_INITIAL_FRACTION = 0.2
+"""Points tracked for the front: those turned by at least 20 % of the twist at release.  Behind a
+linear front a point at s relaxes at the rate Theta c / S and the base's reflection reaches it 2 s / c
+after the front, so it crosses the 5 % threshold before that reflection only if s > 0.025 S; 20 %
+leaves a factor 8, and it excludes the nearly still coils at the base of a twist that is not uniform."""
 WAVELENGTH_REGION_FRACTION = 1.0 / 3.0
 """Top and bottom regions of :func:`wavelength_ratio`: the upper and lower third of the axis."""
 SEED_WAVELENGTH_RATIO = (1.38, 0.12)
@@ -118,15 +123,17 @@ _MODEL_COLOURS = {"seed": "tab:red", "linear": "tab:blue", "nonlinear": "tab:ora
 
 
 def tracked_front(
-    time_s, theta_rad, axial_coordinate_m, *, twist_rad: float, threshold_fraction: float = FRONT_THRESHOLD_FRACTION
+    time_s, theta_rad, axial_coordinate_m, *, twist_rad: float, threshold_fraction: float = FRONT_THRESHOLD_FRACTION,
+    min_initial_fraction: float = FRONT_MIN_INITIAL_FRACTION
 ) -> Optional[fitting.FrontSpeedFit]:
     """Speed of the released front along the axis from first-arrival times, or None if unmeasurable.
 
     A point's arrival is the first time its rotation departs from its value at release by
-    ``threshold_fraction`` |Theta| (:func:`slinky_mj.continuum.fitting.arrival_times_s`); arrival times
-    are regressed on the distance below the top, x_top - x, so ``direction_sign`` is +1 for a front
-    that runs down from the released top (-1 for one that starts at the base, as the seed's eq. 11
-    state makes it).
+    ``threshold_fraction`` |Theta| (:func:`slinky_mj.continuum.fitting.arrival_times_s`), for the points
+    turned by at least ``min_initial_fraction`` |Theta| at release (:data:`FRONT_MIN_INITIAL_FRACTION`).
+    Arrival times are regressed on the distance below the top, x_top - x, so ``direction_sign`` is +1
+    for a front that runs down from the released top (-1 for one that starts at the base, as the
+    seed's eq. 11 state makes it).
 
     Args:
         time_s: shape (nt,), release-relative (s).
@@ -139,7 +146,12 @@ def tracked_front(
         three points are reached or the arrivals do not vary with height.
     """
     x = np.asarray(axial_coordinate_m, dtype=float)
-    arrivals = fitting.arrival_times_s(time_s, theta_rad, threshold=threshold_fraction * abs(twist_rad))
+    theta = np.asarray(theta_rad, dtype=float)
+    tracked = np.abs(theta[0]) >= min_initial_fraction * abs(twist_rad)
+    arrivals = np.full(x.shape, np.nan)
+    if tracked.any():
+        arrivals[tracked] = fitting.arrival_times_s(
+            time_s, theta[:, tracked], threshold=threshold_fraction * abs(twist_rad))
     keep = np.isfinite(arrivals)
     if keep.sum() < 3 or np.ptp(arrivals[keep]) == 0:
         return None
@@ -385,6 +397,7 @@ def _model_entry(
 ) -> dict:
     entry = {
         "available": prediction.available,
+        "front_speed_source": "closed form",
         "c_wire_m_s": prediction.c_wire_m_s,
         "front_speed_axial_m_s": prediction.front_speed_axial_m_s,
         "f1_hz": prediction.f1_hz,
@@ -406,6 +419,11 @@ def _model_entry(
         front = tracked_front(t, prediction.theta_rad, profile.axial_coordinate_m, twist_rad=geometry.twist_rad)
         entry["front_speed_axial_tracked_m_s"] = None if front is None else front.speed_m_s
         entry["front_direction"] = None if front is None else ("down" if front.direction_sign > 0 else "up")
+        if prediction.front_speed_axial_m_s is None and front is not None:
+            # No closed form (the frame model): the model's front is the one its own theta(x, t) shows.
+            entry["front_speed_axial_m_s"] = front.speed_m_s
+            entry["c_wire_m_s"] = front.speed_m_s * geometry.wire_length_m / geometry.axial_length_m
+            entry["front_speed_source"] = "tracked on the model's theta(x, t)"
         entry["wavelength_ratio_top_to_bottom"] = wavelength_ratio(prediction.theta_rad, profile.axial_coordinate_m)
         model_decay = decay_fits(t, prediction.top_angle_rad, twist_rad=geometry.twist_rad)
         entry["decay"].update({k: model_decay[k] for k in ("damped_sine", "exponential", "linear", "better")})
@@ -424,6 +442,12 @@ def _model_entry(
 
 
 def _material_prediction(geometry: exporters.RunGeometry, damping: dict) -> dict:
+    """What the material predicts for eq. 20's c and gamma.
+
+    c: the linear front on the axis, c_wire L / S.  gamma: the seed eq. 19 coefficient that gives mode 1
+    the decay of the model's damping, gamma_air + tau omega_1^2 (Kelvin-Voigt tau), from the physical
+    damping alone and with the integrator's equivalent tau added.
+    """
     omega1 = 2.0 * math.pi * geometry.wire_wave_speed_m_s / (4.0 * geometry.wire_length_m)
     physical = geometry.options.air_damping_per_s + geometry.options.material_damping_s * omega1**2
     with_integrator = damping["damping_per_s"] + damping["kelvin_voigt_time_s"] * omega1**2
@@ -687,11 +711,13 @@ def figure_top_angle(comparison: Comparison) -> Figure:
     """The simulated top angle with every model's overlaid."""
     figure = _new_figure(8.0, 4.2)
     ax = figure.subplots()
-    ax.plot(comparison.top.time_s, comparison.top.angle_rad, color="black", lw=2.2, label="simulation")
+    ax.plot(comparison.top.time_s, comparison.top.angle_rad, color="black", lw=2.2, label="simulation", zorder=3)
     for name, p in comparison.predictions.items():
         if p.available:
             rms = comparison.metrics[name]["top_angle_rms_rad"]
-            ax.plot(p.time_s, p.top_angle_rad, color=_MODEL_COLOURS[name], lw=1.2, label=f"{name} (RMS {rms:.3g} rad)")
+            # The seed's square wave would hide the others: draw it faint and underneath.
+            faint = dict(lw=0.7, alpha=0.45, zorder=1) if name == "seed" else dict(lw=1.2, zorder=2)
+            ax.plot(p.time_s, p.top_angle_rad, color=_MODEL_COLOURS[name], label=f"{name} (RMS {rms:.3g} rad)", **faint)
     ax.set_xlabel("time after release (s)")
     ax.set_ylabel("top angle (rad)")
     ax.legend(fontsize=8, loc="upper right")
@@ -794,6 +820,13 @@ def render_markdown(metrics: dict, figures: dict) -> str:
         f"`{run['options']['backend']}`, integrator `{run['integrator']}`, step {_fmt(run['timestep_s'])} s; "
         f"gravity {run['options']['gravity']}, contact {run['options']['contact']}.",
         "",
+        f"Damping given to the linear, nonlinear and fe3d models: gamma = {run['options']['air_damping_per_s']:.4g} 1/s, "
+        f"Kelvin-Voigt tau = {run['options']['material_damping_s']:.4g} s (material)"
+        + (f" + {run['integrator_kelvin_voigt_time_s']:.3g} s (the integrator's numerical damping)."
+           if run["integrator_damping_in_models"] and run["integrator_kelvin_voigt_time_s"] else ".")
+        + f" The seed model: gamma = {metrics['seed']['decay']['model_damping'].get('damping_per_s', 0.0):.4g} 1/s "
+        f"({metrics['seed']['decay']['gamma_source']}).",
+        "",
         "## Verdict",
         "",
         *[f"- {line}" for line in metrics["verdict"]["text"]],
@@ -801,8 +834,9 @@ def render_markdown(metrics: dict, figures: dict) -> str:
         "## Numbers",
         "",
         "c_wire is the speed of the released front along the wire; the front speed is the same front on the "
-        "axis. Models: their own prediction (closed form, or the dominant mode for fe3d), then the same "
-        "front tracking and spectral f1 applied to the model's theta(x, t) as to the simulation's.",
+        "axis. Models: their own prediction (closed form; fe3d, which has none for the front, the front "
+        "tracked on its theta(x, t), and its dominant mode for f1), then the same front tracking and "
+        "spectral f1 applied to the model's theta(x, t) as to the simulation's.",
         "",
         "| | c_wire (m/s) | front, axial (m/s) | f1 (Hz) | f1 error | front error | tracked front (m/s) "
         "| spectral f1 (Hz) | top-angle RMS (rad) | RMS / twist | wavelength ratio |",
@@ -884,13 +918,13 @@ def render_markdown(metrics: dict, figures: dict) -> str:
 
 
 def _write_atomic(path: pathlib.Path, data: bytes) -> None:
-    handle, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".partial")
+    """Write ``data`` to a hidden temporary file beside ``path`` and rename it into place."""
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.partial")
     try:
-        with os.fdopen(handle, "wb") as f:
-            f.write(data)
+        tmp.write_bytes(data)
         os.replace(tmp, path)
     except BaseException:
-        pathlib.Path(tmp).unlink(missing_ok=True)
+        tmp.unlink(missing_ok=True)
         raise
 
 
@@ -913,6 +947,9 @@ def compare(run_dir, out_dir, *, integrator_damping: bool = True) -> dict:
         SlinkyInputError: missing or corrupt run, a run of another protocol, too few released frames, or an
             output folder that cannot be created.
     """
+    out = pathlib.Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise SlinkyInputError(f"cannot create output folder {str(out)!r}: a file is in the way; choose another --out")
     run = recording.Run(run_dir)
     comparison = analyse(run, integrator_damping=integrator_damping)
     figures = {}
@@ -921,7 +958,6 @@ def compare(run_dir, out_dir, *, integrator_damping: bool = True) -> dict:
         figures[key] = _png(draw(comparison))
     markdown = render_markdown(comparison.metrics, FIGURE_FILES)
     metrics_text = json.dumps(comparison.metrics, indent=2, sort_keys=False) + "\n"
-    out = pathlib.Path(out_dir)
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:

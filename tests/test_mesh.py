@@ -10,7 +10,7 @@ import trimesh
 
 from slinky_mj import generator, mesh, presets, recording, simulate
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.params import ModelOptions, RibbonSection
+from slinky_mj.params import BACKENDS, ModelOptions, RibbonSection
 
 SEGMENTS_PER_TURN = 12  # vertices every 30 degrees, so some sit at azimuth 0, 90, 180 and 270
 # The tessellation's vertices lie on the true surface and its cells span 2 pi / 16 around the axis and
@@ -33,9 +33,9 @@ def slinky():
     return dataclasses.replace(presets.preset("mini"), turns=3)
 
 
-@pytest.fixture(scope="module")
-def model(slinky):
-    options = ModelOptions(segments_per_turn=SEGMENTS_PER_TURN, gravity=False, contact=False)
+@pytest.fixture(scope="module", params=BACKENDS)
+def model(request, slinky):
+    options = ModelOptions(segments_per_turn=SEGMENTS_PER_TURN, gravity=False, contact=False, backend=request.param)
     return generator.build(slinky, options).model
 
 
@@ -106,7 +106,7 @@ def test_export_round_trips(run, tmp_path, suffix):
 
 
 def test_export_refuses_bad_paths(run, tmp_path):
-    with pytest.raises(SlinkyInputError, match=r"must end in \.glb, \.obj, \.stl"):
+    with pytest.raises(SlinkyInputError, match=r"must end in \.glb or \.obj or \.stl"):
         mesh.export_mesh(run, time_s=0.0, path=tmp_path / "spring.ply")
     with pytest.raises(SlinkyInputError, match="does not exist"):
         mesh.export_mesh(run, time_s=0.0, path=tmp_path / "missing" / "spring.glb")

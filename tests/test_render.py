@@ -1,6 +1,7 @@
 """Rendering: real MuJoCo, real OpenGL (Mesa's software EGL works without a GPU or display)."""
 
 import dataclasses
+import os
 
 import numpy as np
 import pytest
@@ -120,7 +121,7 @@ def test_ghost_markers_are_drawn(run, backend):
                                       ghost_marker_pos_m=lambda time_s: ghost[0])))
     assert np.abs(from_function.astype(int) - ghosted.astype(int)).mean() < TILE_MEAN_DIFF
     with pytest.raises(SlinkyInputError, match="nframes, ncoil, 3"):
-        list(_frames(run, times_s=[t[0]], ghost_marker_pos_m=ghost[:, :1]))
+        _frames(run, times_s=[t[0]], ghost_marker_pos_m=ghost[:, :1])
 
 
 def _decode(path):
@@ -157,6 +158,10 @@ def test_render_video_and_still(run, backend, tmp_path):
     assert frames.backend == backend and (tmp_path / "v.mp4").stat().st_size > 0
     still = render.write_still(run, time_s=0.0, path=tmp_path / "s.png", view="iso", width=WIDTH, height=HEIGHT)
     assert Image.open(still).size == (WIDTH, HEIGHT)
+    # Renamed from a temporary file, yet with the permissions a plain open() gives.
+    umask = os.umask(0)
+    os.umask(umask)
+    assert still.stat().st_mode & 0o777 == 0o666 & ~umask
 
 
 def test_interrupted_video_leaves_no_file(run, backend, tmp_path):
@@ -199,6 +204,26 @@ def test_no_backend_names_what_was_tried(run):
         render.select_backend(candidates=("bogus", "nogl"))
     with pytest.raises(SlinkyInputError, match="bogus"):
         render.render_frames(run, backends=("bogus",))
+
+
+def test_falls_back_to_osmesa_when_egl_fails(monkeypatch):
+    monkeypatch.delenv("MUJOCO_GL", raising=False)
+    monkeypatch.delenv("PYOPENGL_PLATFORM", raising=False)
+    reasons = {"egl": "EGL_NOT_INITIALIZED", "osmesa": None}
+    monkeypatch.setattr(render, "_probe", reasons.get)
+    assert render.default_backends() == ("egl", "osmesa")
+    assert render.select_backend() == "osmesa"
+    # The choice is recorded for child processes, and is then the only candidate; forget it.
+    assert os.environ["MUJOCO_GL"] == "osmesa"
+    monkeypatch.delenv("MUJOCO_GL")
+    reasons["osmesa"] = "libOSMesa not found"
+    with pytest.raises(SlinkyInputError, match="tried egl: EGL_NOT_INITIALIZED; osmesa: libOSMesa not found"):
+        render.select_backend()
+
+
+def test_a_user_backend_is_the_only_candidate(monkeypatch):
+    monkeypatch.setenv("MUJOCO_GL", "osmesa")
+    assert render.default_backends() == ("osmesa",)
 
 
 def test_bad_sizes_times_and_rates(run):

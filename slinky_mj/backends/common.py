@@ -7,6 +7,7 @@ from typing import Optional
 import mujoco
 import numpy as np
 
+from slinky_mj import timestep
 from slinky_mj.helix import HelixDiscretisation
 from slinky_mj.params import CircularSection, ModelOptions, Slinky
 
@@ -31,6 +32,7 @@ class SegmentProperties:
       stiffness_n_m_per_rad: (3,) twist G J / l, out-of-plane bending E I_out / l, in-plane bending
         E I_inplane / l, about the segment axes x, y, z.
       damping_n_m_s_per_rad: (3,) Kelvin-Voigt damping, stiffness times the retardation time.
+      armature_kg_m2: (3,) joint armature per family (see `slinky_mj.timestep`).
       rod_inertia_factors_m2: (3,) inertia about x, y, z through the centre divided by the mass, without
         the l^2 / 12 term (added per segment since chords differ at the ends by round-off only).
     """
@@ -42,6 +44,7 @@ class SegmentProperties:
     rod_inertia_factors_m2: np.ndarray
     contact: bool
     friction: float
+    armature_kg_m2: tuple = (0.0, 0.0, 0.0)
 
     @classmethod
     def of(cls, slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) -> "SegmentProperties":
@@ -53,7 +56,8 @@ class SegmentProperties:
         return cls(slinky=slinky, mass_kg=mat.density_kg_m3 * area * l, stiffness_n_m_per_rad=stiffness,
                    damping_n_m_s_per_rad=stiffness * options.material_damping_s,
                    rod_inertia_factors_m2=np.array([(i_in + i_out) / area, i_out / area, i_in / area]),
-                   contact=options.contact, friction=options.friction)
+                   contact=options.contact, friction=options.friction,
+                   armature_kg_m2=timestep.choose(slinky, options, helix).armature_kg_m2)
 
     def inertia_kg_m2(self, chord_m: float) -> np.ndarray:
         """(3,) principal moments about the segment's centre, axes x, y, z."""
@@ -91,7 +95,8 @@ def add_segment_joints(body, seg: SegmentProperties, i: int) -> None:
     for k, axis in enumerate(np.eye(3)):
         body.add_joint(name=joint_name(i, k), type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis, pos=[0, 0, 0],
                        stiffness=[float(seg.stiffness_n_m_per_rad[k]), 0, 0], springref=0.0,
-                       damping=[float(seg.damping_n_m_s_per_rad[k]), 0, 0])
+                       damping=[float(seg.damping_n_m_s_per_rad[k]), 0, 0],
+                       armature=float(seg.armature_kg_m2[k]))
 
 
 def add_segment_geom(parent, seg: SegmentProperties, i: int, helix: HelixDiscretisation, *,

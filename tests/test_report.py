@@ -1,0 +1,319 @@
+"""The comparison report: physics of the measurements, simulation against theory, files, bad input.
+
+Default tests use a 3-turn spring (a run takes seconds); the 10-turn spring the issue asks about is in
+the slow tests.  Numbers quoted in the tolerances were measured with the subtree backend, 12 segments
+per turn, dt = 2e-4 s, `discrete` integrator.
+"""
+
+import dataclasses
+import json
+import math
+import shutil
+
+import h5py
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from slinky_mj import exporters, presets, recording, report, simulate
+from slinky_mj.continuum import fitting, linear
+from slinky_mj.errors import SlinkyInputError
+from slinky_mj.params import ModelOptions
+
+SHORT_TURNS = 3
+OPTIONS = ModelOptions(segments_per_turn=12, gravity=False, contact=False, timestep_s=2e-4)
+SMALL_TWIST = simulate.TwistRelease(twist_turns=0.05, duration_s=0.5, fps=500)
+"""n / N0 = 1.7 %: linear.  0.5 s is four linear periods of the 3-turn spring."""
+LARGE_TWIST = simulate.TwistRelease(twist_turns=0.5, duration_s=0.5, fps=500)
+"""n / N0 = 17 %.  The largest twist on 3 turns where the 1D nonlinear model still beats the linear one:
+at 1 turn the 3-turn spring's response is 3D (lateral and rocking modes take over within a period) and
+neither 1D model tracks it (RMS errors 2.8 rad of 6.3 for both); the frame model does best there."""
+
+FE3D_F1_RTOL = 0.03
+"""3-turn spring: the frame model's dominant mode against the simulated spectral peak, measured +1.1 %.
+The chain at 12 segments per turn and the 0.5 s record (4 periods, Hann-windowed) each move the peak by
+about 1 %."""
+FE3D_FRONT_RTOL = 0.06
+"""The same front tracking on both: measured -2 %; the front's arrival times on 3 turns scatter by
+about 1 ms (R^2 of the regression 0.92-0.93) over a 35 ms passage."""
+FE3D_RMS_GAIN = 0.5
+"""On 3 turns the 3D model's top-angle RMS error is 0.015 rad against the 1D model's 0.094 (6x); a
+factor 2 is the claim tested: half the 3-turn top's response is in modes the 1D model does not have."""
+THREE_TURN_1D_EXCESS = 0.05
+"""PHYSICS.md §3: the dominant rotational mode of a 3-turn helix lies about 5 % below c_wire / (4 S),
+so the 1D f1 exceeds the simulation's by about that (measured +5.0 %)."""
+THREE_TURN_1D_EXCESS_ATOL = 0.025
+"""The fe3d tests put the 3-turn deviation between -4.4 % and -9 % depending on pitch; the chain's and
+the record's ~1 % each."""
+LARGE_TWIST_FRONT_RTOL = 0.06
+"""0.5 turn on 3: the simulated front runs at the twisted-state speed c(kappa0 + Theta / S), 17 % above
+c_wire; the rarefaction front is measured 2.6 % below the simulation's, the linear one 16.5 %."""
+CLOSED_FORM_RTOL = 1e-9
+"""The estimators on the exact linear solution: only round-off, as the threshold delay cancels."""
+WAVELENGTH_GRID_RTOL = 0.01
+"""Finite-difference strains across the moving kinks, 121 points: measured 0.3 % off sqrt(5)."""
+FIT_RTOL = 1e-3
+"""Fits to noise-free synthetic data recover their parameters to the optimiser's tolerance."""
+EQ20_RTOL = 0.01
+"""Eq. 20 on the linear model's own damped history (400 modes, fitted with 100): the modal truncation
+of the fit leaves < 1 % in c and gamma."""
+
+
+def _simulate(tmp_path_factory, name, protocol, turns=SHORT_TURNS, options=OPTIONS):
+    out = tmp_path_factory.mktemp(name)
+    simulate.run_to_dir(dataclasses.replace(presets.preset("mini"), turns=turns), options, protocol, out)
+    return out
+
+
+@pytest.fixture(scope="module")
+def small_run_dir(tmp_path_factory):
+    return _simulate(tmp_path_factory, "small_twist", SMALL_TWIST)
+
+
+@pytest.fixture(scope="module")
+def small_report(small_run_dir, tmp_path_factory):
+    out = tmp_path_factory.mktemp("small_report")
+    return out, report.compare(small_run_dir, out)
+
+
+@pytest.fixture(scope="module")
+def large_report(tmp_path_factory):
+    run_dir = _simulate(tmp_path_factory, "large_twist", LARGE_TWIST)
+    return report.compare(run_dir, tmp_path_factory.mktemp("large_report"))
+
+
+def _print_numbers(metrics, label):
+    sim = metrics["simulation"]
+    print(f"\n{label}: simulation f1 {sim['f1_hz']:.4g} Hz, front {sim['front_speed_axial_m_s']:.4g} m/s")
+    for name in exporters.MODEL_NAMES:
+        m = metrics[name]
+        err = m["relative_error"]
+        print(f"  {name:9s} f1 {m['f1_hz']:.4g} ({err['f1_hz']:+.3f}), front {m['front_speed_axial_m_s']:.4g} "
+              f"({err['front_speed_axial_m_s']:+.3f}), tracked {err['front_speed_axial_tracked_m_s']}, "
+              f"top RMS {m['top_angle_rms_rad']}")
+
+
+# ----------------------------------------------------------------------------------------------------
+# The estimators against exact solutions
+
+
+def _linear_history(n_points=121, periods=4, samples_per_period=400):
+    wire, speed, axial, twist = 2.0, 20.0, 0.03, 0.5
+    period = 4 * wire / speed
+    s = np.linspace(0.0, wire, n_points)
+    t = np.arange(periods * samples_per_period) * period / samples_per_period
+    theta = linear.theta_closed_form_rad(s, t, twist_rad=twist, wire_length_m=wire, wave_speed_wire_m_s=speed)
+    return t, theta, s * axial / wire, speed * axial / wire, twist
+
+
+def test_tracked_front_is_exact_on_the_linear_solution():
+    t, theta, x, axial_speed, twist = _linear_history()
+    front = report.tracked_front(t, theta, x, twist_rad=twist)
+    assert front.speed_m_s == pytest.approx(axial_speed, rel=CLOSED_FORM_RTOL)
+    assert front.direction_sign == 1 and front.r_squared == pytest.approx(1.0, rel=CLOSED_FORM_RTOL)
+
+
+def test_wavelength_ratio_of_the_linear_solution_is_sqrt5():
+    """Strain +-Theta/S a fraction 1 - s/S of the time: RMS over the lower vs the upper third is sqrt(5)."""
+    t, theta, x, _, _ = _linear_history()
+    assert report.wavelength_ratio(theta, x) == pytest.approx(math.sqrt(5.0), rel=WAVELENGTH_GRID_RTOL)
+    uniform = np.outer(np.ones(5), x)
+    assert report.wavelength_ratio(uniform, x) == pytest.approx(1.0, rel=CLOSED_FORM_RTOL)
+
+
+def test_decay_fits_tell_viscous_from_coulomb_decay():
+    t = np.linspace(0.0, 4.0, 2001)
+    omega, gamma = 2 * math.pi * 2.5, 0.6
+    viscous = 1.5 * np.exp(-gamma * t / 2) * np.cos(omega * t)
+    fits = report.decay_fits(t, viscous, twist_rad=1.5)
+    assert fits["better"] == "exponential"
+    assert fits["exponential"]["damping_per_s"] == pytest.approx(gamma, rel=FIT_RTOL)
+    assert fits["damped_sine"]["damping_per_s"] == pytest.approx(gamma, rel=FIT_RTOL)
+    assert fits["damped_sine"]["angular_frequency_rad_s"] == pytest.approx(omega, rel=FIT_RTOL)
+    # Coulomb friction: the same amplitude lost every half cycle, 0.1 rad per half period here.
+    coulomb = np.clip(1.5 - 0.1 * np.floor(2 * 2.5 * t + 0.5), 0, None) * np.cos(omega * t)
+    fits = report.decay_fits(t, coulomb, twist_rad=1.5)
+    assert fits["better"] == "linear"
+    assert fits["linear"]["rate"] == pytest.approx(0.1 * 2 * 2.5, rel=0.02)
+
+
+def test_eq20_fit_recovers_the_linear_models_speed_and_damping():
+    wire, speed, axial, radius, twist, gamma = 0.69, 23.0, 0.009, 0.036, 0.3, 0.8
+    s = np.linspace(0.0, wire, 25)
+    t = np.linspace(0.0, 4 * 4 * wire / speed, 300)
+    theta = linear.theta_series_rad(s, t, twist_rad=twist, wire_length_m=wire, wave_speed_wire_m_s=speed,
+                                    damping_per_s=gamma)
+    fit = report.fit_eq20(t, theta, s * axial / wire, axial_length_m=axial, radius_m=radius, twist_rad=twist,
+                          speed_guesses_m_s=(1.1 * speed * axial / wire,), damping_guess_per_s=0.0)
+    assert fit.wave_speed_m_s == pytest.approx(speed * axial / wire, rel=EQ20_RTOL)
+    assert fit.damping_per_s == pytest.approx(gamma, rel=EQ20_RTOL)
+
+
+# ----------------------------------------------------------------------------------------------------
+# Simulation against theory
+
+
+def test_short_spring_f1_and_front_match_the_3d_linear_model(small_report):
+    _, metrics = small_report
+    _print_numbers(metrics, "3 turns, 0.05 turn twist")
+    fe3d = metrics["fe3d"]
+    assert abs(fe3d["relative_error"]["f1_hz"]) < FE3D_F1_RTOL
+    assert abs(fe3d["relative_error"]["front_speed_axial_m_s"]) < FE3D_FRONT_RTOL
+    assert fe3d["top_angle_rms_rad"] < FE3D_RMS_GAIN * metrics["linear"]["top_angle_rms_rad"]
+
+
+def test_short_spring_sits_below_the_1d_fundamental(small_report):
+    _, metrics = small_report
+    assert metrics["linear"]["relative_error"]["f1_hz"] == pytest.approx(
+        THREE_TURN_1D_EXCESS, abs=THREE_TURN_1D_EXCESS_ATOL)
+
+
+def test_seed_model_error_is_reported(small_report):
+    """Not asserted small: eq. 22 divides a wire speed by the axial length (PHYSICS.md §3)."""
+    _, metrics = small_report
+    seed = metrics["seed"]
+    for key in ("c_wire_m_s", "front_speed_axial_m_s", "f1_hz"):
+        assert math.isfinite(seed["relative_error"][key])
+    assert seed["top_angle_rms_rad"] > 0
+    assert any("seed" in line for line in metrics["verdict"]["text"])
+
+
+def test_large_twist_nonlinear_model_beats_linear(large_report):
+    metrics = large_report
+    _print_numbers(metrics, "3 turns, 0.5 turn twist")
+    lin, non = metrics["linear"], metrics["nonlinear"]
+    assert non["available"]
+    assert non["top_angle_rms_rad"] < lin["top_angle_rms_rad"]
+    assert abs(non["relative_error"]["front_speed_axial_m_s"]) < LARGE_TWIST_FRONT_RTOL
+    assert abs(non["relative_error"]["front_speed_axial_m_s"]) < abs(lin["relative_error"]["front_speed_axial_m_s"])
+
+
+# ----------------------------------------------------------------------------------------------------
+# Files
+
+
+REQUIRED_KEYS = ("c_wire_m_s", "front_speed_axial_m_s", "f1_hz", "decay")
+
+
+def test_report_files_and_metrics_keys(small_report):
+    out, metrics = small_report
+    on_disk = json.loads((out / report.METRICS_FILE).read_text())
+    assert on_disk == metrics
+    for name in ("simulation", *exporters.MODEL_NAMES):
+        for key in REQUIRED_KEYS:
+            assert key in metrics[name], (name, key)
+    for name in exporters.MODEL_NAMES:
+        assert set(metrics[name]["relative_error"]) >= {"c_wire_m_s", "front_speed_axial_m_s", "f1_hz"}
+        assert "top_angle_rms_rad" in metrics[name]
+    sim_decay = metrics["simulation"]["decay"]
+    assert {"damped_sine", "exponential", "linear", "better"} <= set(sim_decay)
+    assert sim_decay["exponential"]["r_squared"] is not None
+    eq20 = metrics["simulation"]["eq20_fit"]
+    assert eq20["fitted"] and eq20["wave_speed_stderr_m_s"] > 0 and eq20["damping_stderr_per_s"] > 0
+    assert set(metrics["verdict"]["closest"]) == {"f1_hz", "front_speed_axial_m_s", "top_angle_rms_rad"}
+    markdown = (out / report.REPORT_FILE).read_text()
+    for file_name in report.FIGURE_FILES.values():
+        assert (out / file_name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert f"]({file_name})" in markdown
+    for name in exporters.MODEL_NAMES:
+        assert f"| {name} |" in markdown
+    assert not list(out.glob("*.partial"))
+
+
+# ----------------------------------------------------------------------------------------------------
+# Bad input
+
+
+def _copy_run(src, dst):
+    dst.mkdir()
+    for name in (recording.RUN_FILE, recording.SUMMARY_FILE):
+        shutil.copy(src / name, dst / name)
+    return dst
+
+
+def _expect_refusal(run_dir, out, match):
+    with pytest.raises(SlinkyInputError, match=match):
+        report.compare(run_dir, out)
+    assert not out.exists() or not any(out.iterdir())
+
+
+def test_missing_and_corrupt_runs_are_refused(tmp_path):
+    _expect_refusal(tmp_path / "nowhere", tmp_path / "out1", "does not exist")
+    (tmp_path / "empty").mkdir()
+    _expect_refusal(tmp_path / "empty", tmp_path / "out2", "missing")
+    corrupt = tmp_path / "corrupt"
+    corrupt.mkdir()
+    (corrupt / recording.RUN_FILE).write_bytes(b"not an HDF5 file at all")
+    _expect_refusal(corrupt, tmp_path / "out3", "corrupt")
+
+
+def test_runs_without_what_the_comparison_needs_are_refused(small_run_dir, tmp_path):
+    drop = _copy_run(small_run_dir, tmp_path / "drop")
+    with h5py.File(drop / recording.RUN_FILE, "r+") as f:
+        params = json.loads(f.attrs["params_json"])
+        params["protocol"] = {"name": "drop"}
+        f.attrs["params_json"] = json.dumps(params)
+    _expect_refusal(drop, tmp_path / "out1", "twist-and-release")
+
+    short = _copy_run(small_run_dir, tmp_path / "short")
+    with h5py.File(short / recording.RUN_FILE, "r+") as f:
+        keep = int(np.flatnonzero(f["released"][()])[0]) + 10
+        for name in recording.FRAME_FIELDS:
+            f[name].resize(keep, axis=0)
+    _expect_refusal(short, tmp_path / "out2", "frames after release")
+
+    missing = _copy_run(small_run_dir, tmp_path / "missing")
+    with h5py.File(missing / recording.RUN_FILE, "r+") as f:
+        del f["wire_theta_rad"]
+    _expect_refusal(missing, tmp_path / "out3", "no record 'wire_theta_rad'")
+
+
+def test_an_output_path_that_is_a_file_is_refused(small_run_dir, tmp_path):
+    blocker = tmp_path / "taken"
+    blocker.write_text("a file, not a folder")
+    with pytest.raises(SlinkyInputError, match="output folder"):
+        report.compare(small_run_dir, blocker)
+    assert blocker.read_text() == "a file, not a folder"
+
+
+# ----------------------------------------------------------------------------------------------------
+# The 10-turn spring (slow)
+
+
+TEN_TURNS = 10
+TEN_TURN_OPTIONS = ModelOptions(segments_per_turn=24, gravity=False, contact=False, timestep_s=2e-4)
+TEN_TURN_SMALL = simulate.TwistRelease(twist_turns=0.1, duration_s=1.0, fps=250)
+"""n / N0 = 1 %, so the rarefaction front is only 1 % above c_wire; 1 s is 2.5 linear periods."""
+TEN_TURN_LARGE = simulate.TwistRelease(twist_turns=0.5, duration_s=1.0, fps=250)
+"""n / N0 = 5 %: the rarefaction front runs 5 % above c_wire.  Three turns (the issue's example) cannot be
+studied in free space: without contact a close-coiled helix twisted by a turn or more on 10 is unstable
+(its kinetic energy grows e-fold in about 0.4 s while it settles, then it buckles and coils pass through
+each other), so such a run starts, or soon continues, from a state no 1D model describes."""
+TEN_TURN_F1_RTOL = 0.03
+"""PHYSICS.md §3: the 10-turn dominant mode sits about 1 % from c_wire / (4 S), and the chain at 24
+segments per turn has been measured 3 % low in f1; measured -0.3 % here."""
+TEN_TURN_FRONT_RTOL = 0.05
+"""Linear front c_wire L / S against the tracked front: measured -2.5 %.  About 1 % is the rarefaction
+front's n / N0 (the nonlinear model is -1.5 % off), the rest the chain's and the 3D helix's."""
+
+
+@pytest.mark.slow
+def test_ten_turn_spring_matches_the_linear_model(tmp_path_factory):
+    run_dir = _simulate(tmp_path_factory, "ten_small", TEN_TURN_SMALL, turns=TEN_TURNS, options=TEN_TURN_OPTIONS)
+    metrics = report.compare(run_dir, tmp_path_factory.mktemp("ten_small_report"))
+    _print_numbers(metrics, "10 turns, 0.1 turn twist")
+    lin = metrics["linear"]
+    assert abs(lin["relative_error"]["f1_hz"]) < TEN_TURN_F1_RTOL
+    assert abs(lin["relative_error"]["front_speed_axial_m_s"]) < TEN_TURN_FRONT_RTOL
+
+
+@pytest.mark.slow
+def test_ten_turn_large_twist_nonlinear_model_beats_linear(tmp_path_factory):
+    run_dir = _simulate(tmp_path_factory, "ten_large", TEN_TURN_LARGE, turns=TEN_TURNS, options=TEN_TURN_OPTIONS)
+    metrics = report.compare(run_dir, tmp_path_factory.mktemp("ten_large_report"))
+    _print_numbers(metrics, "10 turns, 0.5 turn twist")
+    lin, non = metrics["linear"], metrics["nonlinear"]
+    assert non["top_angle_rms_rad"] < lin["top_angle_rms_rad"]
+    assert non["top_angle_rms_first_period_rad"] < lin["top_angle_rms_first_period_rad"]
+    tracked = "front_speed_axial_tracked_m_s"
+    assert abs(non["relative_error"][tracked]) < abs(lin["relative_error"][tracked])

@@ -1,0 +1,143 @@
+"""The protocols against physics: static torque, energy, frequency, drop kinematics; plus determinism and bad input."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from slinky_mj import presets, recording, simulate
+from slinky_mj.continuum import fe3d, section as continuum_section
+from slinky_mj.errors import SlinkyInputError
+from slinky_mj.params import ModelOptions
+
+FREE = dict(gravity=False, contact=False)
+# The clamp holds the top's lateral position as the seed's peg does; at small twist on 10 turns that
+# changes the end couple by < 0.2 % (measured -0.09 %). 1 % leaves room for settling.
+STATIC_TORQUE_REL = 1e-2
+# Semi-implicit Euler is symplectic for the springs: energy oscillates at O(h^2), measured 1e-5.
+EULER_ENERGY_DRIFT = 1e-3
+# f1 of a short spring against the 3D frame model (the same chord discretisation): measured within 1 %.
+F1_VS_FE3D_REL = 2e-2
+# Free fall of the centre of mass until the collapse: contact forces are internal; 1 mm over the first
+# ~0.05 s allows for the hanger weld's last impulse.
+COM_FREE_FALL_M = 1e-3
+
+
+def _twist(slinky, options, **protocol):
+    return simulate.run(slinky, options, simulate.TwistRelease(**protocol))
+
+
+def test_static_end_torque_after_a_quasi_static_twist_is_e_i_theta_over_s():
+    slinky = presets.preset("mini")
+    r = _twist(slinky, ModelOptions(segments_per_turn=12, **FREE), twist_turns=0.05, duration_s=0.02)
+    expected = slinky.torsion_rate_n_m_per_rad * 2 * math.pi * 0.05
+    assert abs(r.summary["clamp_torque_at_release_n_m"]) == pytest.approx(expected, rel=STATIC_TORQUE_REL)
+    assert r.summary["top_angle_after_twist_rad"] == pytest.approx(2 * math.pi * 0.05, rel=STATIC_TORQUE_REL)
+
+
+def test_energy_is_conserved_after_release_with_the_conservative_integrator():
+    slinky = dataclasses.replace(presets.preset("mini"), turns=3)
+    options = ModelOptions(segments_per_turn=12, backend="chain", integrator="euler", **FREE)
+    r = _twist(slinky, options, twist_turns=0.1, duration_s=0.15, fps=500)
+    f, after = r.frames, r.frames["released"]
+    total = (f["energy_elastic_j"] + f["energy_kinetic_j"])[after]
+    assert np.abs(total / total[0] - 1).max() < EULER_ENERGY_DRIFT
+
+
+def test_discrete_integrator_dissipation_shrinks_with_the_step():
+    """`discrete` damps what the step cannot resolve; the loss after release falls as the step falls."""
+    slinky = dataclasses.replace(presets.preset("mini"), turns=3)
+    losses = []
+    for dt in (2e-4, 5e-5):
+        r = _twist(slinky, ModelOptions(segments_per_turn=12, timestep_s=dt, **FREE), twist_turns=0.1,
+                   duration_s=0.15, fps=500)
+        f, after = r.frames, r.frames["released"]
+        total = (f["energy_elastic_j"] + f["energy_kinetic_j"])[after]
+        losses.append(1 - total[-1] / total[0])
+    assert 0 < losses[1] < 0.7 * losses[0], losses
+
+
+def test_small_twist_f1_of_a_short_spring_matches_the_3d_frame_model_and_converges():
+    slinky = dataclasses.replace(presets.preset("mini"), turns=3)
+    reference = _fe3d_dominant_hz(slinky, elements_per_turn=96)
+    errors = []
+    for spt in (12, 24):
+        r = _twist(slinky, ModelOptions(segments_per_turn=spt, **FREE), twist_turns=0.02, duration_s=0.8, fps=1000)
+        errors.append(r.summary["f1_hz"] / reference - 1)
+    assert abs(errors[-1]) < F1_VS_FE3D_REL, errors
+    assert abs(errors[-1]) < abs(errors[0]), errors
+
+
+def _fe3d_dominant_hz(slinky, *, elements_per_turn):
+    model = fe3d.helix_model(
+        radius_m=slinky.mean_radius_m, pitch_m=slinky.effective_pitch_m, turns=slinky.turns,
+        elements_per_turn=elements_per_turn, youngs_modulus_pa=slinky.material.young_pa,
+        shear_modulus_pa=slinky.material.shear_pa, density_kg_m3=slinky.material.density_kg_m3,
+        section=continuum_section.circle_section(diameter_m=slinky.section.wire_diameter_m))
+    t = np.linspace(0.0, 1.0, 2000)
+    return fe3d.release_response(model, couple_n_m=1e-4, t_s=t).dominant_frequency_hz
+
+
+def test_same_run_twice_gives_identical_outputs():
+    slinky = dataclasses.replace(presets.preset("mini"), turns=2)
+    options = ModelOptions(segments_per_turn=8, **FREE)
+    a, b = (_twist(slinky, options, twist_turns=0.3, duration_s=0.05, fps=200) for _ in range(2))
+    for name in ("qpos", "top_angle_rad", "energy_kinetic_j"):
+        np.testing.assert_array_equal(a.frames[name], b.frames[name])
+
+
+def test_interrupted_run_leaves_a_valid_truncated_recording(tmp_path):
+    slinky = dataclasses.replace(presets.preset("mini"), turns=2)
+    options = ModelOptions(segments_per_turn=8, **FREE)
+
+    class Interrupting(recording.RunWriter):
+        def append(self, frame):
+            super().append(frame)
+            if self.frames == 5:
+                raise KeyboardInterrupt
+
+    def factory(built, attrs):
+        return Interrupting(tmp_path, attrs=attrs, frame_shapes=simulate.frame_shapes(built), model=built.model)
+
+    result = simulate.run(slinky, options, simulate.TwistRelease(twist_turns=0.3, duration_s=0.1, fps=500),
+                          writer_factory=factory)
+    assert result.truncated
+    run = recording.Run(tmp_path)
+    assert run.attrs["truncated"] and len(run["qpos"]) == 5
+    assert not (tmp_path / "run.h5.partial").exists()
+
+
+def test_drop_centre_of_mass_falls_freely_and_the_bottom_waits():
+    slinky = dataclasses.replace(presets.preset("plastic"), turns=4)
+    r = simulate.run(slinky, ModelOptions(segments_per_turn=12), simulate.HangDrop(duration_s=0.08, fps=1000))
+    s = r.summary
+    assert s["hanging_length_m"] > slinky.axial_length_m
+    assert s["com_free_fall_max_error_m"] < COM_FREE_FALL_M
+    # The bottom does not move while the collapse front is on its way down (the classic falling slinky).
+    assert s["bottom_onset_s"] is not None and s["bottom_onset_s"] > 0.5 * s["collapse_time_s"]
+
+
+@pytest.mark.parametrize("make, match", [
+    (lambda: simulate.TwistRelease(duration_s=-1), "duration"),
+    (lambda: simulate.TwistRelease(fps=0), "frame rate"),
+    (lambda: simulate.TwistRelease(twist_turns=float("nan")), "twist"),
+    (lambda: simulate.options_for(simulate.HangDrop(), ModelOptions(gravity=False)), "gravity"),
+    (lambda: ModelOptions(backend="subtree", integrator="euler").check_against(presets.preset("mini")), "discrete"),
+])
+def test_bad_protocol_input(make, match):
+    with pytest.raises(SlinkyInputError, match=match):
+        make()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("twist_turns", [1, 2, 3, 4])
+def test_stacked_radius_follows_seed_eq_3(twist_turns):
+    slinky = presets.preset("mini")
+    r = _twist(slinky, ModelOptions(segments_per_turn=12), twist_turns=twist_turns, duration_s=0.01)
+    assert r.summary["radius_after_twist_m"] == pytest.approx(slinky.twisted_radius_m(twist_turns), rel=RADIUS_EQ3_REL)
+
+
+# Seed eq. 3 assumes the coils stay stacked and the helix angle small; the top coil, held by the clamp,
+# and the contact softness bend it by a few percent.
+RADIUS_EQ3_REL = 5e-2
