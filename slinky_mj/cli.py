@@ -192,6 +192,36 @@ def _cmd_bench(args) -> int:
     return 0
 
 
+def _run(path):
+    from slinky_mj import recording
+
+    return recording.Run(path)
+
+
+def _cmd_render(args) -> int:
+    from slinky_mj import render
+
+    frames = render.render_video(_run(args.run_dir), path=args.out, views=args.view, fps=args.fps,
+                                 width=args.width, height=args.height, slowmo=args.slowmo, progress=True)
+    print(f"{args.out}  ({frames.rendered} frames at {frames.fps:g} fps, GL backend {frames.backend})")
+    return 0
+
+
+def _cmd_still(args) -> int:
+    from slinky_mj import render
+
+    print(render.write_still(_run(args.run_dir), time_s=args.time_s, path=args.out, view=args.view,
+                             width=args.width, height=args.height))
+    return 0
+
+
+def _cmd_export_mesh(args) -> int:
+    from slinky_mj import mesh
+
+    print(mesh.export_mesh(_run(args.run_dir), time_s=args.time_s, path=args.out))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="slinky-mj", description=__doc__)
     parser.add_argument("--version", action="version", version=f"slinky-mj {__version__}")
@@ -205,6 +235,28 @@ def build_parser() -> argparse.ArgumentParser:
     add_protocol_arguments(sim)
     sim.add_argument("--out", required=True, help="output folder")
     sim.set_defaults(func=_cmd_simulate)
+    ren = sub.add_parser("render", help="headless video of a recorded run (MP4 or GIF)")
+    ren.add_argument("run_dir")
+    ren.add_argument("--view", default="side", help="side, top, iso, or all (tiled)")
+    ren.add_argument("--out", required=True, help="FILE.mp4 or FILE.gif")
+    ren.add_argument("--fps", type=float, help="output frame rate (default 30)")
+    ren.add_argument("--width", type=int, default=1280)
+    ren.add_argument("--height", type=int, default=720)
+    ren.add_argument("--slowmo", type=float, default=1.0, help="slow-motion factor (1: real time)")
+    ren.set_defaults(func=_cmd_render)
+    sti = sub.add_parser("still", help="PNG of a recorded run at one time")
+    sti.add_argument("run_dir")
+    sti.add_argument("--time-s", type=float, required=True, help="time after release (negative: before)")
+    sti.add_argument("--view", default="side")
+    sti.add_argument("--out", required=True, help="FILE.png")
+    sti.add_argument("--width", type=int, default=1280)
+    sti.add_argument("--height", type=int, default=720)
+    sti.set_defaults(func=_cmd_still)
+    mes = sub.add_parser("export-mesh", help="the spring's surface at a frame (GLB, OBJ or STL)")
+    mes.add_argument("run_dir")
+    mes.add_argument("--time-s", type=float, required=True)
+    mes.add_argument("--out", required=True, help="FILE.glb, FILE.obj or FILE.stl")
+    mes.set_defaults(func=_cmd_export_mesh)
     ben = sub.add_parser("bench", help="time each backend; writes bench.json and bench.md")
     ben.add_argument("--out", default=".", help="folder for bench.json and bench.md (default: .)")
     ben.add_argument("--backends", default="subtree,chain")

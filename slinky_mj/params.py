@@ -215,10 +215,11 @@ class Slinky:
 
 
 BACKENDS = ("subtree", "chain")
+# `discrete` (default): implicit in joint stiffness and constraints (large steps, dissipates unresolved modes);
 # `implicitfast`: explicit in the springs (no numerical damping) with armature on the stiff local modes;
-# `discrete`: implicit in joint stiffness and constraints (large steps, dissipates unresolved modes);
+#   experimental: with the twist clamp's weld it went unstable in trials;
 # `euler`: MuJoCo's semi-implicit Euler, conservative, needs a step below the explicit stability limit.
-INTEGRATORS = ("implicitfast", "discrete", "euler")
+INTEGRATORS = ("discrete", "implicitfast", "euler")
 # MuJoCo's XML parser (tinyxml2) refuses elements nested deeper than 500, and a serial chain nests one
 # body per segment inside <mujoco><worldbody>; keep a margin for the enclosing elements.
 MAX_CHAIN_SEGMENTS = 480
@@ -251,7 +252,7 @@ class ModelOptions:
     fixed_base_turns: float = 0.0
     free_base: bool = False
     backend: str = "subtree"
-    integrator: str = "implicitfast"
+    integrator: str = "discrete"
     timestep_s: Optional[float] = None
 
     def __post_init__(self):

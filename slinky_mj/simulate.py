@@ -27,7 +27,7 @@ from typing import Callable, Optional, Union
 import mujoco
 import numpy as np
 
-from slinky_mj import generator, recording
+from slinky_mj import generator, recording, timestep as timestep_lib
 from slinky_mj.continuum import fitting
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.generator import BuiltModel
@@ -129,14 +129,17 @@ def build_for(slinky: Slinky, options: ModelOptions, protocol: Protocol) -> tupl
     if isinstance(protocol, TwistRelease):
         z_top = helix.vertices_m[-1][2]
         clamp = spec.worldbody.add_body(name="clamp", pos=[0.0, 0.0, z_top], gravcomp=1.0)
-        inertia = CLAMP_INERTIA_FRACTION * slinky.mass_kg * slinky.mean_radius_m**2
+        kp = CLAMP_STIFFNESS_FACTOR * slinky.torsion_rate_n_m_per_rad
+        # Heavy enough that the servo's own mode, sqrt(kp / I), is stable at the step under the explicit
+        # integrators (2 / omega with the timestep module's margin); a servo horn is not weightless either.
+        inertia = max(CLAMP_INERTIA_FRACTION * slinky.mass_kg * slinky.mean_radius_m**2,
+                      kp * (step.timestep_s / (2.0 * timestep_lib.EXPLICIT_SAFETY))**2)
         clamp.explicitinertial = True
         clamp.mass = slinky.mass_kg * CLAMP_INERTIA_FRACTION
         clamp.inertia = [inertia, inertia, inertia]
         clamp.ipos, clamp.iquat = [0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0]
         clamp.add_joint(name="clamp_slide", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
         clamp.add_joint(name="clamp_turn", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
-        kp = CLAMP_STIFFNESS_FACTOR * slinky.torsion_rate_n_m_per_rad
         servo = spec.add_actuator(name="clamp_servo", target="clamp_turn", trntype=mujoco.mjtTrn.mjTRN_JOINT)
         servo.set_to_position(kp=kp, kv=2.0 * math.sqrt(kp * inertia))
         _weld(spec, "clamp_weld", "clamp", top_body.name)
@@ -157,6 +160,18 @@ def build_for(slinky: Slinky, options: ModelOptions, protocol: Protocol) -> tupl
         fixture["clamp_turn_qpos"] = model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "clamp_turn")]
         fixture["servo"] = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, "clamp_servo")
     return built, fixture
+
+
+def _check_stable(m: mujoco.MjModel, d: mujoco.MjData) -> None:
+    """MuJoCo resets the data when it diverges; stop instead of restarting the experiment silently."""
+    if d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number:
+        raise SlinkyInputError(
+            f"the simulation diverged (MuJoCo reset it); with --integrator {_integrator_name(m)} at "
+            f"{m.opt.timestep:.3g} s this model is unstable: lower --timestep-s or use --integrator discrete")
+
+
+def _integrator_name(m: mujoco.MjModel) -> str:
+    return mujoco.mjtIntegrator(m.opt.integrator).name.removeprefix("mjINT_").lower()
 
 
 def _weld(spec: mujoco.MjSpec, name: str, body1: str, body2: str) -> None:
@@ -266,6 +281,7 @@ def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
             mujoco.mj_step(m, d, nstep=track_steps)
             # mj_step leaves positions derived at the start of its last step; bring them to the new qpos.
             mujoco.mj_kinematics(m, d)
+            _check_stable(m, d)
             steps += track_steps
             unwrap.update(obs.wire_azimuth_rad(d))
             if steps % frame_steps == 0:
@@ -318,6 +334,7 @@ def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
             n = min(track_steps, n_after - steps_after)
             mujoco.mj_step(m, d, nstep=n)
             mujoco.mj_kinematics(m, d)
+            _check_stable(m, d)
             steps_after += n
             unwrap.update(obs.wire_azimuth_rad(d))
             if steps_after % frame_steps == 0:

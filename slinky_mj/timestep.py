@@ -7,16 +7,18 @@ so an explicit integrator needs dt < 2 / omega_max, about 1e-5 s for the seed's 
 
 Three choices (`ModelOptions.integrator`):
 
-- `implicitfast` (the default): MuJoCo's implicit-in-velocity integrator, explicit in the springs and so
+- `discrete` (the default), below.
+- `implicitfast` (experimental): MuJoCo's implicit-in-velocity integrator, explicit in the springs and so
   free of numerical damping. Joint armature a slows each hinge family's zig-zag mode to
   2 sqrt(k / (I + a)); it is set so that mode sits at `EXPLICIT_SAFETY` of the stability limit of the
   chosen step. Armature adds inertia to relative rotation only, which long waves barely have: the step
   is the largest at which no armature exceeds `ARMATURE_BUDGET` times a segment's share m R^2 of the
   global rotation inertia (measured on 10 turns: armature of 1.3 m R^2 moved f1 by -0.003 %, 13 m R^2 by
-  -0.026 %), and at most `MAX_STEP_S`.
+  -0.026 %), and at most `MAX_STEP_S`. The spring alone is stable so; with the twist clamp's stiff
+  weld it went unstable in trials (10 turns at 5e-4 s), so it is not the default.
 - `euler`: semi-implicit Euler with no armature, at `EXPLICIT_SAFETY` of the explicit limit (tiny steps;
   the reference for energy conservation).
-- `discrete`: MuJoCo 4's implicit-in-position integrator. It puts joint stiffness and damping into the solver's metric
+- `discrete`: MuJoCo 4's implicit-in-position integrator, the default. It puts joint stiffness and damping into the solver's metric
   M + h D + h^2 K and treats constraint rows implicitly, so it is stable far beyond that limit. Its price
   is numerical damping of a resolved mode of angular frequency w at about w^2 h / 2 per second
   (backward-Euler like), and the loss of whatever the step cannot resolve. The step is chosen so that the
