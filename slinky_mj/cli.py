@@ -222,6 +222,35 @@ def _cmd_export_mesh(args) -> int:
     return 0
 
 
+def _cmd_compare(args) -> int:
+    from slinky_mj import report
+
+    report.compare(args.run_dir, args.out)
+    print(f"{args.out}/report.md")
+    return 0
+
+
+def _cmd_demo(args) -> int:
+    """The main job: simulate the default slinky, render a side video, write the comparison report."""
+    import pathlib
+
+    from slinky_mj import recording, render, report, simulate
+
+    out = pathlib.Path(args.out)
+    protocol = protocol_from_args(args)
+    print(f"1/3 simulating {args.preset} ({protocol.name}, {getattr(protocol, 'twist_turns', 0):g} turns) -> {out}",
+          file=sys.stderr)
+    simulate.run_to_dir(slinky_from_args(args), options_from_args(args), protocol, out / "run", progress=True)
+    print("2/3 rendering the side view", file=sys.stderr)
+    run = recording.Run(out / "run")
+    render.render_video(run, path=out / "side.mp4", views="side", progress=True)
+    print("3/3 comparing with the continuum models", file=sys.stderr)
+    report.compare(out / "run", out / "report")
+    for path in (out / "run" / "run.h5", out / "run" / "summary.json", out / "side.mp4", out / "report" / "report.md"):
+        print(path)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="slinky-mj", description=__doc__)
     parser.add_argument("--version", action="version", version=f"slinky-mj {__version__}")
@@ -257,6 +286,15 @@ def build_parser() -> argparse.ArgumentParser:
     mes.add_argument("--time-s", type=float, required=True)
     mes.add_argument("--out", required=True, help="FILE.glb, FILE.obj or FILE.stl")
     mes.set_defaults(func=_cmd_export_mesh)
+    com = sub.add_parser("compare", help="the run against the seed, linear, nonlinear and 3D models")
+    com.add_argument("run_dir")
+    com.add_argument("--out", required=True, help="folder for metrics.json, figures and report.md")
+    com.set_defaults(func=_cmd_compare)
+    demo = sub.add_parser("demo", help="the main job: simulate, render a video, write a comparison report")
+    add_model_arguments(demo)
+    add_protocol_arguments(demo)
+    demo.add_argument("--out", default="renders/demo", help="output folder (default: renders/demo)")
+    demo.set_defaults(func=_cmd_demo, duration_s=None)
     ben = sub.add_parser("bench", help="time each backend; writes bench.json and bench.md")
     ben.add_argument("--out", default=".", help="folder for bench.json and bench.md (default: .)")
     ben.add_argument("--backends", default="subtree,chain")
