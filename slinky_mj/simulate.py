@@ -142,10 +142,10 @@ def build_for(slinky: Slinky, options: ModelOptions, protocol: Protocol) -> tupl
         clamp.add_joint(name="clamp_turn", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
         servo = spec.add_actuator(name="clamp_servo", target="clamp_turn", trntype=mujoco.mjtTrn.mjTRN_JOINT)
         servo.set_to_position(kp=kp, kv=2.0 * math.sqrt(kp * inertia))
-        _weld(spec, "clamp_weld", "clamp", top_body.name)
+        _weld(spec, "clamp_weld", "clamp", top_body.name, implicit=options.integrator == "discrete")
     else:
         # Hang from the world; the floor goes far below the longest hanging length.
-        _weld(spec, "hanger", top_body.name, "world")
+        _weld(spec, "hanger", top_body.name, "world", implicit=options.integrator == "discrete")
         stretch = slinky.mass_kg * generator.GRAVITY_M_S2 / slinky.axial_rate_n_per_m
         floor = spec.geom("floor")
         floor.pos = [0.0, 0.0, -(1.5 * stretch + 10 * slinky.axial_length_m)]
@@ -174,7 +174,7 @@ def _integrator_name(m: mujoco.MjModel) -> str:
     return mujoco.mjtIntegrator(m.opt.integrator).name.removeprefix("mjINT_").lower()
 
 
-def _weld(spec: mujoco.MjSpec, name: str, body1: str, body2: str) -> None:
+def _weld(spec: mujoco.MjSpec, name: str, body1: str, body2: str, *, implicit: bool) -> None:
     """A weld holding the bodies' pose at qpos0: anchor at body1's origin, relpose from qpos0.
 
     MjSpec's default `data` starts with the connect anchor (0, 1, 0), which for a weld would measure the
@@ -187,8 +187,10 @@ def _weld(spec: mujoco.MjSpec, name: str, body1: str, body2: str) -> None:
     # segment's mass at the default timeconst (20 ms) gives way to the spring's torque by tenths of a
     # radian. Under the `discrete` integrator equality rows are stable at any timeconst, so use the
     # stiffest the solver allows: the violation is removed within about one step.
+    # Under the explicit integrators MuJoCo raises the time constant to 2 steps, and an impedance of
+    # 0.9999 then diverged in trials; MuJoCo's default impedance stays stable there.
     eq.solref = [WELD_TIMECONST_S, 1.0]
-    eq.solimp = [0.9999, 0.9999, 0.001, 0.5, 2.0]
+    eq.solimp = [0.9999, 0.9999, 0.001, 0.5, 2.0] if implicit else [0.9, 0.95, 0.001, 0.5, 2.0]
 
 
 def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,

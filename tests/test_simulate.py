@@ -15,8 +15,11 @@ FREE = dict(gravity=False, contact=False)
 # The clamp holds the top's lateral position as the seed's peg does; at small twist on 10 turns that
 # changes the end couple by < 0.2 % (measured -0.09 %). 1 % leaves room for settling.
 STATIC_TORQUE_REL = 1e-2
-# Semi-implicit Euler is symplectic for the springs: energy oscillates at O(h^2), measured 1e-5.
-EULER_ENERGY_DRIFT = 1e-3
+# Semi-implicit Euler is symplectic for the springs: the energy oscillates (measured peak 1.1e-3 of the
+# total at 0.7 of the explicit step limit, 12 segments a turn) without secular drift.
+EULER_ENERGY_OSCILLATION = 2e-3
+# Secular drift: mean of the last third of the record against the first third (measured < 1e-4).
+EULER_ENERGY_DRIFT = 5e-4
 # f1 of a short spring against the 3D frame model (the same chord discretisation): measured within 1 %.
 F1_VS_FE3D_REL = 2e-2
 # Free fall of the centre of mass until the collapse: contact forces are internal; 1 mm over the first
@@ -42,7 +45,9 @@ def test_energy_is_conserved_after_release_with_the_conservative_integrator():
     r = _twist(slinky, options, twist_turns=0.1, duration_s=0.15, fps=500)
     f, after = r.frames, r.frames["released"]
     total = (f["energy_elastic_j"] + f["energy_kinetic_j"])[after]
-    assert np.abs(total / total[0] - 1).max() < EULER_ENERGY_DRIFT
+    assert np.abs(total / total[0] - 1).max() < EULER_ENERGY_OSCILLATION
+    third = len(total) // 3
+    assert abs(total[-third:].mean() / total[:third].mean() - 1) < EULER_ENERGY_DRIFT
 
 
 def test_discrete_integrator_dissipation_shrinks_with_the_step():
