@@ -1,0 +1,50 @@
+"""Many independent runs at once, on every core.
+
+A protocol run is Python-driven (the clamp's servo, the settling test, angle unwrapping), so the unit of
+parallel work is a whole run in its own process: a process pool, not `mujoco.rollout`, whose threads
+step open-loop controls. Each worker returns the run's summary (plain data); a failed run comes back
+as its error message, never silently dropped. Results keep the order of the jobs.
+"""
+
+import concurrent.futures
+import dataclasses
+import multiprocessing
+import os
+from typing import Optional, Sequence
+
+from slinky_mj import simulate
+from slinky_mj.params import ModelOptions, Slinky
+
+
+@dataclasses.dataclass(frozen=True)
+class Job:
+    slinky: Slinky
+    options: ModelOptions
+    protocol: simulate.Protocol
+
+
+@dataclasses.dataclass(frozen=True)
+class Outcome:
+    """summary is None exactly when error is set."""
+
+    job: Job
+    summary: Optional[dict]
+    error: Optional[str]
+
+
+def _run_one(job: Job) -> Outcome:
+    try:
+        return Outcome(job=job, summary=simulate.run(job.slinky, job.options, job.protocol).summary, error=None)
+    except Exception as exc:  # a failed run is a result, recorded with its reason
+        return Outcome(job=job, summary=None, error=f"{type(exc).__name__}: {exc}")
+
+
+def run_many(jobs: Sequence[Job], *, workers: Optional[int] = None) -> list[Outcome]:
+    """Runs the jobs on `workers` processes (default: every core); workers=1 runs them here, in order."""
+    workers = workers or os.cpu_count() or 1
+    if workers == 1:
+        return [_run_one(job) for job in jobs]
+    # "spawn": each worker imports MuJoCo afresh, nothing GL- or thread-related is inherited by fork.
+    with concurrent.futures.ProcessPoolExecutor(max_workers=workers,
+                                                mp_context=multiprocessing.get_context("spawn")) as pool:
+        return list(pool.map(_run_one, jobs))
