@@ -1,0 +1,28 @@
+"""Batch speed-up on this machine: the same 4 runs serially and on a process pool, alternated, in one run.
+
+Run from the repository root: python scripts/batch_speedup.py
+"""
+
+import dataclasses
+import time
+
+from slinky_mj import batch, presets, simulate
+from slinky_mj.params import ModelOptions
+
+
+def main() -> None:
+    slinky = dataclasses.replace(presets.preset("mini"), turns=3)
+    options = ModelOptions(segments_per_turn=12, gravity=False, contact=False)
+    jobs = [batch.Job(slinky, options, simulate.TwistRelease(twist_turns=n, duration_s=4.0, fps=100))
+            for n in (0.1, 0.2, 0.3, 0.4)]
+    times = {1: [], 2: []}
+    for workers in (1, 2, 1, 2):
+        t0 = time.perf_counter()
+        batch.run_many(jobs, workers=workers)
+        times[workers].append(time.perf_counter() - t0)
+    print({w: [round(x, 2) for x in v] for w, v in times.items()},
+          f"speed-up (best serial / best pooled): {min(times[1]) / min(times[2]):.2f}")
+
+
+if __name__ == "__main__":
+    main()
