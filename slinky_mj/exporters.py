@@ -265,11 +265,12 @@ class RotationProfile:
     points: str
 
 
-def rotation_profile(run, *, points: str = "wire", geometry: Optional[RunGeometry] = None) -> RotationProfile:
-    """theta(x, t) of a run, per wire vertex (``points="wire"``) or per coil marker (``"coils"``).
+def rotation_profile(run, *, points: str = "coils", geometry: Optional[RunGeometry] = None) -> RotationProfile:
+    """theta(x, t) of a run, per coil marker (``points="coils"``) or per wire vertex (``"wire"``).
 
-    ``"wire"`` keeps every vertex from the fixed base up (the base vertex, theta = 0, included), so a
-    kymograph has the chain's resolution; ``"coils"`` gives one point per coil, as the seed's markings.
+    ``"coils"`` gives one point per coil, as the seed's markings; ``"wire"`` keeps every vertex from the
+    fixed base up (the base vertex, theta = 0, included), so a kymograph or a front has the chain's
+    resolution.  ``geometry`` saves recomputing :func:`run_geometry`.
     """
     geometry = geometry or run_geometry(run)
     released = _released(run)
@@ -470,7 +471,8 @@ def predict_seed(
         "radius_eq3_m": radius_eq3,
         "radius_measured_m": geometry.radius_at_release_m,
         "axial_length_eq4_m": length_eq4,
-        "f1_eq22_with_eq4_length_hz": float(seed.frequencies_eq22_hz(wave_speed_m_s=speed, axial_length_m=length_eq4)[0]),
+        "f1_eq22_with_eq4_length_hz": float(
+            seed.frequencies_eq22_hz(wave_speed_m_s=speed, axial_length_m=length_eq4)[0]),
     }
     return ModelPrediction(
         name="seed", time_s=t, top_angle_rad=np.asarray(top), theta_rad=np.atleast_2d(theta).reshape(t.size, s.size),
@@ -616,7 +618,8 @@ def predict_nonlinear(
 def _continuum_section(slinky: Slinky) -> section_lib.Section:
     if isinstance(slinky.section, CircularSection):
         return section_lib.circle_section(diameter_m=slinky.section.wire_diameter_m)
-    return section_lib.ribbon_section(width_m=slinky.section.radial_width_m, thickness_m=slinky.section.axial_thickness_m)
+    return section_lib.ribbon_section(
+        width_m=slinky.section.radial_width_m, thickness_m=slinky.section.axial_thickness_m)
 
 
 def _position_angles_rad(model: fe3d.FrameModel, displacements) -> np.ndarray:

@@ -335,6 +335,11 @@ def _check_record(run, geometry: exporters.RunGeometry, top: exporters.TopAngle)
             f"run {where!r} has {frames} frames after release, fewer than the {MIN_RELEASED_FRAMES} a comparison "
             "needs; rerun it with a longer --duration-s or a higher --fps"
         )
+    if not (np.all(np.isfinite(top.angle_rad)) and np.all(np.isfinite(run["wire_theta_rad"][run.released]))):
+        raise SlinkyInputError(
+            f"run {where!r} holds NaN or infinite angles after release: the simulation went unstable; rerun it "
+            "with a smaller --timestep-s or the discrete --integrator"
+        )
     if geometry.twist_rad == 0.0:
         raise SlinkyInputError(f"run {where!r} was released from zero twist; rerun it with --twist-turns other than 0")
     period = 4.0 * geometry.wire_length_m / geometry.wire_wave_speed_m_s
@@ -342,7 +347,8 @@ def _check_record(run, geometry: exporters.RunGeometry, top: exporters.TopAngle)
     if duration < MIN_PERIODS_RECORDED * period * (1.0 - 1e-6):
         raise SlinkyInputError(
             f"run {where!r} records {duration:.4g} s after release, less than {MIN_PERIODS_RECORDED:g} periods "
-            f"4 S / c_wire = {period:.4g} s; rerun it with --duration-s {MIN_PERIODS_RECORDED * period * 1.05:.3g} or more"
+            f"4 S / c_wire = {period:.4g} s; rerun it with --duration-s "
+            f"{MIN_PERIODS_RECORDED * period * 1.05:.3g} or more"
         )
     interval = duration / (frames - 1)
     if period / interval < MIN_FRAMES_PER_PERIOD:
@@ -564,7 +570,8 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
     decay = simulation["decay"]
     seed_gamma, seed_source = 0.0, "none (no envelope could be fitted)"
     if decay["exponential"] is not None and decay["exponential"]["damping_per_s"] > 0:
-        seed_gamma, seed_source = decay["exponential"]["damping_per_s"], "2 / tau of the simulation's exponential envelope"
+        seed_gamma = decay["exponential"]["damping_per_s"]
+        seed_source = "2 / tau of the simulation's exponential envelope"
     elif decay["damped_sine"] is not None and decay["damped_sine"]["damping_per_s"] > 0:
         seed_gamma, seed_source = decay["damped_sine"]["damping_per_s"], "2 lambda of the simulation's damped-sine fit"
     points = dict(time_s=profile.time_s, wire_coordinate_m=profile.wire_coordinate_m)
@@ -820,7 +827,8 @@ def render_markdown(metrics: dict, figures: dict) -> str:
         f"`{run['options']['backend']}`, integrator `{run['integrator']}`, step {_fmt(run['timestep_s'])} s; "
         f"gravity {run['options']['gravity']}, contact {run['options']['contact']}.",
         "",
-        f"Damping given to the linear, nonlinear and fe3d models: gamma = {run['options']['air_damping_per_s']:.4g} 1/s, "
+        "Damping given to the linear, nonlinear and fe3d models: gamma = "
+        f"{run['options']['air_damping_per_s']:.4g} 1/s, "
         f"Kelvin-Voigt tau = {run['options']['material_damping_s']:.4g} s (material)"
         + (f" + {run['integrator_kelvin_voigt_time_s']:.3g} s (the integrator's numerical damping)."
            if run["integrator_damping_in_models"] and run["integrator_kelvin_voigt_time_s"] else ".")

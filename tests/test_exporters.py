@@ -16,7 +16,9 @@ from slinky_mj.params import ModelOptions, RibbonSection
 TURNS = 3
 TWIST_TURNS = 0.05
 """A small twist on a short spring: n / N0 = 1.7 %, the linear regime."""
-OPTIONS = ModelOptions(segments_per_turn=12, gravity=False, contact=False, timestep_s=2e-4)
+OPTIONS = ModelOptions(
+    segments_per_turn=12, gravity=False, contact=False, backend="subtree", integrator="discrete", timestep_s=2e-4
+)
 PROTOCOL = simulate.TwistRelease(twist_turns=TWIST_TURNS, duration_s=0.3, fps=500)
 
 ROUND_OFF_ATOL = 1e-12
@@ -74,7 +76,7 @@ def test_geometry_of_the_released_spring(run, geometry):
 
 
 def test_rotation_profile_coordinates(run, geometry):
-    wire = exporters.rotation_profile(run, geometry=geometry)
+    wire = exporters.rotation_profile(run, points="wire", geometry=geometry)
     assert wire.theta_rad.shape == (wire.time_s.size, geometry.num_segments + 1)
     assert wire.time_s[0] == 0.0 and np.all(np.diff(wire.time_s) > 0)
     assert_allclose(wire.theta_rad[:, 0], 0.0, atol=ROUND_OFF_ATOL)  # the clamped base
@@ -83,8 +85,8 @@ def test_rotation_profile_coordinates(run, geometry):
     assert wire.wire_coordinate_m[-1] == pytest.approx(geometry.wire_length_m, rel=ROUND_OFF_ATOL)
     assert wire.axial_coordinate_m[-1] == pytest.approx(geometry.axial_length_m, rel=ROUND_OFF_ATOL)
     assert wire.height_m[0, -1] == pytest.approx(geometry.axial_length_m, rel=ROUND_OFF_ATOL)
-    coils = exporters.rotation_profile(run, points="coils", geometry=geometry)
-    assert coils.theta_rad.shape[1] == TURNS
+    coils = exporters.rotation_profile(run, geometry=geometry)
+    assert coils.points == "coils" and coils.theta_rad.shape[1] == TURNS
     columns = np.searchsorted(wire.vertex_index, coils.vertex_index)
     assert_allclose(coils.theta_rad, wire.theta_rad[:, columns], atol=ROUND_OFF_ATOL)
     with pytest.raises(ValueError, match="points"):
@@ -168,7 +170,8 @@ def test_fe3d_prediction_matches_the_library_release(geometry):
         section=exporters._continuum_section(slinky))
     reference = fe3d.release_response(model, couple_n_m=1.0, t_s=t, n_modes=exporters.FE3D_MODES, observable="position")
     scale = geometry.twist_rad / reference.static_angle_rad
-    assert_allclose(p.top_angle_rad, scale * reference.top_angle_rad, rtol=FE3D_SUM_RTOL, atol=FE3D_SUM_RTOL * geometry.twist_rad)
+    assert_allclose(p.top_angle_rad, scale * reference.top_angle_rad, rtol=FE3D_SUM_RTOL,
+                    atol=FE3D_SUM_RTOL * geometry.twist_rad)
     assert_allclose(p.theta_rad[:, 1], p.top_angle_rad, atol=ROUND_OFF_ATOL)
     assert_allclose(p.theta_rad[:, 0], 0.0, atol=ROUND_OFF_ATOL)
 

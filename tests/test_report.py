@@ -1,8 +1,9 @@
 """The comparison report: physics of the measurements, simulation against theory, files, bad input.
 
 Default tests use a 3-turn spring (a run takes seconds); the 10-turn spring the issue asks about is in
-the slow tests.  Numbers quoted in the tolerances were measured with the subtree backend, 12 segments
-per turn, dt = 2e-4 s, `discrete` integrator.
+the slow tests.  The runs pin the backend (subtree), the integrator (`discrete`) and the step (2e-4 s)
+with which the numbers quoted in the tolerances were measured, so a change of the package defaults does
+not silently change what is tested.
 """
 
 import dataclasses
@@ -13,15 +14,16 @@ import shutil
 import h5py
 import numpy as np
 import pytest
-from numpy.testing import assert_allclose
 
 from slinky_mj import exporters, presets, recording, report, simulate
-from slinky_mj.continuum import fitting, linear
+from slinky_mj.continuum import linear
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.params import ModelOptions
 
 SHORT_TURNS = 3
-OPTIONS = ModelOptions(segments_per_turn=12, gravity=False, contact=False, timestep_s=2e-4)
+OPTIONS = ModelOptions(
+    segments_per_turn=12, gravity=False, contact=False, backend="subtree", integrator="discrete", timestep_s=2e-4
+)
 SMALL_TWIST = simulate.TwistRelease(twist_turns=0.05, duration_s=0.5, fps=500)
 """n / N0 = 1.7 %: linear.  0.5 s is four linear periods of the 3-turn spring."""
 LARGE_TWIST = simulate.TwistRelease(twist_turns=0.5, duration_s=0.5, fps=500)
@@ -48,6 +50,8 @@ the record's ~1 % each."""
 LARGE_TWIST_FRONT_RTOL = 0.06
 """0.5 turn on 3: the simulated front runs at the twisted-state speed c(kappa0 + Theta / S), 17 % above
 c_wire; the rarefaction front is measured 2.6 % below the simulation's, the linear one 16.5 %."""
+TAPED_RTOL = 1e-3
+"""The taped turn's segments are welded to the world as the clamp is: measured equal to 1e-6."""
 CLOSED_FORM_RTOL = 1e-9
 """The estimators on the exact linear solution: only round-off, as the threshold delay cancels."""
 WAVELENGTH_GRID_RTOL = 0.01
@@ -168,6 +172,18 @@ def test_short_spring_sits_below_the_1d_fundamental(small_report):
         THREE_TURN_1D_EXCESS, abs=THREE_TURN_1D_EXCESS_ATOL)
 
 
+def test_taped_base_turns_are_not_part_of_the_spring(small_report, tmp_path_factory):
+    """One turn taped to the world under three free ones (seed §2.2) is the 3-turn spring clamped at its base."""
+    _, three = small_report
+    options = dataclasses.replace(OPTIONS, fixed_base_turns=1.0)
+    run_dir = _simulate(tmp_path_factory, "taped", SMALL_TWIST, turns=SHORT_TURNS + 1, options=options)
+    taped = report.compare(run_dir, tmp_path_factory.mktemp("taped_report"))
+    assert taped["run"]["free_turns"] == SHORT_TURNS
+    assert taped["run"]["wire_length_m"] == pytest.approx(three["run"]["wire_length_m"], rel=TAPED_RTOL)
+    for name in ("simulation", "linear", "fe3d"):
+        assert taped[name]["f1_hz"] == pytest.approx(three[name]["f1_hz"], rel=TAPED_RTOL)
+
+
 def test_seed_model_error_is_reported(small_report):
     """Not asserted small: eq. 22 divides a wire speed by the axial length (PHYSICS.md §3)."""
     _, metrics = small_report
@@ -281,7 +297,7 @@ def test_an_output_path_that_is_a_file_is_refused(small_run_dir, tmp_path):
 
 
 TEN_TURNS = 10
-TEN_TURN_OPTIONS = ModelOptions(segments_per_turn=24, gravity=False, contact=False, timestep_s=2e-4)
+TEN_TURN_OPTIONS = dataclasses.replace(OPTIONS, segments_per_turn=24)
 TEN_TURN_SMALL = simulate.TwistRelease(twist_turns=0.1, duration_s=1.0, fps=250)
 """n / N0 = 1 %, so the rarefaction front is only 1 % above c_wire; 1 s is 2.5 linear periods."""
 TEN_TURN_LARGE = simulate.TwistRelease(twist_turns=0.5, duration_s=1.0, fps=250)
