@@ -158,6 +158,9 @@ def _cmd_simulate(args) -> int:
     protocol = protocol_from_args(args)
     result = simulate.run_to_dir(slinky_from_args(args), options_from_args(args), protocol, args.out, progress=True)
     _print_summary(result.summary)
+    if result.summary.get("settled") is False:
+        print(f"warning: the spring had not settled after {result.summary['settle_s']:.3g} s when it was released "
+              "(in free space a large twist can buckle the coils through each other; use --contact)", file=sys.stderr)
     if result.truncated:
         print(f"interrupted: {args.out}/run.h5 holds the {result.summary['frames']} frames recorded so far "
               "(marked truncated)", file=sys.stderr)
@@ -225,7 +228,9 @@ def _cmd_export_mesh(args) -> int:
 def _cmd_compare(args) -> int:
     from slinky_mj import report
 
-    report.compare(args.run_dir, args.out)
+    metrics = report.compare(args.run_dir, args.out, integrator_damping=args.integrator_damping)
+    for line in metrics["verdict"]["text"]:
+        print(line)
     print(f"{args.out}/report.md")
     return 0
 
@@ -289,6 +294,8 @@ def build_parser() -> argparse.ArgumentParser:
     com = sub.add_parser("compare", help="the run against the seed, linear, nonlinear and 3D models")
     com.add_argument("run_dir")
     com.add_argument("--out", required=True, help="folder for metrics.json, figures and report.md")
+    com.add_argument("--integrator-damping", action=argparse.BooleanOptionalAction, default=True,
+                     help="give the models the Kelvin-Voigt damping equivalent to the discrete integrator's")
     com.set_defaults(func=_cmd_compare)
     demo = sub.add_parser("demo", help="the main job: simulate, render a video, write a comparison report")
     add_model_arguments(demo)

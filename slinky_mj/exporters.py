@@ -404,7 +404,9 @@ def integrator_kelvin_voigt_time_s(geometry: RunGeometry) -> float:
     MuJoCo's ``discrete`` integrator puts joint stiffness into its implicit metric, which damps a
     resolved mode of angular frequency w at about w^2 h / 2 per second, backward-Euler like
     (:mod:`slinky_mj.timestep`).  Kelvin-Voigt damping tau decays it at tau w^2 / 2, so tau = h.  The
-    explicit and semi-implicit integrators have no such term.
+    explicit and semi-implicit integrators have no such term.  It is an estimate: on the mini spring at
+    h = 2e-4 s the energy it predicts lost was 17 % by 1.2 s on 10 turns (simulated 14 %) and 38 % by
+    0.5 s on 3 turns at half a turn of twist (simulated 50 %).
     """
     if geometry.integrator == "discrete" and geometry.timestep_s is not None:
         return geometry.timestep_s

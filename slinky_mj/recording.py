@@ -144,8 +144,12 @@ class Run:
             raise SlinkyInputError(f"cannot read {str(path)!r} ({exc}); the file is corrupt, rerun the simulation") \
                 from exc
         summary_path = self.dir / SUMMARY_FILE
-        self.summary = json.loads(summary_path.read_text()) if summary_path.exists() else {}
-        self.params = json.loads(self.attrs["params_json"])
+        try:
+            self.summary = json.loads(summary_path.read_text()) if summary_path.exists() else {}
+            self.params = json.loads(self.attrs["params_json"])
+        except (KeyError, ValueError) as exc:
+            raise SlinkyInputError(f"run {str(self.dir)!r} has a missing or corrupt parameter record or summary.json "
+                                   f"({exc}); rerun the simulation") from exc
 
     def __getitem__(self, name: str) -> np.ndarray:
         if name not in self.arrays:

@@ -26,7 +26,8 @@ Measurements of the simulation (:func:`measure`), all with :mod:`slinky_mj.conti
 
 Every model gets the same measurements where they apply (front tracking, spectral f1, wavelength ratio),
 so model and simulation are compared with one yardstick; the models' own closed-form numbers are the
-headline entries, with the measured ones beside them.
+headline entries, with the measured ones beside them.  The frame model (fe3d) has no closed-form front:
+its headline front is the one tracked on its own theta(x, t), and its f1 its dominant mode.
 
 Damping given to the models: the run's own absolute damping gamma (``air_damping_per_s``) and
 Kelvin-Voigt time (``material_damping_s``), plus, by default, the Kelvin-Voigt time equivalent to the
@@ -74,6 +75,10 @@ __all__ = [
     "measure",
     "analyse",
     "compare",
+    "figure_kymographs",
+    "figure_top_angle",
+    "figure_side_view",
+    "figure_envelope",
     "render_markdown",
 ]
 
@@ -112,6 +117,9 @@ EQ20_MODES = 100
 """Modes of the eq. 20 damped-wave model; the uniform-strain series converges like 1/k^2."""
 ENVELOPE_HYSTERESIS_FRACTION = 0.02
 """Extrema of the top angle: a zero crossing counts once the angle passes 2 % of the twist beyond it."""
+BUCKLED_RADIUS_FRACTION = 0.5
+"""A vertex this close to the axis (as a fraction of R0) means the helix has buckled: twisting changes
+the radius by n / N0 (seed eq. 3), a few tens of per cent at most in the runs these models describe."""
 SIDE_VIEW_FRAMES = 6
 """Panels of the side-view figure, spread over the first linear period."""
 
@@ -169,6 +177,11 @@ def wavelength_ratio(theta_rad, axial_coordinate_m, *, region_fraction: float = 
     ratio is lambda_top / lambda_bottom = rms strain (bottom) / rms strain (top): above 1 when the
     wavelength shrinks with distance from the released top, the trend of seed §9.2 and its
     1.38 +- 0.12 : 1 (§5.5.2 states the opposite trend, which would read below 1).
+
+    Caveat.  theta is each point's azimuth about the fixed axis, which also changes when a coil's centre
+    moves sideways (the rocking modes, largest at the free top).  A 3D helix therefore shows strain at
+    the one-turn scale near its top: the simulation and the frame model give 0.3-0.6 on 3 and 10 turns
+    where the 1D models give 2.5-2.8.
 
     Reference value.  For the undamped linear model over whole periods the strain at s is +-Theta / S a
     fraction 1 - s / S of the time and 0 otherwise, so for thirds the ratio is sqrt(5) = 2.236 whatever
@@ -598,6 +611,13 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
     notes = []
     if geometry.options.gravity or geometry.options.contact:
         notes.append("the run has gravity or contact; the continuum models leave both out")
+    if run.summary.get("settled") is False:
+        notes.append("the run did not settle before release (summary: settled false); its initial state is not "
+                     "the static twist the models start from")
+    if float(np.min(run["wire_radius_m"][run.released])) < BUCKLED_RADIUS_FRACTION * geometry.slinky.mean_radius_m:
+        notes.append(
+            f"a coil passed within {BUCKLED_RADIUS_FRACTION:.0%} of R0 of the axis: the helix buckled (without contact, "
+            "coils can pass through each other); no model here describes that motion")
     if bool(run.attrs.get("truncated", False)):
         notes.append("the run was interrupted (truncated); the comparison uses the frames it has")
     if abs(geometry.twist_turns) > 0.1 * geometry.free_turns:
