@@ -39,6 +39,8 @@ from slinky_mj.params import ModelOptions, Slinky
 CLAMP_STIFFNESS_FACTOR = 1e3
 # The clamp's inertia about the axis, as a fraction of the spring's m R^2: small against the spring.
 CLAMP_INERTIA_FRACTION = 1e-2
+# Coils at each end left out of the radius after twisting (see `_coil_radius_m`).
+RADIUS_END_COILS = 1
 # Time constant of the clamp and hanger welds (see `_weld`).
 WELD_TIMECONST_S = 1e-5
 # The wave front has arrived at a coil when its rotation departs by this fraction of the twist.
@@ -308,7 +310,7 @@ def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
         pts = obs.wire_points_m(d)
         moving = pts[obs.num_fixed:]
         prepared = {
-            "radius_after_twist_m": float(np.mean(np.hypot(moving[:, 0], moving[:, 1]))),
+            "radius_after_twist_m": _coil_radius_m(pts[obs.num_fixed:], unwrap.value[obs.num_fixed:]),
             "length_after_twist_m": float(pts[-1, 2] - pts[0, 2]),
             "top_angle_after_twist_rad": float(unwrap.value[-1] - obs.rest_azimuth_rad[-1]),
             "settle_s": settled_s,
@@ -360,6 +362,31 @@ def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
     if writer is not None:
         writer.close(truncated=truncated, time_offset_s=t_release)
     return RunResult(summary=summary, frames=arrays, built=built, truncated=truncated)
+
+
+def _coil_radius_m(points_m: np.ndarray, azimuth_rad: np.ndarray) -> float:
+    """Median radius of the coils between the end coils, each fitted by a circle (centre and radius).
+
+    Vertices are grouped into whole turns by their unwrapped azimuth; each turn gets an algebraic
+    least-squares circle (Kasa fit), so a coil pushed off the axis still reports its own radius. The
+    first and last `RADIUS_END_COILS` turns are left out: the clamps hold the ends at their rest radius.
+
+    Args:
+      points_m: (n, 3) wire vertices.
+      azimuth_rad: (n,) their unwrapped azimuths.
+    """
+    turn = np.floor((azimuth_rad - azimuth_rad[0]) / (2.0 * math.pi)).astype(int)
+    radii = []
+    for k in range(RADIUS_END_COILS, turn.max() - RADIUS_END_COILS + 1):
+        xy = points_m[turn == k, :2]
+        if len(xy) < 6:
+            continue
+        a = np.column_stack([2.0 * xy, np.ones(len(xy))])
+        (cx, cy, c), *_ = np.linalg.lstsq(a, (xy**2).sum(axis=1), rcond=None)
+        radii.append(math.sqrt(c + cx**2 + cy**2))
+    if not radii:
+        return float(np.median(np.hypot(points_m[:, 0], points_m[:, 1])))
+    return float(np.median(radii))
 
 
 def _marker_vertices(built: BuiltModel):

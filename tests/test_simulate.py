@@ -143,6 +143,7 @@ def test_stacked_radius_follows_seed_eq_3(twist_turns):
     assert r.summary["radius_after_twist_m"] == pytest.approx(slinky.twisted_radius_m(twist_turns), rel=RADIUS_EQ3_REL)
 
 
-# Seed eq. 3 assumes the coils stay stacked and the helix angle small; the top coil, held by the clamp,
-# and the contact softness bend it by a few percent.
-RADIUS_EQ3_REL = 5e-2
+# Seed eq. 3 holds for a continuous wire; a polygon of 12 chords a turn wound N0 + n times has radius
+# l_chord / (2 sin(pi (N0 + n) / nseg)), 1.1 % above eq. 3 at n = 4 (measured +0.21, ..., +1.13 %, n = 1..4,
+# each coil fitted by a circle). 2 % bounds that.
+RADIUS_EQ3_REL = 2e-2
