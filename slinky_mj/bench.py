@@ -7,7 +7,6 @@ the ratios within one run (each backend against the chain reference), not absolu
 
 import dataclasses
 import json
-import math
 import platform
 import statistics
 import time
@@ -16,7 +15,7 @@ from typing import Optional
 import mujoco
 import numpy as np
 
-from slinky_mj import __version__, generator, presets
+from slinky_mj import __version__, atomic, generator, presets
 from slinky_mj.params import MAX_CHAIN_SEGMENTS, ModelOptions, Slinky
 
 SCALING_TURNS = (10, 20, 40, 80)
@@ -152,10 +151,5 @@ def markdown(report: dict) -> str:
 
 
 def write(report: dict, json_path, md_path) -> None:
-    import pathlib
-
     for path, text in ((json_path, json.dumps(report, indent=2) + "\n"), (md_path, markdown(report))):
-        path = pathlib.Path(path)
-        tmp = path.with_name(path.name + ".partial")
-        tmp.write_text(text)
-        tmp.replace(path)
+        atomic.write_text(path, text)

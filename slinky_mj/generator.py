@@ -17,12 +17,11 @@ import dataclasses
 import math
 import os
 import pathlib
-import tempfile
 
 import mujoco
 import numpy as np
 
-from slinky_mj import backends, helix as helix_lib, timestep as timestep_lib
+from slinky_mj import atomic, backends, helix as helix_lib, timestep as timestep_lib
 from slinky_mj.backends import common
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.params import ModelOptions, Slinky
@@ -159,7 +158,10 @@ def write_mjcf(slinky: Slinky, options: ModelOptions, path: os.PathLike) -> list
     _check_loads(spring_xml, scene_xml, path.name)
     written = []
     for target, text in ((path, spring_xml), (scene_path, scene_xml)):
-        _atomic_write(target, text)
+        try:
+            atomic.write_text(target, text)
+        except OSError as exc:
+            raise SlinkyInputError(f"cannot write {str(target)!r}: {exc.strerror}; choose another -o") from exc
         written.append(target)
     return written
 
@@ -171,21 +173,6 @@ def _check_loads(spring_xml: str, scene_xml: str, include_name: str) -> None:
         mujoco.MjModel.from_xml_string(scene_xml, {include_name: spring_xml.encode()})
     except ValueError as exc:
         raise SlinkyInputError(f"the generated MJCF does not load in MuJoCo: {exc}") from exc
-
-
-def _atomic_write(path: pathlib.Path, text: str) -> None:
-    try:
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    except OSError as exc:
-        raise SlinkyInputError(f"cannot write to {str(path.parent)!r}: {exc.strerror}; choose another -o") from exc
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        os.chmod(tmp, 0o644)  # mkstemp makes files private; a model file is for everyone
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
 
 
 def _extent_m(slinky: Slinky) -> float:

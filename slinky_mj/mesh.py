@@ -19,9 +19,9 @@ import mujoco
 import numpy as np
 import trimesh
 
-from slinky_mj import recording
+from slinky_mj import atomic, recording
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.render import check_output_path, nearest_frame_indices, temp_beside
+from slinky_mj.render import check_output_path, nearest_frame_indices
 
 SEGMENT_GEOM = re.compile(r"seg_\d{4}_geom")
 # Capsule tessellation (latitude sections over both caps, sections around the axis): around the axis a
@@ -108,13 +108,8 @@ def export_mesh(run: recording.Run, *, time_s: float, path: os.PathLike) -> path
     """Writes the surface at `time_s` to `path`, GLB, OBJ or STL by extension, in m; whole or not at all."""
     path = check_output_path(path, suffixes=MESH_SUFFIXES)
     mesh = surface_mesh(run, time_s=time_s)
-    tmp = temp_beside(path)
-    try:
+    with atomic.replacing(path) as tmp:
         mesh.export(tmp, file_type=path.suffix.lower()[1:])
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
     return path
 
 

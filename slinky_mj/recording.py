@@ -22,7 +22,7 @@ import h5py
 import mujoco
 import numpy as np
 
-from slinky_mj import __version__
+from slinky_mj import __version__, atomic
 from slinky_mj.errors import SlinkyInputError
 
 FORMAT = "slinky_mj.run/1"
@@ -109,9 +109,7 @@ class RunWriter:
 
 def write_summary(out_dir: os.PathLike, summary: dict) -> pathlib.Path:
     path = pathlib.Path(out_dir) / SUMMARY_FILE
-    tmp = path.with_suffix(".json.partial")
-    tmp.write_text(json.dumps(summary, indent=2, sort_keys=True, default=_json_default) + "\n")
-    os.replace(tmp, path)
+    atomic.write_text(path, json.dumps(summary, indent=2, sort_keys=True, default=_json_default) + "\n")
     return path
 
 

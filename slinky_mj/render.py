@@ -32,7 +32,7 @@ from typing import Callable, Iterator, Optional, Sequence, Union
 import mujoco
 import numpy as np
 
-from slinky_mj import recording
+from slinky_mj import atomic, recording
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.generator import CAMERAS
 
@@ -500,20 +500,6 @@ def check_output_path(path: os.PathLike, *, suffixes: Sequence[str]) -> pathlib.
     return path
 
 
-def temp_beside(path: pathlib.Path) -> pathlib.Path:
-    """An empty temporary file in path's folder, with path's suffix (ffmpeg and trimesh go by it).
-
-    Its permissions are those a plain open() would give, not mkstemp's owner-only ones, since it is
-    renamed into place as the output.
-    """
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=f".partial{path.suffix}")
-    os.close(fd)
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o666 & ~umask)
-    return pathlib.Path(tmp)
-
-
 def write_video(frames: Iterator[np.ndarray], path: os.PathLike, *, fps: float) -> pathlib.Path:
     """Encodes (H, W, 3) uint8 frames to `path`: H.264 MP4 for .mp4, GIF for .gif.
 
@@ -533,17 +519,12 @@ def write_video(frames: Iterator[np.ndarray], path: os.PathLike, *, fps: float) 
         raise SlinkyInputError("no frames to write; check the times asked for") from None
     gif = path.suffix.lower() == ".gif"
     rate = {} if gif else {"crf": H264_CRF}
-    tmp = temp_beside(path)
-    try:
+    with atomic.replacing(path) as tmp:
         with mediapy.VideoWriter(tmp, shape=first.shape[:2], fps=fps, codec="gif" if gif else "h264",
                                  **rate) as writer:
             writer.add_image(first)
             for image in frames:
                 writer.add_image(image)
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
     return path
 
 
@@ -572,13 +553,8 @@ def write_still(run: recording.Run, *, time_s: float, path: os.PathLike, view: s
     path = check_output_path(path, suffixes=STILL_SUFFIXES)
     frames = render_frames(run, views=view, width=width, height=height, times_s=[time_s], **options)
     image = next(iter(frames))
-    tmp = temp_beside(path)
-    try:
+    with atomic.replacing(path) as tmp:
         Image.fromarray(image).save(tmp, format="PNG")
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
     return path
 
 

@@ -41,7 +41,6 @@ import dataclasses
 import io
 import json
 import math
-import os
 import pathlib
 from typing import Optional
 
@@ -49,7 +48,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from slinky_mj import exporters, helix, recording
+from slinky_mj import atomic, exporters, helix, recording
 from slinky_mj.continuum import fitting
 from slinky_mj.errors import SlinkyInputError
 
@@ -946,14 +945,7 @@ def render_markdown(metrics: dict, figures: dict) -> str:
 
 
 def _write_atomic(path: pathlib.Path, data: bytes) -> None:
-    """Write ``data`` to a hidden temporary file beside ``path`` and rename it into place."""
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.partial")
-    try:
-        tmp.write_bytes(data)
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
+    atomic.write_bytes(path, data)
 
 
 def compare(run_dir, out_dir, *, integrator_damping: bool = True) -> dict:

@@ -308,7 +308,6 @@ def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
         settled_s = d.time - settle_start
         # Observables of the prepared state.
         pts = obs.wire_points_m(d)
-        moving = pts[obs.num_fixed:]
         prepared = {
             "radius_after_twist_m": _coil_radius_m(pts[obs.num_fixed:], unwrap.value[obs.num_fixed:]),
             "length_after_twist_m": float(pts[-1, 2] - pts[0, 2]),

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from slinky_mj import generator, helix, presets
-from slinky_mj.params import CircularSection, ModelOptions, RibbonSection
+from slinky_mj.params import ModelOptions, RibbonSection
 
 # Geometry is written with 6 significant digits in MJCF; compiled quantities agree to that.
 GEOMETRY_REL = 1e-5
@@ -72,7 +72,7 @@ def test_compiled_model_matches_parameters(label, slinky, options, backend):
     assert turns_wound / (2 * math.pi) == pytest.approx(slinky.turns - nfixed / options.segments_per_turn,
                                                        rel=GEOMETRY_REL)
     # Each chord spans 2 pi / spt of azimuth: |chord| = sqrt((2 R sin(pi / spt))^2 + (p / spt)^2).
-    spt, r, p = options.segments_per_turn, slinky.mean_radius_m, slinky.effective_pitch_m
+    r, p = slinky.mean_radius_m, slinky.effective_pitch_m
     dphi = 2 * math.pi * slinky.turns / nseg
     chord = math.hypot(2 * r * math.sin(dphi / 2), p * dphi / (2 * math.pi))
     np.testing.assert_allclose(built.helix.chord_lengths_m, chord, rtol=GEOMETRY_REL)
