@@ -256,6 +256,15 @@ def _cmd_demo(args) -> int:
     return 0
 
 
+def _cmd_reproduce(args) -> int:
+    from slinky_mj import reproduce
+
+    plan = reproduce.Plan.quick(args.material) if args.quick else reproduce.Plan(material=args.material)
+    reproduce.run(plan, args.out, progress=True)
+    print(f"{args.out}/reproduce.md")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="slinky-mj", description=__doc__)
     parser.add_argument("--version", action="version", version=f"slinky-mj {__version__}")
@@ -302,6 +311,11 @@ def build_parser() -> argparse.ArgumentParser:
     add_protocol_arguments(demo)
     demo.add_argument("--out", default="renders/demo", help="output folder (default: renders/demo)")
     demo.set_defaults(func=_cmd_demo, duration_s=None)
+    rep = sub.add_parser("reproduce", help="the seed's programme in simulation (Table 1, experiment 3)")
+    rep.add_argument("--out", required=True)
+    rep.add_argument("--material", default="pp", help="pp (PP copolymer) or steel (65Mn)")
+    rep.add_argument("--quick", action="store_true", help="a reduced version small enough for CI")
+    rep.set_defaults(func=_cmd_reproduce)
     ben = sub.add_parser("bench", help="time each backend; writes bench.json and bench.md")
     ben.add_argument("--out", default=".", help="folder for bench.json and bench.md (default: .)")
     ben.add_argument("--backends", default="subtree,chain")

@@ -87,3 +87,12 @@ def wire_wave_speed_m_s(*, young_pa: float, inplane_second_moment_m4: float, den
 def rotational_frequency_hz(*, wire_wave_speed_m_s: float, wire_length_m: float, mode: int = 1) -> float:
     """Fixed-base, free-top rotational mode frequency f_k = (2k - 1) c / (4 S) (PHYSICS §3)."""
     return (2 * mode - 1) * wire_wave_speed_m_s / (4.0 * wire_length_m)
+
+
+def polygon_twisted_radius_m(*, radius_m: float, turns: float, twist_turns: float, segments: int) -> float:
+    """Seed eq. 3 for a chain of `segments` rigid chords: the chords keep their length 2 R0 sin(pi N0 / nseg)
+    while the polygon winds N0 + n times, so R = R0 sin(pi N0 / nseg) / sin(pi (N0 + n) / nseg).
+
+    Tends to eq. 3 as nseg grows; the difference is the discretisation error of a segment model.
+    """
+    return radius_m * math.sin(math.pi * turns / segments) / math.sin(math.pi * (turns + twist_turns) / segments)
