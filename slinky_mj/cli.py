@@ -265,6 +265,18 @@ def _cmd_reproduce(args) -> int:
     return 0
 
 
+def _cmd_sweep(args) -> int:
+    from slinky_mj import sweep
+
+    grid = sweep.Grid.parse(args.grid)
+    table = sweep.run_sweep(grid.points(), base_slinky=slinky_from_args(args), base_options=options_from_args(args),
+                            base_protocol=protocol_from_args(args), out_path=args.out, workers=args.workers,
+                            scheduler=args.scheduler)
+    failed = sum(row["status"] == "error" for row in table)
+    print(f"{args.out}  ({len(table)} runs, {failed} failed; per-run results in {sweep.runs_dir(args.out)})")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="slinky-mj", description=__doc__)
     parser.add_argument("--version", action="version", version=f"slinky-mj {__version__}")
@@ -278,6 +290,16 @@ def build_parser() -> argparse.ArgumentParser:
     add_protocol_arguments(sim)
     sim.add_argument("--out", required=True, help="output folder")
     sim.set_defaults(func=_cmd_simulate)
+    swp = sub.add_parser("sweep", help="run a grid of experiments into one table (CSV or Parquet); resumable")
+    add_model_arguments(swp)
+    add_protocol_arguments(swp)
+    swp.add_argument("--grid", action="append", required=True, metavar="KEY=V1,V2",
+                     help="an axis of the grid; repeat for more (keys: preset, material, turns, model and protocol "
+                          "fields, e.g. twist_turns=1,2,3 friction=0.1,0.3)")
+    swp.add_argument("--out", required=True, help="FILE.csv or FILE.parquet; per-run results go to FILE.runs/")
+    swp.add_argument("--workers", type=int, help="local processes (default: every core)")
+    swp.add_argument("--scheduler", help="Dask scheduler ADDRESS (tcp://host:port), or 'local' for a loopback cluster")
+    swp.set_defaults(func=_cmd_sweep)
     ren = sub.add_parser("render", help="headless video of a recorded run (MP4 or GIF)")
     ren.add_argument("run_dir")
     ren.add_argument("--view", default="side", help="side, top, iso, or all (tiled)")
