@@ -31,15 +31,8 @@ def add_spring(spec: mujoco.MjSpec, slinky: Slinky, options: ModelOptions,
             common.add_segment_geom(spec.worldbody, seg, i, helix, world_pos=pos_w, world_rot=rot_w)
             bodies.append(None)
             continue
-        body = parent.add_body(name=common.segment_name(i))
-        body.pos = parent_rot.T @ (pos_w - parent_pos)
-        body.quat = common.mat_to_quat(parent_rot.T @ rot_w)
-        common.set_segment_inertial(body, seg, helix.chord_lengths_m[i])
-        if options.free_base and i == 0:
-            body.add_freejoint(name=f"{common.segment_name(i)}_free")
-        else:
-            common.add_segment_joints(body, seg, i)
-        common.add_segment_geom(body, seg, i, helix)
+        body = common.add_chained_segment(parent, parent_pos, parent_rot, seg, i, helix,
+                                          free=options.free_base and i == nfixed)
         bodies.append(body)
         parent, parent_pos, parent_rot = body, pos_w, rot_w
     return common.SpringLayout(segment_bodies=bodies, num_fixed_segments=nfixed)

@@ -83,6 +83,23 @@ def mat_to_quat(rot: np.ndarray) -> np.ndarray:
     return quat
 
 
+def add_chained_segment(parent, parent_pos: np.ndarray, parent_rot: np.ndarray, seg: "SegmentProperties", i: int,
+                        helix: HelixDiscretisation, *, free: bool):
+    """Segment i as a child of `parent` (whose frame is parent_pos, parent_rot in the world), at its rest
+    pose, with its hinge springs to the parent (or a free joint if `free`) and its geom. Returns the body."""
+    pos_w, rot_w = helix.vertices_m[i], helix.frames[i]
+    body = parent.add_body(name=segment_name(i))
+    body.pos = parent_rot.T @ (pos_w - parent_pos)
+    body.quat = mat_to_quat(parent_rot.T @ rot_w)
+    set_segment_inertial(body, seg, helix.chord_lengths_m[i])
+    if free:
+        body.add_freejoint(name=f"{segment_name(i)}_free")
+    else:
+        add_segment_joints(body, seg, i)
+    add_segment_geom(body, seg, i, helix)
+    return body
+
+
 def set_segment_inertial(body, seg: SegmentProperties, chord_m: float) -> None:
     body.explicitinertial = True
     body.mass = seg.mass_kg

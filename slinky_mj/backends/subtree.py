@@ -59,18 +59,12 @@ def add_spring(spec: mujoco.MjSpec, slinky: Slinky, options: ModelOptions,
             body = spec.worldbody.add_body(name=common.segment_name(i), pos=pos_w, quat=common.mat_to_quat(rot_w))
             body.add_freejoint(name=f"{common.segment_name(i)}_free")
             common.set_segment_inertial(body, half, chord)
+            common.add_segment_geom(body, seg, i, helix)
             _weld(spec, dummy.name, body.name)
             spec.add_exclude(bodyname1=bodies[-1].name, bodyname2=body.name)
         else:
-            body = parent.add_body(name=common.segment_name(i))
-            body.pos = parent_rot.T @ (pos_w - parent_pos)
-            body.quat = common.mat_to_quat(parent_rot.T @ rot_w)
-            common.set_segment_inertial(body, seg, chord)
-            if options.free_base and first_moving:
-                body.add_freejoint(name=f"{common.segment_name(i)}_free")
-            else:
-                common.add_segment_joints(body, seg, i)
-        common.add_segment_geom(body, seg, i, helix)
+            body = common.add_chained_segment(parent, parent_pos, parent_rot, seg, i, helix,
+                                              free=options.free_base and first_moving)
         bodies.append(body)
         parent, parent_pos, parent_rot = body, pos_w, rot_w
     return common.SpringLayout(segment_bodies=bodies, num_fixed_segments=nfixed)
