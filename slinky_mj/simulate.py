@@ -21,6 +21,7 @@ import collections
 import dataclasses
 import json
 import math
+import pathlib
 import time
 from typing import Callable, Optional, Union
 
@@ -31,6 +32,7 @@ from slinky_mj import generator, recording, timestep as timestep_lib
 from slinky_mj.continuum import fitting
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.generator import BuiltModel
+from slinky_mj.helix import marker_vertex_indices
 from slinky_mj.observe import AngleUnwrapper, SpringObserver
 from slinky_mj.params import ModelOptions, Slinky
 
@@ -389,8 +391,6 @@ def _coil_radius_m(points_m: np.ndarray, azimuth_rad: np.ndarray) -> float:
 
 
 def _marker_vertices(built: BuiltModel):
-    from slinky_mj.helix import marker_vertex_indices
-
     return marker_vertex_indices(built.slinky, built.options.segments_per_turn)
 
 
@@ -520,8 +520,6 @@ def run_to_dir(slinky: Slinky, options: ModelOptions, protocol: Protocol, out_di
     Nothing is half-written: the recording is `run.h5.partial` until it closes, and an interrupted run
     closes it as a valid recording marked truncated.
     """
-    import pathlib
-
     out = pathlib.Path(out_dir)
     options_for(protocol, options).check_against(slinky)  # fail before anything touches the disk
     try:

@@ -214,7 +214,7 @@ def _check_out_path(out_path: pathlib.Path) -> None:
             import pandas  # noqa: F401
             import pyarrow  # noqa: F401
         except ImportError:
-            raise SlinkyInputError("writing Parquet needs pandas and pyarrow: pip install 'slinky_mj[sweep]', "
+            raise SlinkyInputError("writing Parquet needs pandas and pyarrow: pip install pandas pyarrow, "
                                    "or write a .csv --out") from None
     if not out_path.parent.is_dir():
         raise SlinkyInputError(f"folder {str(out_path.parent)!r} does not exist; create it or choose another --out")
