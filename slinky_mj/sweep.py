@@ -225,7 +225,7 @@ def _dask_client(scheduler: str, timeout_s: float):
     try:
         from dask.distributed import Client, LocalCluster
     except ImportError:
-        raise SlinkyInputError("--scheduler needs Dask: pip install 'slinky_mj[sweep]', or omit --scheduler") \
+        raise SlinkyInputError("--scheduler needs Dask: pip install 'dask[distributed]', or omit --scheduler") \
             from None
     if scheduler == "local":
         # Processes, one thread each: MuJoCo runs hold the GIL between steps, so threads would serialise.
