@@ -47,6 +47,9 @@ RADIUS_END_COILS = 1
 WELD_TIMECONST_S = 1e-5
 # The wave front has arrived at a coil when its rotation departs by this fraction of the twist.
 FRONT_THRESHOLD_FRACTION = 0.05
+# Sign of the twist-hinge angle that lengthens the spring (a property of the helix frames, see
+# `hang_prestretch`; tests/test_simulate.py checks the prestretched length against the settled one).
+HANG_TWIST_SIGN = 1.0
 # Drop: the bottom has started to move when it is this many wire thicknesses from where it hung.
 DROP_ONSET_THICKNESSES = 0.5
 # Drop: collapsed when the axial extent is within this many wire thicknesses of the stacked extent.
@@ -166,6 +169,87 @@ def build_for(slinky: Slinky, options: ModelOptions, protocol: Protocol) -> tupl
     return built, fixture
 
 
+def hang_prestretch(built: BuiltModel, d: mujoco.MjData, hanger: int) -> None:
+    """Puts `d` near the static shape of the spring hung from its top, so settling is short.
+
+    A close-coiled spring carries an axial load F mostly as torsion of the wire, F R about the wire's
+    tangent (the bending share, F R sin(pitch angle), is left to the settling). Each junction carries the
+    weight of the segments below it, so its twist hinge turns by F R / k_twist. The pieces of the subtree
+    backend are then placed end to end (each root on the dummy that ends the piece below, as its weld
+    wants), and the whole spring is turned so its axis hangs vertically; the hanger (equality `hanger`)
+    is set to hold the top segment where it then is.
+    """
+    m = built.model
+    seg_mass = float(np.mean([m.body_mass[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, b.name)]
+                              for b in built.layout.segment_bodies[1:-1] if b is not None
+                              and m.body(b.name).jntnum[0] == 3]))
+    weight = seg_mass * float(np.linalg.norm(m.opt.gravity))
+    radius = built.slinky.mean_radius_m
+    for j in range(m.njnt):
+        name = m.joint(j).name
+        if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE and name.startswith("seg_") and name.endswith("_twist"):
+            # The weight below the middle of the junction's coil: constant over each whole turn, so each
+            # turn's small rotations about its tangents add up to no net tilt of the spring.
+            spt = built.options.segments_per_turn
+            below = (int(name[4:8]) // spt + 0.5) * spt
+            d.qpos[m.jnt_qposadr[j]] = HANG_TWIST_SIGN * below * weight * radius / m.jnt_stiffness[j]
+    # Each piece's root onto the dummy of the piece below it, in order up the spring.
+    roots = sorted((int(m.joint(j).name[4:8]), j) for j in range(m.njnt)
+                   if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE and m.joint(j).name.startswith("seg_"))
+    for i, j in roots:
+        dummy = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"seg_{i:04d}_dummy")
+        if dummy < 0:
+            continue
+        mujoco.mj_kinematics(m, d)
+        adr = m.jnt_qposadr[j]
+        d.qpos[adr:adr + 3] = d.xpos[dummy]
+        d.qpos[adr + 3:adr + 7] = d.xquat[dummy]
+    # Rigidly onto the hanger: the axis (the line through the centres of the end coils) vertical, the top
+    # coil's centre where it was at rest. The top segment then hangs tilted a little (by the change of
+    # pitch angle), and the hanger holds it as it now is.
+    mujoco.mj_kinematics(m, d)
+    rest = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, rest)
+    ids = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, b.name)
+                    for b in built.layout.segment_bodies if b is not None])
+    spt = built.options.segments_per_turn
+    whole = (len(ids) // spt) * spt
+
+    def end_coil_centres(data):
+        return data.xpos[ids[:spt]].mean(axis=0), data.xpos[ids[whole - spt:whole]].mean(axis=0)
+
+    bottom, top_centre = end_coil_centres(d)
+    _, top_rest = end_coil_centres(rest)
+    axis = (top_centre - bottom) / np.linalg.norm(top_centre - bottom)
+    rot = _rotation_onto(axis, np.array([0.0, 0.0, 1.0]))
+    shift = top_rest - rot @ top_centre
+    qrot = np.zeros(4)
+    mujoco.mju_mat2Quat(qrot, rot.ravel())
+    for _, j in roots:
+        adr = m.jnt_qposadr[j]
+        d.qpos[adr:adr + 3] = rot @ d.qpos[adr:adr + 3] + shift
+        q = np.zeros(4)
+        mujoco.mju_mulQuat(q, qrot, d.qpos[adr + 3:adr + 7].copy())
+        d.qpos[adr + 3:adr + 7] = q
+    mujoco.mj_kinematics(m, d)
+    # The hanger (top body to the world): anchor at the world origin, which sits at R1^T (0 - x1) in the top
+    # body's frame, and the world's orientation relative to the top body, conj(q1). eq_data[11] = 0 keeps
+    # mj_setConst from putting back the relative pose of qpos0.
+    top = ids[-1]
+    data = m.eq_data[hanger]
+    data[0:3] = 0.0
+    data[3:6] = d.xmat[top].reshape(3, 3).T @ (-d.xpos[top])
+    mujoco.mju_negQuat(data[6:10], d.xquat[top].copy())
+    data[11] = 0.0
+
+
+def _rotation_onto(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The smallest rotation taking unit vector a onto unit vector b (Rodrigues)."""
+    v, c = np.cross(a, b), float(np.dot(a, b))
+    vx = np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+    return np.eye(3) + vx + vx @ vx / (1.0 + c)
+
+
 def _check_stable(m: mujoco.MjModel, d: mujoco.MjData) -> None:
     """MuJoCo resets the data when it diverges; stop instead of restarting the experiment silently."""
     if d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number:
@@ -208,6 +292,8 @@ def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
     built, fixture = build_for(slinky, options, protocol)
     m = built.model
     d = mujoco.MjData(m)
+    if isinstance(protocol, HangDrop):
+        hang_prestretch(built, d, fixture["equality"])
     mujoco.mj_forward(m, d)
     obs = SpringObserver(built)
     base_damping = m.dof_damping.copy()

@@ -25,6 +25,13 @@ F1_VS_FE3D_REL = 2e-2
 # Free fall of the centre of mass until the collapse: contact forces are internal; 1 mm over the first
 # ~0.05 s allows for the hanger weld's last impulse.
 COM_FREE_FALL_M = 1e-3
+# The prestretched hanging shape (twist hinges only, `simulate.hang_prestretch`) against the settled one:
+# it leaves out the bending share of the load (sin of the pitch angle) and the end coils' own shape:
+# measured -0.1 % of the length on the 10-turn mini slinky, -2.7 % on this 4-turn spring.
+HANG_PRESTRETCH_REL = 5e-2
+# The settled hanging length against L0 + M g / (2 k) (close-coiled closed form, constant rate k):
+# the stretched coils' pitch angle stiffens the spring a little; measured -0.6 % on the mini slinky.
+HANG_CLOSED_FORM_REL = 3e-2
 
 
 def _twist(slinky, options, **protocol):
@@ -121,6 +128,24 @@ def test_drop_centre_of_mass_falls_freely_and_the_bottom_waits():
     assert s["com_free_fall_max_error_m"] < COM_FREE_FALL_M
     # The bottom does not move while the collapse front is on its way down (the classic falling slinky).
     assert s["bottom_onset_s"] is not None and s["bottom_onset_s"] > 0.5 * s["collapse_time_s"]
+
+
+def test_the_hung_spring_starts_near_its_static_shape():
+    import mujoco
+
+    slinky = dataclasses.replace(presets.preset("plastic"), turns=4)
+    options, protocol = ModelOptions(segments_per_turn=12), simulate.HangDrop(duration_s=0.01, fps=1000)
+    built, fixture = simulate.build_for(slinky, options, protocol)
+    d = mujoco.MjData(built.model)
+    simulate.hang_prestretch(built, d, fixture["equality"])
+    mujoco.mj_forward(built.model, d)
+    assert np.abs(d.efc_pos[:d.ne]).max() < 1e-9  # the welds (hanger and cuts) hold exactly
+    pts = simulate.SpringObserver(built).wire_points_m(d)
+    prestretched = pts[-1, 2] - pts[0, 2]
+    settled = simulate.run(slinky, options, protocol).summary["hanging_length_m"]
+    assert prestretched == pytest.approx(settled, rel=HANG_PRESTRETCH_REL)
+    closed_form = slinky.axial_length_m + slinky.mass_kg * 9.81 / (2 * slinky.axial_rate_n_per_m)
+    assert settled == pytest.approx(closed_form, rel=HANG_CLOSED_FORM_REL)
 
 
 @pytest.mark.parametrize("make, match", [
