@@ -1,98 +1,506 @@
-"""`slinky-mj reproduce`: the seed's experimental programme rerun in simulation (first part: Table 1 and
-experiment 3).
+"""`slinky-mj reproduce`: the seed's experimental programme rerun in simulation.
 
-For each twist n of the seed's Table 1 the seed's own setup is simulated (the mini slinky standing under
-gravity with coil contact and friction, base fixed, top twisted n turns and released) and compared with
-the continuum models by `report.compare`. The tables put the seed's values, the simulation and the
-linear and nonlinear models side by side:
+Every run is the seed's own setup (the mini slinky standing under gravity with coil contact and
+friction, base fixed, top twisted n turns and released), recorded into its own folder with its
+`report.compare` against the continuum models. The runs the parts need are pooled (a run shared by two
+parts is run once) and run on a process pool (`Plan.workers`). The tables put the seed's values, the
+simulation and the linear and nonlinear models side by side where they apply:
 
-- Table 1 (§9.1): axial wave-front speed, with the errors against both of the seed's columns.
+- Table 1 (§9.1): axial wave-front speed for the Table 1 twists, with the errors against both of the
+  seed's columns.
+- Experiment 1 (§5.5.1): amplitude against time for each Table 1 twist: the top angle's envelope and
+  the side-view marker amplitude (figure), with the envelopes' time constants.
+- Experiment 2 (§5.5.2): wavelength against time (figure) and the top-to-bottom wavelength ratio
+  (seed §9.2: 1.38 +- 0.12).
 - Experiment 3 (§5.5.3): radius against twist, against seed eq. 3.
+- The 1080 degree run (§5.7.1): `long_twist_turns` for `long_duration_s`: the swings of the top (seed: 5,
+  3.75, 2.5 turns) and the speeds of the first three side-view crests (seed: 0.43, 0.67, 0.76 m/s).
+- Lubrication (§5.6): the coil-to-coil friction swept at `long_twist_turns`: first swings and stopping time.
+- Damping (§9.1): R^2 of the exponential and linear amplitude envelopes of every run, and the stopping
+  time, which tells Coulomb friction (a linear envelope, which stops) from viscous damping (an
+  exponential one, which never does).
+- Limits (§9.3): the linear model's front-speed error against the simulation over the Table 1 and
+  `limit_twists` twists, and where it passes `LIMIT_ERROR` (seed: beyond 5 turns, about 12 %).
+- Smallest visible twist: the smallest of `visible_twists` whose side-view amplitude stays above one
+  wire thickness for `programme.VISIBLE_MIN_S` after release.
 
-Not yet covered (issue 7): experiments 1 and 2, the 1080 degree run, lubrication, damping, the limits
-of §9.3 and the smallest visible twist.
+The measurements are defined in :mod:`slinky_mj.programme`. Outputs: `table1.json`, `experiment3.json`,
+`reproduce.json` (every number), `reproduce.md` and its PNG figures, and one `run_NAME/` folder per run.
 """
 
+import concurrent.futures
 import dataclasses
+import io
 import json
+import math
+import multiprocessing
+import os
 import pathlib
 from typing import Optional
 
-from slinky_mj import atomic, presets, report, simulate
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from slinky_mj import atomic, batch, presets, programme, report, simulate
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.params import ModelOptions
 
 # Seed Table 1 (§9.1), m/s.
 SEED_TABLE1 = {1: (0.42, 0.39), 2: (0.55, 0.52), 3: (0.67, 0.65), 4: (0.78, 0.75)}
+# Seed §5.7.1, the 1080 degree run: swings of the top (turns) and speeds of the first three crests (m/s).
+SEED_SWINGS_TURNS = (5.0, 3.75, 2.5)
+SEED_PEAK_SPEEDS_M_S = (0.42857, 0.66667, 0.76190)
+# Seed §9.1: R^2 of the exponential amplitude decay.
+SEED_EXPONENTIAL_R2 = 0.97
+# Seed §9.3: the linear model's error passes this beyond 5 turns (about 12 % there).
+LIMIT_ERROR = 0.10
+SEED_LIMIT = (5.0, 0.12)
 MATERIALS = ("pp", "steel")
+FIGURES = {"experiment1": "experiment1.png", "experiment2": "experiment2.png", "long_run": "long_run.png",
+           "friction": "friction.png", "limits": "limits.png", "visibility": "visibility.png"}
 
 
 @dataclasses.dataclass(frozen=True)
 class Plan:
-    """What to run. `quick` is the CI-sized version: coarser segments, two twists, short records."""
+    """What to run. `quick` is the CI-sized version: coarser segments, fewer twists, short records.
+
+    Attributes:
+        material: `pp` or `steel`.
+        twists: Table 1 twists (turns); also experiments 1-3.
+        segments_per_turn: chain resolution of every run.
+        duration_s, fps: record after release of the Table 1 runs (s) and frame rate (1/s).
+        limit_twists: further twists (turns) for the limits table only.
+        long_twist_turns, long_duration_s: the 1080 degree run and the record of the friction sweep.
+        frictions: coil-to-coil Coulomb coefficients swept at `long_twist_turns`.
+        visible_twists: the grid (turns) for the smallest visible twist; `visible_duration_s` each.
+        visible_min_s: how long after release the motion must stay visible (s); below the record.
+        workers: processes for the runs (None: every core).
+    """
 
     material: str = "pp"
     twists: tuple = (1, 2, 3, 4)
     segments_per_turn: int = 24
     duration_s: float = 2.0
     fps: float = 60.0
+    limit_twists: tuple = (5, 6)
+    long_twist_turns: float = 3.0
+    long_duration_s: float = 4.0
+    frictions: tuple = (0.05, 0.15, 0.3, 0.6)
+    visible_twists: tuple = (0.1, 0.25, 0.5, 1.0)
+    visible_duration_s: float = 2.0
+    visible_min_s: float = programme.VISIBLE_MIN_S
+    workers: Optional[int] = None
 
     @classmethod
     def quick(cls, material: str = "pp") -> "Plan":
-        return cls(material=material, twists=(1, 2), segments_per_turn=8, duration_s=1.0, fps=60.0)
+        # Four runs: 1 and 2 turns (Table 1, experiments 1-3, limits); the long run and the friction sweep
+        # at 2 turns share the 2-turn run at mu = 0.3 and add mu = 0.05; the visibility grid shares 1 turn.
+        return cls(material=material, twists=(1, 2), segments_per_turn=8, duration_s=1.0, fps=60.0,
+                   limit_twists=(), long_twist_turns=2.0, long_duration_s=1.0, frictions=(0.05, 0.3),
+                   visible_twists=(0.25, 1.0), visible_duration_s=1.0, visible_min_s=0.5)
 
 
-def _relative(value: Optional[float], reference: float) -> Optional[float]:
-    return None if value is None else value / reference - 1.0
+def check_plan(plan: Plan) -> None:
+    """Raises SlinkyInputError (one line) for a plan that cannot run."""
+    if plan.material not in MATERIALS:
+        raise SlinkyInputError(f"unknown material {plan.material!r}; choose one of {', '.join(MATERIALS)}")
+    for name in ("twists", "limit_twists", "frictions", "visible_twists"):
+        values = getattr(plan, name)
+        if not all(isinstance(v, (int, float)) and math.isfinite(v) for v in values):
+            raise SlinkyInputError(f"plan {name} must be finite numbers (got {values!r})")
+    if not plan.twists or any(v <= 0 for v in plan.twists + plan.limit_twists + plan.visible_twists):
+        raise SlinkyInputError("plan twists must be > 0 turns and Table 1 needs at least one")
+    if not plan.frictions or any(v < 0 for v in plan.frictions):
+        raise SlinkyInputError(f"plan frictions must be >= 0 and at least one (got {plan.frictions!r})")
+    if not plan.visible_twists:
+        raise SlinkyInputError("plan visible_twists needs at least one twist")
+    for name in ("duration_s", "long_duration_s", "visible_duration_s", "fps", "long_twist_turns"):
+        v = getattr(plan, name)
+        if not (math.isfinite(v) and v > 0):
+            raise SlinkyInputError(f"plan {name} must be > 0 (got {v!r})")
+    if not 0 < plan.visible_min_s < plan.visible_duration_s:
+        raise SlinkyInputError(f"visible_min_s must be > 0 and below visible_duration_s "
+                               f"(got {plan.visible_min_s!r} and {plan.visible_duration_s!r})")
+    if plan.workers is not None and plan.workers < 1:
+        raise SlinkyInputError(f"workers must be >= 1 (got {plan.workers!r})")
+
+
+# ----------------------------------------------------------------------------------------------------
+# Runs
+
+
+@dataclasses.dataclass(frozen=True)
+class RunKey:
+    twist_turns: float
+    friction: float
+    duration_s: float
+
+    def name(self, plan: Plan) -> str:
+        text = f"twist_{self.twist_turns:g}"
+        if self.duration_s != plan.duration_s:
+            text += f"_{self.duration_s:g}s"
+        if self.friction != ModelOptions().friction:
+            text += f"_mu{self.friction:g}"
+        return text
+
+
+def run_keys(plan: Plan) -> dict:
+    """Part -> list of RunKey; a key shared by parts is one run."""
+    mu0 = ModelOptions().friction
+    table = [RunKey(float(n), mu0, plan.duration_s) for n in plan.twists]
+    limits = table + [RunKey(float(n), mu0, plan.duration_s) for n in plan.limit_twists if n not in plan.twists]
+    long_run = RunKey(float(plan.long_twist_turns), mu0, plan.long_duration_s)
+    friction = [RunKey(float(plan.long_twist_turns), float(f), plan.long_duration_s) for f in plan.frictions]
+    visible = [RunKey(float(n), mu0, plan.visible_duration_s) for n in sorted(plan.visible_twists)]
+    return {"table": table, "limits": limits, "long": [long_run], "friction": friction, "visible": visible}
+
+
+def _run_one(args) -> dict:
+    """Worker: simulate one run into its folder, compare it, measure the programme on it.
+
+    A failed run comes back as {"error": reason}, never raised, so one bad run does not lose the others.
+    """
+    job, run_dir, with_models = args
+    run_dir = pathlib.Path(run_dir)
+    try:
+        result = simulate.run_to_dir(job.slinky, job.options, job.protocol, run_dir / "run")
+        metrics = report.compare(run_dir / "run", run_dir / "report")
+        measured = programme.measure_run(run_dir / "run", metrics, models=with_models)
+        return {"error": None, "summary": result.summary, "metrics": metrics, "measured": measured}
+    except Exception as exc:  # a failed run is a result, recorded with its reason
+        return {"error": f"{type(exc).__name__}: {exc}"}
+
+
+def run_jobs(tasks: list, workers: Optional[int]) -> list:
+    """Runs (batch.Job, run folder, with_models) tasks on `workers` processes, in order.
+
+    `batch.run_many` returns summaries only; the parts here need each run's recording and comparison,
+    so its spawn pool is used the same way with a worker that writes the run folder.
+    """
+    workers = min(workers or os.cpu_count() or 1, max(1, len(tasks)))
+    if workers == 1:
+        return [_run_one(t) for t in tasks]
+    with concurrent.futures.ProcessPoolExecutor(max_workers=workers,
+                                                mp_context=multiprocessing.get_context("spawn")) as pool:
+        return list(pool.map(_run_one, tasks))
+
+
+def _relative(value: Optional[float], reference: Optional[float]) -> Optional[float]:
+    if value is None or reference is None or reference == 0:
+        return None
+    return value / reference - 1.0
+
+
+# ----------------------------------------------------------------------------------------------------
+# Tables
+
+
+def _table1_row(n, res) -> dict:
+    theory, experiment = SEED_TABLE1.get(n, (None, None))
+    row = {"twist_turns": n, "seed_theoretical_m_s": theory, "seed_experimental_m_s": experiment}
+    if res["error"]:
+        return {**row, "simulated_m_s": None, "linear_m_s": None, "nonlinear_m_s": None, "error": res["error"]}
+    metrics = res["metrics"]
+    simulated = metrics["simulation"]["front_speed_axial_m_s"]
+    linear = metrics["linear"]["front_speed_axial_m_s"]
+    nonlinear = metrics["nonlinear"]["front_speed_axial_m_s"] if metrics["nonlinear"]["available"] else None
+    return {**row, "simulated_m_s": simulated, "linear_m_s": linear, "nonlinear_m_s": nonlinear,
+            "nonlinear_available": bool(metrics["nonlinear"]["available"]),
+            "simulated_vs_seed_theoretical": _relative(simulated, theory),
+            "simulated_vs_seed_experimental": _relative(simulated, experiment),
+            "linear_vs_simulated": _relative(linear, simulated),
+            "nonlinear_vs_simulated": _relative(nonlinear, simulated)}
+
+
+def limits_table(rows: list) -> dict:
+    """The linear model's |front error| against the simulation per twist, and the first twist past
+    LIMIT_ERROR (and the crossing interpolated linearly between grid twists)."""
+    rows = sorted(rows, key=lambda r: r["twist_turns"])
+    crossing, first_over = None, None
+    prev = None
+    for r in rows:
+        err = r.get("linear_vs_simulated")
+        if err is None:
+            continue
+        if abs(err) > LIMIT_ERROR and first_over is None:
+            first_over = r["twist_turns"]
+            if prev is not None:
+                (n0, e0), (n1, e1) = prev, (r["twist_turns"], abs(err))
+                crossing = n0 + (LIMIT_ERROR - e0) * (n1 - n0) / (e1 - e0) if e1 != e0 else n1
+        prev = (r["twist_turns"], abs(err))
+    return {"threshold": LIMIT_ERROR, "seed": {"beyond_turns": SEED_LIMIT[0], "error": SEED_LIMIT[1]},
+            "rows": [{k: r.get(k) for k in ("twist_turns", "simulated_m_s", "linear_m_s", "nonlinear_m_s",
+                                             "linear_vs_simulated", "nonlinear_vs_simulated", "nonlinear_available",
+                                             "error")} for r in rows],
+            "first_twist_over_turns": first_over, "crossing_interpolated_turns": crossing,
+            "all_below": first_over is None}
+
+
+def _first(values, k):
+    return values[k] if values is not None and len(values) > k else None
+
+
+def _swing_entry(res) -> dict:
+    m = res["measured"]
+    return {"twist_turns": m["twist_turns"], "friction": m["friction"],
+            "swings_turns": {name: (s["swings_turns"] if s else None) for name, s in m["swings"].items()},
+            "turning_times_s": m["swings"]["simulation"]["turning_times_s"],
+            "stopping_time_s": m["stopping_time_s"], "duration_s": m["duration_s"]}
+
+
+def _visible(measured: dict, min_s: float) -> bool:
+    return bool(measured["visible_until_s"] >= min_s - 1e-9)
+
+
+def assemble(plan: Plan, keys: dict, results: dict, slinky) -> dict:
+    """reproduce.json from the per-run results (RunKey -> worker result)."""
+    names = {k: k.name(plan) for k in results}
+    errors = {names[k]: r["error"] for k, r in results.items() if r["error"]}
+    ok = {k: r for k, r in results.items() if not r["error"]}
+    table1 = [_table1_row(k.twist_turns if k.twist_turns != int(k.twist_turns) else int(k.twist_turns), results[k])
+              for k in keys["table"]]
+    experiment3 = []
+    for k in keys["table"]:
+        if k not in ok:
+            continue
+        s = ok[k]["summary"]
+        n = k.twist_turns
+        eq3 = slinky.twisted_radius_m(n)
+        experiment3.append({"twist_turns": n, "simulated_radius_m": s["radius_after_twist_m"], "seed_eq3_radius_m": eq3,
+                            "error": s["radius_after_twist_m"] / eq3 - 1.0,
+                            "simulated_length_m": s["length_after_twist_m"], "seed_eq4_length_m": slinky.twisted_length_m(n)})
+    experiment1, experiment2 = [], []
+    for k in keys["table"]:
+        if k not in ok:
+            continue
+        m = ok[k]["measured"]
+        experiment1.append({"twist_turns": k.twist_turns, "run": names[k], "top_envelope": m["top_envelope"],
+                            "side_amplitude": m["side_amplitude"],
+                            "exponential_tau_s": {n: d["exponential_tau_s"] for n, d in m["damping"].items()}})
+        ratio = m["wavelength_ratio"]
+        lengths = slinky.twisted_length_m(k.twist_turns)
+        experiment2.append({"twist_turns": k.twist_turns, "run": names[k], "wavelength": m["wavelength"],
+                            "initial_wavelength_m": m["wavelength_initial_m"],
+                            # Uniform twist: theta changes by 2 pi n over the twisted length.
+                            "uniform_initial_wavelength_m": lengths / k.twist_turns,
+                            "ratio_simulation": ratio["simulation"], "ratio_linear": ratio["linear"],
+                            "ratio_nonlinear": ratio["nonlinear"]})
+    seed_ratio = {"value": report.SEED_WAVELENGTH_RATIO[0], "uncertainty": report.SEED_WAVELENGTH_RATIO[1]}
+    long_key = keys["long"][0]
+    long_run = {"twist_turns": long_key.twist_turns, "duration_s": long_key.duration_s, "run": names[long_key],
+                "seed_swings_turns": list(SEED_SWINGS_TURNS), "seed_peak_speeds_m_s": list(SEED_PEAK_SPEEDS_M_S)}
+    if long_key in ok:
+        m = ok[long_key]["measured"]
+        long_run.update({"swings_turns": {n: (s["swings_turns"] if s else None) for n, s in m["swings"].items()},
+                         "turning_times_s": m["swings"]["simulation"]["turning_times_s"],
+                         "turning_angles_turns": m["swings"]["simulation"]["turning_angles_turns"],
+                         "peak_speeds": m["peak_speeds"], "stopping_time_s": m["stopping_time_s"],
+                         "front_speed_m_s": {n: (ok[long_key]["metrics"][n]["front_speed_axial_m_s"]
+                                                 if n == "simulation" or ok[long_key]["metrics"][n]["available"]
+                                                 else None) for n in ("simulation", "linear", "nonlinear")},
+                         "top_angle": m["top_angle"]})
+    else:
+        long_run["error"] = results[long_key]["error"]
+    friction = []
+    for k in keys["friction"]:
+        row = {"friction": k.friction, "twist_turns": k.twist_turns, "run": names[k]}
+        if k in ok:
+            m = ok[k]["measured"]
+            row.update({"swings_turns": m["swings"]["simulation"]["swings_turns"][:3],
+                        "stopping_time_s": m["stopping_time_s"], "duration_s": m["duration_s"],
+                        "r_squared_exponential": m["damping"]["simulation"]["r_squared_exponential"],
+                        "r_squared_linear": m["damping"]["simulation"]["r_squared_linear"],
+                        "top_angle": m["top_angle"]})
+        else:
+            row["error"] = results[k]["error"]
+        friction.append(row)
+    damping = []
+    for k in sorted(ok, key=lambda k: (k.twist_turns, k.friction, k.duration_s)):
+        m = ok[k]["measured"]
+        damping.append({"run": names[k], "twist_turns": k.twist_turns, "friction": k.friction,
+                        "duration_s": m["duration_s"], **{f"{n}": d for n, d in m["damping"].items()},
+                        "stopping_time_s": m["stopping_time_s"]})
+    limit_rows = [_table1_row(k.twist_turns, results[k]) for k in keys["limits"]]
+    visible_rows = []
+    for k in keys["visible"]:
+        row = {"twist_turns": k.twist_turns, "run": names[k]}
+        if k in ok:
+            m = ok[k]["measured"]
+            row.update({"visible_until_s": m["visible_until_s"], "visible": _visible(m, plan.visible_min_s),
+                        "side_amplitude": m["side_amplitude"], "max_amplitude_m": max(
+                            (a for a in m["side_amplitude"]["m"] if a is not None), default=None)})
+        else:
+            row["error"] = results[k]["error"]
+        visible_rows.append(row)
+    passing = [r["twist_turns"] for r in visible_rows if r.get("visible")]
+    return {
+        "plan": dataclasses.asdict(plan), "runs": sorted(set(names.values())), "run_errors": errors,
+        "table1": table1, "experiment1": experiment1,
+        "experiment2": {"seed_ratio": seed_ratio, "rows": experiment2}, "experiment3": experiment3,
+        "long_run": long_run, "friction": friction,
+        "damping": {"seed_exponential_r_squared": SEED_EXPONENTIAL_R2, "rows": damping},
+        "limits": limits_table(limit_rows),
+        "visibility": {"criterion": (f"side-view marker amplitude above one wire thickness "
+                                     f"({1e3 * slinky.section.axial_thickness_m:.3g} mm) for at least "
+                                     f"{plan.visible_min_s:g} s after release"),
+                       "threshold_m": slinky.section.axial_thickness_m, "min_duration_s": plan.visible_min_s,
+                       "rows": visible_rows, "smallest_visible_turns": min(passing) if passing else None},
+    }
 
 
 def run(plan: Plan, out_dir, *, progress: bool = False) -> dict:
-    """Runs the plan into `out_dir` (one run and report folder per twist), writes `table1.json`,
-    `experiment3.json`, `reproduce.json` and `reproduce.md`. Returns the numbers."""
-    if plan.material not in MATERIALS:
-        raise SlinkyInputError(f"unknown material {plan.material!r}; choose one of {', '.join(MATERIALS)}")
+    """Runs the plan into `out_dir` (one folder per run, with its comparison report), writes
+    `table1.json`, `experiment3.json`, `reproduce.json`, `reproduce.md` and the figures. Returns the
+    numbers. `progress` is accepted for the CLI; pooled runs report nothing while they run."""
+    check_plan(plan)
     out = pathlib.Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise SlinkyInputError(f"cannot create output folder {str(out)!r}: {exc.strerror}; choose another --out") \
+            from exc
     slinky = dataclasses.replace(presets.preset("mini"), material=presets.material(plan.material))
-    options = ModelOptions(segments_per_turn=plan.segments_per_turn)
-    table1, experiment3 = [], []
-    for n in plan.twists:
-        run_dir = out / f"twist_{n:g}"
-        protocol = simulate.TwistRelease(twist_turns=float(n), duration_s=plan.duration_s, fps=plan.fps)
-        result = simulate.run_to_dir(slinky, options, protocol, run_dir / "run", progress=progress)
-        metrics = report.compare(run_dir / "run", run_dir / "report")
-        simulated = metrics["simulation"]["front_speed_axial_m_s"]
-        theory, experiment = SEED_TABLE1.get(n, (None, None))
-        table1.append({
-            "twist_turns": n, "seed_theoretical_m_s": theory, "seed_experimental_m_s": experiment,
-            "simulated_m_s": simulated, "linear_m_s": metrics["linear"]["front_speed_axial_m_s"],
-            "nonlinear_m_s": metrics["nonlinear"]["front_speed_axial_m_s"],
-            "simulated_vs_seed_theoretical": _relative(simulated, theory) if theory else None,
-            "simulated_vs_seed_experimental": _relative(simulated, experiment) if experiment else None,
-            "linear_vs_simulated": _relative(metrics["linear"]["front_speed_axial_m_s"], simulated)
-            if simulated else None,
-            "nonlinear_vs_simulated": _relative(metrics["nonlinear"]["front_speed_axial_m_s"], simulated)
-            if simulated and metrics["nonlinear"]["front_speed_axial_m_s"] is not None else None,
-        })
-        radius = result.summary["radius_after_twist_m"]
-        eq3 = slinky.twisted_radius_m(n)
-        experiment3.append({"twist_turns": n, "simulated_radius_m": radius, "seed_eq3_radius_m": eq3,
-                            "error": radius / eq3 - 1.0, "simulated_length_m": result.summary["length_after_twist_m"],
-                            "seed_eq4_length_m": slinky.twisted_length_m(n)})
-    numbers = {"plan": dataclasses.asdict(plan), "table1": table1, "experiment3": experiment3}
-    atomic.write_text(out / "table1.json", json.dumps(table1, indent=2) + "\n")
-    atomic.write_text(out / "experiment3.json", json.dumps(experiment3, indent=2) + "\n")
+    keys = run_keys(plan)
+    unique = list(dict.fromkeys(k for part in keys.values() for k in part))
+    # Longest first, so the pool does not end on one long run while the other workers idle.
+    unique.sort(key=lambda k: -(k.duration_s + k.twist_turns / simulate.TwistRelease().twist_rate_turns_s))
+    tasks = []
+    for k in unique:
+        options = ModelOptions(segments_per_turn=plan.segments_per_turn, friction=k.friction)
+        protocol = simulate.TwistRelease(twist_turns=k.twist_turns, duration_s=k.duration_s, fps=plan.fps)
+        tasks.append((batch.Job(slinky=slinky, options=options, protocol=protocol), str(out / k.name(plan)),
+                      k == keys["long"][0]))
+    results = dict(zip(unique, run_jobs(tasks, plan.workers)))
+    numbers = assemble(plan, keys, results, slinky)
+    figures = {key: _png(draw(numbers)) for key, draw in (
+        ("experiment1", figure_experiment1), ("experiment2", figure_experiment2), ("long_run", figure_long_run),
+        ("friction", figure_friction), ("limits", figure_limits), ("visibility", figure_visibility))}
+    for key, data in figures.items():
+        atomic.write_bytes(out / FIGURES[key], data)
+    atomic.write_text(out / "table1.json", json.dumps(numbers["table1"], indent=2) + "\n")
+    atomic.write_text(out / "experiment3.json", json.dumps(numbers["experiment3"], indent=2) + "\n")
     atomic.write_text(out / "reproduce.json", json.dumps(numbers, indent=2) + "\n")
     atomic.write_text(out / "reproduce.md", markdown(numbers))
     return numbers
+
+
+# ----------------------------------------------------------------------------------------------------
+# Figures
+
+
+def _figure(width_in: float = 7.0, height_in: float = 4.0, ncols: int = 1) -> tuple:
+    fig = Figure(figsize=(width_in, height_in), dpi=100)
+    FigureCanvasAgg(fig)
+    axes = [fig.add_subplot(1, ncols, i + 1) for i in range(ncols)]
+    return fig, axes
+
+
+def _png(fig: Figure) -> bytes:
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    return buf.getvalue()
+
+
+def _xy(series: dict, x: str, y: str, scale: float = 1.0):
+    pairs = [(a, b * scale) for a, b in zip(series[x], series[y]) if a is not None and b is not None]
+    return ([p[0] for p in pairs], [p[1] for p in pairs]) if pairs else ([], [])
+
+
+def figure_experiment1(numbers: dict) -> Figure:
+    fig, (a, b) = _figure(10.0, 4.0, 2)
+    for row in numbers["experiment1"]:
+        label = f"{row['twist_turns']:g} turns"
+        a.plot(row["top_envelope"]["t_s"], row["top_envelope"]["turns"], "o-", ms=3, label=label)
+        b.plot(*_xy(row["side_amplitude"], "t_s", "m", 1e3), drawstyle="steps-post", label=label)
+    a.set(xlabel="time after release (s)", ylabel="|top angle| extrema (turns)", title="top-angle envelope")
+    b.set(xlabel="time after release (s)", ylabel="side-view marker amplitude (mm)",
+          title=f"max |x| of the markers per {programme.AMPLITUDE_WINDOW_S:g} s")
+    a.legend(fontsize=8)
+    return fig
+
+
+def figure_experiment2(numbers: dict) -> Figure:
+    fig, (a,) = _figure()
+    for row in numbers["experiment2"]["rows"]:
+        line, = a.plot(*_xy(row["wavelength"], "t_s", "all_m", 1e3), label=f"{row['twist_turns']:g} turns")
+        a.axhline(1e3 * row["uniform_initial_wavelength_m"], color=line.get_color(), ls=":", lw=0.8)
+    a.set(xlabel="time after release (s)", ylabel="wavelength 2 pi / rms theta_x (mm)", yscale="log",
+          title="side-view wavelength (dotted: uniform twist L_n / n)")
+    a.legend(fontsize=8)
+    return fig
+
+
+def figure_long_run(numbers: dict) -> Figure:
+    fig, (a,) = _figure()
+    lr = numbers["long_run"]
+    if "top_angle" in lr:
+        a.plot(lr["top_angle"]["t_s"], lr["top_angle"]["turns"], label="simulation")
+        a.plot(lr["turning_times_s"], lr["turning_angles_turns"], "ko", ms=4, label="turning points")
+    a.set(xlabel="time after release (s)", ylabel="top angle (turns)",
+          title=f"{lr['twist_turns']:g}-turn release: swings")
+    a.legend(fontsize=8)
+    return fig
+
+
+def figure_friction(numbers: dict) -> Figure:
+    fig, (a,) = _figure()
+    for row in numbers["friction"]:
+        if "top_angle" in row:
+            a.plot(row["top_angle"]["t_s"], row["top_angle"]["turns"], lw=1, label=f"mu = {row['friction']:g}")
+    a.set(xlabel="time after release (s)", ylabel="top angle (turns)", title="coil-to-coil friction sweep")
+    a.legend(fontsize=8)
+    return fig
+
+
+def figure_limits(numbers: dict) -> Figure:
+    fig, (a,) = _figure()
+    rows = numbers["limits"]["rows"]
+    for key, label in (("linear_vs_simulated", "linear"), ("nonlinear_vs_simulated", "nonlinear")):
+        pts = [(r["twist_turns"], 100 * abs(r[key])) for r in rows if r.get(key) is not None]
+        if pts:
+            a.plot(*zip(*pts), "o-", label=label)
+    a.axhline(100 * LIMIT_ERROR, color="k", ls=":", lw=0.8)
+    a.set(xlabel="twist (turns)", ylabel="|front speed error| vs simulation (%)", title="limits of the models")
+    a.legend(fontsize=8)
+    return fig
+
+
+def figure_visibility(numbers: dict) -> Figure:
+    fig, (a,) = _figure()
+    vis = numbers["visibility"]
+    for row in vis["rows"]:
+        if "side_amplitude" in row:
+            a.plot(*_xy(row["side_amplitude"], "t_s", "m", 1e3), drawstyle="steps-post",
+                   label=f"{row['twist_turns']:g} turns")
+    a.axhline(1e3 * vis["threshold_m"], color="k", ls=":", lw=0.8)
+    a.axvline(vis["min_duration_s"], color="k", ls=":", lw=0.8)
+    a.set(xlabel="time after release (s)", ylabel="side-view marker amplitude (mm)", yscale="log",
+          title="smallest visible twist (dotted: one wire thickness, 1 s)")
+    a.legend(fontsize=8)
+    return fig
+
+
+# ----------------------------------------------------------------------------------------------------
+# Markdown
 
 
 def _pct(x: Optional[float]) -> str:
     return "" if x is None else f"{100 * x:+.1f} %"
 
 
-def _num(x: Optional[float], fmt: str = ".3f") -> str:
-    return "" if x is None else format(x, fmt)
+def _num(x: Optional[float], fmt: str = ".3f", missing: str = "") -> str:
+    return missing if x is None or (isinstance(x, float) and not math.isfinite(x)) else format(x, fmt)
+
+
+def _list(values, fmt: str = ".2f", count: int = 3) -> str:
+    if values is None:
+        return "n/a"
+    return ", ".join(_num(v, fmt) for v in values[:count]) or "none"
+
+
+def _stop(x, duration) -> str:
+    return f"> {duration:.2f} (moving at end)" if x is None else f"{x:.2f}"
 
 
 def markdown(numbers: dict) -> str:
@@ -101,9 +509,15 @@ def markdown(numbers: dict) -> str:
         "# The seed's programme in simulation",
         "",
         f"Mini slinky, material `{plan['material']}`, {plan['segments_per_turn']} segments per turn, gravity, coil "
-        f"contact and friction; {plan['duration_s']:g} s recorded after each release. Each twist has its own run "
-        "and comparison report in `twist_N/`.",
+        f"contact and friction; {plan['duration_s']:g} s recorded after each Table 1 release. Each run has its "
+        "folder (`twist_N.../run`) with its comparison report (`twist_N.../report/report.md`). Definitions of "
+        "every measurement: `slinky_mj.programme`.",
         "",
+    ]
+    if numbers["run_errors"]:
+        lines += ["**Runs that failed** (their rows are empty):", ""]
+        lines += [f"- `{name}`: {err}" for name, err in numbers["run_errors"].items()] + [""]
+    lines += [
         "## Table 1: axial wave-front speed (m/s)",
         "",
         "| twist (turns) | seed theoretical | seed experimental | simulated | vs seed theory | vs seed experiment "
@@ -113,9 +527,38 @@ def markdown(numbers: dict) -> str:
     for r in numbers["table1"]:
         lines.append(
             f"| {r['twist_turns']:g} | {_num(r['seed_theoretical_m_s'], '.2f')} | {_num(r['seed_experimental_m_s'], '.2f')} "
-            f"| {_num(r['simulated_m_s'])} | {_pct(r['simulated_vs_seed_theoretical'])} "
-            f"| {_pct(r['simulated_vs_seed_experimental'])} | {_num(r['linear_m_s'])} | {_num(r['nonlinear_m_s'])} "
-            f"| {_pct(r['linear_vs_simulated'])} | {_pct(r['nonlinear_vs_simulated'])} |")
+            f"| {_num(r['simulated_m_s'])} | {_pct(r.get('simulated_vs_seed_theoretical'))} "
+            f"| {_pct(r.get('simulated_vs_seed_experimental'))} | {_num(r['linear_m_s'])} "
+            f"| {_num(r['nonlinear_m_s'], missing='n/a')} "
+            f"| {_pct(r.get('linear_vs_simulated'))} | {_pct(r.get('nonlinear_vs_simulated'))} |")
+    lines += ["", "## Experiment 1: amplitude against time", "",
+              f"![experiment 1]({FIGURES['experiment1']})", "",
+              "Left: the top angle's extrema, one per half cycle (`report.decay_fits`). Right: the side-view "
+              f"amplitude, the largest |x| of any coil marker over each {programme.AMPLITUDE_WINDOW_S:g} s. The seed "
+              "shows this only as a figure (its Figure 9), without numbers. Envelope time constants (exponential fit "
+              "to the extrema):", "",
+              "| twist (turns) | initial |top| (turns) | first extrema (turns) | tau simulated (s) | tau linear (s) "
+              "| tau nonlinear (s) |", "| --- | --- | --- | --- | --- | --- |"]
+    for r in numbers["experiment1"]:
+        env = r["top_envelope"]["turns"]
+        tau = r["exponential_tau_s"]
+        lines.append(f"| {r['twist_turns']:g} | {_num(_first(env, 0), '.2f')} | {_list(env[1:4])} "
+                     f"| {_num(tau['simulation'], '.3g')} | {_num(tau['linear'], '.3g')} "
+                     f"| {_num(tau['nonlinear'], '.3g', 'n/a')} |")
+    e2 = numbers["experiment2"]
+    lines += ["", "## Experiment 2: wavelength against time", "",
+              f"![experiment 2]({FIGURES['experiment2']})", "",
+              "Wavelength lambda(t) = 2 pi / rms theta_x over the coil markers at each frame (`programme."
+              "wavelength_series_m`); ratio lambda_top / lambda_bottom of the upper and lower thirds over the whole "
+              f"record (`report.wavelength_ratio`). Seed §9.2: {e2['seed_ratio']['value']} +- "
+              f"{e2['seed_ratio']['uncertainty']}.", "",
+              "| twist (turns) | lambda(0) simulated (mm) | uniform twist L_n / n (mm) | ratio simulated | ratio linear "
+              "| ratio nonlinear | seed |", "| --- | --- | --- | --- | --- | --- | --- |"]
+    for r in e2["rows"]:
+        lines.append(f"| {r['twist_turns']:g} | {_num(r['initial_wavelength_m'] and 1e3 * r['initial_wavelength_m'], '.1f')} "
+                     f"| {1e3 * r['uniform_initial_wavelength_m']:.1f} | {_num(r['ratio_simulation'], '.3g')} "
+                     f"| {_num(r['ratio_linear'], '.3g')} | {_num(r['ratio_nonlinear'], '.3g', 'n/a')} "
+                     f"| {e2['seed_ratio']['value']} +- {e2['seed_ratio']['uncertainty']} |")
     lines += ["", "## Experiment 3: radius against twist", "",
               "| twist (turns) | simulated R (mm) | seed eq. 3 (mm) | error | simulated L (mm) | seed eq. 4 (mm) |",
               "| --- | --- | --- | --- | --- | --- |"]
@@ -123,4 +566,90 @@ def markdown(numbers: dict) -> str:
         lines.append(f"| {r['twist_turns']:g} | {1e3 * r['simulated_radius_m']:.2f} | {1e3 * r['seed_eq3_radius_m']:.2f} "
                      f"| {_pct(r['error'])} | {1e3 * r['simulated_length_m']:.2f} | {1e3 * r['seed_eq4_length_m']:.2f} |")
     lines += ["", "Radius: median of per-coil circle fits between the end coils (`simulate._coil_radius_m`).", ""]
+    lr = numbers["long_run"]
+    lines += [f"## The 1080 degree run (§5.7.1): here {lr['twist_turns']:g} turns ({360 * lr['twist_turns']:g} degrees), "
+              f"{lr['duration_s']:g} s", "",
+              f"![long run]({FIGURES['long_run']})", "",
+              f"Swings: turns between successive turning points of the unwrapped top angle (hysteresis "
+              f"{programme.SWING_HYSTERESIS_TURNS:g} turn), the release angle first. Crest speeds: the side view of a "
+              "marker line is x = R sin(theta(h, t)), so a crest is a point of constant phase theta = pi/2 + 2 pi m; "
+              "crest k (the k-th below the top at release) is tracked along the wire from frame to frame and its speed "
+              "is the slope of its height against time over its tracked life (`programme.peak_speeds_m_s`; blank: "
+              f"tracked for fewer than {programme.PEAK_MIN_FRAMES} frames). The front column is the first front's "
+              "speed (`report.tracked_front`), the other reading of the seed's first peak.", ""]
+    if "error" in lr:
+        lines += [f"The run failed: {lr['error']}", ""]
+    else:
+        sw, pk = lr["swings_turns"], lr["peak_speeds"]
+
+        def speeds(name):
+            v = pk.get(name)
+            return "n/a" if v is None else ", ".join(_num(p and p["speed_m_s"]) for p in v)
+
+        lines += ["| | swings 1-3 (turns) | crest speeds 1-3 (m/s) | crest lifetimes (s) | front (m/s) |",
+                  "| --- | --- | --- | --- | --- |",
+                  f"| seed | {_list(lr['seed_swings_turns'])} | {_list(lr['seed_peak_speeds_m_s'], '.3f')} | | |"]
+        for name in ("simulation", "linear", "nonlinear"):
+            life = pk.get(name)
+            life = "n/a" if life is None else ", ".join("" if p is None else f"{p['lifetime_s']:.2f}" for p in life)
+            lines.append(f"| {name} | {_list(sw.get(name))} | {speeds(name)} | {life} "
+                         f"| {_num(lr['front_speed_m_s'].get(name), missing='n/a')} |")
+        lines += ["", f"Stopping time of the simulation: {_stop(lr['stopping_time_s'], lr['duration_s'])} s.", ""]
+    lines += ["## Lubrication (§5.6): coil-to-coil friction", "", f"![friction]({FIGURES['friction']})", "",
+              f"Stopping time: the last time the top turns faster than {programme.STOP_SPEED_TURNS_S:g} turn/s "
+              f"(angle differenced over {programme.STOP_WINDOW_S:g} s). The seed reports only that less friction makes "
+              "the dance more pronounced.", "",
+              "| friction | swings 1-3 (turns) | stopping time (s) | R^2 exponential | R^2 linear |",
+              "| --- | --- | --- | --- | --- |"]
+    for r in numbers["friction"]:
+        if "error" in r:
+            lines.append(f"| {r['friction']:g} | failed: {r['error']} | | | |")
+            continue
+        lines.append(f"| {r['friction']:g} | {_list(r['swings_turns'])} | {_stop(r['stopping_time_s'], r['duration_s'])} "
+                     f"| {_num(r['r_squared_exponential'])} | {_num(r['r_squared_linear'])} |")
+    d = numbers["damping"]
+    lines += ["", "## Damping: exponential against linear envelopes", "",
+              f"R^2 of the exponential and the linear (Coulomb) envelope fitted to the top angle's extrema "
+              f"(`continuum.fitting.compare_envelopes`); seed §9.1: exponential, R^2 = {d['seed_exponential_r_squared']}. "
+              "An exponential envelope never reaches zero; the linear one reaches it at A0 / rate (\"linear zero\"), "
+              "to set against the measured stopping time.", "",
+              "| run | sim R^2 exp | sim R^2 lin | better | linear zero (s) | stopping time (s) | linear model R^2 exp "
+              "| nonlinear model R^2 exp |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for r in d["rows"]:
+        s = r["simulation"]
+        lines.append(f"| `{r['run']}` | {_num(s['r_squared_exponential'])} | {_num(s['r_squared_linear'])} "
+                     f"| {s['better'] or ''} | {_num(s['linear_envelope_zero_s'], '.2f')} "
+                     f"| {_stop(r['stopping_time_s'], r['duration_s'])} | {_num(r['linear']['r_squared_exponential'])} "
+                     f"| {_num(r['nonlinear']['r_squared_exponential'], missing='n/a')} |")
+    lim = numbers["limits"]
+    lines += ["", "## Limits (§9.3): front-speed error against twist", "", f"![limits]({FIGURES['limits']})", "",
+              "| twist (turns) | simulated (m/s) | linear (m/s) | linear vs sim | nonlinear (m/s) | nonlinear vs sim |",
+              "| --- | --- | --- | --- | --- | --- |"]
+    for r in lim["rows"]:
+        lines.append(f"| {r['twist_turns']:g} | {_num(r['simulated_m_s'])} | {_num(r['linear_m_s'])} "
+                     f"| {_pct(r['linear_vs_simulated'])} | {_num(r['nonlinear_m_s'], missing='n/a')} "
+                     f"| {_pct(r['nonlinear_vs_simulated'])} |")
+    if lim["all_below"]:
+        verdict = f"The linear model stays within {100 * lim['threshold']:.0f} % of the simulation on every twist run."
+    else:
+        verdict = (f"The linear model's error first passes {100 * lim['threshold']:.0f} % at "
+                   f"{lim['first_twist_over_turns']:g} turns" + (
+                       f" (interpolated crossing {lim['crossing_interpolated_turns']:.2f} turns)"
+                       if lim["crossing_interpolated_turns"] is not None else "") + ".")
+    lines += ["", verdict + f" Seed: beyond {lim['seed']['beyond_turns']:g} turns, about "
+              f"{100 * lim['seed']['error']:.0f} %. The nonlinear model is not available (n/a) past the twist whose base "
+              "reflection would drive the curvature to zero.", ""]
+    vis = numbers["visibility"]
+    lines += ["## Smallest visible twist", "", f"![visibility]({FIGURES['visibility']})", "",
+              f"Criterion: {vis['criterion']}.", "",
+              "| twist (turns) | largest amplitude (mm) | above one thickness until (s) | visible |", "| --- | --- | --- | --- |"]
+    for r in vis["rows"]:
+        if "error" in r:
+            lines.append(f"| {r['twist_turns']:g} | failed: {r['error']} | | |")
+            continue
+        lines.append(f"| {r['twist_turns']:g} | {_num(r['max_amplitude_m'] and 1e3 * r['max_amplitude_m'], '.2f')} "
+                     f"| {r['visible_until_s']:.2f} | {'yes' if r['visible'] else 'no'} |")
+    smallest = vis["smallest_visible_turns"]
+    lines += ["", "Smallest visible twist on this grid: " + (f"**{smallest:g} turns**." if smallest is not None
+                                                              else "none of the grid meets the criterion."), ""]
     return "\n".join(lines)

@@ -1,35 +1,175 @@
-"""`slinky-mj reproduce --quick`: the CI-sized rerun of the seed's Table 1 and experiment 3."""
+"""`slinky-mj reproduce --quick`: the CI-sized rerun of the seed's programme, and its measurements."""
 
+import dataclasses
 import json
+import math
 
+import numpy as np
 import pytest
 
-from slinky_mj import cli, derived, presets
+from slinky_mj import cli, derived, presets, programme, reproduce
+from slinky_mj.errors import SlinkyInputError
 
 # The stacked radius against the chord-polygon form of eq. 3 (`derived.polygon_twisted_radius_m`):
 # measured within 0.03 % at 8 segments a turn; contact softness and the end coils allow 0.5 %.
 POLYGON_RADIUS_REL = 5e-3
 # Against the continuous eq. 3 the 8-segment polygon itself is 0.5-1.2 % off at n = 1, 2.
 EQ3_RADIUS_REL = 2e-2
+# The first swing of a released twist Theta cannot exceed 2 Theta (the top would have to gain energy to
+# pass -Theta); 2 % allows the settle-time creep of the twist and the parabola-free turning-point pick.
+SWING_ENERGY_REL = 2e-2
+# A wavelength read off a uniformly twisted line is exact up to rounding.
+UNIFORM_WAVELENGTH_REL = 1e-9
+# A crest of constant phase on a pattern theta = k (x - v t) moves at v exactly; 1e-9 is rounding.
+CREST_SPEED_REL = 1e-9
+# The markers ride on the coils, whose centres also sway sideways (the rocking modes, largest at the top):
+# up to 1.3 R in the quick runs. Twice R would mean a coil flung a whole radius off the axis.
+SIDE_AMPLITUDE_MAX_RADII = 2.0
 TABLE1_KEYS = {"twist_turns", "seed_theoretical_m_s", "seed_experimental_m_s", "simulated_m_s", "linear_m_s",
                "nonlinear_m_s"}
+PARTS = ("table1", "experiment1", "experiment2", "experiment3", "long_run", "friction", "damping", "limits",
+         "visibility")
+HEADINGS = ("Table 1", "Experiment 1", "Experiment 2", "Experiment 3", "1080 degree run", "Lubrication", "Damping",
+            "Limits", "Smallest visible twist")
 
 
-def test_quick_reproduction_writes_table1_and_experiment3(tmp_path):
-    assert cli.main(["reproduce", "--quick", "--out", str(tmp_path)]) == 0
-    table1 = json.loads((tmp_path / "table1.json").read_text())
+@pytest.fixture(scope="module")
+def quick(tmp_path_factory):
+    out = tmp_path_factory.mktemp("reproduce")
+    assert cli.main(["reproduce", "--quick", "--out", str(out)]) == 0
+    return out, json.loads((out / "reproduce.json").read_text())
+
+
+def test_quick_reproduction_writes_table1_and_experiment3(quick):
+    out, _ = quick
+    table1 = json.loads((out / "table1.json").read_text())
     assert [row["twist_turns"] for row in table1] == [1, 2]
     assert all(TABLE1_KEYS <= set(row) for row in table1)
     # The front speeds up with twist, as in the seed's table.
     assert table1[1]["simulated_m_s"] > table1[0]["simulated_m_s"] > 0
     mini = presets.preset("mini")
-    for row in json.loads((tmp_path / "experiment3.json").read_text()):
+    for row in json.loads((out / "experiment3.json").read_text()):
         n = row["twist_turns"]
         polygon = derived.polygon_twisted_radius_m(radius_m=mini.mean_radius_m, turns=10, twist_turns=n, segments=80)
         assert row["simulated_radius_m"] == pytest.approx(polygon, rel=POLYGON_RADIUS_REL)
         assert row["simulated_radius_m"] == pytest.approx(mini.twisted_radius_m(n), rel=EQ3_RADIUS_REL)
-    assert "Table 1" in (tmp_path / "reproduce.md").read_text()
+
+
+def test_every_part_is_in_the_json_and_the_report(quick):
+    out, numbers = quick
+    assert numbers["run_errors"] == {}
+    assert all(part in numbers for part in PARTS)
+    text = (out / "reproduce.md").read_text()
+    assert all(heading in text for heading in HEADINGS)
+    for name in reproduce.FIGURES.values():
+        assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert f"]({name})" in text
+
+
+def test_amplitude_and_wavelength_series_are_physical(quick):
+    _, numbers = quick
+    radius = presets.preset("mini").mean_radius_m
+    for row in numbers["experiment1"]:
+        env = row["top_envelope"]["turns"]
+        assert env[0] == pytest.approx(row["twist_turns"], rel=SWING_ENERGY_REL)
+        amps = [a for a in row["side_amplitude"]["m"] if a is not None]
+        assert amps and all(0 <= a < SIDE_AMPLITUDE_MAX_RADII * radius for a in amps)
+    for row in numbers["experiment2"]["rows"]:
+        assert row["initial_wavelength_m"] > 0 and math.isfinite(row["ratio_simulation"])
+        assert row["ratio_linear"] > 1.0  # the 1D model's wavelength grows toward the top (report docstring)
+    # More twist, shorter initial wavelength (seed §5.5.2).
+    rows = numbers["experiment2"]["rows"]
+    assert rows[1]["initial_wavelength_m"] < rows[0]["initial_wavelength_m"]
+
+
+def test_long_run_swings_shrink_and_respect_energy(quick):
+    _, numbers = quick
+    long_run = numbers["long_run"]
+    twist = long_run["twist_turns"]
+    for name in ("simulation", "linear", "nonlinear"):
+        swings = long_run["swings_turns"][name]
+        assert len(swings) >= 3
+        if name == "linear":
+            # Quadratic, symmetric energy: the top cannot pass -Theta. (The nonlinear model's and the helix's
+            # energy is not symmetric in the strain, and the nonlinear model does swing past 2 Theta.)
+            assert swings[0] <= 2 * twist * (1 + SWING_ENERGY_REL)
+        # Each swing loses energy to damping: the sequence shrinks, as the seed's 5, 3.75, 2.5.
+        assert swings[0] > swings[1] > swings[2] > 0
+    for name, peaks in long_run["peak_speeds"].items():
+        assert len(peaks) == 3
+        for p in peaks:
+            assert p is None or p["speed_m_s"] is None or (p["speed_m_s"] >= 0 and math.isfinite(p["speed_m_s"]))
+    assert long_run["front_speed_m_s"]["simulation"] > 0
+
+
+def test_friction_damping_and_visibility_tables(quick):
+    _, numbers = quick
+    frictions = [row["friction"] for row in numbers["friction"]]
+    assert frictions == list(reproduce.Plan.quick().frictions)
+    for row in numbers["friction"]:
+        assert len(row["swings_turns"]) == 3
+        assert row["stopping_time_s"] is None or 0 <= row["stopping_time_s"] <= row["duration_s"]
+    for row in numbers["damping"]["rows"]:
+        for key in ("r_squared_exponential", "r_squared_linear"):
+            r2 = row["simulation"][key]
+            assert r2 is None or (math.isfinite(r2) and r2 <= 1.0)
+    vis = numbers["visibility"]
+    rows = vis["rows"]
+    assert all(r["visible"] == (r["visible_until_s"] >= vis["min_duration_s"]) for r in rows)
+    # A larger twist stays visible at least as long.
+    assert [r["visible_until_s"] for r in rows] == sorted(r["visible_until_s"] for r in rows)
+    visible = [r["twist_turns"] for r in rows if r["visible"]]
+    assert vis["smallest_visible_turns"] == (min(visible) if visible else None)
+
+
+def test_limits_table_finds_the_crossing_and_tolerates_missing_models():
+    rows = [{"twist_turns": n, "linear_vs_simulated": e, "nonlinear_vs_simulated": None if n > 4 else 0.01}
+            for n, e in ((1, -0.02), (2, -0.05), (5, -0.08), (6, -0.14))]
+    lim = reproduce.limits_table(rows)
+    assert lim["first_twist_over_turns"] == 6
+    assert lim["crossing_interpolated_turns"] == pytest.approx(5.0 + (0.10 - 0.08) / (0.14 - 0.08))
+    assert not reproduce.limits_table(rows[:3])["first_twist_over_turns"]
+
+
+def test_swings_of_a_damped_triangle_wave():
+    # Top angle of the linear model with a loss per half period: +3, -2, +1.5 turns (swings 5, 3.5).
+    t = np.linspace(0.0, 3.0, 3001)
+    corners_t, corners = [0.0, 1.0, 2.0, 3.0], [3.0, -2.0, 1.5, 1.0]
+    turns = np.interp(t, corners_t, corners) + 0.02 * np.sin(2 * np.pi * 40 * t)  # jitter below the hysteresis
+    swings = programme.swings_turns(t, 2 * np.pi * turns)["swings_turns"]
+    assert swings == pytest.approx([5.0, 3.5], abs=0.05)
+
+
+def test_stopping_time_of_a_spin_that_stops():
+    t = np.linspace(0.0, 4.0, 241)
+    angle = 2 * np.pi * np.minimum(t, 2.0)  # one turn a second, then still
+    assert programme.stopping_time_s(t, angle) == pytest.approx(2.0, abs=2 * programme.STOP_WINDOW_S)
+    assert programme.stopping_time_s(t, 2 * np.pi * t) is None  # still turning at the end
+
+
+def test_wavelength_of_a_uniform_twist():
+    x = np.linspace(0.0, 0.03, 11)
+    theta = np.tile(2 * np.pi * 3 * x / 0.03, (5, 1))  # 3 turns over 30 mm: 10 mm
+    waves = programme.wavelength_series_m(theta, x)
+    assert waves["all"] == pytest.approx(np.full(5, 0.01), rel=UNIFORM_WAVELENGTH_REL)
+
+
+def test_crest_of_a_travelling_pattern_moves_at_its_speed():
+    t = np.linspace(0.0, 0.2, 61)
+    x = np.linspace(0.0, 0.1, 201)
+    k, v = 2 * np.pi * 30, 0.4
+    theta = k * (x[None, :] - v * t[:, None]) + 4 * np.pi
+    heights = np.broadcast_to(x, theta.shape)
+    peaks = programme.peak_speeds_m_s(t, theta, heights, twist_rad=float(theta[0].max()))
+    assert peaks[0]["direction"] == "up"
+    assert peaks[0]["speed_m_s"] == pytest.approx(v, rel=CREST_SPEED_REL)
 
 
 def test_unknown_material_is_an_input_error(tmp_path):
     assert cli.main(["reproduce", "--quick", "--material", "unobtainium", "--out", str(tmp_path)]) == 2
+
+
+def test_bad_plans_are_input_errors(tmp_path):
+    for bad in (dict(frictions=(-0.1,)), dict(twists=()), dict(visible_min_s=5.0), dict(workers=0)):
+        with pytest.raises(SlinkyInputError):
+            reproduce.run(dataclasses.replace(reproduce.Plan.quick(), **bad), tmp_path)
