@@ -9,8 +9,9 @@ as its error message, never silently dropped. Results keep the order of the jobs
 import concurrent.futures
 import dataclasses
 import multiprocessing
+import functools
 import os
-from typing import Optional, Sequence
+from typing import Any, Callable, Optional, Sequence
 
 from slinky_mj import simulate
 from slinky_mj.params import ModelOptions, Slinky
@@ -25,26 +26,35 @@ class Job:
 
 @dataclasses.dataclass(frozen=True)
 class Outcome:
-    """summary is None exactly when error is set."""
+    """summary is None exactly when error is set; extra is what `run_many`'s `extract` took from the run."""
 
     job: Job
     summary: Optional[dict]
     error: Optional[str]
+    extra: Any = None
 
 
-def _run_one(job: Job) -> Outcome:
+def _run_one(job: Job, extract: Optional[Callable] = None) -> Outcome:
     try:
-        return Outcome(job=job, summary=simulate.run(job.slinky, job.options, job.protocol).summary, error=None)
+        result = simulate.run(job.slinky, job.options, job.protocol)
     except Exception as exc:  # a failed run is a result, recorded with its reason
         return Outcome(job=job, summary=None, error=f"{type(exc).__name__}: {exc}")
+    return Outcome(job=job, summary=result.summary, error=None,
+                   extra=None if extract is None else extract(result))
 
 
-def run_many(jobs: Sequence[Job], *, workers: Optional[int] = None) -> list[Outcome]:
-    """Runs the jobs on `workers` processes (default: every core); workers=1 runs them here, in order."""
+def run_many(jobs: Sequence[Job], *, workers: Optional[int] = None,
+             extract: Optional[Callable[[simulate.RunResult], Any]] = None) -> list[Outcome]:
+    """Runs the jobs on `workers` processes (default: every core); workers=1 runs them here, in order.
+
+    `extract`, a module-level function (it is pickled to the workers), takes what else a caller needs
+    from each finished run (e.g. a recorded trace) into `Outcome.extra`.
+    """
     workers = workers or os.cpu_count() or 1
-    if workers == 1:
-        return [_run_one(job) for job in jobs]
+    one = functools.partial(_run_one, extract=extract)
+    if workers == 1 or len(jobs) == 1:
+        return [one(job) for job in jobs]
     # "spawn": each worker imports MuJoCo afresh, nothing GL- or thread-related is inherited by fork.
-    with concurrent.futures.ProcessPoolExecutor(max_workers=workers,
+    with concurrent.futures.ProcessPoolExecutor(max_workers=min(workers, len(jobs)),
                                                 mp_context=multiprocessing.get_context("spawn")) as pool:
-        return list(pool.map(_run_one, jobs))
+        return list(pool.map(one, jobs))

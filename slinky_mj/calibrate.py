@@ -1,0 +1,434 @@
+"""`slinky-mj calibrate`: fits the model's damping and friction (and optionally E) to a measured dance.
+
+The target is a record of the top's rotation angle after release: a CSV with a time column and an
+angle column, as in the seed's Appendix E (degrees by default), or a built-in example (the seed's
+1080 degree swing sequence, §5.7.1). The slinky, its twist and the model options are the user's; the
+fitted parameters are
+
+- `damping`: gamma of seed eq. 19 (`ModelOptions.air_damping_per_s`, 1/s);
+- `friction`: the coil-to-coil Coulomb coefficient (`ModelOptions.friction`);
+- `young`: Young's modulus E (Pa), with G scaled alike (Poisson's ratio kept).
+
+What is matched. A twisted slinky's dance with coil friction is a stick-slip process: a change of
+friction by a percent moves the later samples of the top angle by tenths of a radian, back and forth,
+so a sample-by-sample misfit is a rough function of the parameters and least squares stalls on it. The
+fit matches the record's *extrema* instead, the swing sequence that the seed itself reports: the
+magnitude of each successive extremum of the top angle (as a fraction of the twist), and, when E is
+fitted, its time (as a fraction of the record's mean half period). Viscous damping shrinks successive
+extrema by a ratio, Coulomb friction by a step (PHYSICS.md §4), and E sets their times, so the three
+are told apart by the same numbers.
+
+How. `scipy.optimize.least_squares` (trust-region reflective, with the parameters' bounds) on those
+residuals. Each residual evaluation is one MuJoCo run of the twist-and-release protocol. The Jacobian
+is a forward difference with a step of `DIFF_STEP` of each parameter (wide, to step over the stick-slip
+roughness), its columns run in parallel on a process pool (`batch.run_many`). Uncertainties are the
+square roots of the diagonal of s^2 (J^T J)^-1 at the solution, s^2 = RSS / (n - p): they include the
+simulator's own roughness as if it were measurement noise, and they are not given when n <= p.
+"""
+
+import csv
+import dataclasses
+import json
+import math
+import pathlib
+import platform
+from typing import Optional, Sequence
+
+import mujoco
+import numpy as np
+import scipy.optimize
+
+from slinky_mj import __version__, atomic, batch, simulate
+from slinky_mj.continuum import fitting
+from slinky_mj.errors import SlinkyInputError
+from slinky_mj.params import ModelOptions, Slinky
+
+# A forward-difference step of 10 % of each parameter: the stick-slip roughness of the extrema (about
+# 0.1 rad on a 6 rad twist for a 1 % change of friction, measured) averages out over a step this wide.
+DIFF_STEP = 0.1
+# Extrema: a sign change of the top angle counts once it passes 2 % of the twist on the other side, so
+# a record's noise (a video tracker's, or the simulator's creep near rest) does not split a swing.
+HYSTERESIS_OF_TWIST = 0.02
+# Fewest samples a record must have, and fewest extrema it must show, to carry a fit.
+MIN_SAMPLES = 8
+MIN_EXTREMA = 2
+# At most this many extrema are matched: later swings are small and stick-slip dominated.
+MAX_EXTREMA = 8
+# Frame rate of the simulated top angle: 240 fps puts about 50 samples in each half swing of the mini.
+SIM_FPS = 240.0
+
+
+@dataclasses.dataclass(frozen=True)
+class Parameter:
+    """A fittable parameter: where it lives, its bounds, and the smallest step its difference takes."""
+
+    name: str
+    unit: str
+    lower: float
+    upper: float
+    step_floor: float
+
+
+PARAMETERS = {
+    "damping": Parameter("damping", "1/s", 0.0, 50.0, 0.05),
+    "friction": Parameter("friction", "", 0.0, 2.0, 0.02),
+    "young": Parameter("young", "Pa", 1e6, 1e13, 1e6),
+}
+
+
+@dataclasses.dataclass(frozen=True)
+class Target:
+    """What to fit: the twist released and the extrema of the top angle after release.
+
+    Attributes:
+      name: where it came from (a file name, or the built-in example's name).
+      twist_turns: the twist at release.
+      duration_s: how long to simulate after release (the record's length).
+      extrema_rad: (k,) magnitudes of the successive extrema of the top angle, rad.
+      extrema_time_s: (k,) their times after release, or None (the built-in swing sequence has none).
+      time_s, angle_rad: the record itself, for the overlay (None for the built-in example).
+    """
+
+    name: str
+    twist_turns: float
+    duration_s: float
+    extrema_rad: np.ndarray
+    extrema_time_s: Optional[np.ndarray] = None
+    time_s: Optional[np.ndarray] = None
+    angle_rad: Optional[np.ndarray] = None
+
+
+def seed_1080(duration_s: float = 2.0) -> Target:
+    """The seed's §5.7.1 record: released from 1080 degrees (3 turns), the top swung about 5 turns one
+    way, 3.75 back, then 2.5; so its extrema are 3 - 5 = -2, -2 + 3.75 = 1.75 and 1.75 - 2.5 = -0.75 turns."""
+    turns = np.array([2.0, 1.75, 0.75])
+    return Target(name="seed-1080", twist_turns=3.0, duration_s=duration_s, extrema_rad=2.0 * math.pi * turns)
+
+
+EXAMPLES = {"seed-1080": seed_1080}
+
+
+def extrema(time_s: np.ndarray, angle_rad: np.ndarray, twist_rad: float) -> tuple:
+    """(times, magnitudes) of the successive extrema of the top angle about 0, at most MAX_EXTREMA."""
+    t, a = fitting.envelope_extrema(time_s, angle_rad, baseline=0.0, hysteresis=HYSTERESIS_OF_TWIST * abs(twist_rad))
+    return t[:MAX_EXTREMA], a[:MAX_EXTREMA]
+
+
+def read_record(path, *, angle_unit: str = "deg", angle_column: Optional[str] = None,
+                twist_turns: Optional[float] = None) -> Target:
+    """A Target from a CSV record of the top angle after release.
+
+    The header names the columns: the time column is the one named `time` or `time_s`, the angle column
+    is `angle_column` or else the first other column. A column named `*_rad` or `*_deg` says its unit;
+    otherwise `angle_unit` does. Time zero is the first sample (the release); the twist is the first
+    angle unless `twist_turns` is given.
+    """
+    path = pathlib.Path(path)
+    if angle_unit not in ("deg", "rad"):
+        raise SlinkyInputError(f"unknown angle unit {angle_unit!r}; use deg or rad")
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+    except OSError as exc:
+        raise SlinkyInputError(f"cannot read {path}: {exc.strerror or exc}") from exc
+    except UnicodeDecodeError:
+        raise SlinkyInputError(f"{path} is not a text CSV file") from None
+    rows = [r for r in rows if any(c.strip() for c in r)]
+    if not rows:
+        raise SlinkyInputError(f"{path} is empty; it needs a header with time and angle columns")
+    header = [c.strip().lower() for c in rows[0]]
+    time_cols = [i for i, c in enumerate(header) if c in ("time", "time_s")]
+    if not time_cols:
+        raise SlinkyInputError(f"{path} has no time column (header {rows[0]}); name it time or time_s")
+    if angle_column is not None:
+        if angle_column.lower() not in header:
+            raise SlinkyInputError(f"{path} has no column {angle_column!r} (header {rows[0]})")
+        a_col = header.index(angle_column.lower())
+    else:
+        others = [i for i in range(len(header)) if i != time_cols[0]]
+        if not others:
+            raise SlinkyInputError(f"{path} has no angle column (header {rows[0]}); add one, e.g. angle_deg")
+        a_col = others[0]
+    name = header[a_col]
+    unit = "rad" if name.endswith("_rad") else "deg" if name.endswith("_deg") else angle_unit
+    try:
+        data = np.array([[float(r[time_cols[0]]), float(r[a_col])] for r in rows[1:]])
+    except (ValueError, IndexError):
+        raise SlinkyInputError(f"{path}: every row needs a number in the time and {name!r} columns") from None
+    if len(data) < MIN_SAMPLES:
+        raise SlinkyInputError(f"{path} has {len(data)} samples; a fit needs at least {MIN_SAMPLES}")
+    if not np.isfinite(data).all():
+        raise SlinkyInputError(f"{path} has non-finite values (nan or inf)")
+    t, angle = data[:, 0], data[:, 1]
+    if np.any(np.diff(t) <= 0):
+        k = int(np.argmax(np.diff(t) <= 0)) + 2
+        raise SlinkyInputError(f"{path}: time must increase from row to row (it does not at data row {k})")
+    if unit == "deg":
+        angle = np.radians(angle)
+    t = t - t[0]
+    twist_rad = angle[0] if twist_turns is None else 2.0 * math.pi * twist_turns
+    if twist_rad == 0:
+        raise SlinkyInputError(f"{path}: the record starts at angle 0, so the twist is unknown; pass --twist-turns")
+    et, ea = extrema(t, angle, twist_rad)
+    if len(ea) < MIN_EXTREMA:
+        raise SlinkyInputError(f"{path}: the top angle shows {len(ea)} swing extrema; a fit needs {MIN_EXTREMA} "
+                               "(is the angle column right, and in the stated unit?)")
+    return Target(name=path.name, twist_turns=twist_rad / (2.0 * math.pi), duration_s=float(t[-1]),
+                  extrema_rad=ea, extrema_time_s=et, time_s=t, angle_rad=angle)
+
+
+def configure(slinky: Slinky, options: ModelOptions, names: Sequence[str], x: Sequence[float]) -> tuple:
+    """(slinky, options) with the named parameters set to x."""
+    values = dict(zip(names, x))
+    changes = {}
+    if "damping" in values:
+        changes["air_damping_per_s"] = float(values["damping"])
+    if "friction" in values:
+        changes["friction"] = float(values["friction"])
+    options = dataclasses.replace(options, **changes)
+    if "young" in values:
+        mat = slinky.material
+        scale = float(values["young"]) / mat.young_pa
+        slinky = dataclasses.replace(slinky, material=dataclasses.replace(
+            mat, young_pa=mat.young_pa * scale, shear_pa=mat.shear_pa * scale))
+    return slinky, options
+
+
+def initial_values(slinky: Slinky, options: ModelOptions, names: Sequence[str]) -> np.ndarray:
+    current = {"damping": options.air_damping_per_s, "friction": options.friction, "young": slinky.material.young_pa}
+    return np.array([current[n] for n in names], dtype=float)
+
+
+def _top_angle(result: simulate.RunResult) -> tuple:
+    """(time_s, top_angle_rad) after release: what the fit needs from each run (pickled back)."""
+    after = np.asarray(result.frames["released"], dtype=bool)
+    return result.frames["time_s"][after], result.frames["top_angle_rad"][after]
+
+
+@dataclasses.dataclass
+class Calibration:
+    """The result. `values` and `standard_errors` are keyed by parameter name (None where not estimable)."""
+
+    names: list
+    values: dict
+    standard_errors: dict
+    initial: dict
+    residual_rms: float
+    evaluations: int
+    status: str
+    target: Target
+    fitted_trace: tuple
+    initial_trace: tuple
+    fitted_extrema: tuple
+    correlation: Optional[list] = None
+
+    def as_dict(self) -> dict:
+        units = {n: PARAMETERS[n].unit for n in self.names}
+        return {
+            "parameters": {n: {"value": self.values[n], "standard_error": self.standard_errors[n],
+                               "initial": self.initial[n], "unit": units[n]} for n in self.names},
+            "correlation": self.correlation,
+            "residual_rms": self.residual_rms,
+            "residuals": "extremum magnitudes / twist" + (", extremum times / mean half period"
+                                                           if "young" in self.names else ""),
+            "runs": self.evaluations,
+            "status": self.status,
+            "target": {"name": self.target.name, "twist_turns": self.target.twist_turns,
+                       "duration_s": self.target.duration_s,
+                       "extrema_rad": self.target.extrema_rad.tolist(),
+                       "extrema_time_s": None if self.target.extrema_time_s is None
+                       else self.target.extrema_time_s.tolist()},
+            "fitted_extrema": {"time_s": list(map(float, self.fitted_extrema[0])),
+                               "magnitude_rad": list(map(float, self.fitted_extrema[1]))},
+        }
+
+
+class _Problem:
+    """Residuals and their Jacobian, each point one simulation; remembers every run it made."""
+
+    def __init__(self, slinky, options, target: Target, names, *, workers: int, progress):
+        self.slinky, self.options, self.target, self.names = slinky, options, target, list(names)
+        self.workers, self.progress = workers, progress
+        self.runs = 0
+        self.cache = {}
+        self.twist_rad = 2.0 * math.pi * target.twist_turns
+        self.protocol = simulate.TwistRelease(twist_turns=target.twist_turns, duration_s=target.duration_s,
+                                              fps=SIM_FPS)
+        et = target.extrema_time_s
+        self.half_period_s = (float(np.mean(np.diff(np.concatenate([[0.0], et])))) if et is not None and len(et)
+                              else None)
+
+    def traces(self, points) -> list:
+        todo = [tuple(p) for p in points if tuple(p) not in self.cache]
+        if todo:
+            jobs = [batch.Job(*configure(self.slinky, self.options, self.names, p), self.protocol) for p in todo]
+            for p, outcome in zip(todo, batch.run_many(jobs, workers=self.workers, extract=_top_angle)):
+                if outcome.error is not None:
+                    raise SlinkyInputError(f"a calibration run failed at {dict(zip(self.names, p))}: {outcome.error}")
+                self.cache[p] = outcome.extra
+            self.runs += len(todo)
+            if self.progress is not None:
+                self.progress.update(len(todo))
+        return [self.cache[tuple(p)] for p in points]
+
+    def residuals_of(self, trace) -> np.ndarray:
+        t, angle = trace
+        et, ea = extrema(t, angle, self.twist_rad)
+        k = len(self.target.extrema_rad)
+        mags = np.zeros(k)
+        times = np.full(k, self.target.duration_s)
+        mags[:min(k, len(ea))] = ea[:k]
+        times[:min(k, len(et))] = et[:k]
+        r = [(mags - self.target.extrema_rad) / abs(self.twist_rad)]
+        if "young" in self.names and self.target.extrema_time_s is not None:
+            r.append((times - self.target.extrema_time_s) / self.half_period_s)
+        return np.concatenate(r)
+
+    def fun(self, x) -> np.ndarray:
+        return self.residuals_of(self.traces([x])[0])
+
+    def steps(self, x) -> np.ndarray:
+        floors = np.array([PARAMETERS[n].step_floor for n in self.names])
+        h = DIFF_STEP * np.maximum(np.abs(x), floors)
+        upper = np.array([PARAMETERS[n].upper for n in self.names])
+        return np.where(x + h > upper, -h, h)
+
+    def jac(self, x) -> np.ndarray:
+        h = self.steps(x)
+        points = [x] + [x + h[i] * np.eye(len(x))[i] for i in range(len(x))]
+        traces = self.traces(points)
+        f0 = self.residuals_of(traces[0])
+        return np.column_stack([(self.residuals_of(tr) - f0) / h[i] for i, tr in enumerate(traces[1:])])
+
+
+def calibrate(slinky: Slinky, options: ModelOptions, target: Target, names: Sequence[str], *,
+              max_iterations: int = 8, workers: Optional[int] = None, progress: bool = False) -> Calibration:
+    """Fits the named parameters (keys of PARAMETERS) to the target, starting from the slinky's and
+    options' own values. At most `max_iterations` residual evaluations, each followed by a Jacobian
+    (one run per parameter, in parallel)."""
+    names = list(dict.fromkeys(names))
+    unknown = [n for n in names if n not in PARAMETERS]
+    if unknown or not names:
+        raise SlinkyInputError(f"cannot fit {', '.join(unknown) or 'nothing'}; choose from {', '.join(PARAMETERS)}")
+    if "young" in names and target.extrema_time_s is None:
+        raise SlinkyInputError(f"the target {target.name} has no times, so it cannot fix E; leave young out of --fit")
+    if max_iterations < 1:
+        raise SlinkyInputError(f"--max-iterations must be >= 1 (got {max_iterations})")
+    lower = np.array([PARAMETERS[n].lower for n in names])
+    upper = np.array([PARAMETERS[n].upper for n in names])
+    x0 = initial_values(slinky, options, names)
+    # Start inside the bounds and off a zero that the relative step cannot leave (damping 0 by default).
+    floors = np.array([PARAMETERS[n].step_floor for n in names])
+    x0 = np.clip(np.maximum(x0, lower + floors), lower, upper)
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+        bar = tqdm(total=max_iterations * (1 + len(names)), unit="run", desc="calibrate", leave=False)
+    problem = _Problem(slinky, options, target, names, workers=workers or 1, progress=bar)
+    try:
+        res = scipy.optimize.least_squares(problem.fun, x0, jac=problem.jac, bounds=(lower, upper),
+                                           x_scale=np.maximum(np.abs(x0), floors), max_nfev=max_iterations,
+                                           method="trf")
+    finally:
+        if bar is not None:
+            bar.close()
+    n, p = res.fun.size, len(names)
+    errors = {name: None for name in names}
+    correlation = None
+    if n > p:
+        s2 = 2.0 * res.cost / (n - p)
+        try:
+            cov = s2 * np.linalg.inv(res.jac.T @ res.jac)
+        except np.linalg.LinAlgError:
+            cov = None
+        if cov is not None and np.all(np.diag(cov) >= 0):
+            se = np.sqrt(np.diag(cov))
+            errors = {name: float(e) for name, e in zip(names, se)}
+            with np.errstate(invalid="ignore", divide="ignore"):
+                corr = cov / np.outer(se, se)
+            correlation = [[None if not np.isfinite(c) else float(c) for c in row] for row in corr]
+    fitted = problem.traces([res.x])[0]
+    start = problem.traces([x0])[0]
+    return Calibration(
+        names=names, values={n_: float(v) for n_, v in zip(names, res.x)}, standard_errors=errors,
+        initial={n_: float(v) for n_, v in zip(names, x0)},
+        residual_rms=float(np.sqrt(np.mean(res.fun**2))), evaluations=problem.runs, status=res.message,
+        target=target, fitted_trace=fitted, initial_trace=start,
+        fitted_extrema=extrema(*fitted, problem.twist_rad), correlation=correlation)
+
+
+def write(calibration: Calibration, slinky: Slinky, options: ModelOptions, out_dir) -> pathlib.Path:
+    """calibration.json (values, uncertainties, the target, the model, versions), overlay.png and
+    calibration.md in out_dir. Returns the JSON's path."""
+    out = pathlib.Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    fitted_slinky, fitted_options = configure(slinky, options, calibration.names,
+                                              [calibration.values[n] for n in calibration.names])
+    doc = {
+        "format": "slinky_mj calibration 1",
+        **calibration.as_dict(),
+        "model": {"slinky": json.loads(json.dumps(dataclasses.asdict(fitted_slinky), default=str)),
+                  "options": dataclasses.asdict(fitted_options)},
+        "units": {"damping": "1/s (gamma of seed eq. 19)", "friction": "Coulomb coefficient", "young": "Pa",
+                  "extrema_rad": "rad", "time": "s"},
+        "versions": {"slinky_mj": __version__, "mujoco": mujoco.__version__, "python": platform.python_version()},
+    }
+    png = _overlay_png(calibration)
+    atomic.write_bytes(out / "overlay.png", png)
+    atomic.write_text(out / "calibration.md", markdown(calibration))
+    path = out / "calibration.json"
+    atomic.write_text(path, json.dumps(doc, indent=2) + "\n")
+    return path
+
+
+def _fmt(value, error) -> str:
+    if error is None:
+        return f"{value:.4g} (uncertainty not estimable)"
+    return f"{value:.4g} +- {error:.2g}"
+
+
+def markdown(c: Calibration) -> str:
+    lines = [f"# Calibration to {c.target.name}", "",
+             f"Twist {c.target.twist_turns:g} turns, {c.target.duration_s:g} s after release; "
+             f"{len(c.target.extrema_rad)} extrema matched; {c.evaluations} simulations; {c.status}", "",
+             "| parameter | fitted | initial | unit |", "| --- | --- | --- | --- |"]
+    for n in c.names:
+        lines.append(f"| {n} | {_fmt(c.values[n], c.standard_errors[n])} | {c.initial[n]:.4g} | {PARAMETERS[n].unit} |")
+    lines += ["", f"Residual RMS {c.residual_rms:.3g} (extremum magnitudes as fractions of the twist"
+              + ("; times as fractions of the mean half period" if "young" in c.names else "") + ").", "",
+              "| extremum | target (turns) | fitted (turns) |", "| --- | --- | --- |"]
+    fitted = c.fitted_extrema[1]
+    for k, a in enumerate(c.target.extrema_rad):
+        f = f"{fitted[k] / (2 * math.pi):.2f}" if k < len(fitted) else "(stopped)"
+        lines.append(f"| {k + 1} | {a / (2 * math.pi):.2f} | {f} |")
+    lines += ["", "![overlay](overlay.png)", ""]
+    return "\n".join(lines)
+
+
+def _overlay_png(c: Calibration) -> bytes:
+    import io
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(8, 4), dpi=120)
+    if c.target.time_s is not None:
+        ax.plot(c.target.time_s, c.target.angle_rad / (2 * math.pi), "k.", ms=3, label=f"measured ({c.target.name})")
+    else:
+        # Extrema alternate in sign, the first opposite to the twist.
+        first = -math.copysign(1.0, c.target.twist_turns)
+        for k, a in enumerate(c.target.extrema_rad):
+            ax.axhline(first * (-1) ** k * a / (2 * math.pi), color="k", ls=":", lw=0.8,
+                       label="target extrema" if k == 0 else None)
+    ax.plot(c.initial_trace[0], c.initial_trace[1] / (2 * math.pi), color="0.6", lw=1, label="initial model")
+    ax.plot(c.fitted_trace[0], c.fitted_trace[1] / (2 * math.pi), color="C3", lw=1.5, label="fitted model")
+    ax.set_xlabel("time after release (s)")
+    ax.set_ylabel("top angle (turns)")
+    ax.set_title(", ".join(f"{n} = {_fmt(c.values[n], c.standard_errors[n])}" for n in c.names), fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    plt.close(fig)
+    return buf.getvalue()

@@ -1,0 +1,103 @@
+"""`slinky-mj calibrate`: recovers known parameters from a record the simulator made, and refuses bad records."""
+
+import dataclasses
+import json
+import math
+
+import numpy as np
+import pytest
+
+from slinky_mj import calibrate, cli, presets, simulate
+from slinky_mj.params import ModelOptions
+
+# Free space: no coil friction, so the record is a smooth function of damping and E (with friction the
+# stick-slip dance is not; see the calibrate module docstring). Measured recovery error ~1e-6 (the
+# record is written with 4 decimals in degrees); 1 % leaves room for the optimizer's stopping rule.
+RECOVERY_REL = 1e-2
+FREE = dict(gravity=False, contact=False, segments_per_turn=8)
+TRUE_DAMPING_PER_S = 3.0
+TWIST_TURNS = 0.1
+
+
+def _record(tmp_path, slinky, options, *, duration_s=0.6):
+    r = simulate.run(slinky, options, simulate.TwistRelease(twist_turns=TWIST_TURNS, duration_s=duration_s, fps=240))
+    after = r.frames["released"].astype(bool)
+    path = tmp_path / "record.csv"
+    rows = "".join(f"{t:.6f},{math.degrees(a):.4f}\n"
+                   for t, a in zip(r.frames["time_s"][after], r.frames["top_angle_rad"][after]))
+    path.write_text("time_s,angle_deg\n" + rows)
+    return path
+
+
+def test_recovers_damping_and_young_from_a_simulated_record(tmp_path):
+    slinky = dataclasses.replace(presets.preset("mini"), turns=3)
+    truth = ModelOptions(air_damping_per_s=TRUE_DAMPING_PER_S, **FREE)
+    target = calibrate.read_record(_record(tmp_path, slinky, truth), twist_turns=TWIST_TURNS)
+    assert len(target.extrema_rad) >= 4
+    # Start 50 % low on damping and 25 % high on E.
+    start_slinky, _ = calibrate.configure(slinky, truth, ["young"], [1.25 * slinky.material.young_pa])
+    start = ModelOptions(air_damping_per_s=0.5 * TRUE_DAMPING_PER_S, **FREE)
+    result = calibrate.calibrate(start_slinky, start, target, ["damping", "young"], max_iterations=8, workers=2)
+    assert result.values["damping"] == pytest.approx(TRUE_DAMPING_PER_S, rel=RECOVERY_REL)
+    assert result.values["young"] == pytest.approx(slinky.material.young_pa, rel=RECOVERY_REL)
+    assert all(e is not None and e >= 0 for e in result.standard_errors.values())
+
+    path = calibrate.write(result, start_slinky, start, tmp_path / "out")
+    doc = json.loads(path.read_text())
+    assert doc["parameters"]["damping"]["unit"] == "1/s"
+    assert doc["model"]["options"]["air_damping_per_s"] == pytest.approx(result.values["damping"])
+    assert doc["versions"]["mujoco"]
+    assert (tmp_path / "out" / "overlay.png").read_bytes()[:4] == b"\x89PNG"
+    assert "damping" in (tmp_path / "out" / "calibration.md").read_text()
+
+
+def test_the_seed_1080_example_is_its_swing_sequence():
+    target = calibrate.seed_1080()
+    # Swings of 5, 3.75 and 2.5 turns from +3 turns: extrema -2, +1.75, -0.75 turns.
+    assert target.twist_turns == 3.0
+    np.testing.assert_allclose(target.extrema_rad / (2 * math.pi), [2.0, 1.75, 0.75])
+    assert target.extrema_time_s is None
+
+
+def test_a_column_named_rad_is_read_in_radians(tmp_path):
+    t = np.linspace(0.0, 1.0, 200)
+    angle = 2.0 * np.exp(-t) * np.cos(2 * math.pi * 4 * t)
+    path = tmp_path / "r.csv"
+    path.write_text("time,top_rad\n" + "".join(f"{a},{b}\n" for a, b in zip(t, angle)))
+    target = calibrate.read_record(path)
+    assert target.twist_turns == pytest.approx(2.0 / (2 * math.pi))
+    # Extrema of 2 e^-t cos(8 pi t): every 1/8 s, magnitude 2 e^-t.
+    np.testing.assert_allclose(target.extrema_rad[:3], 2 * np.exp(-target.extrema_time_s[:3]), rtol=1e-2)
+
+
+def _write(tmp_path, text, name="bad.csv"):
+    path = tmp_path / name
+    path.write_text(text)
+    return str(path)
+
+
+def _oscillation(header="time_s,angle_deg", t=None):
+    t = np.linspace(0, 1, 100) if t is None else t
+    return header + "\n" + "".join(f"{a},{360 * math.cos(20 * a)}\n" for a in t)
+
+
+@pytest.mark.parametrize("make, message", [
+    (lambda p: _write(p, _oscillation(header="when,angle_deg")), "no time column"),
+    (lambda p: _write(p, "time_s\n" + "".join(f"{k}\n" for k in range(20))), "no angle column"),
+    (lambda p: _write(p, _oscillation(t=np.r_[np.linspace(0, 0.5, 50), np.linspace(0.4, 1, 50)])), "must increase"),
+    (lambda p: _write(p, "time_s,angle_deg\n0,1\n0.1,x\n"), "needs a number"),
+    (lambda p: _write(p, "time_s,angle_deg\n" + "".join(f"{k / 10},{360 - k}\n" for k in range(20))), "extrema"),
+    (lambda p: _write(p, ""), "empty"),
+    (lambda p: str(p / "missing.csv"), "cannot read"),
+])
+def test_bad_records_are_one_line_errors(tmp_path, capsys, make, message):
+    out = tmp_path / "out"
+    assert cli.main(["calibrate", make(tmp_path), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1
+    assert not out.exists() or not any(out.iterdir())
+
+
+def test_a_target_without_times_cannot_fix_young(tmp_path, capsys):
+    assert cli.main(["calibrate", "--example", "seed-1080", "--fit", "damping,young", "--out", str(tmp_path)]) == 2
+    assert "cannot fix E" in capsys.readouterr().err
