@@ -265,6 +265,37 @@ def _cmd_reproduce(args) -> int:
     return 0
 
 
+def _cmd_calibrate(args) -> int:
+    import pathlib
+
+    from slinky_mj import calibrate
+
+    if (args.data is None) == (args.example is None):
+        raise SlinkyInputError("give a DATA.csv record or --example NAME (one of them)")
+    if args.example is not None:
+        if args.example not in calibrate.EXAMPLES:
+            raise SlinkyInputError(f"unknown example {args.example!r}; choose one of {', '.join(calibrate.EXAMPLES)}")
+        target = calibrate.EXAMPLES[args.example](**({} if args.duration_s is None else {"duration_s": args.duration_s}))
+    else:
+        target = calibrate.read_record(args.data, angle_unit=args.angle_unit, angle_column=args.angle_column,
+                                       twist_turns=args.twist_turns)
+    out = pathlib.Path(args.out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise SlinkyInputError(f"cannot create {out}: {exc.strerror or exc}") from exc
+    slinky, options = slinky_from_args(args), options_from_args(args)
+    result = calibrate.calibrate(slinky, options, target, [n.strip() for n in args.fit.split(",") if n.strip()],
+                                 max_iterations=args.max_iterations, workers=args.workers, progress=True)
+    path = calibrate.write(result, slinky, options, out)
+    for name in result.names:
+        err = result.standard_errors[name]
+        unit = calibrate.PARAMETERS[name].unit
+        print(f"{name} = {result.values[name]:.4g}" + ("" if err is None else f" +- {err:.2g}") + f" {unit}".rstrip())
+    print(path)
+    return 0
+
+
 def _cmd_sweep(args) -> int:
     from slinky_mj import sweep
 
@@ -338,6 +369,20 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("--material", default="pp", help="pp (PP copolymer) or steel (65Mn)")
     rep.add_argument("--quick", action="store_true", help="a reduced version small enough for CI")
     rep.set_defaults(func=_cmd_reproduce)
+    cal = sub.add_parser("calibrate", help="fit damping and friction (and optionally E) to a measured top-angle record")
+    cal.add_argument("data", nargs="?", help="CSV with a time (s) column and an angle column (Appendix E style)")
+    cal.add_argument("--example", help="a built-in target instead of DATA: seed-1080 (the seed's 1080 degree swings)")
+    cal.add_argument("--fit", default="damping,friction", help="comma-separated: damping, friction, young")
+    cal.add_argument("--angle-unit", default="deg", choices=("deg", "rad"),
+                     help="unit of the angle column unless its name ends in _deg or _rad (default deg)")
+    cal.add_argument("--angle-column", help="which column holds the angle (default: the first that is not time)")
+    cal.add_argument("--twist-turns", type=float, help="the twist at release (default: the record's first angle)")
+    cal.add_argument("--duration-s", type=float, help="for --example: seconds simulated after release")
+    cal.add_argument("--max-iterations", type=int, default=8, help="residual evaluations of the least squares")
+    cal.add_argument("--workers", type=int, help="processes for the Jacobian's runs (default 1)")
+    cal.add_argument("--out", required=True, help="folder for calibration.json, overlay.png, calibration.md")
+    add_model_arguments(cal)
+    cal.set_defaults(func=_cmd_calibrate)
     ben = sub.add_parser("bench", help="time each backend; writes bench.json and bench.md")
     ben.add_argument("--out", default=".", help="folder for bench.json and bench.md (default: .)")
     ben.add_argument("--backends", default="subtree,chain")
