@@ -151,3 +151,31 @@ def test_local_dask_cluster_gives_the_same_rows(tmp_path):
     dask = sweep.run_sweep(points, out_path=tmp_path / "dask.csv", scheduler="local", **BASE)
     assert _untimed(dask) == _untimed(local)
     assert _read_csv(tmp_path / "dask.csv")[2]["status"] == "error"
+
+
+def test_ctrl_c_on_the_command_line_keeps_finished_runs_and_a_rerun_does_the_rest(tmp_path):
+    import signal
+    import subprocess
+    import sys
+
+    out = tmp_path / "sweep.csv"
+    # Slow enough runs (0.6 s simulated each) that the sweep is still going when the first one is saved.
+    cmd = [sys.executable, "-m", "slinky_mj.cli", "sweep", "--turns", "2", "--segments-per-turn", "8",
+           "--no-gravity", "--no-contact", "--duration-s", "0.6", "--fps", "50", "--workers", "1",
+           "--grid", "twist_turns=0.1,0.2,0.3,0.4", "--out", str(out)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    runs = sweep.runs_dir(out)
+    deadline = time.monotonic() + 120.0
+    while time.monotonic() < deadline and proc.poll() is None and not (runs.exists() and any(runs.glob("*.json"))):
+        time.sleep(0.05)
+    assert proc.poll() is None, "the sweep ended before it could be interrupted"
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130 and "interrupted" in err and "Traceback" not in err
+    finished = {p.name: p.read_text() for p in runs.glob("*.json")}
+    assert 1 <= len(finished) < 4 and len(_read_csv(out)) == len(finished)
+    # The rerun completes the grid and leaves the finished runs' results as they were.
+    rerun = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert rerun.returncode == 0, rerun.stderr
+    assert len(_read_csv(out)) == 4
+    assert all((runs / name).read_text() == text for name, text in finished.items())
