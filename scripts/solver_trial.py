@@ -2,8 +2,8 @@
 
 Run from the repository root: python scripts/solver_trial.py   (numbers in BENCHMARKS.md)
 """
-import time, statistics, sys
-import mujoco, numpy as np
+import time, statistics
+import mujoco
 from slinky_mj import generator, presets
 from slinky_mj.params import ModelOptions
 from slinky_mj.bench import _prime
