@@ -7,8 +7,9 @@ models of :mod:`slinky_mj.exporters` on the run's points and times, and writes
   ``fe3d``), each with ``c_wire_m_s``, ``front_speed_axial_m_s``, ``f1_hz`` and ``decay``, and for the
   models their ``relative_error`` against the simulation and their top-angle RMS error;
 * ``kymograph.png`` (theta(x, t), simulation and each model side by side), ``top_angle.png`` (every
-  model over the simulation), ``side_view.png`` (the side camera's marker positions at chosen times) and
-  ``envelope.png`` (amplitude extrema with the exponential and the linear envelope fits);
+  model over the simulation), ``side_view.png`` (the side camera's marker positions at chosen times),
+  ``envelope.png`` (amplitude extrema with the exponential and the linear envelope fits) and
+  ``silhouette.png`` (the side-view silhouette of the coil mesh at the same times, with the markers);
 * ``report.md``, which embeds the figures, tabulates the numbers and ends with a short verdict.
 
 Measurements of the simulation (:func:`measure`), all with :mod:`slinky_mj.continuum.fitting`:
@@ -20,6 +21,13 @@ Measurements of the simulation (:func:`measure`), all with :mod:`slinky_mj.conti
   (:func:`tracked_front`); the wave speed along the wire is that times S / L;
 * decay: the seed's Appendix E damped sine A exp(-lambda t) sin(omega t + phi) fitted to the top angle,
   and the exponential and linear envelopes fitted to its half-cycle extrema (PHYSICS.md §4);
+* stop: when the top stops (:func:`stopping_time_s`, ``stopping_time_s``) against where the linear
+  (Coulomb) envelope reaches zero (``linear_envelope_zero_s``); an exponential one never does, so a dead
+  stop near that zero tells Coulomb friction from viscous damping where the envelopes' R^2 cannot
+  (:func:`stopping`);
+* silhouette: R and axial length of the side-view silhouette of the coil mesh
+  (:func:`slinky_mj.mesh.side_silhouette`) at the side-view times, at release against seed eqs. 3 and 4
+  (:func:`silhouette_entry`);
 * seed eq. 20: least squares of gamma and c of the damped wave (eq. 19) against the side view
   y = R theta(x_i, t_j) (eq. 10), with standard errors, set against the material prediction;
 * the top-to-bottom wavelength ratio (:func:`wavelength_ratio`).
@@ -48,7 +56,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from slinky_mj import atomic, exporters, helix, recording
+from slinky_mj import atomic, exporters, helix, mesh, recording
 from slinky_mj.continuum import fitting
 from slinky_mj.errors import SlinkyInputError
 
@@ -66,10 +74,20 @@ __all__ = [
     "SEED_WAVELENGTH_RATIO",
     "EQ20_MAX_FRAMES",
     "EQ20_MODES",
+    "STOP_SPEED_FRACTION",
+    "STOP_MIN_STILL_PERIODS",
+    "STOP_MATCH_PERIODS",
+    "SILHOUETTE_ROWS_PER_THICKNESS",
     "Comparison",
+    "SilhouetteFrame",
     "tracked_front",
     "wavelength_ratio",
     "decay_fits",
+    "stopping_time_s",
+    "linear_envelope_zero_s",
+    "stopping",
+    "silhouette_radius_m",
+    "silhouette_entry",
     "fit_eq20",
     "measure",
     "analyse",
@@ -78,6 +96,7 @@ __all__ = [
     "figure_top_angle",
     "figure_side_view",
     "figure_envelope",
+    "figure_silhouette",
     "render_markdown",
 ]
 
@@ -89,6 +108,7 @@ FIGURE_FILES = {
     "top_angle": "top_angle.png",
     "side_view": "side_view.png",
     "envelope": "envelope.png",
+    "silhouette": "silhouette.png",
 }
 
 MIN_RELEASED_FRAMES = 32
@@ -121,6 +141,24 @@ BUCKLED_RADIUS_FRACTION = 0.5
 the radius by n / N0 (seed eq. 3), a few tens of per cent at most in the runs these models describe."""
 SIDE_VIEW_FRAMES = 6
 """Panels of the side-view figure, spread over the first linear period."""
+STOP_SPEED_FRACTION = 0.01
+"""The top counts as still below 1 % of the release rate |Theta| c_wire / S (the undamped linear top's
+constant rate, PHYSICS.md §3).  Measured on the seed setup (1, 3 and 4 turns; 12 and 24 segments per
+turn): from two frames after a stop the top creeps at a median 0.03-0.1 % of that rate, with twitches up
+to 0.8 %, while the last half period before the stop peaks at 3-38 %.  The speed falls to rest over a
+few frames, so 2 % instead of 1 % moves the stop by about one frame (16-18 ms at 60 fps)."""
+STOP_MIN_STILL_PERIODS = 0.5
+"""A stop needs the top still for half a linear period 4 S / c_wire before the record ends: an oscillating
+top reaches its peak speed once every half period, so half a period below the threshold means a swing
+below threshold / omega_1, 0.6 % of the twist; anything less is a turning point, not a stop."""
+STOP_MATCH_PERIODS = 0.5
+"""Coulomb friction stops the top at the first turning point inside its dead band, which lies in the last
+half cycle before the linear envelope reaches zero: a stop within half a linear period of that zero (either
+side, as the fitted line's zero has its own error) is what Coulomb friction predicts.  Measured: 0.05-0.07 s
+after it on the 1-turn seed run (period 0.4 s).  A viscous (exponential) envelope never reaches zero."""
+SILHOUETTE_ROWS_PER_THICKNESS = 10
+"""Silhouette rows per axial wire thickness: the edges are exact along each row, so this only sets how
+finely the scalloped edge of each coil (a capsule's round side, a box's flat one) is sampled."""
 
 _MODEL_COLOURS = {"seed": "tab:red", "linear": "tab:blue", "nonlinear": "tab:orange", "fe3d": "tab:green"}
 
@@ -268,6 +306,246 @@ def decay_fits(time_s, top_angle_rad, *, twist_rad: float) -> dict:
     return result
 
 
+def stopping_time_s(time_s, top_angle_rad, *, threshold_rad_s: float, min_still_s: float) -> Optional[float]:
+    """When the top stops: the last time its angular speed exceeds ``threshold_rad_s``, or None.
+
+    The speed is the central difference of the unwrapped top angle (``np.gradient``); the stop is where
+    |d theta / dt| last falls through the threshold, interpolated linearly between the two frames
+    around it.  A top that is still above the threshold within ``min_still_s`` of the record's end has
+    not stopped as far as the record shows: None.  A top never above the threshold stopped at the
+    first frame.
+
+    Args:
+        time_s, top_angle_rad: shape (nt,), increasing times (s), unwrapped angle (rad).
+        threshold_rad_s: speed below which the top counts as still (rad/s), > 0.
+        min_still_s: how long it must stay still before the record ends (s), >= 0.
+    """
+    t = np.asarray(time_s, dtype=float)
+    y = np.asarray(top_angle_rad, dtype=float)
+    if t.ndim != 1 or t.shape != y.shape or t.size < 2:
+        raise ValueError("time_s and top_angle_rad must be 1-D of the same length >= 2.")
+    if not (threshold_rad_s > 0 and min_still_s >= 0):
+        raise ValueError(f"threshold_rad_s must be > 0 and min_still_s >= 0, got {threshold_rad_s!r}, "
+                         f"{min_still_s!r}.")
+    speed = np.abs(np.gradient(y, t))
+    moving = np.flatnonzero(speed > threshold_rad_s)
+    if moving.size == 0:
+        return float(t[0])
+    i = int(moving[-1])
+    if i == t.size - 1:
+        return None
+    stop = t[i] + (t[i + 1] - t[i]) * (speed[i] - threshold_rad_s) / (speed[i] - speed[i + 1])
+    return float(stop) if t[-1] - stop >= min_still_s else None
+
+
+def linear_envelope_zero_s(linear_envelope: Optional[dict]) -> Optional[float]:
+    """Where a fitted linear (Coulomb) envelope A0 - r t reaches zero, A0 / r (s); None without a decaying fit.
+
+    ``linear_envelope`` is the ``linear`` entry of :func:`decay_fits`
+    (:func:`slinky_mj.continuum.fitting.fit_linear_envelope`).
+    """
+    if linear_envelope is None or not linear_envelope["rate"] > 0 or not linear_envelope["initial_amplitude_rad"] > 0:
+        return None
+    return float(linear_envelope["initial_amplitude_rad"] / linear_envelope["rate"])
+
+
+def stopping(time_s, top_angle_rad, *, speed_scale_rad_s: float, period_s: float,
+             linear_envelope: Optional[dict]) -> dict:
+    """Stopping time of the top against the Coulomb prediction, and a verdict line (PHYSICS.md §4).
+
+    Coulomb friction takes a fixed amplitude per half cycle, so the envelope reaches zero at a finite
+    time and the top stops dead; a viscous envelope decays exponentially and never does.  On short
+    records the two envelopes' R^2 are close (0.988 against 0.984 on a 1-turn seed run that stops at
+    1.4 s), so the stop is the sharper test.
+
+    Args:
+        time_s, top_angle_rad: shape (nt,), release-relative times (s), unwrapped top angle (rad).
+        speed_scale_rad_s: |Theta| c_wire / S (rad/s); the stop threshold is :data:`STOP_SPEED_FRACTION`
+            of it.
+        period_s: the linear period 4 S / c_wire (s), for :data:`STOP_MIN_STILL_PERIODS` and
+            :data:`STOP_MATCH_PERIODS`.
+        linear_envelope: the ``linear`` entry of :func:`decay_fits`, or None.
+
+    Returns:
+        dict with ``stopping_time_s`` (None if still moving at the end), ``linear_envelope_zero_s``
+        (None without a decaying linear fit), ``speed_threshold_rad_s``, ``min_still_s``,
+        ``stop_minus_linear_zero_s``, ``stop_matches_linear_envelope`` (None where either is missing)
+        and ``text``, the verdict line.
+    """
+    t = np.asarray(time_s, dtype=float)
+    threshold = STOP_SPEED_FRACTION * abs(speed_scale_rad_s)
+    still = STOP_MIN_STILL_PERIODS * period_s
+    stop = stopping_time_s(t, top_angle_rad, threshold_rad_s=threshold, min_still_s=still)
+    zero = linear_envelope_zero_s(linear_envelope)
+    difference = None if stop is None or zero is None else stop - zero
+    matches = None if difference is None else bool(abs(difference) <= STOP_MATCH_PERIODS * period_s)
+    exponential = "an exponential (viscous) envelope never does"
+    if stop is None:
+        text = (f"The top is still moving at the end of the record ({t[-1]:.3g} s): its angular speed exceeds "
+                f"{threshold:.3g} rad/s ({STOP_SPEED_FRACTION:.0%} of |Theta| c_wire / S) within "
+                f"{still:.3g} s of the end.")
+        if zero is not None and zero < t[-1]:
+            text += (f" A linear (Coulomb) envelope would have reached zero at {zero:.3g} s, inside the record, "
+                     "so the decay is not Coulomb friction's alone.")
+        elif zero is not None:
+            text += (f" A linear (Coulomb) envelope reaches zero at {zero:.3g} s, after the record ends; "
+                     "record longer to see whether the top stops there.")
+    else:
+        text = (f"The top stops at {stop:.3g} s (angular speed below {threshold:.3g} rad/s, "
+                f"{STOP_SPEED_FRACTION:.0%} of |Theta| c_wire / S, from then to the end of the record); ")
+        if zero is None:
+            text += f"no decaying linear envelope could be fitted; {exponential}."
+        elif matches:
+            text += (f"a linear (Coulomb) envelope reaches zero at {zero:.3g} s, {exponential}: a dead stop within "
+                     f"{STOP_MATCH_PERIODS:g} period ({STOP_MATCH_PERIODS * period_s:.3g} s) of the linear "
+                     "envelope's zero is Coulomb friction's signature, whichever envelope has the higher R^2.")
+        else:
+            text += (f"a linear (Coulomb) envelope reaches zero at {zero:.3g} s, more than {STOP_MATCH_PERIODS:g} "
+                     f"period ({STOP_MATCH_PERIODS * period_s:.3g} s) away, and {exponential}: the stop is not "
+                     "the end of a Coulomb decay (a jam, or friction that is not the whole story).")
+    return {
+        "stopping_time_s": stop,
+        "linear_envelope_zero_s": zero,
+        "speed_threshold_rad_s": threshold,
+        "min_still_s": still,
+        "stop_minus_linear_zero_s": difference,
+        "stop_matches_linear_envelope": matches,
+        "text": text,
+    }
+
+
+def silhouette_radius_m(silhouette, *, bottom_m: float, top_m: float, pitch_m: float,
+                        radial_half_width_m: float) -> Optional[float]:
+    """Coil radius R as the side camera sees it: half the silhouette's width, less the wire's half width.
+
+    The rows are taken in windows one pitch high from ``bottom_m``, so that each window holds one pass of
+    the wire at each edge; a window's width is its rightmost right edge minus its leftmost left edge (the
+    two lie half a pitch apart in height, and a coil that drifts sideways keeps its width).  R is the
+    median of half the windows' widths less ``radial_half_width_m`` (d / 2, or b / 2 of a ribbon).  On a
+    smooth helix that is R; on a chain of chords whose vertices sit at the coil's radius the outermost
+    point lies between R cos(pi / segments per turn) and R, depending on where the vertices fall
+    relative to the viewing direction.
+
+    Args:
+        silhouette: :class:`slinky_mj.mesh.Silhouette` of the spring, seen along y (world z rows).
+        bottom_m, top_m: heights (world z, m) between which rows count: the base and top vertices.
+        pitch_m: window height (m), the axial length per free turn.
+        radial_half_width_m: the wire section's radial half extent (m).
+
+    Returns:
+        R (m), or None where no whole window holds a row of the silhouette.
+    """
+    if not pitch_m > 0:
+        return None
+    z = silhouette.heights_m
+    windows = int(math.floor((top_m - bottom_m) / pitch_m))
+    index = np.floor((z - bottom_m) / pitch_m).astype(int)
+    use = np.isfinite(silhouette.width_m) & (z >= bottom_m) & (index < windows)
+    if not use.any():
+        return None
+    right = np.full(windows, -np.inf)
+    left = np.full(windows, np.inf)
+    np.maximum.at(right, index[use], silhouette.lateral_max_m[use])
+    np.minimum.at(left, index[use], silhouette.lateral_min_m[use])
+    width = (right - left)[np.isfinite(right) & np.isfinite(left)]
+    return float(0.5 * np.median(width) - radial_half_width_m)
+
+
+@dataclasses.dataclass(frozen=True)
+class SilhouetteFrame:
+    """The side camera's silhouette of the spring's mesh at one released frame.
+
+    Attributes:
+        frame: index among the frames after release.
+        time_s: release-relative time (s).
+        silhouette: :func:`slinky_mj.mesh.side_silhouette` of the surface mesh, seen along y; world z.
+        base_height_m: world z of the base vertex at release, the side view's height origin (m).
+        bottom_m, top_m: the mesh's lowest and highest z (m): the silhouette's exact vertical extent.
+        base_vertex_m, top_vertex_m: world z of the base and the top vertex at this frame (m).
+    """
+
+    frame: int
+    time_s: float
+    silhouette: mesh.Silhouette
+    base_height_m: float
+    bottom_m: float
+    top_m: float
+    base_vertex_m: float
+    top_vertex_m: float
+
+
+def _silhouette_frames(run, geometry: exporters.RunGeometry, frames) -> tuple:
+    """:class:`SilhouetteFrame` at each of ``frames`` (indices among the released frames)."""
+    released = np.flatnonzero(run.released)
+    model = run.model()
+    heights = run["wire_height_m"]
+    times = run["time_s"]
+    base_height = float(heights[released[0], geometry.base_vertex])
+    resolution = geometry.slinky.section.axial_thickness_m / SILHOUETTE_ROWS_PER_THICKNESS
+    result = []
+    for frame in frames:
+        i = int(released[frame])
+        surface = mesh.surface_mesh((model, run["qpos"][i]))
+        result.append(SilhouetteFrame(
+            frame=int(frame), time_s=float(times[i] - times[released[0]]),
+            silhouette=mesh.side_silhouette(surface, axis="y", resolution_m=resolution), base_height_m=base_height,
+            bottom_m=float(surface.bounds[0, 2]), top_m=float(surface.bounds[1, 2]),
+            base_vertex_m=float(heights[i, geometry.base_vertex]), top_vertex_m=float(heights[i, -1]),
+        ))
+    return tuple(result)
+
+
+def silhouette_entry(frames, geometry: exporters.RunGeometry, nonlinear: Optional[exporters.ModelPrediction]) -> dict:
+    """The silhouette numbers of metrics.json: radius and axial length per frame, and at release against theory.
+
+    Per frame: R seen from the side (:func:`silhouette_radius_m`), the nonlinear model's mean local radius
+    1 / kappa at that time where it was evaluated, the silhouette's axial length (its height less one axial
+    wire thickness: the centreline's extent) and the recorded length, top vertex minus base vertex.  At
+    release (the first frame) R is set against seed eq. 3, R0 N0 / (N0 + n) (the nonlinear model's
+    radius at the uniformly twisted state), and against the recorded mean vertex radius (which a coil
+    centred off the axis inflates; the silhouette's width does not see the offset); the length against the
+    recorded one and, for a stacked spring with contact, against seed eq. 4, (N + n) p.  After release
+    coils that tilt or scatter sideways widen the silhouette: R is then a half width, not a coil radius.
+    """
+    slinky = geometry.slinky
+    thickness = slinky.section.axial_thickness_m
+    half_width = 0.5 * slinky.section.radial_width_m
+    rows = []
+    for f in frames:
+        pitch = (f.top_vertex_m - f.base_vertex_m) / geometry.free_turns
+        model_radius = None
+        if nonlinear is not None and nonlinear.available and nonlinear.radius_m is not None:
+            model_radius = float(np.mean(nonlinear.radius_m[f.frame]))
+        rows.append({
+            "time_s": f.time_s,
+            "radius_m": silhouette_radius_m(f.silhouette, bottom_m=f.base_vertex_m, top_m=f.top_vertex_m,
+                                            pitch_m=pitch, radial_half_width_m=half_width),
+            "nonlinear_radius_m": model_radius,
+            "axial_length_m": f.top_m - f.bottom_m - thickness,
+            "axial_length_recorded_m": f.top_vertex_m - f.base_vertex_m,
+        })
+    entry = {"resolution_m": thickness / SILHOUETTE_ROWS_PER_THICKNESS, "frames": rows, "at_release": None}
+    if rows and frames[0].frame == 0:
+        first = rows[0]
+        eq3 = geometry.free_slinky.twisted_radius_m(geometry.twist_turns)
+        eq4 = None
+        if geometry.options.contact and slinky.stacked:
+            eq4 = slinky.twisted_length_m(geometry.twist_turns)
+        entry["at_release"] = {
+            "radius_m": first["radius_m"],
+            "radius_eq3_m": eq3,
+            "radius_relative_to_eq3": _relative(first["radius_m"], eq3),
+            "radius_recorded_m": geometry.radius_at_release_m,
+            "radius_chord_bound_relative": math.cos(math.pi / geometry.segments_per_turn) - 1.0,
+            "axial_length_m": first["axial_length_m"],
+            "axial_length_recorded_m": geometry.axial_length_m,
+            "axial_length_relative_to_recorded": _relative(first["axial_length_m"], geometry.axial_length_m),
+            "axial_length_eq4_m": eq4,
+            "axial_length_relative_to_eq4": _relative(first["axial_length_m"], eq4),
+        }
+    return entry
+
+
 def fit_eq20(
     time_s, theta_rad, axial_coordinate_m, *, axial_length_m: float, radius_m: float, twist_rad: float,
     speed_guesses_m_s, damping_guess_per_s: float = 0.0, max_frames: int = EQ20_MAX_FRAMES, n_modes: int = EQ20_MODES
@@ -328,6 +606,7 @@ class Comparison:
         top: the simulation's top angle.
         predictions: model name -> :class:`~slinky_mj.exporters.ModelPrediction` on ``profile``'s points.
         decay: :func:`decay_fits` of the simulation's top angle.
+        silhouettes: :class:`SilhouetteFrame` at the side-view times.
     """
 
     metrics: dict
@@ -337,6 +616,7 @@ class Comparison:
     top: exporters.TopAngle
     predictions: dict
     decay: dict
+    silhouettes: tuple = ()
 
 
 def _check_record(run, geometry: exporters.RunGeometry, top: exporters.TopAngle) -> None:
@@ -371,7 +651,7 @@ def _check_record(run, geometry: exporters.RunGeometry, top: exporters.TopAngle)
 
 
 def measure(geometry: exporters.RunGeometry, profile: exporters.RotationProfile, top: exporters.TopAngle) -> dict:
-    """The simulation's numbers (module docstring): f1, tracked front, decay fits, wavelength ratio.
+    """The simulation's numbers (module docstring): f1, tracked front, decay fits, stop, wavelength ratio.
 
     Returns the ``simulation`` entry of ``metrics.json`` (without the eq. 20 fit, which needs the
     models' speeds as starting points).
@@ -381,6 +661,9 @@ def measure(geometry: exporters.RunGeometry, profile: exporters.RotationProfile,
     f1 = fitting.dominant_frequency_hz(top.angle_rad - top.angle_rad.mean(), sample_interval_s=interval)
     front = tracked_front(t, profile.theta_rad, profile.axial_coordinate_m, twist_rad=geometry.twist_rad)
     decay = decay_fits(t, top.angle_rad, twist_rad=geometry.twist_rad)
+    release_rate = abs(geometry.twist_rad) * geometry.wire_wave_speed_m_s / geometry.wire_length_m
+    period = 4.0 * geometry.wire_length_m / geometry.wire_wave_speed_m_s
+    stop = stopping(t, top.angle_rad, speed_scale_rad_s=release_rate, period_s=period, linear_envelope=decay["linear"])
     scale = geometry.wire_length_m / geometry.axial_length_m
     entry = {
         "c_wire_m_s": None if front is None else front.speed_m_s * scale,
@@ -391,6 +674,9 @@ def measure(geometry: exporters.RunGeometry, profile: exporters.RotationProfile,
         "f1_hz": f1,
         "c_wire_from_f1_m_s": 4.0 * geometry.wire_length_m * f1,
         "decay": decay,
+        "stopping_time_s": stop.pop("stopping_time_s"),
+        "linear_envelope_zero_s": stop.pop("linear_envelope_zero_s"),
+        "stopping": stop,
         "wavelength_ratio_top_to_bottom": wavelength_ratio(profile.theta_rad, profile.axial_coordinate_m),
         "notes": list(decay["notes"]) + ([] if front is not None else [
             "the front could not be tracked (fewer than 3 points departed by "
@@ -552,6 +838,7 @@ def _verdict(entries: dict, simulation: dict) -> dict:
             f"The amplitude envelope is better fitted by the {better} law "
             f"(R^2 exponential {simulation['decay']['exponential']['r_squared']:.3f}, "
             f"linear {simulation['decay']['linear']['r_squared']:.3f}).")
+    lines.append(simulation["stopping"]["text"])
     return {"closest": closest, "text": lines}
 
 
@@ -602,6 +889,9 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
         damping_guess_per_s=seed_gamma,
     )
     simulation["eq20_fit"] = _eq20_entry(eq20, material)
+    silhouettes = _silhouette_frames(
+        run, geometry, _side_view_frames(top.time_s, 4.0 * geometry.wire_length_m / geometry.wire_wave_speed_m_s))
+    simulation["silhouette"] = silhouette_entry(silhouettes, geometry, predictions["nonlinear"])
     entries = {name: _model_entry(p, simulation, geometry, profile, top) for name, p in predictions.items()}
     entries["seed"]["decay"]["gamma_source"] = seed_source
     entries["seed"]["decay"]["envelope_eq21"] = {"damping_per_s": seed_gamma, "time_constant_s": (
@@ -633,7 +923,7 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
     }
     return Comparison(
         metrics=_json_ready(metrics), geometry=geometry, profile=profile, side=side, top=top,
-        predictions=predictions, decay=decay,
+        predictions=predictions, decay=decay, silhouettes=silhouettes,
     )
 
 
@@ -751,10 +1041,10 @@ def figure_top_angle(comparison: Comparison) -> Figure:
     return figure
 
 
-def _side_view_times(comparison: Comparison) -> np.ndarray:
-    t = comparison.top.time_s
-    period = comparison.metrics["run"]["linear_period_s"]
-    wanted = np.linspace(0.0, min(period, t[-1]), SIDE_VIEW_FRAMES)
+def _side_view_frames(time_s, period_s: float) -> np.ndarray:
+    """Indices of :data:`SIDE_VIEW_FRAMES` released frames spread over the first period, the first at release."""
+    t = np.asarray(time_s, dtype=float)
+    wanted = np.linspace(0.0, min(period_s, t[-1]), SIDE_VIEW_FRAMES)
     return np.unique(np.searchsorted(t, wanted).clip(0, t.size - 1))
 
 
@@ -765,7 +1055,7 @@ def figure_side_view(comparison: Comparison) -> Figure:
     nonlinear model: its local radius 1 / kappa).
     """
     side, profile, geometry = comparison.side, comparison.profile, comparison.geometry
-    frames = _side_view_times(comparison)
+    frames = _side_view_frames(comparison.top.time_s, comparison.metrics["run"]["linear_period_s"])
     markers = helix.marker_vertex_indices(geometry.slinky, geometry.segments_per_turn)
     columns = np.array([int(np.flatnonzero(profile.vertex_index == v)[0]) if v in profile.vertex_index else -1
                         for v in markers])
@@ -784,6 +1074,38 @@ def figure_side_view(comparison: Comparison) -> Figure:
             ax.plot(1e3 * lateral, 1e3 * profile.axial_coordinate_m[columns[ok]], "x", color=_MODEL_COLOURS[name],
                     ms=5, label=name)
         ax.set_title(f"t = {side.time_s[frame]:.3g} s", fontsize=9)
+        ax.set_xlabel("lateral x (mm)")
+    axes[0].set_ylabel("height above base (mm)")
+    axes[-1].legend(fontsize=7, loc="upper right")
+    return figure
+
+
+def figure_silhouette(comparison: Comparison) -> Figure:
+    """The side-view silhouette of the coil mesh at the side-view times: its left and right edges against
+    height over the covered pixels, the simulated markers, and seed eq. 3's outer radius R + b / 2 at release."""
+    side, geometry = comparison.side, comparison.geometry
+    rows = comparison.metrics["simulation"]["silhouette"]["frames"]
+    eq3 = geometry.free_slinky.twisted_radius_m(geometry.twist_turns) + 0.5 * geometry.slinky.section.radial_width_m
+    frames = comparison.silhouettes
+    figure = _new_figure(2.2 * max(len(frames), 1) + 1.0, 4.0)
+    axes = np.atleast_1d(figure.subplots(1, max(len(frames), 1), sharey=True, sharex=True))
+    for ax, f, row in zip(axes, frames, rows):
+        sil = f.silhouette
+        z_mm = 1e3 * (sil.heights_m - f.base_height_m)
+        half = 0.5 * sil.resolution_m
+        extent = 1e3 * np.array([sil.lateral_m[0] - half, sil.lateral_m[-1] + half,
+                                 sil.heights_m[0] - half - f.base_height_m, sil.heights_m[-1] + half - f.base_height_m])
+        ax.imshow(sil.occupancy, origin="lower", extent=extent, cmap="Greys", vmin=0, vmax=3, aspect="auto",
+                  interpolation="nearest")
+        ax.plot(1e3 * sil.lateral_min_m, z_mm, color="tab:blue", lw=0.9, label="silhouette edges")
+        ax.plot(1e3 * sil.lateral_max_m, z_mm, color="tab:blue", lw=0.9)
+        ax.plot(1e3 * side.marker_lateral_m[f.frame], 1e3 * side.marker_height_m[f.frame], "o", color="black", ms=4,
+                label="markers")
+        for sign in (-1, 1):
+            ax.axvline(sign * 1e3 * eq3, color="tab:red", ls="--", lw=0.8, label="eq. 3, R + b/2" if sign > 0 else None)
+        radius = row["radius_m"]
+        ax.set_title(f"t = {f.time_s:.3g} s\nR = {_fmt(None if radius is None else 1e3 * radius, '.4g')} mm",
+                     fontsize=9)
         ax.set_xlabel("lateral x (mm)")
     axes[0].set_ylabel("height above base (mm)")
     axes[-1].legend(fontsize=7, loc="upper right")
@@ -906,6 +1228,12 @@ def render_markdown(metrics: dict, figures: dict) -> str:
                 f"{fit['rate']:.4g} +- {fit['stderr'][1]:.2g} {unit}, R^2 = {fit['r_squared']:.3f}.")
     if decay["better"] is not None:
         lines.append(f"- Better envelope: **{decay['better']}**.")
+    stop = sim["stopping"]
+    lines.append(
+        f"- Stopping time: {_fmt(sim['stopping_time_s'], '.4g')} s (last time the top's angular speed exceeds "
+        f"{stop['speed_threshold_rad_s']:.3g} rad/s, with at least {stop['min_still_s']:.3g} s still after it; "
+        f"- means still moving at the end); the linear envelope reaches zero at "
+        f"{_fmt(sim['linear_envelope_zero_s'], '.4g')} s, the exponential never.")
     lines += [f"- {note}" for note in decay["notes"]]
     eq20 = sim["eq20_fit"]
     lines += ["", "## Seed eq. 20: fitted gamma and c", ""]
@@ -922,12 +1250,15 @@ def render_markdown(metrics: dict, figures: dict) -> str:
             f"- R^2 = {eq20['r_squared']:.3f}, residual RMS {1e3 * eq20['residual_rms_m']:.3g} mm.",
         ]
     lines += [f"- {note}" for note in eq20["notes"]]
+    lines += _silhouette_markdown(sim["silhouette"])
     lines += ["", "## Figures", ""]
     captions = {
         "kymograph": "theta(x, t): simulation and models",
         "top_angle": "Top angle after release",
         "side_view": "Side view (camera along +y): wire (grey), simulated markers (dots), model markers (crosses)",
         "envelope": "Amplitude envelope and its two fits",
+        "silhouette": "Side-view silhouette of the coil mesh (grey), its edges (blue), the markers (dots) and "
+                      "eq. 3's outer radius at release (dashed)",
     }
     for key, file_name in figures.items():
         lines += [f"![{captions[key]}]({file_name})", "", f"*{captions[key]}.*", ""]
@@ -938,6 +1269,39 @@ def render_markdown(metrics: dict, figures: dict) -> str:
         lines += [f"- {name}: {note}" for name, note in model_notes]
         lines.append("")
     return "\n".join(lines)
+
+
+def _silhouette_markdown(entry: dict) -> list:
+    lines = [
+        "", "## Side-view silhouette", "",
+        "The coil mesh's outline seen along y (`mesh.side_silhouette`, rows "
+        f"{1e3 * entry['resolution_m']:.3g} mm apart). R: half the width of each one-pitch window (rightmost "
+        "right edge minus leftmost left edge), median over the windows, less half the wire's radial width (a "
+        "chain of chords reads up to 1 - cos(pi / segments per turn) low). Axial length: the silhouette's "
+        "height less one wire thickness (the centreline's extent; the recorded length is top minus base vertex, "
+        "shorter where the first coil sinks into the floor). Once coils tilt or scatter after release, R is a "
+        "half width rather than a coil radius.", "",
+    ]
+    release = entry["at_release"]
+    if release is not None:
+        lines.append(
+            f"- At release: R = {_fmt(None if release['radius_m'] is None else 1e3 * release['radius_m'])} mm against "
+            f"seed eq. 3's {1e3 * release['radius_eq3_m']:.4g} mm ({_pct(release['radius_relative_to_eq3'])}; chord "
+            f"bound {_pct(release['radius_chord_bound_relative'])}) and the recorded mean vertex radius "
+            f"{1e3 * release['radius_recorded_m']:.4g} mm; axial length {1e3 * release['axial_length_m']:.4g} mm "
+            f"against the recorded {1e3 * release['axial_length_recorded_m']:.4g} mm "
+            f"({_pct(release['axial_length_relative_to_recorded'])})"
+            + ("." if release["axial_length_eq4_m"] is None else
+               f" and seed eq. 4's {1e3 * release['axial_length_eq4_m']:.4g} mm "
+               f"({_pct(release['axial_length_relative_to_eq4'])})."))
+    lines += ["", "| t (s) | R, silhouette (mm) | R, nonlinear model (mm) | axial length, silhouette (mm) "
+              "| axial length, recorded (mm) |", "| --- | --- | --- | --- | --- |"]
+    for row in entry["frames"]:
+        mm = {k: None if row[k] is None else 1e3 * row[k] for k in
+              ("radius_m", "nonlinear_radius_m", "axial_length_m", "axial_length_recorded_m")}
+        lines.append(f"| {row['time_s']:.3g} | {_fmt(mm['radius_m'])} | {_fmt(mm['nonlinear_radius_m'])} "
+                     f"| {_fmt(mm['axial_length_m'])} | {_fmt(mm['axial_length_recorded_m'])} |")
+    return lines
 
 
 # ----------------------------------------------------------------------------------------------------
@@ -974,7 +1338,8 @@ def compare(run_dir, out_dir, *, integrator_damping: bool = True) -> dict:
     comparison = analyse(run, integrator_damping=integrator_damping)
     figures = {}
     for key, draw in (("kymograph", figure_kymographs), ("top_angle", figure_top_angle),
-                      ("side_view", figure_side_view), ("envelope", figure_envelope)):
+                      ("side_view", figure_side_view), ("envelope", figure_envelope),
+                      ("silhouette", figure_silhouette)):
         figures[key] = _png(draw(comparison))
     markdown = render_markdown(comparison.metrics, FIGURE_FILES)
     metrics_text = json.dumps(comparison.metrics, indent=2, sort_keys=False) + "\n"

@@ -15,7 +15,7 @@ import h5py
 import numpy as np
 import pytest
 
-from slinky_mj import exporters, presets, recording, report, simulate
+from slinky_mj import exporters, generator, mesh, presets, recording, report, simulate
 from slinky_mj.continuum import linear
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.params import ModelOptions
@@ -61,6 +61,22 @@ FIT_RTOL = 1e-3
 EQ20_RTOL = 0.01
 """Eq. 20 on the linear model's own damped history (400 modes, fitted with 100): the modal truncation
 of the fit leaves < 1 % in c and gamma."""
+STOP_SAMPLES_ATOL = 2
+"""Stopping times to within 2 samples: the speed is a central difference, smeared a sample either side."""
+ENVELOPE_ZERO_RTOL = 0.005
+"""The linear envelope's zero on an exact Coulomb record: the extrema are parabola vertices through a
+sampled cosine, measured 0.17 % late."""
+TESSELLATION_FRACTION = 1.0 - math.cos(2.0 * math.pi / mesh.CAPSULE_COUNT[1])
+"""The capsules' 16-gon sections have their vertices on the true surface: the mesh is short of it by less
+than r (1 - cos(2 pi / 16)) in any direction (as in test_mesh)."""
+SILHOUETTE_RADIUS_ATOL = 0.005
+"""R from the silhouette at release against eq. 3, beyond the chord bound 1 - cos(pi / 12) = 3.4 %: the
+tessellation reads at most 0.076 r = 0.3 % of R low, and the recorded mean vertex radius of the small run
+sits 0.05 % from eq. 3 (measured: -1.0 %, inside the bound)."""
+SILHOUETTE_LENGTH_RTOL = 1e-3
+"""Silhouette height less one wire thickness against top minus base vertex in free space (no floor for the
+first coil to sink into): the end capsules' poles, tilted by the 1.5 degree helix angle, read about
+r alpha^2 / 2 = 0.1 um short; measured 2.7e-5."""
 
 
 def _simulate(tmp_path_factory, name, protocol, turns=SHORT_TURNS, options=OPTIONS):
@@ -141,6 +157,125 @@ def test_decay_fits_tell_viscous_from_coulomb_decay():
     assert fits["linear"]["rate"] == pytest.approx(0.1 * 2 * 2.5, rel=0.02)
 
 
+def _coulomb_oscillator(t, *, amplitude, omega, dead_band):
+    """Exact free oscillation under Coulomb friction, x'' = -omega^2 (x - dead_band sign(x)) while moving.
+
+    Each half cycle is a cosine about +-dead_band, so every swing loses 2 dead_band; the top stops at the
+    first turning point inside the dead band.  Returns x (shape of t) and the turning points' |x_k|.
+    """
+    half = math.pi / omega
+    x = np.empty_like(t)
+    turning, start, k = [], amplitude, 0
+    while True:
+        turning.append(abs(start))
+        centre = math.copysign(dead_band, start)
+        swing = (t >= k * half) & (t < (k + 1) * half)
+        x[swing] = centre + (start - centre) * np.cos(omega * (t[swing] - k * half))
+        start, k = 2.0 * centre - start, k + 1
+        if abs(start) <= dead_band:
+            x[t >= k * half] = start
+            return x, np.array(turning)
+
+
+STOP_T = np.linspace(0.0, 4.0, 2001)
+STOP_OMEGA = 2.0 * math.pi * 2.5
+STOP_TWIST = 1.5
+STOP_PERIOD = 2.0 * math.pi / STOP_OMEGA
+STOP_SCALE = STOP_TWIST * 4.0 / STOP_PERIOD
+"""The synthetic tops: a 0.4 s period and the release rate |Theta| c / S = 4 Theta / period of a triangle wave."""
+
+
+def _stopping(t, y):
+    fits = report.decay_fits(t, y, twist_rad=STOP_TWIST)
+    return fits, report.stopping(t, y, speed_scale_rad_s=STOP_SCALE, period_s=STOP_PERIOD,
+                                 linear_envelope=fits["linear"])
+
+
+def test_coulomb_top_stops_where_its_linear_envelope_ends():
+    dead_band = 0.065
+    x, turning = _coulomb_oscillator(STOP_T, amplitude=STOP_TWIST, omega=STOP_OMEGA, dead_band=dead_band)
+    fits, stop = _stopping(STOP_T, x)
+    threshold = report.STOP_SPEED_FRACTION * STOP_SCALE
+    # The last swing faster than the threshold: speed (|x_k| - dead_band) omega |sin|, about its centre.
+    peaks = (turning - dead_band) * STOP_OMEGA
+    k = int(np.flatnonzero(peaks > threshold)[-1])
+    expected = (k + 1) * math.pi / STOP_OMEGA - math.asin(threshold / peaks[k]) / STOP_OMEGA
+    dt = STOP_T[1] - STOP_T[0]
+    assert fits["better"] == "linear"
+    assert stop["stopping_time_s"] == pytest.approx(expected, abs=STOP_SAMPLES_ATOL * dt)
+    # Turning points |x_k| = A - 2 dead_band k at k pi / omega: the envelope is zero at A pi / (2 dead_band omega).
+    zero = STOP_TWIST * math.pi / (2.0 * dead_band * STOP_OMEGA)
+    assert stop["linear_envelope_zero_s"] == pytest.approx(zero, rel=ENVELOPE_ZERO_RTOL)
+    assert stop["stop_matches_linear_envelope"] is True
+    assert stop["text"].startswith(f"The top stops at {stop['stopping_time_s']:.3g} s")
+    assert "Coulomb friction's signature" in stop["text"]
+
+
+def test_viscous_top_does_not_stop_and_stops_late_on_a_long_record():
+    """An exponential envelope never reaches zero: on a 4 s record the top is still moving; on a 30 s one its
+    speed falls below the threshold where A exp(-gamma t / 2) omega does, far from any linear envelope's zero."""
+    gamma = 0.6
+    viscous = STOP_TWIST * np.exp(-gamma * STOP_T / 2) * np.cos(STOP_OMEGA * STOP_T)
+    _, stop = _stopping(STOP_T, viscous)
+    assert stop["stopping_time_s"] is None and stop["stop_matches_linear_envelope"] is None
+    assert stop["text"].startswith("The top is still moving at the end of the record")
+
+    t = np.linspace(0.0, 30.0, 15001)
+    long = STOP_TWIST * np.exp(-gamma * t / 2) * np.cos(STOP_OMEGA * t)
+    _, stop = _stopping(t, long)
+    threshold = report.STOP_SPEED_FRACTION * STOP_SCALE
+    envelope_crossing = (2.0 / gamma) * math.log(STOP_TWIST * math.hypot(STOP_OMEGA, gamma / 2) / threshold)
+    dt = t[1] - t[0]
+    # The speed peaks every half period, so the last exceedance lies within half a period before the crossing.
+    assert envelope_crossing - STOP_PERIOD / 2 - STOP_SAMPLES_ATOL * dt <= stop["stopping_time_s"]
+    assert stop["stopping_time_s"] <= envelope_crossing + STOP_SAMPLES_ATOL * dt
+    assert stop["stop_matches_linear_envelope"] is False
+
+
+def test_stopping_time_at_the_ends_of_the_record():
+    t = np.linspace(0.0, 1.0, 101)
+    still = np.full_like(t, 0.3)
+    assert report.stopping_time_s(t, still, threshold_rad_s=0.1, min_still_s=0.5) == 0.0
+    turning = np.sin(2 * math.pi * t)
+    assert report.stopping_time_s(t, turning, threshold_rad_s=0.1, min_still_s=0.0) is None
+    # Stopped at 0.75 s, but not still for the half second asked for.
+    ramp = np.minimum(t, 0.75)
+    assert report.stopping_time_s(t, ramp, threshold_rad_s=0.5, min_still_s=0.0) == pytest.approx(0.75, abs=0.01)
+    assert report.stopping_time_s(t, ramp, threshold_rad_s=0.5, min_still_s=0.5) is None
+    with pytest.raises(ValueError, match="threshold_rad_s"):
+        report.stopping_time_s(t, ramp, threshold_rad_s=0.0, min_still_s=0.0)
+    assert report.linear_envelope_zero_s(None) is None
+    assert report.linear_envelope_zero_s({"initial_amplitude_rad": 1.0, "rate": -0.5}) is None
+
+
+def _helix_silhouette_radius(surface, slinky):
+    r = slinky.section.radial_width_m / 2
+    bottom, top = surface.bounds[0, 2] + r, surface.bounds[1, 2] - r
+    resolution = slinky.section.axial_thickness_m / report.SILHOUETTE_ROWS_PER_THICKNESS
+    sil = mesh.side_silhouette(surface, resolution_m=resolution)
+    return report.silhouette_radius_m(sil, bottom_m=bottom, top_m=top, pitch_m=slinky.effective_pitch_m,
+                                      radial_half_width_m=r)
+
+
+def test_silhouette_radius_of_a_chord_helix_at_rest():
+    """12 chords a turn: with vertices in the viewing plane the outline is at R; turned half a chord, R cos(pi / 12)."""
+    slinky = dataclasses.replace(presets.preset("mini"), turns=SHORT_TURNS)
+    model = generator.build(slinky, OPTIONS).model
+    surface = mesh.surface_mesh((model, model.qpos0))
+    r, radius = slinky.section.radial_width_m / 2, slinky.mean_radius_m
+    assert radius - TESSELLATION_FRACTION * r <= _helix_silhouette_radius(surface, slinky) <= radius + 1e-12
+    half_chord = math.pi / OPTIONS.segments_per_turn
+    surface.apply_transform(_rotation_about_z(half_chord))
+    turned = _helix_silhouette_radius(surface, slinky)
+    assert radius * math.cos(half_chord) - TESSELLATION_FRACTION * r <= turned <= radius * math.cos(half_chord) + 1e-12
+
+
+def _rotation_about_z(angle_rad):
+    rotation = np.eye(4)
+    rotation[:2, :2] = [[math.cos(angle_rad), -math.sin(angle_rad)], [math.sin(angle_rad), math.cos(angle_rad)]]
+    return rotation
+
+
 def test_eq20_fit_recovers_the_linear_models_speed_and_damping():
     wire, speed, axial, radius, twist, gamma = 0.69, 23.0, 0.009, 0.036, 0.3, 0.8
     s = np.linspace(0.0, wire, 25)
@@ -204,6 +339,32 @@ def test_large_twist_nonlinear_model_beats_linear(large_report):
     assert abs(non["relative_error"]["front_speed_axial_m_s"]) < abs(lin["relative_error"]["front_speed_axial_m_s"])
 
 
+def test_small_run_is_still_moving_at_the_end(small_report):
+    """Free space, no friction: the top's oscillation decays only by the integrator's damping and never stops."""
+    out, metrics = small_report
+    sim = metrics["simulation"]
+    assert sim["stopping_time_s"] is None
+    assert sim["linear_envelope_zero_s"] > metrics["run"]["duration_after_release_s"]
+    line = sim["stopping"]["text"]
+    assert line.startswith("The top is still moving") and "after the record ends" in line
+    assert line in metrics["verdict"]["text"]
+    assert line in (out / report.REPORT_FILE).read_text()
+
+
+def test_silhouette_at_release_matches_eq3_and_the_recorded_length(small_report):
+    _, metrics = small_report
+    entry = metrics["simulation"]["silhouette"]
+    release = entry["at_release"]
+    assert len(entry["frames"]) == report.SIDE_VIEW_FRAMES and entry["frames"][0]["time_s"] == 0.0
+    assert release["radius_chord_bound_relative"] - SILHOUETTE_RADIUS_ATOL <= release["radius_relative_to_eq3"]
+    assert release["radius_relative_to_eq3"] <= SILHOUETTE_RADIUS_ATOL
+    assert abs(release["axial_length_relative_to_recorded"]) < SILHOUETTE_LENGTH_RTOL
+    assert release["axial_length_eq4_m"] is None  # no contact: eq. 4 does not apply
+    for row in entry["frames"]:
+        assert row["radius_m"] > 0 and row["nonlinear_radius_m"] > 0
+        assert row["axial_length_m"] == pytest.approx(row["axial_length_recorded_m"], rel=SILHOUETTE_LENGTH_RTOL)
+
+
 # ----------------------------------------------------------------------------------------------------
 # Files
 
@@ -221,6 +382,7 @@ def test_report_files_and_metrics_keys(small_report):
     for name in exporters.MODEL_NAMES:
         assert set(metrics[name]["relative_error"]) >= {"c_wire_m_s", "front_speed_axial_m_s", "f1_hz"}
         assert "top_angle_rms_rad" in metrics[name]
+    assert {"stopping_time_s", "linear_envelope_zero_s", "stopping", "silhouette"} <= set(metrics["simulation"])
     sim_decay = metrics["simulation"]["decay"]
     assert {"damped_sine", "exponential", "linear", "better"} <= set(sim_decay)
     assert sim_decay["exponential"]["r_squared"] is not None
@@ -333,3 +495,64 @@ def test_ten_turn_large_twist_nonlinear_model_beats_linear(tmp_path_factory):
     assert non["top_angle_rms_first_period_rad"] < lin["top_angle_rms_first_period_rad"]
     tracked = "front_speed_axial_tracked_m_s"
     assert abs(non["relative_error"][tracked]) < abs(lin["relative_error"][tracked])
+
+
+# ----------------------------------------------------------------------------------------------------
+# The seed's setup: standing under gravity, coil contact with friction (slow)
+
+
+SEED_OPTIONS = ModelOptions(segments_per_turn=12, backend="subtree", integrator="discrete", timestep_s=2e-4)
+"""The default ModelOptions (gravity, contact, friction 0.3) at 12 segments per turn, a quarter of the cost
+of 24.  The released motion with contact is sensitive: the 3-turn first-period RMS errors are, nonlinear
+against linear, 7.02 vs 8.65 rad here, 8.50 vs 10.23 at 24 per turn, and 7.87 vs 9.61 and 7.89 vs 9.61 at
+12 and 24 per turn with the automatic step (2.03e-4 s); the 1-turn stop 1.37 s here, 1.40 s at 24."""
+SEED_ONE_TURN = simulate.TwistRelease(twist_turns=1.0, duration_s=2.0, fps=60)
+SEED_THREE_TURNS = simulate.TwistRelease(twist_turns=3.0, duration_s=2.0, fps=60)
+"""Issue 5's large twist: 3 turns on the mini slinky's 10, released standing on the table as in the seed.
+In free space the same twist buckles the helix and the coils pass through each other."""
+NONLINEAR_RMS_MARGIN = 0.10
+"""The nonlinear model's first-period top-angle RMS error must be at least 10 % below the linear one's.
+Measured at 3 turns in the four runs of SEED_OPTIONS: 17-19 % below; at 2 and 4 turns (24 per turn,
+automatic step) 15 % and 33 %.  Over the whole 2 s record the nonlinear model is not reliably the better
+one (10.6 against 9.5 rad here, 13.4 against 14.7 at 24 per turn): after the first period friction and
+contact, which neither model has, dominate."""
+SEED_EQ4_RTOL = 0.015
+"""The silhouette's axial length at release against seed eq. 4, (N + n) p: measured +0.8 % on 1 turn,
+of which 0.29 mm (0.9 %) is the first coil sunk into the floor by the soft contact."""
+
+
+def _seed_report(tmp_path_factory, name, protocol):
+    run_dir = _simulate(tmp_path_factory, name, protocol, turns=TEN_TURNS, options=SEED_OPTIONS)
+    return report.compare(run_dir, tmp_path_factory.mktemp(f"{name}_report"))
+
+
+def _print_stop(metrics, label):
+    sim, decay = metrics["simulation"], metrics["simulation"]["decay"]
+    print(f"\n{label}: stop {sim['stopping_time_s']} s, linear envelope zero {sim['linear_envelope_zero_s']} s, "
+          f"R^2 exponential {decay['exponential'] and decay['exponential']['r_squared']}, "
+          f"linear {decay['linear'] and decay['linear']['r_squared']}; silhouette {sim['silhouette']['at_release']}")
+
+
+@pytest.mark.slow
+def test_seed_setup_one_turn_stops_where_its_linear_envelope_ends(tmp_path_factory):
+    """The envelopes' R^2 are within 0.002 of each other here; the dead stop is what shows Coulomb friction."""
+    metrics = _seed_report(tmp_path_factory, "seed_one_turn", SEED_ONE_TURN)
+    _print_stop(metrics, "10 turns, 1 turn twist, seed setup")
+    sim = metrics["simulation"]
+    assert sim["stopping_time_s"] is not None and sim["stopping"]["stop_matches_linear_envelope"] is True
+    release = sim["silhouette"]["at_release"]
+    assert release["radius_chord_bound_relative"] - SILHOUETTE_RADIUS_ATOL <= release["radius_relative_to_eq3"]
+    assert release["radius_relative_to_eq3"] <= SILHOUETTE_RADIUS_ATOL
+    assert abs(release["axial_length_relative_to_eq4"]) < SEED_EQ4_RTOL
+
+
+@pytest.mark.slow
+def test_seed_setup_three_turns_nonlinear_model_beats_linear(tmp_path_factory):
+    metrics = _seed_report(tmp_path_factory, "seed_three_turns", SEED_THREE_TURNS)
+    _print_numbers(metrics, "10 turns, 3 turn twist, seed setup")
+    _print_stop(metrics, "10 turns, 3 turn twist, seed setup")
+    lin, non = metrics["linear"], metrics["nonlinear"]
+    print(f"first-period RMS: nonlinear {non['top_angle_rms_first_period_rad']:.4g} rad, "
+          f"linear {lin['top_angle_rms_first_period_rad']:.4g} rad")
+    assert non["available"]
+    assert non["top_angle_rms_first_period_rad"] < (1.0 - NONLINEAR_RMS_MARGIN) * lin["top_angle_rms_first_period_rad"]
