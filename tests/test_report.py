@@ -512,8 +512,8 @@ SEED_THREE_TURNS = simulate.TwistRelease(twist_turns=3.0, duration_s=2.0, fps=60
 In free space the same twist buckles the helix and the coils pass through each other."""
 NONLINEAR_RMS_MARGIN = 0.10
 """The nonlinear model's first-period top-angle RMS error must be at least 10 % below the linear one's.
-Measured at 3 turns in the four runs of SEED_OPTIONS: 17-19 % below; at 2 and 4 turns (24 per turn,
-automatic step) 15 % and 33 %.  Over the whole 2 s record the nonlinear model is not reliably the better
+Measured at 3 turns: 18.8 % below with SEED_OPTIONS, 17-18 % in the three variants named there; with
+SEED_OPTIONS at 2 and 4 turns 14 % (1.97 against 2.30 rad) and 28 % (10.3 against 14.2).  Over the whole 2 s record the nonlinear model is not reliably the better
 one (10.6 against 9.5 rad here, 13.4 against 14.7 at 24 per turn): after the first period friction and
 contact, which neither model has, dominate."""
 SEED_EQ4_RTOL = 0.015
