@@ -513,9 +513,9 @@ In free space the same twist buckles the helix and the coils pass through each o
 NONLINEAR_RMS_MARGIN = 0.10
 """The nonlinear model's first-period top-angle RMS error must be at least 10 % below the linear one's.
 Measured at 3 turns: 18.8 % below with SEED_OPTIONS, 17-18 % in the three variants named there; with
-SEED_OPTIONS at 2 and 4 turns 14 % (1.97 against 2.30 rad) and 28 % (10.3 against 14.2).  Over the whole 2 s record the nonlinear model is not reliably the better
-one (10.6 against 9.5 rad here, 13.4 against 14.7 at 24 per turn): after the first period friction and
-contact, which neither model has, dominate."""
+SEED_OPTIONS at 2 and 4 turns 14 % (1.97 against 2.30 rad) and 28 % (10.3 against 14.2).  Over the whole
+2 s record the nonlinear model is not reliably the better one (10.6 against 9.5 rad here, 13.4 against
+14.7 at 24 per turn): after the first period friction and contact, which neither model has, dominate."""
 SEED_EQ4_RTOL = 0.015
 """The silhouette's axial length at release against seed eq. 4, (N + n) p: measured +0.8 % on 1 turn,
 of which 0.29 mm (0.9 %) is the first coil sunk into the floor by the soft contact."""
