@@ -52,8 +52,11 @@ FRONT_THRESHOLD_FRACTION = 0.05
 HANG_TWIST_SIGN = 1.0
 # Drop: the bottom has started to move when it is this many wire thicknesses from where it hung.
 DROP_ONSET_THICKNESSES = 0.5
-# Drop: collapsed when the axial extent is within this many wire thicknesses of the stacked extent.
-COLLAPSE_THICKNESSES = 2.0
+# Drop: collapsed (the top has met the bottom) when the axial extent's stretch beyond the stacked extent
+# has fallen to this fraction of the hanging stretch. Contact compliance and rattling leave a small gap
+# per coil: a fixed 2 wire thicknesses was never reached by a 39-turn spring; 2 % is 1.4 mm on the mini
+# slinky (1.4 wire thicknesses) and 24 mm on the 39-turn plastic one.
+COLLAPSE_STRETCH_FRACTION = 0.02
 
 
 @dataclasses.dataclass(frozen=True)
@@ -151,11 +154,14 @@ def build_for(slinky: Slinky, options: ModelOptions, protocol: Protocol) -> tupl
         servo.set_to_position(kp=kp, kv=2.0 * math.sqrt(kp * inertia))
         _weld(spec, "clamp_weld", "clamp", top_body.name, implicit=options.integrator == "discrete")
     else:
-        # Hang from the world; the floor goes far below the longest hanging length.
+        # Hang from the world. The falling slinky falls freely: the floor is drawn far below the longest
+        # hanging length but takes no part in contact (a record of a few seconds would otherwise end in
+        # an impact at ~10 m/s, whose penetration is not the spring's).
         _weld(spec, "hanger", top_body.name, "world", implicit=options.integrator == "discrete")
         stretch = slinky.mass_kg * generator.GRAVITY_M_S2 / slinky.axial_rate_n_per_m
         floor = spec.geom("floor")
         floor.pos = [0.0, 0.0, -(1.5 * stretch + 10 * slinky.axial_length_m)]
+        floor.contype, floor.conaffinity = 0, 0
     try:
         model = spec.compile()
     except ValueError as exc:
@@ -566,7 +572,7 @@ def _drop_observables(built, frames, after) -> dict:
     thickness = slinky.section.axial_thickness_m
     moved = np.abs(bottom - bottom[0]) > DROP_ONSET_THICKNESSES * thickness
     extent = top - bottom
-    collapsed = extent <= slinky.axial_length_m + COLLAPSE_THICKNESSES * thickness
+    collapsed = extent - slinky.axial_length_m <= COLLAPSE_STRETCH_FRACTION * (extent[0] - slinky.axial_length_m)
     collapse = float(t[np.argmax(collapsed)]) if collapsed.any() else None
     # Free fall of the centre of mass holds until the collapsed spring lands on anything; compare up to collapse.
     com_z = frames["com_m"][after][:, 2]

@@ -25,6 +25,10 @@ F1_VS_FE3D_REL = 2e-2
 # Free fall of the centre of mass until the collapse: contact forces are internal; 1 mm over the first
 # ~0.05 s allows for the hanger weld's last impulse.
 COM_FREE_FALL_M = 1e-3
+# Collapse time against the ideal slinky's sqrt(M / (3 k)) (zero stacked length; the collapsed top carries
+# the momentum M g t): the stacked length (30 % of the hanging length on the 4-turn test spring) shortens
+# the top's path; measured -10 % there, -5 % on the 10-turn mini slinky.
+COLLAPSE_IDEAL_REL = 0.15
 # The prestretched hanging shape (twist hinges only, `simulate.hang_prestretch`) against the settled one:
 # it leaves out the bending share of the load (sin of the pitch angle) and the end coils' own shape:
 # measured -0.1 % of the length on the 10-turn mini slinky, -2.7 % on this 4-turn spring.
@@ -128,6 +132,8 @@ def test_drop_centre_of_mass_falls_freely_and_the_bottom_waits():
     assert s["com_free_fall_max_error_m"] < COM_FREE_FALL_M
     # The bottom does not move while the collapse front is on its way down (the classic falling slinky).
     assert s["bottom_onset_s"] is not None and s["bottom_onset_s"] > 0.5 * s["collapse_time_s"]
+    ideal = math.sqrt(slinky.mass_kg / (3.0 * slinky.axial_rate_n_per_m))
+    assert s["collapse_time_s"] == pytest.approx(ideal, rel=COLLAPSE_IDEAL_REL)
 
 
 def test_the_hung_spring_starts_near_its_static_shape():
