@@ -6,9 +6,11 @@ simulations and assembles the tables. Definitions (every one in SI units unless 
 
 * **Top-angle envelope** (experiment 1): the extrema of the top angle about its rest value, one per half
   cycle, as :func:`slinky_mj.report.decay_fits` finds them (the release frame first).
-* **Side-view amplitude** A(t) (experiment 1): the largest lateral image coordinate |x| of any coil
-  marker (the side camera sees x = R sin(theta) for a marker at rest on the line x = 0), maximised over
-  consecutive windows of :data:`AMPLITUDE_WINDOW_S`.  Metres.
+* **Side-view amplitude** A(t) (experiment 1): how far the coil markers move in the side view.  The side
+  camera sees a marker at the lateral image coordinate x (R sin(theta) for a marker at rest on the line
+  x = 0); over each of the consecutive windows of :data:`AMPLITUDE_WINDOW_S`, A is the largest half range
+  (max - min) / 2 of x of any one marker.  Metres.  A twisted pattern that stands still has A = 0: it
+  measures the dance, not the twist.
 * **Wavelength** lambda(t) (experiment 2): 2 pi over the root-mean-square axial strain theta_x of the
   coil markers at time t (over the whole free length, and over the top and bottom thirds), the
   per-frame form of :func:`slinky_mj.report.wavelength_ratio`.  A marker at height x appears at
@@ -45,9 +47,9 @@ import numpy as np
 from slinky_mj import exporters, recording, report
 from slinky_mj.continuum import fitting
 
-AMPLITUDE_WINDOW_S = 0.1
-"""Window of the side-view amplitude: about one side-view oscillation of the top at 1-4 turns (the
-top's period is 4 S / c_wire ~ 0.2-0.3 s), so a window holds one crest whatever its phase."""
+AMPLITUDE_WINDOW_S = 0.2
+"""Window of the side-view amplitude: longer than half the fundamental period 4 S / c_wire (0.3-0.35 s on
+the mini slinky), so a window holds a crest and a trough of an oscillating marker whatever its phase."""
 WAVELENGTH_MAX_LENGTHS = 100.0
 """A wavelength above 100 spring lengths is no pattern (a rigid rotation of the markers); reported None."""
 SWING_HYSTERESIS_TURNS = 0.25
@@ -84,23 +86,23 @@ def decimate(t, *series, max_points: int = SERIES_MAX_POINTS):
 
 
 def side_amplitude_m(time_s, lateral_m, *, window_s: float = AMPLITUDE_WINDOW_S):
-    """Side-view amplitude A(t): max over markers and over each window of |x| (m).
+    """Side-view amplitude A(t): the largest half range (max - min) / 2 of any marker's x in each window (m).
 
     Args:
         time_s: shape (nt,), release-relative (s).
-        lateral_m: shape (nt, ncoil), the markers' lateral image coordinate x (m), 0 at rest.
+        lateral_m: shape (nt, ncoil), the markers' lateral image coordinate x (m).
 
     Returns:
         (window start times (s), A (m)), each shape (nwindows,).
     """
     t = np.asarray(time_s, dtype=float)
-    per_frame = np.max(np.abs(np.asarray(lateral_m, dtype=float)), axis=1)
+    x = np.asarray(lateral_m, dtype=float)
     index = np.floor((t - t[0]) / window_s + 1e-9).astype(int)
     starts, amps = [], []
     for k in np.unique(index):
         sel = index == k
         starts.append(t[0] + k * window_s)
-        amps.append(float(per_frame[sel].max()))
+        amps.append(float(np.max(x[sel].max(axis=0) - x[sel].min(axis=0)) / 2.0))
     return np.asarray(starts), np.asarray(amps)
 
 

@@ -340,7 +340,8 @@ def assemble(plan: Plan, keys: dict, results: dict, slinky) -> dict:
         "long_run": long_run, "friction": friction,
         "damping": {"seed_exponential_r_squared": SEED_EXPONENTIAL_R2, "rows": damping},
         "limits": limits_table(limit_rows),
-        "visibility": {"criterion": (f"side-view marker amplitude above one wire thickness "
+        "visibility": {"criterion": (f"side-view marker amplitude (the largest half range of one marker's lateral "
+                                     f"position per {programme.AMPLITUDE_WINDOW_S:g} s) above one wire thickness "
                                      f"({1e3 * slinky.section.axial_thickness_m:.3g} mm) for at least "
                                      f"{plan.visible_min_s:g} s after release"),
                        "threshold_m": slinky.section.axial_thickness_m, "min_duration_s": plan.visible_min_s,
@@ -359,19 +360,34 @@ def run(plan: Plan, out_dir, *, progress: bool = False) -> dict:
     except OSError as exc:
         raise SlinkyInputError(f"cannot create output folder {str(out)!r}: {exc.strerror}; choose another --out") \
             from exc
-    slinky = dataclasses.replace(presets.preset("mini"), material=presets.material(plan.material))
+    keys, tasks = plan_tasks(plan, out)
+    results = dict(zip([t[3] for t in tasks], run_jobs([t[:3] for t in tasks], plan.workers)))
+    return write_outputs(plan, out, keys, results)
+
+
+def _slinky(plan: Plan):
+    return dataclasses.replace(presets.preset("mini"), material=presets.material(plan.material))
+
+
+def plan_tasks(plan: Plan, out: pathlib.Path) -> tuple:
+    """(part -> RunKeys, [(batch.Job, run folder, with_models, RunKey)]), one task per distinct run,
+    the longest first so the pool does not end on one long run while the other workers idle."""
+    slinky = _slinky(plan)
     keys = run_keys(plan)
     unique = list(dict.fromkeys(k for part in keys.values() for k in part))
-    # Longest first, so the pool does not end on one long run while the other workers idle.
     unique.sort(key=lambda k: -(k.duration_s + k.twist_turns / simulate.TwistRelease().twist_rate_turns_s))
     tasks = []
     for k in unique:
         options = ModelOptions(segments_per_turn=plan.segments_per_turn, friction=k.friction)
         protocol = simulate.TwistRelease(twist_turns=k.twist_turns, duration_s=k.duration_s, fps=plan.fps)
         tasks.append((batch.Job(slinky=slinky, options=options, protocol=protocol), str(out / k.name(plan)),
-                      k == keys["long"][0]))
-    results = dict(zip(unique, run_jobs(tasks, plan.workers)))
-    numbers = assemble(plan, keys, results, slinky)
+                      k == keys["long"][0], k))
+    return keys, tasks
+
+
+def write_outputs(plan: Plan, out: pathlib.Path, keys: dict, results: dict) -> dict:
+    """Tables, figures and files from the per-run results (RunKey -> `_run_one`'s dict). Returns the numbers."""
+    numbers = assemble(plan, keys, results, _slinky(plan))
     figures = {key: _png(draw(numbers)) for key, draw in (
         ("experiment1", figure_experiment1), ("experiment2", figure_experiment2), ("long_run", figure_long_run),
         ("friction", figure_friction), ("limits", figure_limits), ("visibility", figure_visibility))}
@@ -415,7 +431,7 @@ def figure_experiment1(numbers: dict) -> Figure:
         b.plot(*_xy(row["side_amplitude"], "t_s", "m", 1e3), drawstyle="steps-post", label=label)
     a.set(xlabel="time after release (s)", ylabel="|top angle| extrema (turns)", title="top-angle envelope")
     b.set(xlabel="time after release (s)", ylabel="side-view marker amplitude (mm)",
-          title=f"max |x| of the markers per {programme.AMPLITUDE_WINDOW_S:g} s")
+          title=f"largest half range of a marker's x per {programme.AMPLITUDE_WINDOW_S:g} s")
     a.legend(fontsize=8)
     return fig
 
@@ -534,7 +550,8 @@ def markdown(numbers: dict) -> str:
     lines += ["", "## Experiment 1: amplitude against time", "",
               f"![experiment 1]({FIGURES['experiment1']})", "",
               "Left: the top angle's extrema, one per half cycle (`report.decay_fits`). Right: the side-view "
-              f"amplitude, the largest |x| of any coil marker over each {programme.AMPLITUDE_WINDOW_S:g} s. The seed "
+              "amplitude, the largest half range (max - min) / 2 of one coil marker's lateral position over each "
+              f"{programme.AMPLITUDE_WINDOW_S:g} s (a standing twisted pattern reads 0). The seed "
               "shows this only as a figure (its Figure 9), without numbers. Envelope time constants (exponential fit "
               "to the extrema):", "",
               "| twist (turns) | initial |top| (turns) | first extrema (turns) | tau simulated (s) | tau linear (s) "
