@@ -52,11 +52,11 @@ FRONT_THRESHOLD_FRACTION = 0.05
 HANG_TWIST_SIGN = 1.0
 # Drop: the bottom has started to move when it is this many wire thicknesses from where it hung.
 DROP_ONSET_THICKNESSES = 0.5
-# Drop: collapsed (the top has met the bottom) when the axial extent's stretch beyond the stacked extent
-# has fallen to this fraction of the hanging stretch. Contact compliance and rattling leave a small gap
-# per coil: a fixed 2 wire thicknesses was never reached by a 39-turn spring; 2 % is 1.4 mm on the mini
-# slinky (1.4 wire thicknesses) and 24 mm on the 39-turn plastic one.
-COLLAPSE_STRETCH_FRACTION = 0.02
+# Drop: the collapse (the top has caught up with the bottom) is the first minimum of the axial extent
+# once the stretch has fallen below this fraction of the hanging stretch; from there the stack rebounds.
+# A threshold on the extent alone does not work: the 39-turn plastic spring's stack is still 2x its
+# stacked length when it rebounds (measured 0.12 m against 0.055 m at 0.28 s).
+COLLAPSE_STRETCH_FRACTION = 0.5
 
 
 @dataclasses.dataclass(frozen=True)
@@ -572,8 +572,8 @@ def _drop_observables(built, frames, after) -> dict:
     thickness = slinky.section.axial_thickness_m
     moved = np.abs(bottom - bottom[0]) > DROP_ONSET_THICKNESSES * thickness
     extent = top - bottom
-    collapsed = extent - slinky.axial_length_m <= COLLAPSE_STRETCH_FRACTION * (extent[0] - slinky.axial_length_m)
-    collapse = float(t[np.argmax(collapsed)]) if collapsed.any() else None
+    collapse = _first_minimum_time(t, extent, below=slinky.axial_length_m + COLLAPSE_STRETCH_FRACTION
+                                   * (extent[0] - slinky.axial_length_m))
     # Free fall of the centre of mass holds until the collapsed spring lands on anything; compare up to collapse.
     com_z = frames["com_m"][after][:, 2]
     window = t <= (collapse if collapse is not None else t[-1])
@@ -584,6 +584,16 @@ def _drop_observables(built, frames, after) -> dict:
         "hanging_length_m": float(extent[0]),
         "com_free_fall_max_error_m": float(np.abs(com_z - free_fall)[window].max()),
     }
+
+
+def _first_minimum_time(t: np.ndarray, y: np.ndarray, *, below: float) -> Optional[float]:
+    """The time of the first local minimum of y after y first falls below `below` (None if it does not,
+    or if y is still falling at the end of the record)."""
+    under = np.flatnonzero(y < below)
+    if under.size == 0:
+        return None
+    rising = np.flatnonzero(np.diff(y[under[0]:]) > 0)
+    return float(t[under[0] + rising[0]]) if rising.size else None
 
 
 class _NoBar:

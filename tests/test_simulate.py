@@ -27,8 +27,8 @@ F1_VS_FE3D_REL = 2e-2
 COM_FREE_FALL_M = 1e-3
 # Collapse time against the ideal slinky's sqrt(M / (3 k)) (zero stacked length; the collapsed top carries
 # the momentum M g t): the stacked length (30 % of the hanging length on the 4-turn test spring) shortens
-# the top's path; measured -10 % there, -5 % on the 10-turn mini slinky.
-COLLAPSE_IDEAL_REL = 0.15
+# the top's path; measured -3.5 % there, +0.9 % on the 10-turn mini, -6 % on the 39-turn plastic slinky.
+COLLAPSE_IDEAL_REL = 0.1
 # The prestretched hanging shape (twist hinges only, `simulate.hang_prestretch`) against the settled one:
 # it leaves out the bending share of the load (sin of the pitch angle) and the end coils' own shape:
 # measured -0.1 % of the length on the 10-turn mini slinky, -2.7 % on this 4-turn spring.
