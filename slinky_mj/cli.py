@@ -52,6 +52,9 @@ def add_model_arguments(parser: argparse.ArgumentParser) -> None:
     m.add_argument("--integrator", choices=INTEGRATORS, default=ModelOptions.integrator,
                    help="discrete (implicit, large steps) or euler (conservative, small steps)")
     m.add_argument("--timestep-s", type=float, help="override the step chosen from the physics")
+    m.add_argument("--closing-speed-m-s", type=float,
+                   help="largest speed of coils closing on each other; caps the step so contact does not tunnel "
+                        "(drop: set from the collapse)")
 
 
 def _mutually_exclusive(args, first: str, others: Sequence[str]) -> None:
@@ -114,7 +117,8 @@ def options_from_args(args) -> ModelOptions:
     return ModelOptions(segments_per_turn=args.segments_per_turn, gravity=args.gravity, contact=args.contact,
                         friction=args.friction, material_damping_s=args.material_damping_s,
                         air_damping_per_s=args.air_damping_per_s, fixed_base_turns=args.fixed_base_turns,
-                        backend=args.backend, integrator=args.integrator, timestep_s=args.timestep_s)
+                        backend=args.backend, integrator=args.integrator, timestep_s=args.timestep_s,
+                        closing_speed_m_s=args.closing_speed_m_s)
 
 
 def _cmd_generate(args) -> int:

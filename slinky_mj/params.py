@@ -241,6 +241,10 @@ class ModelOptions:
       integrator: see `INTEGRATORS` and `slinky_mj.timestep`.
       friction: Coulomb coefficient of coil-to-coil (and coil-to-floor) contact. Takes a fixed
         amplitude per half swing, so the envelope decays linearly (PHYSICS §4).
+      closing_speed_m_s: the largest speed at which coils are expected to close on each other (m/s).
+        It caps the step so that a coil moves at most a fraction of the wire's thickness per step and
+        cannot pass through its neighbour (`slinky_mj.timestep`). The drop protocol sets it from the
+        collapse's closed form; None leaves the step to the springs.
     """
 
     segments_per_turn: int = 24
@@ -254,6 +258,7 @@ class ModelOptions:
     backend: str = "subtree"
     integrator: str = "discrete"
     timestep_s: Optional[float] = None
+    closing_speed_m_s: Optional[float] = None
 
     def __post_init__(self):
         if not isinstance(self.segments_per_turn, int) or self.segments_per_turn < MIN_SEGMENTS_PER_TURN:
@@ -273,6 +278,8 @@ class ModelOptions:
             raise SlinkyInputError(f"unknown backend {self.backend!r}; choose one of {', '.join(BACKENDS)}")
         if self.timestep_s is not None:
             _positive("time step", self.timestep_s, "--timestep-s")
+        if self.closing_speed_m_s is not None:
+            _positive("closing speed", self.closing_speed_m_s, "--closing-speed-m-s")
 
     def check_against(self, slinky: Slinky) -> None:
         """Validate options that depend on the spring."""

@@ -121,18 +121,26 @@ class RunResult:
     truncated: bool = False
 
 
-def options_for(protocol: Protocol, options: ModelOptions) -> ModelOptions:
-    """The model options a protocol needs (drop: free base)."""
+def options_for(protocol: Protocol, options: ModelOptions, slinky: Slinky) -> ModelOptions:
+    """The model options a protocol needs (drop: free base, and a step that resolves the collapse)."""
     if isinstance(protocol, HangDrop):
         if not options.gravity:
             raise SlinkyInputError("a drop needs gravity; remove --no-gravity")
-        return dataclasses.replace(options, free_base=True, fixed_base_turns=0.0)
+        return dataclasses.replace(options, free_base=True, fixed_base_turns=0.0,
+                                   closing_speed_m_s=options.closing_speed_m_s or collapse_speed_m_s(slinky))
     return options
+
+
+def collapse_speed_m_s(slinky: Slinky) -> float:
+    """The falling top's speed in the ideal slinky: the hanging stretch M g / (2 k) over the collapse
+    time sqrt(M / (3 k)); the collapsed top closes on the coils below at about this speed."""
+    k, m = slinky.axial_rate_n_per_m, slinky.mass_kg
+    return (m * generator.GRAVITY_M_S2 / (2.0 * k)) / math.sqrt(m / (3.0 * k))
 
 
 def build_for(slinky: Slinky, options: ModelOptions, protocol: Protocol) -> tuple[BuiltModel, dict]:
     """Builds the model with the protocol's fixture (clamp or hanger). Returns (built, fixture ids)."""
-    options = options_for(protocol, options)
+    options = options_for(protocol, options, slinky)
     spec, helix, layout, step = generator.build_spec(slinky, options, scene=True)
     top_body = layout.segment_bodies[-1]
     fixture = {}
@@ -623,7 +631,7 @@ def run_to_dir(slinky: Slinky, options: ModelOptions, protocol: Protocol, out_di
     closes it as a valid recording marked truncated.
     """
     out = pathlib.Path(out_dir)
-    options_for(protocol, options).check_against(slinky)  # fail before anything touches the disk
+    options_for(protocol, options, slinky).check_against(slinky)  # fail before anything touches the disk
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:

@@ -132,7 +132,7 @@ def configure(point: Point, *, base_slinky: Slinky, base_options: ModelOptions,
     slinky = dataclasses.replace(slinky, **spring)
     options = dataclasses.replace(base_options, **{k: v for k, v in point.items() if k in OPTION_KEYS})
     protocol = dataclasses.replace(base_protocol, **{k: v for k, v in point.items() if k in PROTOCOL_KEYS})
-    simulate.options_for(protocol, options).check_against(slinky)
+    simulate.options_for(protocol, options, slinky).check_against(slinky)
     return slinky, options, protocol
 
 

@@ -45,6 +45,11 @@ MAX_STEP_S = 1e-3
 # Semi-implicit Euler is stable below 2 / omega_max; keep a margin for the estimate (it ignores the
 # coupling of the three hinge families and the end segments).
 EXPLICIT_SAFETY = 0.7
+# With a closing speed v between coils (`ModelOptions.closing_speed_m_s`), a coil may move at most this
+# fraction of the wire's axial thickness h per step: dt <= fraction * h / v. At a full thickness per step
+# the 39-turn plastic slinky's coils passed into each other at the collapse (1.5 mm of a 1.4 mm ribbon,
+# persisting after the impact); a quarter leaves the contact a few steps to act.
+CONTACT_TRAVEL_FRACTION = 0.25
 # Largest armature per hinge, in units of the segment's m R^2 (see the module docstring for the measurement).
 ARMATURE_BUDGET = 3.0
 
@@ -117,6 +122,10 @@ def choose(slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) ->
         dt = min(accuracy, MAX_STEP_S)
         reason = ("numerical-damping budget of the fundamental" if accuracy < MAX_STEP_S
                   else "contact resolution cap")
+    if options.contact and options.closing_speed_m_s is not None:
+        travel = CONTACT_TRAVEL_FRACTION * slinky.section.axial_thickness_m / options.closing_speed_m_s
+        if travel < dt:
+            dt, reason = travel, f"contact travel at a closing speed of {options.closing_speed_m_s:.3g} m/s"
     if options.timestep_s is not None:
         dt, reason = options.timestep_s, "set by the user"
     if options.integrator == "implicitfast":

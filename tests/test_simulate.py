@@ -158,7 +158,7 @@ def test_the_hung_spring_starts_near_its_static_shape():
     (lambda: simulate.TwistRelease(duration_s=-1), "duration"),
     (lambda: simulate.TwistRelease(fps=0), "frame rate"),
     (lambda: simulate.TwistRelease(twist_turns=float("nan")), "twist"),
-    (lambda: simulate.options_for(simulate.HangDrop(), ModelOptions(gravity=False)), "gravity"),
+    (lambda: simulate.options_for(simulate.HangDrop(), ModelOptions(gravity=False), presets.preset("mini")), "gravity"),
     (lambda: ModelOptions(backend="subtree", integrator="euler").check_against(presets.preset("mini")), "discrete"),
 ])
 def test_bad_protocol_input(make, match):
