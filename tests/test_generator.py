@@ -131,3 +131,19 @@ def test_written_files_load_and_match_the_in_memory_model(tmp_path):
         (in_memory.nbody, in_memory.njnt, in_memory.ngeom, in_memory.nsite, in_memory.ncam)
     np.testing.assert_allclose(from_scene.jnt_stiffness, in_memory.jnt_stiffness, rtol=GEOMETRY_REL)
     assert mujoco.MjModel.from_xml_path(str(spring)).nbody == in_memory.nbody
+
+
+def test_closing_speed_caps_the_step_at_a_fraction_of_a_thickness_per_step():
+    from slinky_mj import simulate, timestep
+
+    plastic = presets.preset("plastic")
+    free = generator.build(plastic, ModelOptions()).step
+    v = simulate.collapse_speed_m_s(plastic)
+    capped = generator.build(plastic, ModelOptions(closing_speed_m_s=v)).step
+    assert capped.timestep_s == pytest.approx(timestep.CONTACT_TRAVEL_FRACTION * plastic.section.axial_thickness_m / v)
+    assert capped.timestep_s < free.timestep_s and "closing speed" in capped.reason
+    # Without contact nothing can tunnel, so the speed does not matter.
+    no_contact = generator.build(plastic, ModelOptions(contact=False, closing_speed_m_s=v)).step
+    assert no_contact.timestep_s == pytest.approx(generator.build(plastic, ModelOptions(contact=False)).step.timestep_s)
+    # The drop protocol sets it: the ideal slinky's top speed, stretch M g / 2k over sqrt(M / 3k).
+    assert simulate.options_for(simulate.HangDrop(), ModelOptions(), plastic).closing_speed_m_s == pytest.approx(v)
