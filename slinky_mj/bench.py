@@ -15,7 +15,7 @@ from typing import Optional
 import mujoco
 import numpy as np
 
-from slinky_mj import __version__, atomic, generator, presets
+from slinky_mj import __version__, atomic, generator, presets, simulate
 from slinky_mj.params import MAX_CHAIN_SEGMENTS, ModelOptions, Slinky
 
 SCALING_TURNS = (10, 20, 40, 80)
@@ -79,7 +79,9 @@ def cases(*, backends, quick: bool) -> list[Case]:
         out.append(Case("mini gravity+contact", mini, ModelOptions(backend=be)))
         if not quick:
             out.append(Case("metal 80-turn ribbon", metal, ModelOptions(backend=be)))
-            out.append(Case("plastic 39-turn drop", plastic, ModelOptions(backend=be, free_base=True)))
+            # The drop's own options: free base, and the step that resolves the collapse's impacts.
+            out.append(Case("plastic 39-turn drop", plastic,
+                            simulate.options_for(simulate.HangDrop(), ModelOptions(backend=be), plastic)))
     return [c for c in out if _fits(c)]
 
 
