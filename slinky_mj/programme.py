@@ -28,6 +28,9 @@ simulations and assembles the tables. Definitions (every one in SI units unless 
   pattern below the front does not move (theta there keeps its release value until the front arrives,
   and then the crest vanishes), so its crests have speeds near 0; a moving crest is a nonlinear or 3D
   effect, or a different quantity from the seed's.
+* **Swing envelope** (damping): the half swings against the mid times of their turning points, fitted
+  by the exponential and the linear envelope (:func:`swing_envelope`); unlike extrema about 0 it does not
+  care where the top comes to rest.
 * **Stopping time** (§5.6, damping): the last time the top's angular speed, the top angle differenced over
   :data:`STOP_WINDOW_S`, exceeds :data:`STOP_SPEED_TURNS_S`; None when that is within one window of the
   end of the record (still moving).  An exponential envelope never reaches zero; a Coulomb (linear)
@@ -264,6 +267,34 @@ def stopping_time_s(time_s, angle_rad, *, window_s: float = STOP_WINDOW_S,
     return None if last >= t[-1] - window_s else last
 
 
+def swing_envelope(swings: dict) -> Optional[dict]:
+    """Exponential against linear envelope of the half swings (module docstring), or None.
+
+    Half swing k, |theta(e_k) - theta(e_{k-1})| / 2, is the oscillation's amplitude at the mid time of
+    its two turning points whatever angle the top oscillates about; that matters here, because with
+    coil friction the top often comes to rest away from its untwisted angle, and the extrema about 0 of
+    `report.decay_fits` then miss most half cycles.  Needs three swings.
+
+    Returns:
+        dict with ``t_s``, ``amplitude_rad``, and for ``exponential`` and ``linear`` their A0 (rad), rate
+        (tau in s; rad/s) and R^2, ``better``, and ``linear_zero_s`` = A0 / rate (when a Coulomb envelope
+        reaches zero).
+    """
+    times = np.asarray(swings["turning_times_s"], dtype=float)
+    half = 0.5 * 2.0 * math.pi * np.asarray(swings["swings_turns"], dtype=float)
+    if half.size < 3:
+        return None
+    mid = 0.5 * (times[1:] + times[:-1])
+    both = fitting.compare_envelopes(mid, half)
+    out = {"t_s": mid.tolist(), "amplitude_rad": half.tolist(), "better": both.better.kind}
+    for fit in (both.exponential, both.linear):
+        out[fit.kind] = {"initial_amplitude_rad": float(fit.initial_amplitude), "rate": float(fit.rate),
+                         "r_squared": float(fit.r_squared)}
+    out["linear_zero_s"] = _finite_or_none(both.linear.initial_amplitude / both.linear.rate) \
+        if both.linear.rate > 0 else None
+    return out
+
+
 def _linear_zero_s(decay: dict) -> Optional[float]:
     lin = decay.get("linear") if decay else None
     if not lin or not lin.get("rate"):
@@ -330,15 +361,17 @@ def measure_run(run_dir, metrics: dict, *, models: bool = False) -> dict:
                 "linear_envelope_zero_s": _linear_zero_s(metrics[name]["decay"] if name != "simulation" else decay),
             } for name in ("simulation", "linear", "nonlinear")},
     }
+    out["swing_envelope"] = {"simulation": swing_envelope(out["swings"]["simulation"])}
     if models:
         comparison = report.analyse(run)
         for name in ("linear", "nonlinear"):
             p = comparison.predictions.get(name)
             if p is None or not p.available:
-                out["swings"][name] = None
+                out["swings"][name] = out["swing_envelope"][name] = None
                 out["peak_speeds"][name] = None
                 continue
             out["swings"][name] = swings_turns(p.time_s, p.top_angle_rad)
+            out["swing_envelope"][name] = swing_envelope(out["swings"][name])
             # The model's theta on the simulation's wire points, at the heights the simulation had at release.
             heights = np.broadcast_to(comparison.profile.height_m[0], p.theta_rad.shape)
             out["peak_speeds"][name] = peak_speeds_m_s(p.time_s, p.theta_rad, heights, twist_rad=geometry.twist_rad)

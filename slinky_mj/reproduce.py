@@ -16,11 +16,12 @@ simulation and the linear and nonlinear models side by side where they apply:
 - The 1080 degree run (§5.7.1): `long_twist_turns` for `long_duration_s`: the swings of the top (seed: 5,
   3.75, 2.5 turns) and the speeds of the first three side-view crests (seed: 0.43, 0.67, 0.76 m/s).
 - Lubrication (§5.6): the coil-to-coil friction swept at `long_twist_turns`: first swings and stopping time.
-- Damping (§9.1): R^2 of the exponential and linear amplitude envelopes of every run, and the stopping
-  time, which tells Coulomb friction (a linear envelope, which stops) from viscous damping (an
-  exponential one, which never does).
+- Damping (§9.1): R^2 of the exponential and linear amplitude envelopes of every run (fitted to the half
+  swings, and to the extrema about 0 where there are enough), and the stopping time, which tells Coulomb
+  friction (a linear envelope, which stops) from viscous damping (an exponential one, which never does).
 - Limits (§9.3): the linear model's front-speed error against the simulation over the Table 1 and
-  `limit_twists` twists, and where it passes `LIMIT_ERROR` (seed: beyond 5 turns, about 12 %).
+  `limit_twists` twists, and where it passes `LIMIT_ERROR` (seed: beyond 5 turns, about 12 %); a run whose
+  helix buckled while being twisted is flagged and left out.
 - Smallest visible twist: the smallest of `visible_twists` whose side-view amplitude stays above one
   wire thickness for `programme.VISIBLE_MIN_S` after release.
 
@@ -214,13 +215,14 @@ def _table1_row(n, res) -> dict:
 
 def limits_table(rows: list) -> dict:
     """The linear model's |front error| against the simulation per twist, and the first twist past
-    LIMIT_ERROR (and the crossing interpolated linearly between grid twists)."""
+    LIMIT_ERROR (and the crossing interpolated linearly between grid twists). Rows marked `buckled`
+    (the helix gave way while being twisted: no released twisted helix to compare) are listed, not used."""
     rows = sorted(rows, key=lambda r: r["twist_turns"])
     crossing, first_over = None, None
     prev = None
     for r in rows:
         err = r.get("linear_vs_simulated")
-        if err is None:
+        if err is None or r.get("buckled"):
             continue
         if abs(err) > LIMIT_ERROR and first_over is None:
             first_over = r["twist_turns"]
@@ -231,6 +233,7 @@ def limits_table(rows: list) -> dict:
     return {"threshold": LIMIT_ERROR, "seed": {"beyond_turns": SEED_LIMIT[0], "error": SEED_LIMIT[1]},
             "rows": [{k: r.get(k) for k in ("twist_turns", "simulated_m_s", "linear_m_s", "nonlinear_m_s",
                                              "linear_vs_simulated", "nonlinear_vs_simulated", "nonlinear_available",
+                                             "buckled", "settled", "length_after_twist_m", "length_vs_seed_eq4",
                                              "error")} for r in rows],
             "first_twist_over_turns": first_over, "crossing_interpolated_turns": crossing,
             "all_below": first_over is None}
@@ -306,10 +309,13 @@ def assemble(plan: Plan, keys: dict, results: dict, slinky) -> dict:
         row = {"friction": k.friction, "twist_turns": k.twist_turns, "run": names[k]}
         if k in ok:
             m = ok[k]["measured"]
+            env = m["swing_envelope"]["simulation"]
             row.update({"swings_turns": m["swings"]["simulation"]["swings_turns"][:3],
                         "stopping_time_s": m["stopping_time_s"], "duration_s": m["duration_s"],
                         "r_squared_exponential": m["damping"]["simulation"]["r_squared_exponential"],
                         "r_squared_linear": m["damping"]["simulation"]["r_squared_linear"],
+                        "swing_r_squared_exponential": env["exponential"]["r_squared"] if env else None,
+                        "swing_r_squared_linear": env["linear"]["r_squared"] if env else None,
                         "top_angle": m["top_angle"]})
         else:
             row["error"] = results[k]["error"]
@@ -319,8 +325,18 @@ def assemble(plan: Plan, keys: dict, results: dict, slinky) -> dict:
         m = ok[k]["measured"]
         damping.append({"run": names[k], "twist_turns": k.twist_turns, "friction": k.friction,
                         "duration_s": m["duration_s"], **{f"{n}": d for n, d in m["damping"].items()},
+                        "swing_envelope": {n: ({key: e[key] for key in ("exponential", "linear", "better", "linear_zero_s")}
+                                               if e else None) for n, e in m["swing_envelope"].items()},
                         "stopping_time_s": m["stopping_time_s"]})
-    limit_rows = [_table1_row(k.twist_turns, results[k]) for k in keys["limits"]]
+    limit_rows = []
+    for k in keys["limits"]:
+        row = _table1_row(k.twist_turns, results[k])
+        if k in ok:
+            s = ok[k]["summary"]
+            row.update({"length_after_twist_m": s["length_after_twist_m"], "settled": s["settled"],
+                        "length_vs_seed_eq4": s["length_after_twist_m"] / slinky.twisted_length_m(k.twist_turns) - 1.0,
+                        "buckled": bool(s["length_after_twist_m"] < slinky.axial_length_m - slinky.section.axial_thickness_m)})
+        limit_rows.append(row)
     visible_rows = []
     for k in keys["visible"]:
         row = {"twist_turns": k.twist_turns, "run": names[k]}
@@ -616,36 +632,48 @@ def markdown(numbers: dict) -> str:
               f"Stopping time: the last time the top turns faster than {programme.STOP_SPEED_TURNS_S:g} turn/s "
               f"(angle differenced over {programme.STOP_WINDOW_S:g} s). The seed reports only that less friction makes "
               "the dance more pronounced.", "",
-              "| friction | swings 1-3 (turns) | stopping time (s) | R^2 exponential | R^2 linear |",
-              "| --- | --- | --- | --- | --- |"]
+              "| friction | swings 1-3 (turns) | stopping time (s) | swing R^2 exponential | swing R^2 linear "
+              "| extrema R^2 exponential | extrema R^2 linear |",
+              "| --- | --- | --- | --- | --- | --- | --- |"]
     for r in numbers["friction"]:
         if "error" in r:
-            lines.append(f"| {r['friction']:g} | failed: {r['error']} | | | |")
+            lines.append(f"| {r['friction']:g} | failed: {r['error']} | | | | | |")
             continue
         lines.append(f"| {r['friction']:g} | {_list(r['swings_turns'])} | {_stop(r['stopping_time_s'], r['duration_s'])} "
+                     f"| {_num(r['swing_r_squared_exponential'])} | {_num(r['swing_r_squared_linear'])} "
                      f"| {_num(r['r_squared_exponential'])} | {_num(r['r_squared_linear'])} |")
     d = numbers["damping"]
     lines += ["", "## Damping: exponential against linear envelopes", "",
-              f"R^2 of the exponential and the linear (Coulomb) envelope fitted to the top angle's extrema "
-              f"(`continuum.fitting.compare_envelopes`); seed §9.1: exponential, R^2 = {d['seed_exponential_r_squared']}. "
-              "An exponential envelope never reaches zero; the linear one reaches it at A0 / rate (\"linear zero\"), "
-              "to set against the measured stopping time.", "",
-              "| run | sim R^2 exp | sim R^2 lin | better | linear zero (s) | stopping time (s) | linear model R^2 exp "
-              "| nonlinear model R^2 exp |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+              "R^2 of the exponential and the linear (Coulomb) envelope (`continuum.fitting.compare_envelopes`), "
+              "fitted to the half swings (`programme.swing_envelope`: any rest angle) and to the top angle's extrema "
+              "about 0 (`report.decay_fits`: blank where the top comes to rest away from 0 and fewer than 3 half "
+              f"cycles cross it); seed §9.1: exponential, R^2 = {d['seed_exponential_r_squared']}. An exponential "
+              "envelope never reaches zero; the linear one reaches it at A0 / rate (\"linear zero\"), to set against "
+              "the measured stopping time.", "",
+              "| run | swing R^2 exp | swing R^2 lin | swing linear zero (s) | stopping time (s) | extrema R^2 exp "
+              "| extrema R^2 lin | linear model swing R^2 exp (long run only) |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in d["rows"]:
-        s = r["simulation"]
-        lines.append(f"| `{r['run']}` | {_num(s['r_squared_exponential'])} | {_num(s['r_squared_linear'])} "
-                     f"| {s['better'] or ''} | {_num(s['linear_envelope_zero_s'], '.2f')} "
-                     f"| {_stop(r['stopping_time_s'], r['duration_s'])} | {_num(r['linear']['r_squared_exponential'])} "
-                     f"| {_num(r['nonlinear']['r_squared_exponential'], missing='n/a')} |")
+        s, env = r["simulation"], r["swing_envelope"]["simulation"] or {}
+        lin_env = r["swing_envelope"].get("linear") or {}
+        lines.append(f"| `{r['run']}` | {_num((env.get('exponential') or {}).get('r_squared'))} "
+                     f"| {_num((env.get('linear') or {}).get('r_squared'))} | {_num(env.get('linear_zero_s'), '.2f')} "
+                     f"| {_stop(r['stopping_time_s'], r['duration_s'])} | {_num(s['r_squared_exponential'])} "
+                     f"| {_num(s['r_squared_linear'])} "
+                     f"| {_num((lin_env.get('exponential') or {}).get('r_squared'), missing='n/a')} |")
     lim = numbers["limits"]
     lines += ["", "## Limits (§9.3): front-speed error against twist", "", f"![limits]({FIGURES['limits']})", "",
-              "| twist (turns) | simulated (m/s) | linear (m/s) | linear vs sim | nonlinear (m/s) | nonlinear vs sim |",
-              "| --- | --- | --- | --- | --- | --- |"]
+              "| twist (turns) | simulated (m/s) | linear (m/s) | linear vs sim | nonlinear (m/s) | nonlinear vs sim "
+              "| length after twist (mm) | vs seed eq. 4 | settled | buckled |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in lim["rows"]:
+        length = r.get("length_after_twist_m")
         lines.append(f"| {r['twist_turns']:g} | {_num(r['simulated_m_s'])} | {_num(r['linear_m_s'])} "
                      f"| {_pct(r['linear_vs_simulated'])} | {_num(r['nonlinear_m_s'], missing='n/a')} "
-                     f"| {_pct(r['nonlinear_vs_simulated'])} |")
+                     f"| {_pct(r['nonlinear_vs_simulated'])} | {_num(length and 1e3 * length, '.1f')} "
+                     f"| {_pct(r.get('length_vs_seed_eq4'))} "
+                     f"| {'' if r.get('settled') is None else ('yes' if r['settled'] else 'no')} "
+                     f"| {'**yes**' if r.get('buckled') else ('no' if r.get('buckled') is not None else '')} |")
     if lim["all_below"]:
         verdict = f"The linear model stays within {100 * lim['threshold']:.0f} % of the simulation on every twist run."
     else:
@@ -655,7 +683,10 @@ def markdown(numbers: dict) -> str:
                        if lim["crossing_interpolated_turns"] is not None else "") + ".")
     lines += ["", verdict + f" Seed: beyond {lim['seed']['beyond_turns']:g} turns, about "
               f"{100 * lim['seed']['error']:.0f} %. The nonlinear model is not available (n/a) past the twist whose base "
-              "reflection would drive the curvature to zero.", ""]
+              "reflection would drive the curvature to zero. Buckled: the helix gave way while being twisted (its "
+              "length fell more than a wire thickness below the stacked length), so there is no twisted helix to "
+              "compare; such rows are left out of the crossing. A length well below eq. 4 without that is a helix "
+              "starting to give way: the linear model's axial speed c_wire L / S then follows the short L.", ""]
     vis = numbers["visibility"]
     lines += ["## Smallest visible twist", "", f"![visibility]({FIGURES['visibility']})", "",
               f"Criterion: {vis['criterion']}.", "",

@@ -129,6 +129,9 @@ def test_limits_table_finds_the_crossing_and_tolerates_missing_models():
     assert lim["first_twist_over_turns"] == 6
     assert lim["crossing_interpolated_turns"] == pytest.approx(5.0 + (0.10 - 0.08) / (0.14 - 0.08))
     assert not reproduce.limits_table(rows[:3])["first_twist_over_turns"]
+    # A buckled run (the helix gave way while twisted) is listed but not used for the crossing.
+    rows[3]["buckled"] = True
+    assert reproduce.limits_table(rows)["all_below"]
 
 
 def test_swings_of_a_damped_triangle_wave():
@@ -138,6 +141,16 @@ def test_swings_of_a_damped_triangle_wave():
     turns = np.interp(t, corners_t, corners) + 0.02 * np.sin(2 * np.pi * 40 * t)  # jitter below the hysteresis
     swings = programme.swings_turns(t, 2 * np.pi * turns)["swings_turns"]
     assert swings == pytest.approx([5.0, 3.5], abs=0.05)
+
+
+def test_swing_envelope_tells_exponential_from_coulomb_decay():
+    t = np.arange(8) * 0.2
+    for kind, half in (("exponential", 3.0 * np.exp(-t / 0.5)), ("linear", 3.0 - 1.5 * t)):
+        # Half swings h_k centred on t_k; where the top oscillates about does not enter.
+        swings = {"turning_times_s": list(np.append(t - 0.1, t[-1] + 0.1)), "swings_turns": list(2 * half / (2 * np.pi))}
+        env = programme.swing_envelope(swings)
+        assert env["better"] == kind
+        assert env["t_s"] == pytest.approx(t)
 
 
 def test_stopping_time_of_a_spin_that_stops():
