@@ -264,6 +264,7 @@ def _cmd_reproduce(args) -> int:
     from slinky_mj import reproduce
 
     plan = reproduce.Plan.quick(args.material) if args.quick else reproduce.Plan(material=args.material)
+    plan = dataclasses.replace(plan, workers=args.workers)
     reproduce.run(plan, args.out, progress=True)
     print(f"{args.out}/reproduce.md")
     return 0
@@ -368,10 +369,12 @@ def build_parser() -> argparse.ArgumentParser:
     add_protocol_arguments(demo)
     demo.add_argument("--out", default="renders/demo", help="output folder (default: renders/demo)")
     demo.set_defaults(func=_cmd_demo, duration_s=None)
-    rep = sub.add_parser("reproduce", help="the seed's programme in simulation (Table 1, experiment 3)")
+    rep = sub.add_parser("reproduce", help="the seed's programme in simulation: Table 1, experiments 1-3, the "
+                                           "1080 degree run, lubrication, damping, limits, smallest visible twist")
     rep.add_argument("--out", required=True)
     rep.add_argument("--material", default="pp", help="pp (PP copolymer) or steel (65Mn)")
     rep.add_argument("--quick", action="store_true", help="a reduced version small enough for CI")
+    rep.add_argument("--workers", type=int, help="processes for the runs (default: every core)")
     rep.set_defaults(func=_cmd_reproduce)
     cal = sub.add_parser("calibrate", help="fit damping and friction (and optionally E) to a measured top-angle record")
     cal.add_argument("data", nargs="?", help="CSV with a time (s) column and an angle column (Appendix E style)")
