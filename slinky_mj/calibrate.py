@@ -12,11 +12,16 @@ fitted parameters are
 What is matched. A twisted slinky's dance with coil friction is a stick-slip process: a change of
 friction by a percent moves the later samples of the top angle by tenths of a radian, back and forth,
 so a sample-by-sample misfit is a rough function of the parameters and least squares stalls on it. The
-fit matches the record's *extrema* instead, the swing sequence that the seed itself reports: the
-magnitude of each successive extremum of the top angle (as a fraction of the twist), and, when E is
-fitted, its time (as a fraction of the record's mean half period). Viscous damping shrinks successive
-extrema by a ratio, Coulomb friction by a step (PHYSICS.md §4), and E sets their times, so the three
-are told apart by the same numbers.
+fit matches the record's *swings* instead, the sequence the seed itself reports (§5.7.1): the turns
+between successive turning points of the top angle, the release first (`programme.turning_points`), as
+fractions of the twist, and, when E is fitted, the turning points' times as fractions of the record's
+mean half period. Swings do not care where the top comes to rest (with friction it rests off zero).
+Viscous damping shrinks successive swings by a ratio, Coulomb friction by a step (PHYSICS.md §4), and E
+sets their times, so the three are told apart by the same numbers.
+
+Friction is poorly determined even so: on a short spring with contact a 0.1 % change of the twist moved
+the second swing by half its size (measured), so the fit's uncertainty for friction is wide and its
+value depends on the start. Damping and E from a free-space record are recovered exactly.
 
 How. `scipy.optimize.least_squares` (trust-region reflective, with the parameters' bounds) on those
 residuals. Each residual evaluation is one MuJoCo run of the twist-and-release protocol. The Jacobian
@@ -38,22 +43,23 @@ import mujoco
 import numpy as np
 import scipy.optimize
 
-from slinky_mj import __version__, atomic, batch, simulate
-from slinky_mj.continuum import fitting
+from slinky_mj import __version__, atomic, batch, programme, simulate
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.params import ModelOptions, Slinky
 
-# A forward-difference step of 10 % of each parameter: the stick-slip roughness of the extrema (about
+# A forward-difference step of 10 % of each parameter: the stick-slip roughness of the swings (about
 # 0.1 rad on a 6 rad twist for a 1 % change of friction, measured) averages out over a step this wide.
 DIFF_STEP = 0.1
-# Extrema: a sign change of the top angle counts once it passes 2 % of the twist on the other side, so
-# a record's noise (a video tracker's, or the simulator's creep near rest) does not split a swing.
+# Swings: a reversal of the top angle counts once it has come back 2 % of the twist from its running
+# extreme, so a record's noise (a video tracker's, or the simulator's creep near rest) does not split a
+# swing. (`programme` uses a fixed quarter turn, the seed's resolution at 3 turns; a record of a small
+# twist needs a hysteresis that scales with it.)
 HYSTERESIS_OF_TWIST = 0.02
-# Fewest samples a record must have, and fewest extrema it must show, to carry a fit.
+# Fewest samples a record must have, and fewest swings it must show, to carry a fit.
 MIN_SAMPLES = 8
-MIN_EXTREMA = 2
-# At most this many extrema are matched: later swings are small and stick-slip dominated.
-MAX_EXTREMA = 8
+MIN_SWINGS = 2
+# At most this many swings are matched: later swings are small and stick-slip dominated.
+MAX_SWINGS = 8
 # Frame rate of the simulated top angle: 240 fps puts about 50 samples in each half swing of the mini.
 SIM_FPS = 240.0
 
@@ -78,40 +84,43 @@ PARAMETERS = {
 
 @dataclasses.dataclass(frozen=True)
 class Target:
-    """What to fit: the twist released and the extrema of the top angle after release.
+    """What to fit: the twist released and the swings of the top angle after release.
 
     Attributes:
       name: where it came from (a file name, or the built-in example's name).
       twist_turns: the twist at release.
       duration_s: how long to simulate after release (the record's length).
-      extrema_rad: (k,) magnitudes of the successive extrema of the top angle, rad.
-      extrema_time_s: (k,) their times after release, or None (the built-in swing sequence has none).
+      swings_rad: (k,) successive swings, |angle change| between turning points (release first), rad.
+      turning_time_s: (k,) the times of the turning points that end them, or None (the built-in swing
+        sequence has none).
       time_s, angle_rad: the record itself, for the overlay (None for the built-in example).
     """
 
     name: str
     twist_turns: float
     duration_s: float
-    extrema_rad: np.ndarray
-    extrema_time_s: Optional[np.ndarray] = None
+    swings_rad: np.ndarray
+    turning_time_s: Optional[np.ndarray] = None
     time_s: Optional[np.ndarray] = None
     angle_rad: Optional[np.ndarray] = None
 
 
 def seed_1080(duration_s: float = 2.0) -> Target:
     """The seed's §5.7.1 record: released from 1080 degrees (3 turns), the top swung about 5 turns one
-    way, 3.75 back, then 2.5; so its extrema are 3 - 5 = -2, -2 + 3.75 = 1.75 and 1.75 - 2.5 = -0.75 turns."""
-    turns = np.array([2.0, 1.75, 0.75])
-    return Target(name="seed-1080", twist_turns=3.0, duration_s=duration_s, extrema_rad=2.0 * math.pi * turns)
+    way, then 3.75 back, then 2.5."""
+    turns = np.array([5.0, 3.75, 2.5])
+    return Target(name="seed-1080", twist_turns=3.0, duration_s=duration_s, swings_rad=2.0 * math.pi * turns)
 
 
 EXAMPLES = {"seed-1080": seed_1080}
 
 
-def extrema(time_s: np.ndarray, angle_rad: np.ndarray, twist_rad: float) -> tuple:
-    """(times, magnitudes) of the successive extrema of the top angle about 0, at most MAX_EXTREMA."""
-    t, a = fitting.envelope_extrema(time_s, angle_rad, baseline=0.0, hysteresis=HYSTERESIS_OF_TWIST * abs(twist_rad))
-    return t[:MAX_EXTREMA], a[:MAX_EXTREMA]
+def swings(time_s: np.ndarray, angle_rad: np.ndarray, twist_rad: float) -> tuple:
+    """(turning times, swings in rad) of the top angle after release, at most MAX_SWINGS.
+
+    The release is the first turning point, so swing k ends at turning time k (both arrays length k)."""
+    t, a = programme.turning_points(time_s, angle_rad, hysteresis_rad=HYSTERESIS_OF_TWIST * abs(twist_rad))
+    return np.asarray(t[1:MAX_SWINGS + 1], dtype=float), np.abs(np.diff(a))[:MAX_SWINGS]
 
 
 def read_record(path, *, angle_unit: str = "deg", angle_column: Optional[str] = None,
@@ -169,12 +178,12 @@ def read_record(path, *, angle_unit: str = "deg", angle_column: Optional[str] = 
     twist_rad = angle[0] if twist_turns is None else 2.0 * math.pi * twist_turns
     if twist_rad == 0:
         raise SlinkyInputError(f"{path}: the record starts at angle 0, so the twist is unknown; pass --twist-turns")
-    et, ea = extrema(t, angle, twist_rad)
-    if len(ea) < MIN_EXTREMA:
-        raise SlinkyInputError(f"{path}: the top angle shows {len(ea)} swing extrema; a fit needs {MIN_EXTREMA} "
+    st, sa = swings(t, angle, twist_rad)
+    if len(sa) < MIN_SWINGS:
+        raise SlinkyInputError(f"{path}: the top angle shows {len(sa)} swings; a fit needs {MIN_SWINGS} "
                                "(is the angle column right, and in the stated unit?)")
     return Target(name=path.name, twist_turns=twist_rad / (2.0 * math.pi), duration_s=float(t[-1]),
-                  extrema_rad=ea, extrema_time_s=et, time_s=t, angle_rad=angle)
+                  swings_rad=sa, turning_time_s=st, time_s=t, angle_rad=angle)
 
 
 def configure(slinky: Slinky, options: ModelOptions, names: Sequence[str], x: Sequence[float]) -> tuple:
@@ -219,7 +228,7 @@ class Calibration:
     target: Target
     fitted_trace: tuple
     initial_trace: tuple
-    fitted_extrema: tuple
+    fitted_swings: tuple
     correlation: Optional[list] = None
 
     def as_dict(self) -> dict:
@@ -229,17 +238,16 @@ class Calibration:
                                "initial": self.initial[n], "unit": units[n]} for n in self.names},
             "correlation": self.correlation,
             "residual_rms": self.residual_rms,
-            "residuals": "extremum magnitudes / twist" + (", extremum times / mean half period"
-                                                           if "young" in self.names else ""),
+            "residuals": "swings / twist" + (", turning times / mean half period" if "young" in self.names else ""),
             "runs": self.evaluations,
             "status": self.status,
             "target": {"name": self.target.name, "twist_turns": self.target.twist_turns,
                        "duration_s": self.target.duration_s,
-                       "extrema_rad": self.target.extrema_rad.tolist(),
-                       "extrema_time_s": None if self.target.extrema_time_s is None
-                       else self.target.extrema_time_s.tolist()},
-            "fitted_extrema": {"time_s": list(map(float, self.fitted_extrema[0])),
-                               "magnitude_rad": list(map(float, self.fitted_extrema[1]))},
+                       "swings_rad": self.target.swings_rad.tolist(),
+                       "turning_time_s": None if self.target.turning_time_s is None
+                       else self.target.turning_time_s.tolist()},
+            "fitted_swings": {"turning_time_s": list(map(float, self.fitted_swings[0])),
+                              "swings_rad": list(map(float, self.fitted_swings[1]))},
         }
 
 
@@ -254,9 +262,8 @@ class _Problem:
         self.twist_rad = 2.0 * math.pi * target.twist_turns
         self.protocol = simulate.TwistRelease(twist_turns=target.twist_turns, duration_s=target.duration_s,
                                               fps=SIM_FPS)
-        et = target.extrema_time_s
-        self.half_period_s = (float(np.mean(np.diff(np.concatenate([[0.0], et])))) if et is not None and len(et)
-                              else None)
+        tt = target.turning_time_s
+        self.half_period_s = float(np.mean(np.diff(np.concatenate([[0.0], tt])))) if tt is not None and len(tt) else None
 
     def traces(self, points) -> list:
         todo = [tuple(p) for p in points if tuple(p) not in self.cache]
@@ -273,15 +280,16 @@ class _Problem:
 
     def residuals_of(self, trace) -> np.ndarray:
         t, angle = trace
-        et, ea = extrema(t, angle, self.twist_rad)
-        k = len(self.target.extrema_rad)
+        st, sa = swings(t, angle, self.twist_rad)
+        k = len(self.target.swings_rad)
+        # A dance that stopped early has swings of 0 from there on, ending at the end of the record.
         mags = np.zeros(k)
         times = np.full(k, self.target.duration_s)
-        mags[:min(k, len(ea))] = ea[:k]
-        times[:min(k, len(et))] = et[:k]
-        r = [(mags - self.target.extrema_rad) / abs(self.twist_rad)]
-        if "young" in self.names and self.target.extrema_time_s is not None:
-            r.append((times - self.target.extrema_time_s) / self.half_period_s)
+        mags[:min(k, len(sa))] = sa[:k]
+        times[:min(k, len(st))] = st[:k]
+        r = [(mags - self.target.swings_rad) / abs(self.twist_rad)]
+        if "young" in self.names and self.target.turning_time_s is not None:
+            r.append((times - self.target.turning_time_s) / self.half_period_s)
         return np.concatenate(r)
 
     def fun(self, x) -> np.ndarray:
@@ -310,7 +318,7 @@ def calibrate(slinky: Slinky, options: ModelOptions, target: Target, names: Sequ
     unknown = [n for n in names if n not in PARAMETERS]
     if unknown or not names:
         raise SlinkyInputError(f"cannot fit {', '.join(unknown) or 'nothing'}; choose from {', '.join(PARAMETERS)}")
-    if "young" in names and target.extrema_time_s is None:
+    if "young" in names and target.turning_time_s is None:
         raise SlinkyInputError(f"the target {target.name} has no times, so it cannot fix E; leave young out of --fit")
     if max_iterations < 1:
         raise SlinkyInputError(f"--max-iterations must be >= 1 (got {max_iterations})")
@@ -354,7 +362,7 @@ def calibrate(slinky: Slinky, options: ModelOptions, target: Target, names: Sequ
         initial={n_: float(v) for n_, v in zip(names, x0)},
         residual_rms=float(np.sqrt(np.mean(res.fun**2))), evaluations=problem.runs, status=res.message,
         target=target, fitted_trace=fitted, initial_trace=start,
-        fitted_extrema=extrema(*fitted, problem.twist_rad), correlation=correlation)
+        fitted_swings=swings(*fitted, problem.twist_rad), correlation=correlation)
 
 
 def write(calibration: Calibration, slinky: Slinky, options: ModelOptions, out_dir) -> pathlib.Path:
@@ -370,7 +378,7 @@ def write(calibration: Calibration, slinky: Slinky, options: ModelOptions, out_d
         "model": {"slinky": json.loads(json.dumps(dataclasses.asdict(fitted_slinky), default=str)),
                   "options": dataclasses.asdict(fitted_options)},
         "units": {"damping": "1/s (gamma of seed eq. 19)", "friction": "Coulomb coefficient", "young": "Pa",
-                  "extrema_rad": "rad", "time": "s"},
+                  "swings_rad": "rad", "time": "s"},
         "versions": {"slinky_mj": __version__, "mujoco": mujoco.__version__, "python": platform.python_version()},
     }
     png = _overlay_png(calibration)
@@ -390,15 +398,15 @@ def _fmt(value, error) -> str:
 def markdown(c: Calibration) -> str:
     lines = [f"# Calibration to {c.target.name}", "",
              f"Twist {c.target.twist_turns:g} turns, {c.target.duration_s:g} s after release; "
-             f"{len(c.target.extrema_rad)} extrema matched; {c.evaluations} simulations; {c.status}", "",
+             f"{len(c.target.swings_rad)} swings matched; {c.evaluations} simulations; {c.status}", "",
              "| parameter | fitted | initial | unit |", "| --- | --- | --- | --- |"]
     for n in c.names:
         lines.append(f"| {n} | {_fmt(c.values[n], c.standard_errors[n])} | {c.initial[n]:.4g} | {PARAMETERS[n].unit} |")
-    lines += ["", f"Residual RMS {c.residual_rms:.3g} (extremum magnitudes as fractions of the twist"
-              + ("; times as fractions of the mean half period" if "young" in c.names else "") + ").", "",
-              "| extremum | target (turns) | fitted (turns) |", "| --- | --- | --- |"]
-    fitted = c.fitted_extrema[1]
-    for k, a in enumerate(c.target.extrema_rad):
+    lines += ["", f"Residual RMS {c.residual_rms:.3g} (swings as fractions of the twist"
+              + ("; turning times as fractions of the mean half period" if "young" in c.names else "") + ").", "",
+              "| swing | target (turns) | fitted (turns) |", "| --- | --- | --- |"]
+    fitted = c.fitted_swings[1]
+    for k, a in enumerate(c.target.swings_rad):
         f = f"{fitted[k] / (2 * math.pi):.2f}" if k < len(fitted) else "(stopped)"
         lines.append(f"| {k + 1} | {a / (2 * math.pi):.2f} | {f} |")
     lines += ["", "![overlay](overlay.png)", ""]
@@ -416,11 +424,12 @@ def _overlay_png(c: Calibration) -> bytes:
     if c.target.time_s is not None:
         ax.plot(c.target.time_s, c.target.angle_rad / (2 * math.pi), "k.", ms=3, label=f"measured ({c.target.name})")
     else:
-        # Extrema alternate in sign, the first opposite to the twist.
-        first = -math.copysign(1.0, c.target.twist_turns)
-        for k, a in enumerate(c.target.extrema_rad):
-            ax.axhline(first * (-1) ** k * a / (2 * math.pi), color="k", ls=":", lw=0.8,
-                       label="target extrema" if k == 0 else None)
+        # The target's turning points: from the twist, each swing reverses the direction of the last.
+        level, direction = c.target.twist_turns, -math.copysign(1.0, c.target.twist_turns)
+        for k, a in enumerate(c.target.swings_rad):
+            level += direction * a / (2 * math.pi)
+            direction = -direction
+            ax.axhline(level, color="k", ls=":", lw=0.8, label="target turning points" if k == 0 else None)
     ax.plot(c.initial_trace[0], c.initial_trace[1] / (2 * math.pi), color="0.6", lw=1, label="initial model")
     ax.plot(c.fitted_trace[0], c.fitted_trace[1] / (2 * math.pi), color="C3", lw=1.5, label="fitted model")
     ax.set_xlabel("time after release (s)")

@@ -33,7 +33,7 @@ def test_recovers_damping_and_young_from_a_simulated_record(tmp_path):
     slinky = dataclasses.replace(presets.preset("mini"), turns=3)
     truth = ModelOptions(air_damping_per_s=TRUE_DAMPING_PER_S, **FREE)
     target = calibrate.read_record(_record(tmp_path, slinky, truth), twist_turns=TWIST_TURNS)
-    assert len(target.extrema_rad) >= 4
+    assert len(target.swings_rad) >= 4
     # Start 50 % low on damping and 25 % high on E.
     start_slinky, _ = calibrate.configure(slinky, truth, ["young"], [1.25 * slinky.material.young_pa])
     start = ModelOptions(air_damping_per_s=0.5 * TRUE_DAMPING_PER_S, **FREE)
@@ -53,10 +53,9 @@ def test_recovers_damping_and_young_from_a_simulated_record(tmp_path):
 
 def test_the_seed_1080_example_is_its_swing_sequence():
     target = calibrate.seed_1080()
-    # Swings of 5, 3.75 and 2.5 turns from +3 turns: extrema -2, +1.75, -0.75 turns.
     assert target.twist_turns == 3.0
-    np.testing.assert_allclose(target.extrema_rad / (2 * math.pi), [2.0, 1.75, 0.75])
-    assert target.extrema_time_s is None
+    np.testing.assert_allclose(target.swings_rad / (2 * math.pi), [5.0, 3.75, 2.5])
+    assert target.turning_time_s is None
 
 
 def test_a_column_named_rad_is_read_in_radians(tmp_path):
@@ -66,8 +65,10 @@ def test_a_column_named_rad_is_read_in_radians(tmp_path):
     path.write_text("time,top_rad\n" + "".join(f"{a},{b}\n" for a, b in zip(t, angle)))
     target = calibrate.read_record(path)
     assert target.twist_turns == pytest.approx(2.0 / (2 * math.pi))
-    # Extrema of 2 e^-t cos(8 pi t): every 1/8 s, magnitude 2 e^-t.
-    np.testing.assert_allclose(target.extrema_rad[:3], 2 * np.exp(-target.extrema_time_s[:3]), rtol=1e-2)
+    # Turning points of 2 e^-t cos(8 pi t): every 1/8 s, at -+2 e^-t, so swing k is 2 (e^-t_(k-1) + e^-t_k).
+    tt = np.concatenate([[0.0], target.turning_time_s[:3]])
+    np.testing.assert_allclose(tt[1:], [0.125, 0.25, 0.375], atol=1e-2)
+    np.testing.assert_allclose(target.swings_rad[:3], 2 * (np.exp(-tt[:-1]) + np.exp(-tt[1:])), rtol=2e-2)
 
 
 def _write(tmp_path, text, name="bad.csv"):
@@ -86,7 +87,7 @@ def _oscillation(header="time_s,angle_deg", t=None):
     (lambda p: _write(p, "time_s\n" + "".join(f"{k}\n" for k in range(20))), "no angle column"),
     (lambda p: _write(p, _oscillation(t=np.r_[np.linspace(0, 0.5, 50), np.linspace(0.4, 1, 50)])), "must increase"),
     (lambda p: _write(p, "time_s,angle_deg\n0,1\n0.1,x\n"), "needs a number"),
-    (lambda p: _write(p, "time_s,angle_deg\n" + "".join(f"{k / 10},{360 - k}\n" for k in range(20))), "extrema"),
+    (lambda p: _write(p, "time_s,angle_deg\n" + "".join(f"{k / 10},{360 - k}\n" for k in range(20))), "swings"),
     (lambda p: _write(p, ""), "empty"),
     (lambda p: str(p / "missing.csv"), "cannot read"),
 ])
