@@ -50,11 +50,12 @@ from slinky_mj.params import ModelOptions, Slinky
 # A forward-difference step of 10 % of each parameter: the stick-slip roughness of the swings (about
 # 0.1 rad on a 6 rad twist for a 1 % change of friction, measured) averages out over a step this wide.
 DIFF_STEP = 0.1
-# Swings: a reversal of the top angle counts once it has come back 2 % of the twist from its running
-# extreme, so a record's noise (a video tracker's, or the simulator's creep near rest) does not split a
-# swing. (`programme` uses a fixed quarter turn, the seed's resolution at 3 turns; a record of a small
-# twist needs a hysteresis that scales with it.)
-HYSTERESIS_OF_TWIST = 0.02
+# Swings: a reversal of the top angle counts once it has come back 10 % of the twist from its running
+# extreme, and at most `programme.SWING_HYSTERESIS_TURNS` (a quarter turn, the resolution of the seed's
+# swing counts). After the first swing of a 3-turn release the simulated top wiggles by about 0.2 turn
+# (measured); at 2 % of the twist those wiggles counted as swings, and the sequence read 5.2, 0.8, 0.2
+# where the quarter-turn reading is 5.2, 1.8, 0.9. A small twist needs the hysteresis to scale with it.
+HYSTERESIS_OF_TWIST = 0.1
 # Fewest samples a record must have, and fewest swings it must show, to carry a fit.
 MIN_SAMPLES = 8
 MIN_SWINGS = 2
@@ -119,7 +120,8 @@ def swings(time_s: np.ndarray, angle_rad: np.ndarray, twist_rad: float) -> tuple
     """(turning times, swings in rad) of the top angle after release, at most MAX_SWINGS.
 
     The release is the first turning point, so swing k ends at turning time k (both arrays length k)."""
-    t, a = programme.turning_points(time_s, angle_rad, hysteresis_rad=HYSTERESIS_OF_TWIST * abs(twist_rad))
+    hysteresis = min(HYSTERESIS_OF_TWIST * abs(twist_rad), 2.0 * math.pi * programme.SWING_HYSTERESIS_TURNS)
+    t, a = programme.turning_points(time_s, angle_rad, hysteresis_rad=hysteresis)
     return np.asarray(t[1:MAX_SWINGS + 1], dtype=float), np.abs(np.diff(a))[:MAX_SWINGS]
 
 
