@@ -225,6 +225,7 @@ class Calibration:
     standard_errors: dict
     initial: dict
     residual_rms: float
+    initial_residual_rms: float
     evaluations: int
     status: str
     target: Target
@@ -233,6 +234,12 @@ class Calibration:
     fitted_swings: tuple
     correlation: Optional[list] = None
 
+    @property
+    def improved(self) -> bool:
+        """Whether any step bettered the start. On a rough (stick-slip) misfit every trial step can be
+        worse; the values are then the start, and their uncertainties only say how steep it is there."""
+        return self.residual_rms < self.initial_residual_rms
+
     def as_dict(self) -> dict:
         units = {n: PARAMETERS[n].unit for n in self.names}
         return {
@@ -240,6 +247,8 @@ class Calibration:
                                "initial": self.initial[n], "unit": units[n]} for n in self.names},
             "correlation": self.correlation,
             "residual_rms": self.residual_rms,
+            "initial_residual_rms": self.initial_residual_rms,
+            "improved": self.improved,
             "residuals": "swings / twist" + (", turning times / mean half period" if "young" in self.names else ""),
             "runs": self.evaluations,
             "status": self.status,
@@ -359,10 +368,12 @@ def calibrate(slinky: Slinky, options: ModelOptions, target: Target, names: Sequ
             correlation = [[None if not np.isfinite(c) else float(c) for c in row] for row in corr]
     fitted = problem.traces([res.x])[0]
     start = problem.traces([x0])[0]
+    start_rms = float(np.sqrt(np.mean(problem.residuals_of(start) ** 2)))
     return Calibration(
         names=names, values={n_: float(v) for n_, v in zip(names, res.x)}, standard_errors=errors,
         initial={n_: float(v) for n_, v in zip(names, x0)},
-        residual_rms=float(np.sqrt(np.mean(res.fun**2))), evaluations=problem.runs, status=res.message,
+        residual_rms=float(np.sqrt(np.mean(res.fun**2))), initial_residual_rms=start_rms,
+        evaluations=problem.runs, status=res.message,
         target=target, fitted_trace=fitted, initial_trace=start,
         fitted_swings=swings(*fitted, problem.twist_rad), correlation=correlation)
 
@@ -404,7 +415,11 @@ def markdown(c: Calibration) -> str:
              "| parameter | fitted | initial | unit |", "| --- | --- | --- | --- |"]
     for n in c.names:
         lines.append(f"| {n} | {_fmt(c.values[n], c.standard_errors[n])} | {c.initial[n]:.4g} | {PARAMETERS[n].unit} |")
-    lines += ["", f"Residual RMS {c.residual_rms:.3g} (swings as fractions of the twist"
+    if not c.improved:
+        lines += ["", "**No step improved on the start**: every trial step made the misfit worse (a rough, "
+                  "stick-slip misfit). The values are the start; their uncertainties only say how steep the "
+                  "misfit is there. Try another start (`--friction`, `--air-damping-per-s`)."]
+    lines += ["", f"Residual RMS {c.residual_rms:.3g} (start {c.initial_residual_rms:.3g}; swings as fractions of the twist"
               + ("; turning times as fractions of the mean half period" if "young" in c.names else "") + ").", "",
               "| swing | target (turns) | fitted (turns) |", "| --- | --- | --- |"]
     fitted = c.fitted_swings[1]

@@ -293,6 +293,9 @@ def _cmd_calibrate(args) -> int:
     result = calibrate.calibrate(slinky, options, target, [n.strip() for n in args.fit.split(",") if n.strip()],
                                  max_iterations=args.max_iterations, workers=args.workers, progress=True)
     path = calibrate.write(result, slinky, options, out)
+    if not result.improved:
+        print("warning: no step improved on the start (a rough, stick-slip misfit); the values are the start "
+              "values. Try another start with --friction / --air-damping-per-s", file=sys.stderr)
     for name in result.names:
         err = result.standard_errors[name]
         unit = calibrate.PARAMETERS[name].unit

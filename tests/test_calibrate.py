@@ -41,6 +41,7 @@ def test_recovers_damping_and_young_from_a_simulated_record(tmp_path):
     assert result.values["damping"] == pytest.approx(TRUE_DAMPING_PER_S, rel=RECOVERY_REL)
     assert result.values["young"] == pytest.approx(slinky.material.young_pa, rel=RECOVERY_REL)
     assert all(e is not None and e >= 0 for e in result.standard_errors.values())
+    assert result.improved and result.residual_rms < 1e-2 * result.initial_residual_rms
 
     path = calibrate.write(result, start_slinky, start, tmp_path / "out")
     doc = json.loads(path.read_text())
