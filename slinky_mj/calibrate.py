@@ -19,9 +19,14 @@ mean half period. Swings do not care where the top comes to rest (with friction 
 Viscous damping shrinks successive swings by a ratio, Coulomb friction by a step (PHYSICS.md §4), and E
 sets their times, so the three are told apart by the same numbers.
 
-Friction is poorly determined even so: on a short spring with contact a 0.1 % change of the twist moved
-the second swing by half its size (measured), so the fit's uncertainty for friction is wide and its
-value depends on the start. Damping and E from a free-space record are recovered exactly.
+The model's top angle is sampled at the record's frame rate, because which brief reversals of the top
+count as turning points depends on the sampling.
+
+Friction is poorly determined even so. On a short spring with contact the trajectory itself is
+sensitive: a 0.1 % change of the twist, or a change of friction from 0.29 to 0.31, changed the RMS of the
+top angle over its second eighth of a second by 25-35 % (measured, 4 turns, 8 segments a turn), and the
+misfit is rough at that scale. The fit's uncertainty for friction is wide and its value depends on the
+start. Damping and E from a free-space record are recovered exactly.
 
 How. `scipy.optimize.least_squares` (trust-region reflective, with the parameters' bounds) on those
 residuals. Each residual evaluation is one MuJoCo run of the twist-and-release protocol. The Jacobian
@@ -47,8 +52,9 @@ from slinky_mj import __version__, atomic, batch, programme, simulate
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.params import ModelOptions, Slinky
 
-# A forward-difference step of 10 % of each parameter: the stick-slip roughness of the swings (about
-# 0.1 rad on a 6 rad twist for a 1 % change of friction, measured) averages out over a step this wide.
+# A forward-difference step of 10 % of each parameter: the top angle's extrema jitter by 0.1-0.2 rad on a
+# 6 rad twist when damping or friction change by a few per cent (measured), and a step this wide averages
+# over that roughness.
 DIFF_STEP = 0.1
 # Swings: a reversal of the top angle counts once it has come back 10 % of the twist from its running
 # extreme, and at most `programme.SWING_HYSTERESIS_TURNS` (a quarter turn, the resolution of the seed's
@@ -61,8 +67,11 @@ MIN_SAMPLES = 8
 MIN_SWINGS = 2
 # At most this many swings are matched: later swings are small and stick-slip dominated.
 MAX_SWINGS = 8
-# Frame rate of the simulated top angle: 240 fps puts about 50 samples in each half swing of the mini.
-SIM_FPS = 240.0
+# The simulated top angle is sampled at the record's own frame rate: which brief reversals count as
+# turning points depends on the sampling (one trajectory, bitwise the same, read 5.17, 1.84, 0.87 turns
+# of swing sampled at 60 fps and 5.22, 0.85, 0.28 at 240 fps; measured), so model and record must be
+# read alike. The built-in swing sequence was counted from a video: 60 fps.
+EXAMPLE_FPS = 60.0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -92,6 +101,7 @@ class Target:
       twist_turns: the twist at release.
       duration_s: how long to simulate after release (the record's length).
       swings_rad: (k,) successive swings, |angle change| between turning points (release first), rad.
+      fps: the record's frame rate; the model's top angle is sampled alike.
       turning_time_s: (k,) the times of the turning points that end them, or None (the built-in swing
         sequence has none).
       time_s, angle_rad: the record itself, for the overlay (None for the built-in example).
@@ -101,6 +111,7 @@ class Target:
     twist_turns: float
     duration_s: float
     swings_rad: np.ndarray
+    fps: float = EXAMPLE_FPS
     turning_time_s: Optional[np.ndarray] = None
     time_s: Optional[np.ndarray] = None
     angle_rad: Optional[np.ndarray] = None
@@ -185,7 +196,8 @@ def read_record(path, *, angle_unit: str = "deg", angle_column: Optional[str] = 
         raise SlinkyInputError(f"{path}: the top angle shows {len(sa)} swings; a fit needs {MIN_SWINGS} "
                                "(is the angle column right, and in the stated unit?)")
     return Target(name=path.name, twist_turns=twist_rad / (2.0 * math.pi), duration_s=float(t[-1]),
-                  swings_rad=sa, turning_time_s=st, time_s=t, angle_rad=angle)
+                  swings_rad=sa, fps=float(1.0 / np.median(np.diff(t))), turning_time_s=st, time_s=t,
+                  angle_rad=angle)
 
 
 def configure(slinky: Slinky, options: ModelOptions, names: Sequence[str], x: Sequence[float]) -> tuple:
@@ -253,7 +265,7 @@ class Calibration:
             "runs": self.evaluations,
             "status": self.status,
             "target": {"name": self.target.name, "twist_turns": self.target.twist_turns,
-                       "duration_s": self.target.duration_s,
+                       "duration_s": self.target.duration_s, "fps": self.target.fps,
                        "swings_rad": self.target.swings_rad.tolist(),
                        "turning_time_s": None if self.target.turning_time_s is None
                        else self.target.turning_time_s.tolist()},
@@ -272,7 +284,7 @@ class _Problem:
         self.cache = {}
         self.twist_rad = 2.0 * math.pi * target.twist_turns
         self.protocol = simulate.TwistRelease(twist_turns=target.twist_turns, duration_s=target.duration_s,
-                                              fps=SIM_FPS)
+                                              fps=target.fps)
         tt = target.turning_time_s
         self.half_period_s = float(np.mean(np.diff(np.concatenate([[0.0], tt])))) if tt is not None and len(tt) else None
 

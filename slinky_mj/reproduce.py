@@ -628,12 +628,11 @@ def markdown(numbers: dict) -> str:
             lines.append(f"| {name} | {_list(sw.get(name))} | {speeds(name)} | {life} "
                          f"| {_num(lr['front_speed_m_s'].get(name), missing='n/a')} |")
         lines += ["", f"Stopping time of the simulation: {_stop(lr['stopping_time_s'], lr['duration_s'])} s.", "",
-                  "Only the first swing is a robust prediction. The stick-slip dance after it is sensitive to "
-                  "perturbations of the state at release: the same 3-turn release, with the "
-                  "same settled state at release, swung 5.17, 1.84, 0.87 turns recorded at 60 fps and 5.22, 0.85, "
-                  "0.28 at 240 fps (the recording cadence sets how often the twist servo's set point is updated, "
-                  "which moves the state at release by about 1e-6 rad), and 5.21, 3.52, 1.96 with an air damping "
-                  "of 0.05 /s (measured 2026-12-15).", ""]
+                  "Only the first swing is a robust reading. After it the top angle has brief reversals (up to "
+                  "0.9 turn within about 0.1 s, as wave fronts reach the top), and which of them count as turning "
+                  "points depends on the sampling: the same trajectory, bitwise identical, reads 5.17, 1.84, 0.87 "
+                  "turns sampled at 60 fps and 5.22, 0.85, 0.28 at 240 fps with this hysteresis (measured "
+                  "2026-12-15). The seed counted its swings from a video.", ""]
     lines += ["## Lubrication (§5.6): coil-to-coil friction", "", f"![friction]({FIGURES['friction']})", "",
               f"Stopping time: the last time the top turns faster than {programme.STOP_SPEED_TURNS_S:g} turn/s "
               f"(angle differenced over {programme.STOP_WINDOW_S:g} s). The seed reports only that less friction makes "
