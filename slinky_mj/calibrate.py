@@ -400,7 +400,7 @@ def write(calibration: Calibration, slinky: Slinky, options: ModelOptions, out_d
     doc = {
         "format": "slinky_mj calibration 1",
         **calibration.as_dict(),
-        "model": {"slinky": json.loads(json.dumps(dataclasses.asdict(fitted_slinky), default=str)),
+        "model": {"slinky": simulate.slinky_dict(fitted_slinky),
                   "options": dataclasses.asdict(fitted_options)},
         "units": {"damping": "1/s (gamma of seed eq. 19)", "friction": "Coulomb coefficient", "young": "Pa",
                   "swings_rad": "rad", "time": "s"},
@@ -445,11 +445,13 @@ def markdown(c: Calibration) -> str:
 def _overlay_png(c: Calibration) -> bytes:
     import io
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
 
-    fig, ax = plt.subplots(figsize=(8, 4), dpi=120)
+    # An object-oriented Figure, as in `report`: no pyplot state, no global backend switch.
+    fig = Figure(figsize=(8, 4), dpi=120, layout="constrained")
+    FigureCanvasAgg(fig)
+    ax = fig.subplots()
     if c.target.time_s is not None:
         ax.plot(c.target.time_s, c.target.angle_rad / (2 * math.pi), "k.", ms=3, label=f"measured ({c.target.name})")
     else:
@@ -465,8 +467,6 @@ def _overlay_png(c: Calibration) -> bytes:
     ax.set_ylabel("top angle (turns)")
     ax.set_title(", ".join(f"{n} = {_fmt(c.values[n], c.standard_errors[n])}" for n in c.names), fontsize=9)
     ax.legend(fontsize=8)
-    fig.tight_layout()
     buf = io.BytesIO()
     fig.savefig(buf, format="png")
-    plt.close(fig)
     return buf.getvalue()

@@ -193,18 +193,17 @@ def hang_prestretch(built: BuiltModel, d: mujoco.MjData, hanger: int) -> None:
     wants), and the whole spring is turned so its axis hangs vertically; the hanger (equality `hanger`)
     is set to hold the top segment where it then is.
     """
-    m = built.model
-    seg_mass = float(np.mean([m.body_mass[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, b.name)]
-                              for b in built.layout.segment_bodies[1:-1] if b is not None
-                              and m.body(b.name).jntnum[0] == 3]))
-    weight = seg_mass * float(np.linalg.norm(m.opt.gravity))
-    radius = built.slinky.mean_radius_m
+    m, slinky = built.model, built.slinky
+    # Each segment weighs rho A l (the generator's explicit inertia).
+    weight = (slinky.material.density_kg_m3 * slinky.section.area_m2 * built.helix.arc_length_m
+              * float(np.linalg.norm(m.opt.gravity)))
+    radius = slinky.mean_radius_m
+    spt = built.options.segments_per_turn
     for j in range(m.njnt):
         name = m.joint(j).name
         if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE and name.startswith("seg_") and name.endswith("_twist"):
             # The weight below the middle of the junction's coil: constant over each whole turn, so each
             # turn's small rotations about its tangents add up to no net tilt of the spring.
-            spt = built.options.segments_per_turn
             below = (int(name[4:8]) // spt + 0.5) * spt
             d.qpos[m.jnt_qposadr[j]] = HANG_TWIST_SIGN * below * weight * radius / m.jnt_stiffness[j]
     # Each piece's root onto the dummy of the piece below it, in order up the spring.
@@ -226,7 +225,6 @@ def hang_prestretch(built: BuiltModel, d: mujoco.MjData, hanger: int) -> None:
     mujoco.mj_kinematics(m, rest)
     ids = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, b.name)
                     for b in built.layout.segment_bodies if b is not None])
-    spt = built.options.segments_per_turn
     whole = (len(ids) // spt) * spt
 
     def end_coil_centres(data):
@@ -516,11 +514,12 @@ def _run_attrs(built: BuiltModel, protocol: Protocol) -> dict:
 
 
 def params_dict(built: BuiltModel, protocol: Protocol) -> dict:
-    return {"slinky": _asdict(built.slinky), "options": dataclasses.asdict(built.options),
+    return {"slinky": slinky_dict(built.slinky), "options": dataclasses.asdict(built.options),
             "protocol": {"name": protocol.name, **dataclasses.asdict(protocol)}}
 
 
-def _asdict(slinky: Slinky) -> dict:
+def slinky_dict(slinky: Slinky) -> dict:
+    """The slinky as plain data, with its section's kind (CircularSection or RibbonSection)."""
     d = dataclasses.asdict(slinky)
     d["section"]["kind"] = type(slinky.section).__name__
     return d
