@@ -21,14 +21,13 @@ import pathlib
 import mujoco
 import numpy as np
 
-from slinky_mj import atomic, backends, helix as helix_lib, timestep as timestep_lib
+from slinky_mj import atomic, backends, contact as contact_lib, helix as helix_lib, timestep as timestep_lib
 from slinky_mj.backends import common
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.params import ModelOptions, Slinky
 
 GRAVITY_M_S2 = 9.81
 CAMERAS = ("side", "top", "iso")
-CONTACT_TIMECONST_STEPS = 2.0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -70,11 +69,6 @@ def build_spec(slinky: Slinky, options: ModelOptions, *, scene: bool = True):
     _set_visual(spec, slinky)
 
     layout = backends.BACKENDS[options.backend].add_spring(spec, slinky, options, helix)
-    # Coils are one wire thickness apart: MuJoCo's default contact time constant (20 ms) lets a coil
-    # that hits the next at the wave's speeds sink through a whole thickness. Use the stiffest contact
-    # the step resolves (2 steps, critically damped; `discrete` would replace anything stiffer anyway).
-    for geom in spec.geoms:
-        geom.solref = [CONTACT_TIMECONST_STEPS * step.timestep_s, 1.0]
     if options.air_damping_per_s > 0:
         seg = common.SegmentProperties.of(slinky, options, helix)
         r_eq = common.equivalent_sphere_radius_m(seg, float(np.median(helix.chord_lengths_m)))
@@ -85,6 +79,9 @@ def build_spec(slinky: Slinky, options: ModelOptions, *, scene: bool = True):
     _add_cameras(spec, slinky)
     if scene:
         add_scene(spec, slinky)
+    if step.contact is not None:
+        # After the scene: a contact mixes its two geoms' solref, so the floor needs the same values.
+        contact_lib.apply(spec, step.contact)
     return spec, helix, layout, step
 
 
@@ -118,7 +115,7 @@ SCENE_XML = """<mujoco model="{model} scene">
     <material name="grid" texture="grid" texrepeat="8 8" reflectance="0.1"/>
   </asset>
   <worldbody>
-    <geom name="floor" type="plane" size="{floor} {floor} 0.05" material="grid"/>
+    <geom name="floor" type="plane" size="{floor} {floor} 0.05" material="grid"{contact}/>
     <light name="key" pos="0 {ky} {kz}" dir="0 0.45 -0.9" castshadow="false"/>
     <light name="top" pos="0 0 {tz}" dir="0 0 -1" castshadow="false"/>
   </worldbody>
@@ -128,14 +125,17 @@ SCENE_XML = """<mujoco model="{model} scene">
 
 def to_xml(slinky: Slinky, options: ModelOptions) -> tuple[str, str]:
     """MJCF text of the spring file and of its scene.xml (which includes the spring by file name)."""
-    spec, *_ = build_spec(slinky, options, scene=False)
+    spec, _, _, step = build_spec(slinky, options, scene=False)
     spring_xml = spec.to_xml()
-    return spring_xml, _scene_xml(slinky, spec.modelname, f"{spec.modelname}.xml")
+    return spring_xml, _scene_xml(slinky, spec.modelname, f"{spec.modelname}.xml", step.contact)
 
 
-def _scene_xml(slinky: Slinky, model_name: str, include: str) -> str:
+def _scene_xml(slinky: Slinky, model_name: str, include: str, contact) -> str:
+    """The scene file; its floor gets the spring's contact parameters (a contact mixes both geoms')."""
     extent = _extent_m(slinky)
-    return SCENE_XML.format(model=model_name, include=include, floor=f"{4 * extent:.6g}",
+    solref = "" if contact is None else (f' solref="{contact.timeconst_s:.6g} {contact.dampratio:.6g}"'
+                                         f' solimp="{" ".join(f"{x:g}" for x in contact.solimp)}"')
+    return SCENE_XML.format(model=model_name, include=include, contact=solref, floor=f"{4 * extent:.6g}",
                             ky=f"{-2 * extent:.6g}", kz=f"{4 * extent:.6g}", tz=f"{5 * extent:.6g}")
 
 
@@ -149,12 +149,12 @@ def write_mjcf(slinky: Slinky, options: ModelOptions, path: os.PathLike) -> list
         raise SlinkyInputError(f"output {str(path)!r} must end in .xml; pass -o NAME.xml")
     if path.parent and not path.parent.exists():
         raise SlinkyInputError(f"output folder {str(path.parent)!r} does not exist; create it or choose another -o")
-    spec, *_ = build_spec(slinky, options, scene=False)
+    spec, _, _, step = build_spec(slinky, options, scene=False)
     spring_xml = spec.to_xml()
     scene_path = path.parent / "scene.xml"
     if scene_path.resolve() == path.resolve():
         raise SlinkyInputError("-o scene.xml would be overwritten by the scene file; choose another name")
-    scene_xml = _scene_xml(slinky, spec.modelname, path.name)
+    scene_xml = _scene_xml(slinky, spec.modelname, path.name, step.contact)
     _check_loads(spring_xml, scene_xml, path.name)
     written = []
     for target, text in ((path, spring_xml), (scene_path, scene_xml)):

@@ -244,7 +244,12 @@ class ModelOptions:
       closing_speed_m_s: the largest speed at which coils are expected to close on each other (m/s).
         It caps the step so that a coil moves at most a fraction of the wire's thickness per step and
         cannot pass through its neighbour (`slinky_mj.timestep`). The drop protocol sets it from the
-        collapse's closed form; None leaves the step to the springs.
+        collapse's closed form; None leaves the step to the springs. It also sets the contact's time
+        constant (`slinky_mj.contact`).
+      contact_timeconst_s, contact_dampratio: the contact spring-damper of every contact (coil to coil,
+        coil to floor), in seconds and as a damping ratio (MuJoCo's solref). None: from the wire's
+        thickness and the closing speed (`slinky_mj.contact.choose`). Never scaled with the step; the
+        step is capped to resolve it.
     """
 
     segments_per_turn: int = 24
@@ -259,6 +264,8 @@ class ModelOptions:
     integrator: str = "discrete"
     timestep_s: Optional[float] = None
     closing_speed_m_s: Optional[float] = None
+    contact_timeconst_s: Optional[float] = None
+    contact_dampratio: float = 1.0
 
     def __post_init__(self):
         if not isinstance(self.segments_per_turn, int) or self.segments_per_turn < MIN_SEGMENTS_PER_TURN:
@@ -280,6 +287,9 @@ class ModelOptions:
             _positive("time step", self.timestep_s, "--timestep-s")
         if self.closing_speed_m_s is not None:
             _positive("closing speed", self.closing_speed_m_s, "--closing-speed-m-s")
+        if self.contact_timeconst_s is not None:
+            _positive("contact time constant", self.contact_timeconst_s, "--contact-timeconst-s")
+        _positive("contact damping ratio", self.contact_dampratio, "--contact-dampratio")
 
     def check_against(self, slinky: Slinky) -> None:
         """Validate options that depend on the spring."""

@@ -28,9 +28,11 @@ Three choices (`ModelOptions.integrator`):
 
 import dataclasses
 import math
+from typing import Optional
 
 import mujoco
 
+from slinky_mj import contact as contact_lib
 from slinky_mj.helix import HelixDiscretisation
 from slinky_mj.params import ModelOptions, Slinky
 
@@ -66,9 +68,11 @@ class StepChoice:
     fundamental_rad_s: float
     reason: str
     armature_kg_m2: tuple = (0.0, 0.0, 0.0)
+    contact: Optional[contact_lib.ContactChoice] = None
 
     def as_dict(self) -> dict:
-        return {"timestep_s": self.timestep_s, "integrator": self.integrator_name,
+        return {"contact": self.contact.as_dict() if self.contact is not None else None,
+                "timestep_s": self.timestep_s, "integrator": self.integrator_name,
                 "stiffest_local_mode_rad_s": self.stiffest_local_mode_rad_s,
                 "explicit_stable_step_s": self.explicit_stable_step_s,
                 "fundamental_rad_s": self.fundamental_rad_s, "reason": self.reason,
@@ -126,10 +130,16 @@ def choose(slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) ->
         travel = CONTACT_TRAVEL_FRACTION * slinky.section.axial_thickness_m / options.closing_speed_m_s
         if travel < dt:
             dt, reason = travel, f"contact travel at a closing speed of {options.closing_speed_m_s:.3g} m/s"
+    contact = contact_lib.choose(slinky, options) if options.contact else None
+    if contact is not None and contact.max_step_s(options.integrator) < dt:
+        dt = contact.max_step_s(options.integrator)
+        reason = f"resolves the contact time constant {contact.timeconst_s:.3g} s"
     if options.timestep_s is not None:
         dt, reason = options.timestep_s, "set by the user"
+        if contact is not None:
+            contact_lib.check_step(contact, dt, options.integrator)
     if options.integrator == "implicitfast":
         armature = armature_for(slinky, helix, dt)
     return StepChoice(timestep_s=dt, integrator=integrator, integrator_name=options.integrator,
                       stiffest_local_mode_rad_s=omega_max, explicit_stable_step_s=explicit,
-                      fundamental_rad_s=omega_1, reason=reason, armature_kg_m2=armature)
+                      fundamental_rad_s=omega_1, reason=reason, armature_kg_m2=armature, contact=contact)

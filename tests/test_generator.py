@@ -140,8 +140,12 @@ def test_closing_speed_caps_the_step_at_a_fraction_of_a_thickness_per_step():
     free = generator.build(plastic, ModelOptions()).step
     v = simulate.collapse_speed_m_s(plastic)
     capped = generator.build(plastic, ModelOptions(closing_speed_m_s=v)).step
-    assert capped.timestep_s == pytest.approx(timestep.CONTACT_TRAVEL_FRACTION * plastic.section.axial_thickness_m / v)
-    assert capped.timestep_s < free.timestep_s and "closing speed" in capped.reason
+    # The closing speed sets both the travel cap and the contact's time constant (slinky_mj.contact); the
+    # step obeys the stricter of the two.
+    assert capped.timestep_s <= timestep.CONTACT_TRAVEL_FRACTION * plastic.section.axial_thickness_m / v
+    assert capped.timestep_s <= capped.contact.max_step_s("discrete")
+    assert capped.contact.impact_speed_m_s == pytest.approx(v)
+    assert capped.timestep_s < free.timestep_s and ("closing speed" in capped.reason or "contact" in capped.reason)
     # Without contact nothing can tunnel, so the speed does not matter.
     no_contact = generator.build(plastic, ModelOptions(contact=False, closing_speed_m_s=v)).step
     assert no_contact.timestep_s == pytest.approx(generator.build(plastic, ModelOptions(contact=False)).step.timestep_s)
