@@ -54,7 +54,30 @@ def run_many(jobs: Sequence[Job], *, workers: Optional[int] = None,
     one = functools.partial(_run_one, extract=extract)
     if workers == 1 or len(jobs) == 1:
         return [one(job) for job in jobs]
-    # "spawn": each worker imports MuJoCo afresh, nothing GL- or thread-related is inherited by fork.
-    with concurrent.futures.ProcessPoolExecutor(max_workers=min(workers, len(jobs)),
-                                                mp_context=multiprocessing.get_context("spawn")) as pool:
+    with executor(min(workers, len(jobs))) as pool:
         return list(pool.map(one, jobs))
+
+
+class _Inline(concurrent.futures.Executor):
+    """An executor that runs each call at once, here (workers=1: no processes, easy to debug)."""
+
+    def submit(self, fn, /, *args, **kwargs):
+        future = concurrent.futures.Future()
+        try:
+            future.set_result(fn(*args, **kwargs))
+        except BaseException as exc:  # the future carries it, as a pool's would
+            if isinstance(exc, KeyboardInterrupt):
+                raise
+            future.set_exception(exc)
+        return future
+
+
+def executor(workers: Optional[int] = None) -> concurrent.futures.Executor:
+    """The process pool every workflow uses (`workers` processes, default every core; 1: inline).
+
+    "spawn": each worker imports MuJoCo afresh, nothing GL- or thread-related is inherited by fork.
+    """
+    workers = workers or os.cpu_count() or 1
+    if workers == 1:
+        return _Inline()
+    return concurrent.futures.ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))

@@ -22,7 +22,7 @@ import h5py
 import mujoco
 import numpy as np
 
-from slinky_mj import __version__, atomic
+from slinky_mj import __version__, atomic, energy
 from slinky_mj.errors import SlinkyInputError
 
 FORMAT = "slinky_mj.run/1"
@@ -50,6 +50,7 @@ FRAME_FIELDS = {
     "contact_count": ("1", "number of active contacts"),
     "max_penetration_m": ("m", "largest contact penetration"),
     "com_m": ("m", "(3,) centre of mass of the spring"),
+    **{name: ("J", text) for name, text in energy.FIELDS.items()},
 }
 
 

@@ -28,7 +28,7 @@ from typing import Callable, Optional, Union
 import mujoco
 import numpy as np
 
-from slinky_mj import generator, recording, timestep as timestep_lib
+from slinky_mj import contact as contact_lib, energy as energy_lib, generator, recording, timestep as timestep_lib
 from slinky_mj.continuum import fitting
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.generator import BuiltModel
@@ -293,6 +293,32 @@ def _weld(spec: mujoco.MjSpec, name: str, body1: str, body2: str, *, implicit: b
     eq.solimp = [0.9999, 0.9999, 0.001, 0.5, 2.0] if implicit else [0.9, 0.95, 0.001, 0.5, 2.0]
 
 
+@dataclasses.dataclass
+class Prepared:
+    """A spring twisted (or hung) and settled, not yet released: one preparation shared by many runs.
+
+    Plain data (picklable for process pools): the MuJoCo integration state (`mj_getState`), the angle
+    unwrapper's state, the frames recorded while preparing, and the observables of the prepared state.
+    `run_from` releases it under the same or slightly different options (step, friction, damping).
+    """
+
+    slinky: Slinky
+    options: ModelOptions
+    protocol: "Protocol"
+    state: np.ndarray
+    unwrap_last: np.ndarray
+    unwrap_value: np.ndarray
+    frames: list
+    observables: dict
+    energy0_j: float
+    wall_s: float
+
+
+# ModelOptions that may differ between a preparation and its release (they leave the model's structure
+# and the prepared state valid); anything else needs its own preparation.
+RELEASE_OPTIONS = ("timestep_s", "friction", "material_damping_s", "air_damping_per_s")
+
+
 def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
         writer_factory: Optional[Callable[[BuiltModel, dict], recording.RunWriter]] = None,
         progress: bool = False) -> RunResult:
@@ -301,114 +327,175 @@ def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
     Ctrl-C (KeyboardInterrupt) ends the run early: the frames so far are kept, the result says
     `truncated`, and the writer is closed as a valid, truncated recording.
     """
-    built, fixture = build_for(slinky, options, protocol)
-    m = built.model
-    d = mujoco.MjData(m)
-    if isinstance(protocol, HangDrop):
-        hang_prestretch(built, d, fixture["equality"])
-    mujoco.mj_forward(m, d)
-    obs = SpringObserver(built)
-    base_damping = m.dof_damping.copy()
-    settle_tau = protocol.settle_damping_s
-    if settle_tau is None:
-        # Kelvin-Voigt damping ratio of mode w is w tau / 2: critical for the fundamental.
-        settle_tau = 2.0 / built.step.fundamental_rad_s
-    spring_dofs = _spring_dofs(m)
-    prep_damping = base_damping.copy()
-    prep_damping[spring_dofs] += _spring_stiffness_per_dof(m)[spring_dofs] * settle_tau
+    session = _Session(slinky, options, protocol)
+    return session.execute(writer_factory=writer_factory, progress=progress)
 
-    dt = m.opt.timestep
-    frame_dt = 1.0 / protocol.fps
-    twist_rad = 2.0 * math.pi * getattr(protocol, "twist_turns", 0.0)
-    spin = slinky.wire_wave_speed_m_s * max(abs(twist_rad), 1.0) / slinky.wire_length_m * 2.0
-    track_steps = max(1, min(int(frame_dt / dt), int((math.pi / 4.0) / (spin * dt))))
-    frame_steps = max(track_steps, int(round(frame_dt / dt / track_steps)) * track_steps)
 
-    unwrap = AngleUnwrapper(obs.wire_azimuth_rad(d), obs.rest_azimuth_rad)
-    marker_vertices = np.array([int(v) for v in _marker_vertices(built)])
-    writer = None
-    frames = {name: [] for name in recording.FRAME_FIELDS}
-    energy0 = [None]
-    state = {"released": False, "t_release": 0.0}
+def prepare(slinky: Slinky, options: ModelOptions, protocol: Protocol, *, progress: bool = False) -> Prepared:
+    """Twists (or hangs) and settles the spring, and returns the state at the moment of release."""
+    session = _Session(slinky, options, protocol)
+    bar = _progress(progress, session.twist_s)
+    try:
+        session.prepare(bar)
+    finally:
+        bar.close()
+    return session.snapshot()
 
-    def record():
-        theta = unwrap.value - obs.rest_azimuth_rad
+
+def run_from(prepared: Prepared, options: Optional[ModelOptions] = None, *,
+             writer_factory: Optional[Callable[[BuiltModel, dict], recording.RunWriter]] = None,
+             progress: bool = False, duration_s: Optional[float] = None) -> RunResult:
+    """Releases a prepared spring and runs `duration_s` (default: the protocol's) under `options`.
+
+    `options` may differ from the preparation's only in `RELEASE_OPTIONS`; the result is the same run
+    `run` would make with the preparation's options, and the recording holds the preparation's frames.
+    """
+    options = prepared.options if options is None else options
+    changed = [f.name for f in dataclasses.fields(ModelOptions)
+               if getattr(options, f.name) != getattr(prepared.options, f.name) and f.name not in RELEASE_OPTIONS]
+    if changed:
+        raise SlinkyInputError(f"a prepared spring cannot be released with other {', '.join(changed)}; "
+                               "prepare it again with those options")
+    protocol = prepared.protocol
+    if duration_s is not None:
+        protocol = dataclasses.replace(protocol, duration_s=duration_s)
+    session = _Session(prepared.slinky, options, protocol)
+    session.restore(prepared)
+    return session.execute(writer_factory=writer_factory, progress=progress, prepared=True)
+
+
+class _Session:
+    """One MuJoCo model and data running one protocol: preparation, release, and the record."""
+
+    def __init__(self, slinky: Slinky, options: ModelOptions, protocol: Protocol):
+        self.slinky, self.protocol = slinky, protocol
+        self.built, self.fixture = build_for(slinky, options, protocol)
+        m = self.m = self.built.model
+        d = self.d = mujoco.MjData(m)
+        if isinstance(protocol, HangDrop):
+            hang_prestretch(self.built, d, self.fixture["equality"])
+        mujoco.mj_forward(m, d)
+        self.obs = SpringObserver(self.built)
+        self.base_damping = m.dof_damping.copy()
+        settle_tau = protocol.settle_damping_s
+        if settle_tau is None:
+            # Kelvin-Voigt damping ratio of mode w is w tau / 2: critical for the fundamental.
+            settle_tau = 2.0 / self.built.step.fundamental_rad_s
+        spring_dofs = _spring_dofs(m)
+        self.prep_damping = self.base_damping.copy()
+        self.prep_damping[spring_dofs] += _spring_stiffness_per_dof(m)[spring_dofs] * settle_tau
+        self.budget = energy_lib.EnergyBudget(m, self.obs.spring_dofs)
+
+        self.dt = dt = m.opt.timestep
+        frame_dt = 1.0 / protocol.fps
+        self.twist_rad = 2.0 * math.pi * getattr(protocol, "twist_turns", 0.0)
+        spin = slinky.wire_wave_speed_m_s * max(abs(self.twist_rad), 1.0) / slinky.wire_length_m * 2.0
+        self.track_steps = max(1, min(int(frame_dt / dt), int((math.pi / 4.0) / (spin * dt))))
+        self.frame_steps = max(self.track_steps, int(round(frame_dt / dt / self.track_steps)) * self.track_steps)
+        self.twist_s = abs(self.twist_rad) / (2.0 * math.pi * getattr(protocol, "twist_rate_turns_s", 1.0))
+
+        self.unwrap = AngleUnwrapper(self.obs.wire_azimuth_rad(d), self.obs.rest_azimuth_rad)
+        self.marker_vertices = np.array([int(v) for v in _marker_vertices(self.built)])
+        self.writer = None
+        self.frames = {name: [] for name in recording.FRAME_FIELDS}
+        self.energy0 = None
+        self.released, self.t_release = False, 0.0
+        self.observables = {}
+        self.prep_wall_s = 0.0
+
+    # -- the record ------------------------------------------------------------------------------------
+    def record(self) -> None:
+        d, obs = self.d, self.obs
+        theta = self.unwrap.value - obs.rest_azimuth_rad
         pts = obs.wire_points_m(d)
         e_el, e_k, e_g = obs.elastic_energy_j(d), obs.kinetic_energy_j(d), obs.gravity_energy_j(d)
-        if energy0[0] is None:
-            energy0[0] = e_el + e_k + e_g
+        if self.energy0 is None:
+            self.energy0 = e_el + e_k + e_g
+        lost = self.energy0 - (e_el + e_k + e_g)
         ncon, pen = obs.contact_stats(d)
         frame = {
             "time_s": d.time,
-            "released": state["released"], "qpos": d.qpos.copy(), "body_pos_m": d.xpos.copy(),
+            "released": self.released, "qpos": d.qpos.copy(), "body_pos_m": d.xpos.copy(),
             "body_quat": d.xquat.copy(), "marker_pos_m": obs.marker_points_m(d).copy(),
             "wire_theta_rad": theta.copy(), "wire_height_m": pts[:, 2].copy(),
             "wire_radius_m": np.hypot(pts[:, 0], pts[:, 1]),
-            "coil_theta_rad": theta[marker_vertices], "coil_height_m": pts[marker_vertices, 2],
+            "coil_theta_rad": theta[self.marker_vertices], "coil_height_m": pts[self.marker_vertices, 2],
             "top_angle_rad": theta[-1], "energy_elastic_j": e_el, "energy_kinetic_j": e_k,
-            "energy_gravity_j": e_g, "energy_dissipated_j": energy0[0] - (e_el + e_k + e_g),
+            "energy_gravity_j": e_g, "energy_dissipated_j": lost,
             "contact_count": ncon, "max_penetration_m": pen, "com_m": obs.centre_of_mass_m(d),
+            **(self.budget.frame(lost) if self.released else energy_lib.empty_frame()),
         }
-        for k, v in frame.items():
-            frames[k].append(v)
-        if writer is not None:
-            writer.append(frame)
+        self._append(frame)
 
-    twist_s = abs(twist_rad) / (2.0 * math.pi * getattr(protocol, "twist_rate_turns_s", 1.0))
-    truncated = False
-    steps_after = 0
-    wall_after = 0.0
-    prepared = {}
-    bar = _progress(progress, protocol.duration_s + twist_s)
-    t0 = time.perf_counter()
-    try:
-        if writer_factory is not None:
-            writer = writer_factory(built, _run_attrs(built, protocol))
-        # Preparation: twist (or hang) with extra damping, then settle.
-        m.dof_damping[:] = prep_damping
-        settle_start = None
-        steps = 0
-        # Settled: kinetic energy below ratio x stored energy, and the stored energy changed by less
-        # than that ratio over the last fundamental period (a heavily damped spring can creep with
-        # almost no kinetic energy, so the first test alone ends too early).
-        period_s = 2.0 * math.pi / built.step.fundamental_rad_s
-        history = collections.deque()
-        past = (0.0, math.inf)
-        while True:
-            if isinstance(protocol, TwistRelease):
-                target = math.copysign(min(abs(twist_rad), 2.0 * math.pi * protocol.twist_rate_turns_s * d.time),
-                                       twist_rad)
-                d.ctrl[fixture["servo"]] = target
-                twisting = abs(target) < abs(twist_rad)
-            else:
-                twisting = False
-            mujoco.mj_step(m, d, nstep=track_steps)
-            # mj_step leaves positions derived at the start of its last step; bring them to the new qpos.
-            mujoco.mj_kinematics(m, d)
-            _check_stable(m, d)
-            steps += track_steps
-            unwrap.update(obs.wire_azimuth_rad(d))
-            if steps % frame_steps == 0:
-                record()
-                bar.update(min(frame_steps * dt, max(0.0, twist_s - bar.n)) if twisting else 0.0)
-            if twisting:
-                continue
-            if settle_start is None:
-                settle_start = d.time
-            stored = obs.elastic_energy_j(d)
-            history.append((d.time, stored))
-            while history and history[0][0] < d.time - period_s:
-                past = history.popleft()
-            if (stored > 0 and obs.kinetic_energy_j(d) < protocol.settle_kinetic_ratio * stored
-                    and d.time - settle_start >= period_s
-                    and abs(stored - past[1]) < protocol.settle_kinetic_ratio * stored):
-                break
-            if d.time - settle_start > protocol.max_settle_s:
-                break
+    def _append(self, frame: dict) -> None:
+        for k, v in frame.items():
+            self.frames[k].append(v)
+        if self.writer is not None:
+            self.writer.append(frame)
+
+    def _step(self, n: int, *, budget: bool = False) -> None:
+        m, d = self.m, self.d
+        if budget:
+            for _ in range(n):
+                before = d.qvel.copy()
+                mujoco.mj_step(m, d)
+                self.budget.step(d, before)
+        else:
+            mujoco.mj_step(m, d, nstep=n)
+        # mj_step leaves positions derived at the start of its last step; bring them to the new qpos.
+        mujoco.mj_kinematics(m, d)
+        _check_stable(m, d)
+        self.unwrap.update(self.obs.wire_azimuth_rad(d))
+
+    # -- phases ----------------------------------------------------------------------------------------
+    def prepare(self, bar) -> None:
+        """Twist (or hang) with extra damping, then settle; fills `observables`."""
+        m, d, protocol = self.m, self.d, self.protocol
+        t0 = time.perf_counter()
+        m.dof_damping[:] = self.prep_damping
+        try:
+            settle_start = None
+            steps = 0
+            # Settled: kinetic energy below ratio x stored energy, and the stored energy changed by less
+            # than that ratio over the last fundamental period (a heavily damped spring can creep with
+            # almost no kinetic energy, so the first test alone ends too early).
+            period_s = 2.0 * math.pi / self.built.step.fundamental_rad_s
+            history = collections.deque()
+            past = (0.0, math.inf)
+            while True:
+                if isinstance(protocol, TwistRelease):
+                    target = math.copysign(min(abs(self.twist_rad),
+                                               2.0 * math.pi * protocol.twist_rate_turns_s * d.time), self.twist_rad)
+                    d.ctrl[self.fixture["servo"]] = target
+                    twisting = abs(target) < abs(self.twist_rad)
+                else:
+                    twisting = False
+                self._step(self.track_steps)
+                steps += self.track_steps
+                if steps % self.frame_steps == 0:
+                    self.record()
+                    bar.update(min(self.frame_steps * self.dt, max(0.0, self.twist_s - bar.n)) if twisting else 0.0)
+                if twisting:
+                    continue
+                if settle_start is None:
+                    settle_start = d.time
+                stored = self.obs.elastic_energy_j(d)
+                history.append((d.time, stored))
+                while history and history[0][0] < d.time - period_s:
+                    past = history.popleft()
+                if (stored > 0 and self.obs.kinetic_energy_j(d) < protocol.settle_kinetic_ratio * stored
+                        and d.time - settle_start >= period_s
+                        and abs(stored - past[1]) < protocol.settle_kinetic_ratio * stored):
+                    break
+                if d.time - settle_start > protocol.max_settle_s:
+                    break
+        finally:
+            m.dof_damping[:] = self.base_damping
+            self.prep_wall_s = time.perf_counter() - t0
         settled_s = d.time - settle_start
-        # Observables of the prepared state.
+        obs, unwrap = self.obs, self.unwrap
         pts = obs.wire_points_m(d)
-        prepared = {
+        self.observables = {
             "radius_after_twist_m": _coil_radius_m(pts[obs.num_fixed:], unwrap.value[obs.num_fixed:]),
             "length_after_twist_m": float(pts[-1, 2] - pts[0, 2]),
             "top_angle_after_twist_rad": float(unwrap.value[-1] - obs.rest_azimuth_rad[-1]),
@@ -417,50 +504,89 @@ def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
             "elastic_energy_at_release_j": obs.elastic_energy_j(d),
         }
         if isinstance(protocol, TwistRelease):
-            prepared["clamp_torque_at_release_n_m"] = float(-d.qfrc_actuator[m.jnt_dofadr[
+            self.observables["clamp_torque_at_release_n_m"] = float(-d.qfrc_actuator[m.jnt_dofadr[
                 mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "clamp_turn")]])
-        # Release.
-        m.dof_damping[:] = base_damping
-        d.eq_active[fixture["equality"]] = 0
-        if isinstance(protocol, TwistRelease):
+
+    def snapshot(self) -> Prepared:
+        spec = mujoco.mjtState.mjSTATE_INTEGRATION
+        state = np.zeros(mujoco.mj_stateSize(self.m, spec))
+        mujoco.mj_getState(self.m, self.d, state, spec)
+        frames = [{k: v[i] for k, v in self.frames.items()} for i in range(len(self.frames["time_s"]))]
+        return Prepared(slinky=self.slinky, options=self.built.options, protocol=self.protocol, state=state,
+                        unwrap_last=self.unwrap._last.copy(), unwrap_value=self.unwrap.value.copy(),
+                        frames=frames, observables=dict(self.observables), energy0_j=self.energy0,
+                        wall_s=self.prep_wall_s)
+
+    def restore(self, prepared: Prepared) -> None:
+        spec = mujoco.mjtState.mjSTATE_INTEGRATION
+        if prepared.state.size != mujoco.mj_stateSize(self.m, spec):
+            raise SlinkyInputError("the prepared state does not fit this model; prepare it again")
+        mujoco.mj_setState(self.m, self.d, prepared.state, spec)
+        mujoco.mj_forward(self.m, self.d)
+        self.unwrap._last = prepared.unwrap_last.copy()
+        self.unwrap._unwrapped = prepared.unwrap_value.copy()
+        self.observables = dict(prepared.observables)
+        self.energy0 = prepared.energy0_j
+        self.prep_wall_s = prepared.wall_s
+        self._restored_frames = prepared.frames
+
+    def release(self) -> None:
+        m, d = self.m, self.d
+        m.dof_damping[:] = self.base_damping
+        d.eq_active[self.fixture["equality"]] = 0
+        if isinstance(self.protocol, TwistRelease):
             # The servo stops where it is; the clamp, now disconnected, no longer moves.
             clamp_dofs = [m.jnt_dofadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j)]
                           for j in ("clamp_slide", "clamp_turn")]
             d.qvel[clamp_dofs] = 0.0
-            d.ctrl[fixture["servo"]] = d.qpos[fixture["clamp_turn_qpos"]]
-        state["released"], state["t_release"] = True, d.time
-        energy0[0] = None
-        record()
-        n_after = int(round(protocol.duration_s / dt))
+            d.ctrl[self.fixture["servo"]] = d.qpos[self.fixture["clamp_turn_qpos"]]
+        self.released, self.t_release = True, d.time
+        self.energy0 = None
+        self.budget.reset()
+        self.record()
+
+    def execute(self, *, writer_factory=None, progress: bool = False, prepared: bool = False) -> RunResult:
+        """Prepares (unless restored), releases, runs the protocol's duration; returns the result."""
+        protocol, dt = self.protocol, self.dt
+        truncated, steps_after, wall_after = False, 0, 0.0
+        bar = _progress(progress, protocol.duration_s + (0.0 if prepared else self.twist_s))
         t0 = time.perf_counter()
-        while steps_after < n_after:
-            n = min(track_steps, n_after - steps_after)
-            mujoco.mj_step(m, d, nstep=n)
-            mujoco.mj_kinematics(m, d)
-            _check_stable(m, d)
-            steps_after += n
-            unwrap.update(obs.wire_azimuth_rad(d))
-            if steps_after % frame_steps == 0:
-                record()
-                bar.update(frame_steps * dt)
-        wall_after = time.perf_counter() - t0
-    except KeyboardInterrupt:
-        truncated = True
-        wall_after = wall_after or (time.perf_counter() - t0)
-    except BaseException:
-        if writer is not None:
-            writer.abort()
-        raise
-    finally:
-        bar.close()
-        m.dof_damping[:] = base_damping
-    arrays = {k: np.asarray(v) for k, v in frames.items()}
-    t_release = state["t_release"] if state["released"] else d.time
-    arrays["time_s"] = arrays["time_s"] - t_release
-    summary = _summary(built, protocol, arrays, prepared, steps_after, wall_after, truncated)
-    if writer is not None:
-        writer.close(truncated=truncated, time_offset_s=t_release)
-    return RunResult(summary=summary, frames=arrays, built=built, truncated=truncated)
+        try:
+            if writer_factory is not None:
+                self.writer = writer_factory(self.built, _run_attrs(self.built, protocol))
+            if prepared:
+                for frame in self._restored_frames:
+                    self._append(frame)
+            else:
+                self.prepare(bar)
+            self.release()
+            n_after = int(round(protocol.duration_s / dt))
+            t0 = time.perf_counter()
+            while steps_after < n_after:
+                n = min(self.track_steps, n_after - steps_after)
+                self._step(n, budget=True)
+                steps_after += n
+                if steps_after % self.frame_steps == 0:
+                    self.record()
+                    bar.update(self.frame_steps * dt)
+            wall_after = time.perf_counter() - t0
+        except KeyboardInterrupt:
+            truncated = True
+            wall_after = wall_after or (time.perf_counter() - t0)
+        except BaseException:
+            if self.writer is not None:
+                self.writer.abort()
+            raise
+        finally:
+            bar.close()
+            self.m.dof_damping[:] = self.base_damping
+        arrays = {k: np.asarray(v) for k, v in self.frames.items()}
+        t_release = self.t_release if self.released else self.d.time
+        arrays["time_s"] = arrays["time_s"] - t_release
+        summary = _summary(self.built, protocol, arrays, self.observables, steps_after, wall_after, truncated)
+        if self.writer is not None:
+            self.writer.close(truncated=truncated, time_offset_s=t_release)
+        return RunResult(summary=summary, frames=arrays, built=self.built, truncated=truncated)
 
 
 def _coil_radius_m(points_m: np.ndarray, azimuth_rad: np.ndarray) -> float:
@@ -543,8 +669,13 @@ def _summary(built, protocol, frames, prepared, steps_after, wall_after, truncat
         "sim_seconds_per_wall_second": steps_after * m.opt.timestep / wall_after if wall_after > 0 else None,
         "frames": int(len(frames["time_s"])),
     })
+    summary["contact"] = built.step.contact.as_dict() if built.step.contact is not None else None
+    if len(frames["time_s"]):
+        # Every frame, preparation included: a coil sunk while stacking is as wrong as one sunk dancing.
+        summary["max_penetration_m"] = float(frames["max_penetration_m"].max())
+    summary.update(contact_lib.penetration_check(summary["max_penetration_m"], built.slinky))
+    summary["energy_budget"] = energy_lib.summary(frames, after) or None
     if after.sum() >= 8:
-        summary["max_penetration_m"] = float(frames["max_penetration_m"][after].max())
         dt_frame = float(np.median(np.diff(t)))
         if protocol.name == "twist":
             top = frames["top_angle_rad"][after]
@@ -637,13 +768,28 @@ def run_to_dir(slinky: Slinky, options: ModelOptions, protocol: Protocol, out_di
         raise SlinkyInputError(f"cannot create output folder {str(out)!r}: {exc.strerror}; choose another --out") \
             from exc
 
-    def writer(built: BuiltModel, attrs: dict) -> recording.RunWriter:
-        shapes = frame_shapes(built)
-        return recording.RunWriter(out, attrs=attrs, frame_shapes=shapes, model=built.model)
-
-    result = run(slinky, options, protocol, writer_factory=writer, progress=progress)
+    result = run(slinky, options, protocol, writer_factory=writer_to(out), progress=progress)
     recording.write_summary(out, result.summary)
     return result
+
+
+def run_from_to_dir(prepared: Prepared, options: Optional[ModelOptions], out_dir, *, progress: bool = False,
+                    duration_s: Optional[float] = None) -> RunResult:
+    """`run_from`, writing `out_dir/run.h5` and `out_dir/summary.json` like `run_to_dir`."""
+    out = pathlib.Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    result = run_from(prepared, options, writer_factory=writer_to(out), progress=progress, duration_s=duration_s)
+    recording.write_summary(out, result.summary)
+    return result
+
+
+def writer_to(out: pathlib.Path) -> Callable[[BuiltModel, dict], recording.RunWriter]:
+    """A writer factory for `run`: the recording goes to `out/run.h5` (via `run.h5.partial`)."""
+
+    def writer(built: BuiltModel, attrs: dict) -> recording.RunWriter:
+        return recording.RunWriter(out, attrs=attrs, frame_shapes=frame_shapes(built), model=built.model)
+
+    return writer
 
 
 def frame_shapes(built: BuiltModel) -> dict:
@@ -656,4 +802,4 @@ def frame_shapes(built: BuiltModel) -> dict:
             "wire_height_m": (nvert,), "wire_radius_m": (nvert,), "coil_theta_rad": (ncoil,),
             "coil_height_m": (ncoil,), "top_angle_rad": (), "energy_elastic_j": (), "energy_kinetic_j": (),
             "energy_gravity_j": (), "energy_dissipated_j": (), "contact_count": (), "max_penetration_m": (),
-            "com_m": (3,)}
+            "com_m": (3,), **{name: () for name in energy_lib.FIELDS}}

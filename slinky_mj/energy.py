@@ -1,0 +1,109 @@
+"""Where the energy goes after release: friction, impacts, damping, welds, and the integrator.
+
+The mechanical energy of the spring, E = elastic + kinetic + gravitational, can only fall after release
+(no actuator touches the spring then). `EnergyBudget.step` is called around every `mj_step` and adds each
+mechanism's dissipated work over that step, -h f . (v + v+) / 2, with the force f that MuJoCo applied in
+the step and the mean of the velocities before (v) and after (v+) it. That is the exact discrete work:
+the step changes the momentum by M (v+ - v) = h F, so the kinetic energy by h F . (v + v+) / 2 (checked
+in tests/test_energy.py on a sliding box, where friction takes the whole kinetic energy to 1e-9). Under
+`discrete` the hinge damping acts at the end of the step, so its force is -D v+:
+
+- `friction`: the tangential part of the contact forces, times the tangential slip velocity;
+- `impact`: the normal part of the contact forces (the soft contact's spring-damper: the energy an
+  impact takes; while coils rest on each other it is near zero);
+- `joint_damping`: the hinges' damping (Kelvin-Voigt material damping), -v+' D v+;
+- `air`: the absolute (viscous) drag on each segment, MuJoCo's fluid force;
+- `welds`: the equality rows (the subtree backend's cut welds and any fixed base), which should do no
+  net work; a large value means they give way.
+
+The integrator's own loss is the remainder: energy lost (E at release minus E now) less the sum of the
+five. It holds the numerical damping of the integrator and any error of this accounting (forces taken
+from the step's start positions), and is reported as such, not as a physical mechanism.
+
+Only pyramidal (MuJoCo's default) and frictionless contacts are split into friction and impact; under an
+elliptic cone the whole contact work goes to `impact`.
+"""
+
+import mujoco
+import numpy as np
+
+MECHANISMS = ("friction", "impact", "joint_damping", "air", "welds")
+# Frame fields of the run file (cumulative J since release, 0 before): one per mechanism plus the remainder.
+FIELDS = {f"energy_{name}_j": f"energy dissipated by {name.replace('_', ' ')} since release"
+          for name in MECHANISMS}
+FIELDS["energy_integrator_j"] = "energy lost since release and not accounted for by a mechanism (the integrator)"
+
+_PYRAMIDAL = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_PYRAMIDAL)
+_FRICTIONLESS = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_FRICTIONLESS)
+_ELLIPTIC = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_ELLIPTIC)
+_EQUALITY = int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
+
+
+class EnergyBudget:
+    """Cumulative work dissipated by each mechanism (J), summed over steps since `reset`."""
+
+    def __init__(self, model: mujoco.MjModel, spring_dofs: np.ndarray):
+        self._m = model
+        self._dofs = np.asarray(spring_dofs, dtype=int)
+        self._jv = np.zeros(0)
+        self.reset()
+
+    def reset(self) -> None:
+        self.work = dict.fromkeys(MECHANISMS, 0.0)
+
+    def step(self, d: mujoco.MjData, qvel_before: np.ndarray) -> None:
+        """Adds the step just taken: call right after `mj_step`, with the velocities from before it."""
+        m, h = self._m, self._m.opt.timestep
+        v_end = d.qvel
+        v = 0.5 * (qvel_before + v_end)
+        nefc = d.nefc
+        if nefc:
+            if self._jv.size < nefc:
+                self._jv = np.zeros(2 * nefc)
+            jv = self._jv[:nefc]
+            mujoco.mj_mulJacVec(m, d, jv, v)
+            f, kind = d.efc_force[:nefc], d.efc_type[:nefc]
+            pyr = kind == _PYRAMIDAL
+            if pyr.any():
+                # Pyramid edges come in pairs (n + mu t, n - mu t) per friction direction, contiguous per
+                # contact: normal work from the pair sums, tangential from the differences.
+                fp, vp = f[pyr].reshape(-1, 2), jv[pyr].reshape(-1, 2)
+                self.work["impact"] -= h * 0.5 * float(np.dot(fp.sum(axis=1), vp.sum(axis=1)))
+                self.work["friction"] -= h * 0.5 * float(np.dot(fp[:, 0] - fp[:, 1], vp[:, 0] - vp[:, 1]))
+            other = (kind == _FRICTIONLESS) | (kind == _ELLIPTIC)
+            if other.any():
+                self.work["impact"] -= h * float(np.dot(f[other], jv[other]))
+            eq = kind == _EQUALITY
+            if eq.any():
+                self.work["welds"] -= h * float(np.dot(f[eq], jv[eq]))
+        dofs = self._dofs
+        damping_end = m.dof_damping[dofs] * v_end[dofs]
+        if m.opt.integrator != mujoco.mjtIntegrator.mjINT_DISCRETE:
+            damping_end = m.dof_damping[dofs] * qvel_before[dofs]
+        self.work["joint_damping"] += h * float(np.dot(damping_end, v[dofs]))
+        self.work["air"] -= h * float(np.dot(d.qfrc_fluid[dofs], v[dofs]))
+
+    def frame(self, lost_j: float) -> dict:
+        """The run-file fields for a frame at which the mechanical energy has fallen by `lost_j` since release."""
+        out = {f"energy_{k}_j": v for k, v in self.work.items()}
+        out["energy_integrator_j"] = lost_j - sum(self.work.values())
+        return out
+
+
+def empty_frame() -> dict:
+    """The fields before release (no budget yet)."""
+    return dict.fromkeys(FIELDS, 0.0)
+
+
+def summary(frames: dict, after: np.ndarray) -> dict:
+    """{mechanism: J lost by the end of the record, and share of the loss} for `summary.json` and reports."""
+    if not after.any() or "energy_integrator_j" not in frames:
+        return {}
+    total = float(frames["energy_dissipated_j"][after][-1] - frames["energy_dissipated_j"][after][0])
+    out = {"lost_j": total}
+    for field in FIELDS:
+        name = field.removeprefix("energy_").removesuffix("_j")
+        value = float(frames[field][after][-1])
+        out[f"{name}_j"] = value
+        out[f"{name}_share"] = value / total if total > 0 else None
+    return out
