@@ -1,0 +1,95 @@
+"""The dance's measured quantities, as pure functions of a run's frames: what `converge` and `ensemble`
+compare between runs.
+
+Definitions (turns are 2 pi rad; time 0 is the release):
+
+* **Swings**: `programme.swings_turns` (turning points of the top angle with a quarter-turn hysteresis).
+  The *first-swing extremum* is the top angle at the first turning point after the release, in turns,
+  and its time; swing extremum k is the k-th turning point.
+* **Stopping time**: `programme.stopping_time_s`.
+* **Decay law**: `programme.swing_envelope`, the better of the exponential and linear envelope of the
+  half swings, with its R^2.
+* **Energy lost by t**: the fraction of the mechanical energy at release that is gone at time t.
+* **Predictability horizon** between two runs: the first time their top angles differ by more than
+  `HORIZON_TURNS`; None when they never do within the shorter record (no finite horizon).
+"""
+
+import math
+from typing import Optional
+
+import numpy as np
+
+from slinky_mj import programme
+
+HORIZON_TURNS = 0.1
+"""Two runs have parted when their top angles differ by a tenth of a turn: far above the frame-to-frame
+jitter of the top coil's azimuth (about 1e-3 turn), and small against a swing (2-5 turns)."""
+ENERGY_LOSS_TIME_S = 0.25
+"""The energy lost is read 0.25 s after release: past the first swing (0.19 s at 3 turns on the mini)."""
+SWING_COUNT = 3
+"""Swing extrema reported: the seed quotes three swings of its 1080 degree record."""
+
+
+def after_release(frames: dict) -> tuple:
+    """(time, top angle) after release (time >= 0, the release frame included)."""
+    after = np.asarray(frames["released"]).astype(bool)
+    return np.asarray(frames["time_s"])[after], np.asarray(frames["top_angle_rad"])[after]
+
+
+def swing_extrema(time_s, top_rad, *, count: int = SWING_COUNT) -> dict:
+    """{extrema_turns, extrema_times_s, swings_turns}: the first `count` turning points after the release
+    (padded with None where the record has fewer) and the swings between them."""
+    s = programme.swings_turns(time_s, top_rad)
+    angles, times = s["turning_angles_turns"][1:], s["turning_times_s"][1:]
+    pad = lambda xs: [float(x) for x in xs[:count]] + [None] * max(0, count - len(xs))  # noqa: E731
+    return {"extrema_turns": pad(angles), "extrema_times_s": pad(times), "swings_turns": pad(s["swings_turns"])}
+
+
+def energy_lost_fraction(frames: dict, at_s: float = ENERGY_LOSS_TIME_S) -> Optional[float]:
+    """Fraction of the mechanical energy at release gone at `at_s` (None if the record is shorter)."""
+    after = np.asarray(frames["released"]).astype(bool)
+    t = np.asarray(frames["time_s"])[after]
+    if t.size == 0 or t[-1] < at_s:
+        return None
+    e = (np.asarray(frames["energy_elastic_j"]) + np.asarray(frames["energy_kinetic_j"])
+         + np.asarray(frames["energy_gravity_j"]))[after]
+    e_floor = np.asarray(frames["energy_gravity_j"])[after][0]  # the stacked spring's own weight stays
+    available = e[0] - e_floor
+    if available <= 0:
+        return None
+    return float((e[0] - np.interp(at_s, t, e)) / available)
+
+
+def horizon_s(time_a, top_a_rad, time_b, top_b_rad, *, threshold_turns: float = HORIZON_TURNS) -> Optional[float]:
+    """The first time the two top angles differ by more than `threshold_turns` (b interpolated onto a's
+    times, over the time both records cover); None if they never do."""
+    ta, tb = np.asarray(time_a, float), np.asarray(time_b, float)
+    end = min(ta[-1], tb[-1])
+    keep = ta <= end
+    diff = np.abs(np.asarray(top_a_rad)[keep] - np.interp(ta[keep], tb, np.asarray(top_b_rad))) / (2.0 * math.pi)
+    over = np.flatnonzero(diff > threshold_turns)
+    return float(ta[keep][over[0]]) if over.size else None
+
+
+def dance(frames: dict, summary: dict) -> dict:
+    """The quantities `converge` and `ensemble` report for one twist-and-release run (flat dict)."""
+    t, top = after_release(frames)
+    swings = swing_extrema(t, top)
+    envelope = programme.swing_envelope(programme.swings_turns(t, top))
+    out = {
+        "first_swing_extremum_turns": swings["extrema_turns"][0],
+        "first_swing_time_s": swings["extrema_times_s"][0],
+        "front_speed_axial_m_s": summary.get("front_speed_axial_m_s"),
+        "f1_hz": summary.get("f1_hz"),
+        "radius_after_twist_m": summary.get("radius_after_twist_m"),
+        "energy_lost_fraction": energy_lost_fraction(frames),
+        "stopping_time_s": programme.stopping_time_s(t, top) if t.size > 1 else None,
+        "decay_law": envelope["better"] if envelope else None,
+        "decay_r_squared": envelope[envelope["better"]]["r_squared"] if envelope else None,
+        "max_penetration_m": summary.get("max_penetration_m"),
+        "penetration_fraction": summary.get("penetration_fraction"),
+    }
+    for k in range(SWING_COUNT):
+        out[f"extremum_{k + 1}_turns"] = swings["extrema_turns"][k]
+        out[f"swing_{k + 1}_turns"] = swings["swings_turns"][k]
+    return out
