@@ -54,7 +54,12 @@ def add_model_arguments(parser: argparse.ArgumentParser) -> None:
     m.add_argument("--timestep-s", type=float, help="override the step chosen from the physics")
     m.add_argument("--closing-speed-m-s", type=float,
                    help="largest speed of coils closing on each other; caps the step so contact does not tunnel "
-                        "(drop: set from the collapse)")
+                        "(drop: set from the collapse); also sets the contact time constant")
+    m.add_argument("--contact-timeconst-s", type=float,
+                   help="time constant of every contact's spring-damper, in s (default: from the wire's thickness, "
+                        "see slinky_mj/contact.py); the step is capped to resolve it")
+    m.add_argument("--contact-dampratio", type=float, default=ModelOptions.contact_dampratio,
+                   help="damping ratio of every contact (1: critical, no bounce)")
 
 
 def _mutually_exclusive(args, first: str, others: Sequence[str]) -> None:
@@ -118,7 +123,8 @@ def options_from_args(args) -> ModelOptions:
                         friction=args.friction, material_damping_s=args.material_damping_s,
                         air_damping_per_s=args.air_damping_per_s, fixed_base_turns=args.fixed_base_turns,
                         backend=args.backend, integrator=args.integrator, timestep_s=args.timestep_s,
-                        closing_speed_m_s=args.closing_speed_m_s)
+                        closing_speed_m_s=args.closing_speed_m_s, contact_timeconst_s=args.contact_timeconst_s,
+                        contact_dampratio=args.contact_dampratio)
 
 
 def _cmd_generate(args) -> int:
@@ -316,6 +322,43 @@ def _cmd_sweep(args) -> int:
     return 0
 
 
+def _twist_protocol(args):
+    from slinky_mj import simulate
+
+    protocol = protocol_from_args(args)
+    if not isinstance(protocol, simulate.TwistRelease):
+        raise SlinkyInputError(f"{args.command} studies the dance; use --protocol twist")
+    return protocol
+
+
+def _cmd_converge(args) -> int:
+    from slinky_mj import convergence
+
+    study = convergence.converge(slinky_from_args(args), options_from_args(args), _twist_protocol(args), args.out,
+                                 workers=args.workers, progress=True)
+    hz = study["horizon"]
+    first = study["quantities"]["first_swing_extremum_turns"]["step"]
+    print(f"first swing: {', '.join(f'{v:.4g}' for v in first['values'] if v is not None)} turns at dt, dt/2, dt/4; "
+          f"horizon {hz['twist_s']} s (twist), {hz['step_s']} s (dt)")
+    print(f"{args.out}/{convergence.CONVERGENCE_FILE}")
+    return 0
+
+
+def _cmd_ensemble(args) -> int:
+    from slinky_mj import ensemble
+
+    perturb = ensemble.parse_perturb(args.perturb)
+    summary = ensemble.ensemble(slinky_from_args(args), options_from_args(args), _twist_protocol(args), args.out,
+                                members=args.members, perturb=perturb, seed=args.seed, workers=args.workers,
+                                progress=True)
+    for q in ("swing_1_turns", "swing_2_turns", "swing_3_turns"):
+        st = summary["statistics"][q]
+        if st["n"]:
+            print(f"{q}: {st['mean']:.3g} +- {st['std'] or 0:.2g} (5-95 %: {st['p05']:.3g}-{st['p95']:.3g}, n={st['n']})")
+    print(f"{args.out}/{ensemble.ENSEMBLE_FILE}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="slinky-mj", description=__doc__)
     parser.add_argument("--version", action="version", version=f"slinky-mj {__version__}")
@@ -339,6 +382,25 @@ def build_parser() -> argparse.ArgumentParser:
     swp.add_argument("--workers", type=int, help="local processes (default: every core)")
     swp.add_argument("--scheduler", help="Dask scheduler ADDRESS (tcp://host:port), or 'local' for a loopback cluster")
     swp.set_defaults(func=_cmd_sweep)
+    cnv = sub.add_parser("converge", help="the dance at dt, dt/2, dt/4 and at n/2, n, 2n segments per turn: observed "
+                         "order, Richardson values, predictability horizon (convergence.json, .md, .png)")
+    add_model_arguments(cnv)
+    add_protocol_arguments(cnv)
+    cnv.add_argument("--out", required=True, help="output folder")
+    cnv.add_argument("--workers", type=int, help="local processes (default: every core)")
+    cnv.set_defaults(func=_cmd_converge)
+    ens = sub.add_parser("ensemble", help="N runs under seeded perturbations, and the statistics of their swings, "
+                         "stopping time, decay law and front speed (ensemble.json, members.csv)")
+    add_model_arguments(ens)
+    add_protocol_arguments(ens)
+    ens.add_argument("--members", type=int, default=16, help="ensemble size (default: 16)")
+    ens.add_argument("--perturb", default="twist=1e-3,friction=0.02",
+                     help="relative standard deviations, KEY=SIGMA,... with KEY twist, friction, air_damping, "
+                          "material_damping (default: twist=1e-3,friction=0.02)")
+    ens.add_argument("--seed", type=int, default=0, help="random seed; member i draws from (seed, i)")
+    ens.add_argument("--out", required=True, help="output folder")
+    ens.add_argument("--workers", type=int, help="local processes (default: every core)")
+    ens.set_defaults(func=_cmd_ensemble)
     ren = sub.add_parser("render", help="headless video of a recorded run (MP4 or GIF)")
     ren.add_argument("run_dir")
     ren.add_argument("--view", default="side", help="side, top, iso, or all (tiled)")

@@ -43,10 +43,15 @@ CONVERGENCE_FILE = "convergence.json"
 
 
 def observed_order(coarse: Optional[float], middle: Optional[float], fine: Optional[float]) -> dict:
-    """{order, extrapolated, converging} for three values at refinement ratio 2 (module docstring)."""
-    out = {"order": None, "extrapolated": None, "converging": False}
+    """{order, extrapolated, converging, spread} for three values at refinement ratio 2 (module docstring).
+
+    spread is (max - min) / |fine| of the three: how far apart they are, whether or not an order shows.
+    """
+    out = {"order": None, "extrapolated": None, "converging": False, "spread": None}
     if None in (coarse, middle, fine) or not all(math.isfinite(v) for v in (coarse, middle, fine)):
         return out
+    if fine != 0.0:
+        out["spread"] = (max(coarse, middle, fine) - min(coarse, middle, fine)) / abs(fine)
     d1, d2 = middle - coarse, fine - middle
     if d2 == 0.0:
         out.update(converging=d1 == 0.0, extrapolated=fine if d1 == 0.0 else None)
@@ -184,6 +189,16 @@ def _fmt(v, spec=".5g") -> str:
     return "-" if v is None else format(v, spec)
 
 
+def _order(entry: dict) -> str:
+    if entry["converging"]:
+        return _fmt(entry["order"], ".2f")
+    return "-" if entry["spread"] is None else "no order"
+
+
+def _pct(v) -> str:
+    return "-" if v is None else f"{100 * v:.2g} %"
+
+
 def markdown(study: dict) -> str:
     lv, hz = study["levels"], study["horizon"]
     p = study["protocol"]
@@ -193,20 +208,21 @@ def markdown(study: dict) -> str:
              f"{', '.join(str(s) for s in lv['segments_per_turn'])} (each at its own default step). MuJoCo "
              f"{study['mujoco_version']}, slinky_mj {study['slinky_mj_version']}.",
              "",
-             "| quantity | unit | dt | dt/2 | dt/4 | order (dt) | extrapolated (dt) | n/2 | n | 2n | order (n) | extrapolated (n) |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "| quantity | unit | dt | dt/2 | dt/4 | order (dt) | extrapolated (dt) | spread (dt) | n/2 | n | 2n | order (n) | extrapolated (n) | spread (n) |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for q, e in study["quantities"].items():
         s, r = e["step"], e["resolution"]
         lines.append(f"| {q} | {e['unit']} | " + " | ".join(_fmt(v) for v in s["values"])
-                     + f" | {_fmt(s['order'], '.2f') if s['converging'] else 'not converging'} | {_fmt(s['extrapolated'])} | "
+                     + f" | {_order(s)} | {_fmt(s['extrapolated'])} | {_pct(s['spread'])} | "
                      + " | ".join(_fmt(v) for v in r["values"])
-                     + f" | {_fmt(r['order'], '.2f') if r['converging'] else 'not converging'} | {_fmt(r['extrapolated'])} |")
+                     + f" | {_order(r)} | {_fmt(r['extrapolated'])} | {_pct(r['spread'])} |")
     lines += ["",
               f"**Predictability horizon** (top angles {hz['threshold_turns']:g} turn apart; record {hz['record_s']:.2f} s):",
               f"- twist x (1 + {hz['twist_perturbation']:g}): {_fmt(hz['twist_s'], '.3f')} s",
               f"- dt against dt/2: {_fmt(hz['step_s'], '.3f')} s",
               "",
-              "'-' for a horizon: the runs stay within the threshold for the whole record. Past the horizon a "
+              "'no order': the three values do not shrink geometrically (not in the asymptotic range); the spread "
+              "(max - min) / |finest| says how far apart they are. '-' for a horizon: the runs stay within the threshold for the whole record. Past the horizon a "
               "single run is one draw: use `slinky-mj ensemble` for the distribution.", ""]
     return "\n".join(lines)
 

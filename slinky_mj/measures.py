@@ -36,11 +36,26 @@ def after_release(frames: dict) -> tuple:
     return np.asarray(frames["time_s"])[after], np.asarray(frames["top_angle_rad"])[after]
 
 
+def refine_extremum(time_s, values, t_frame: float) -> tuple:
+    """(time, value) of the parabola through the frame at `t_frame` and its two neighbours: the extremum
+    between frames, so that a study in dt is not limited by the frame interval (4 ms at 240 fps)."""
+    t, y = np.asarray(time_s, float), np.asarray(values, float)
+    i = int(np.clip(np.searchsorted(t, t_frame), 1, t.size - 2))
+    (a, b, c) = np.polyfit(t[i - 1:i + 2] - t[i], y[i - 1:i + 2], 2)
+    if a == 0.0:
+        return float(t[i]), float(y[i])
+    dt = float(np.clip(-b / (2.0 * a), t[i - 1] - t[i], t[i + 1] - t[i]))
+    return float(t[i] + dt), float(c + b * dt + a * dt * dt)
+
+
 def swing_extrema(time_s, top_rad, *, count: int = SWING_COUNT) -> dict:
     """{extrema_turns, extrema_times_s, swings_turns}: the first `count` turning points after the release
-    (padded with None where the record has fewer) and the swings between them."""
+    (padded with None where the record has fewer; each refined between frames by `refine_extremum`) and
+    the swings between them (`programme.swings_turns`, at the frames)."""
     s = programme.swings_turns(time_s, top_rad)
-    angles, times = s["turning_angles_turns"][1:], s["turning_times_s"][1:]
+    refined = [refine_extremum(time_s, top_rad, tf) for tf in s["turning_times_s"][1:]] if len(time_s) > 2 else []
+    times = [r[0] for r in refined]
+    angles = [r[1] / (2.0 * math.pi) for r in refined]
     pad = lambda xs: [float(x) for x in xs[:count]] + [None] * max(0, count - len(xs))  # noqa: E731
     return {"extrema_turns": pad(angles), "extrema_times_s": pad(times), "swings_turns": pad(s["swings_turns"])}
 
