@@ -14,8 +14,9 @@ of v t exp(-t / tau)), so
 
     tau = e * PENETRATION_DESIGN_FRACTION * h / v_impact.
 
-v_impact is the closing speed between coils (`ModelOptions.closing_speed_m_s` when given, as the drop
-sets it; otherwise `DEFAULT_IMPACT_SPEED_M_S`, measured on the dancing slinky). `ModelOptions.
+v_impact is the closing speed between coils, `ModelOptions.closing_speed_m_s`: the user's, or the
+protocol's (the drop: the ideal collapse speed; the twist: half the released top's rim speed,
+`twist_impact_speed_m_s`, measured below), or `DEFAULT_IMPACT_SPEED_M_S` for a bare model. `ModelOptions.
 contact_timeconst_s` overrides the rule. The value never depends on the step: it is the step that must
 resolve it (`max_step_s`), and `slinky_mj.timestep` caps the step to it (or refuses a user's step that
 would not resolve it).
@@ -35,14 +36,19 @@ from slinky_mj.params import ModelOptions, Slinky
 PENETRATION_DESIGN_FRACTION = 0.05
 # Acceptance: a run whose worst penetration exceeds this fraction of the axial thickness is flagged.
 PENETRATION_LIMIT_FRACTION = 0.10
-# Closing speed of coils in the seed's dance when no closing speed is given. The top coil slides over the
-# one below at up to R c_wire Theta / S (7 m/s at 3 turns on the mini slinky) over a polygon of chords, so
-# its normal approach is far faster than the spring's axial motion. Measured in the seed setup (3 turns,
-# 1 s after release, frames at 500 fps): the worst penetration x was 0.26, 0.40 and 0.53 mm at time
-# constants 0.2, 0.4 and 0.8 ms, i.e. impacts at v = e x / tau = 3.5, 2.7 and 1.8 m/s (x grows as
-# sqrt(tau), not as tau: not one impact speed). 2 m/s puts the mini slinky's contact at 0.2 ms, the
-# longest of those that kept the penetration under 10 % of the wire.
+# Closing speed when neither the user nor the protocol gives one (`generate`, free experiments): 2 m/s, the
+# order of the twist protocol's at 1-2 turns on the mini slinky (below).
 DEFAULT_IMPACT_SPEED_M_S = 2.0
+# The twist protocol's closing speed, as a fraction of the top coil's rim speed R c_wire Theta / S (the
+# linear theory's constant top rate, PHYSICS §3): the released top coil slides over the one below at that
+# speed, over polygons of chords, and its contacts close at a good part of it. Measured (frames at 500 fps,
+# worst penetration x over the run, v = e x / tau): mini slinky at 3 turns (rim 6.9 m/s), 24 per turn, tau
+# 0.2 / 0.4 / 0.8 ms: v = 3.5 / 2.7 / 1.8 m/s, 0.26-0.5 of the rim speed; at 2 turns, 12 per turn: 0.47;
+# a 6-turn PP-like ribbon (5 x 1.4 mm) at 1 turn, 12 per turn: 0.75 (box corners catch). Half the rim
+# speed with the 5 % design penetration predicts 2.6-7.5 % on these, under the 10 % limit.
+RIM_SPEED_FRACTION = 0.5
+# Below one turn of twist the rim speed of one turn is used: contact still has to hold the stack.
+MIN_RIM_TWIST_TURNS = 1.0
 # Critical damping: an impact leaves the coils touching instead of bouncing (a slinky's coils do not
 # rebound visibly off each other); restitution is not modelled.
 DEFAULT_DAMPRATIO = 1.0
@@ -84,6 +90,12 @@ class ContactChoice:
                 "impact_speed_m_s": self.impact_speed_m_s, "design_penetration_m": self.design_penetration_m,
                 "limit_penetration_m": self.limit_penetration_m, "solimp": list(self.solimp),
                 "reason": self.reason}
+
+
+def twist_impact_speed_m_s(slinky: Slinky, twist_turns: float) -> float:
+    """The twist protocol's closing speed: `RIM_SPEED_FRACTION` of the released top's rim speed."""
+    theta = 2.0 * math.pi * max(abs(twist_turns), MIN_RIM_TWIST_TURNS)
+    return RIM_SPEED_FRACTION * slinky.mean_radius_m * slinky.wire_wave_speed_m_s * theta / slinky.wire_length_m
 
 
 def choose(slinky: Slinky, options: ModelOptions) -> ContactChoice:

@@ -8,6 +8,8 @@ What is run (all on the process pool, `batch.executor`):
   the same physical contact at every step (`slinky_mj.contact`: SI units, never scaled with the step).
 * **Resolution**: the default segments per turn n, n/2 and 2n, each prepared and run at its own
   default step (or the user's --timestep-s).
+* **Contact**: the contact time constant tau, tau/2 and tau/4 (a stiffer, closer to rigid contact), each
+  prepared and run at the step that resolves it (`slinky_mj.contact`): the limit of rigid contact.
 * **Horizon**: the nominal run against a twist of (1 + `TWIST_PERTURBATION`) times the nominal (its own
   preparation), and the dt run against the dt/2 run; the horizon is the first time their top angles
   differ by more than `measures.HORIZON_TURNS`.
@@ -98,11 +100,17 @@ def converge(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
     if options.segments_per_turn // 2 < MIN_SEGMENTS_PER_TURN:
         raise SlinkyInputError(f"--segments-per-turn {options.segments_per_turn} halves to fewer than "
                                f"{MIN_SEGMENTS_PER_TURN}; use at least {2 * MIN_SEGMENTS_PER_TURN}")
+    # The protocol's closing speed (and so the contact) is pinned to the nominal twist's: the perturbed twist
+    # and every level then share one contact model.
+    options = simulate.options_for(protocol, options, slinky)
     out = pathlib.Path(out_dir)
     runs = out / "runs"
     runs.mkdir(parents=True, exist_ok=True)
     built = simulate.build_for(slinky, options, protocol)[0]
     dt = built.step.timestep_s
+    if built.step.contact is None:
+        raise SlinkyInputError("converge studies the dance with contact; remove --no-contact")
+    tau = built.step.contact.timeconst_s
     n = options.segments_per_turn
     twisted = dataclasses.replace(protocol, twist_turns=protocol.twist_turns * (1.0 + TWIST_PERTURBATION))
     own = {
@@ -111,6 +119,10 @@ def converge(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
         f"spt_{2 * n}": _Task(f"spt_{2 * n}", slinky, dataclasses.replace(options, segments_per_turn=2 * n),
               protocol, ""),
         "twist_perturbed": _Task("twist_perturbed", slinky, options, twisted, ""),
+        "tau_2": _Task("tau_2", slinky, dataclasses.replace(options, contact_timeconst_s=tau / 2.0, timestep_s=None),
+                       protocol, ""),
+        "tau_4": _Task("tau_4", slinky, dataclasses.replace(options, contact_timeconst_s=tau / 4.0, timestep_s=None),
+                       protocol, ""),
     }
     own = {k: dataclasses.replace(t, out_dir=str(runs / k)) for k, t in own.items()}
     steps = {"dt": dt, "dt_2": dt / 2.0, "dt_4": dt / 4.0}
@@ -119,8 +131,9 @@ def converge(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
     with batch.executor(workers) as pool:
         nominal = _Task("nominal", slinky, options, protocol, "")
         pending = {pool.submit(_prepare_task, nominal): "prepare"}
-        # The longest first (double resolution), so the pool is not left with it at the end.
-        for key in sorted(own, key=lambda k: -own[k].options.segments_per_turn):
+        # The longest first (finest step, double resolution), so the pool is not left with them at the end.
+        for key in sorted(own, key=lambda k: (own[k].options.contact_timeconst_s or tau,
+                                              -own[k].options.segments_per_turn)):
             pending[pool.submit(_run_task, own[key])] = key
         while pending:
             done, _ = concurrent.futures.wait(pending, return_when=concurrent.futures.FIRST_COMPLETED)
@@ -135,20 +148,22 @@ def converge(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
                 else:
                     results[key] = value
     bar.close()
-    study = _study(slinky, options, protocol, dt, n, results)
+    study = _study(slinky, options, protocol, dt, tau, n, results)
     _write(out, study)
     return study
 
 
-def _study(slinky, options, protocol, dt, n, results) -> dict:
+def _study(slinky, options, protocol, dt, tau, n, results) -> dict:
     m = {k: v["measures"] for k, v in results.items()}
     table = {}
     for q in QUANTITIES:
         by_step = [m[k][q] for k in ("dt", "dt_2", "dt_4")]
         by_res = [m[k][q] for k in (f"spt_{n // 2}", "dt", f"spt_{2 * n}")]
+        by_tau = [m[k][q] for k in ("dt", "tau_2", "tau_4")]
         table[q] = {"unit": UNITS[q],
                     "step": {"values": by_step, **observed_order(*by_step)},
-                    "resolution": {"values": by_res, **observed_order(*by_res)}}
+                    "resolution": {"values": by_res, **observed_order(*by_res)},
+                    "contact": {"values": by_tau, **observed_order(*by_tau)}}
     horizon_twist = measures.horizon_s(results["dt"]["time_s"], results["dt"]["top_rad"],
                                        results["twist_perturbed"]["time_s"], results["twist_perturbed"]["top_rad"])
     horizon_step = measures.horizon_s(results["dt"]["time_s"], results["dt"]["top_rad"],
@@ -158,7 +173,8 @@ def _study(slinky, options, protocol, dt, n, results) -> dict:
         "format": "slinky_mj.convergence/1", "slinky_mj_version": __version__, "mujoco_version": mujoco.__version__,
         "slinky": simulate.slinky_dict(slinky), "options": dataclasses.asdict(options),
         "protocol": {"name": protocol.name, **dataclasses.asdict(protocol)},
-        "levels": {"step_s": [dt, dt / 2.0, dt / 4.0], "segments_per_turn": [n // 2, n, 2 * n]},
+        "levels": {"step_s": [dt, dt / 2.0, dt / 4.0], "segments_per_turn": [n // 2, n, 2 * n],
+                   "contact_timeconst_s": [tau, tau / 2.0, tau / 4.0]},
         "quantities": table,
         "horizon": {
             "threshold_turns": measures.HORIZON_TURNS, "record_s": duration,
@@ -208,22 +224,27 @@ def markdown(study: dict) -> str:
              f"{', '.join(str(s) for s in lv['segments_per_turn'])} (each at its own default step). MuJoCo "
              f"{study['mujoco_version']}, slinky_mj {study['slinky_mj_version']}.",
              "",
-             "| quantity | unit | dt | dt/2 | dt/4 | order (dt) | extrapolated (dt) | spread (dt) | n/2 | n | 2n | order (n) | extrapolated (n) | spread (n) |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
-    for q, e in study["quantities"].items():
-        s, r = e["step"], e["resolution"]
-        lines.append(f"| {q} | {e['unit']} | " + " | ".join(_fmt(v) for v in s["values"])
-                     + f" | {_order(s)} | {_fmt(s['extrapolated'])} | {_pct(s['spread'])} | "
-                     + " | ".join(_fmt(v) for v in r["values"])
-                     + f" | {_order(r)} | {_fmt(r['extrapolated'])} | {_pct(r['spread'])} |")
-    lines += ["",
-              f"**Predictability horizon** (top angles {hz['threshold_turns']:g} turn apart; record {hz['record_s']:.2f} s):",
+             f"Contact time constants {', '.join(f'{s:.3g}' for s in lv['contact_timeconst_s'])} s (each prepared "
+             "and run at the step that resolves it).", ""]
+    for axis, heads in (("step", ("dt", "dt/2", "dt/4")), ("resolution", ("n/2", "n", "2n")),
+                        ("contact", ("tau", "tau/2", "tau/4"))):
+        lines += [f"**{axis}**", "",
+                  f"| quantity | unit | {' | '.join(heads)} | order | extrapolated | spread |",
+                  "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+        for q, e in study["quantities"].items():
+            a = e[axis]
+            lines.append(f"| {q} | {e['unit']} | " + " | ".join(_fmt(v) for v in a["values"])
+                         + f" | {_order(a)} | {_fmt(a['extrapolated'])} | {_pct(a['spread'])} |")
+        lines.append("")
+    lines += [f"**Predictability horizon** (top angles {hz['threshold_turns']:g} turn apart; record "
+              f"{hz['record_s']:.2f} s):",
               f"- twist x (1 + {hz['twist_perturbation']:g}): {_fmt(hz['twist_s'], '.3f')} s",
               f"- dt against dt/2: {_fmt(hz['step_s'], '.3f')} s",
               "",
               "'no order': the three values do not shrink geometrically (not in the asymptotic range); the spread "
-              "(max - min) / |finest| says how far apart they are. '-' for a horizon: the runs stay within the threshold for the whole record. Past the horizon a "
-              "single run is one draw: use `slinky-mj ensemble` for the distribution.", ""]
+              "(max - min) / |finest| says how far apart they are. '-' for a horizon: the runs stay within the "
+              "threshold for the whole record. Past the horizon a single run is one draw: use `slinky-mj "
+              "ensemble` for the distribution.", ""]
     return "\n".join(lines)
 
 

@@ -117,6 +117,8 @@ def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
     if members < 2:
         raise SlinkyInputError(f"an ensemble needs at least 2 members (got {members}); raise --members")
     perturb = dict(DEFAULT_PERTURB if perturb is None else perturb)
+    # The contact follows the nominal twist's closing speed in every member (one contact model).
+    options = simulate.options_for(protocol, options, slinky)
     factors = draws(perturb, members, seed)
     out = pathlib.Path(out_dir)
     (out / "members").mkdir(parents=True, exist_ok=True)

@@ -3,9 +3,10 @@ compare between runs.
 
 Definitions (turns are 2 pi rad; time 0 is the release):
 
-* **Swings**: `programme.swings_turns` (turning points of the top angle with a quarter-turn hysteresis).
-  The *first-swing extremum* is the top angle at the first turning point after the release, in turns,
-  and its time; swing extremum k is the k-th turning point.
+* **Swings**: `programme.swings_turns` (turning points of the top angle with a quarter-turn hysteresis);
+  swing extremum k is the k-th turning point after the release. The *first-swing extremum* is the first
+  turning point with the finer hysteresis `FIRST_SWING_HYSTERESIS_TURNS`, in turns, and its time. Extrema
+  are refined between frames (`refine_extremum`).
 * **Stopping time**: `programme.stopping_time_s`.
 * **Decay law**: `programme.swing_envelope`, the better of the exponential and linear envelope of the
   half swings, with its R^2.
@@ -26,6 +27,10 @@ HORIZON_TURNS = 0.1
 jitter of the top coil's azimuth (about 1e-3 turn), and small against a swing (2-5 turns)."""
 ENERGY_LOSS_TIME_S = 0.25
 """The energy lost is read 0.25 s after release: past the first swing (0.19 s at 3 turns on the mini)."""
+FIRST_SWING_HYSTERESIS_TURNS = 0.05
+"""The first swing ends where the top reverses by a twentieth of a turn: fifty times the top coil's azimuth
+jitter, and small enough that a dwell followed by a short reversal is not merged into a later, deeper
+extremum (the quarter-turn hysteresis of `programme.swings_turns` did that at 3 turns)."""
 SWING_COUNT = 3
 """Swing extrema reported: the seed quotes three swings of its 1080 degree record."""
 
@@ -90,10 +95,13 @@ def dance(frames: dict, summary: dict) -> dict:
     """The quantities `converge` and `ensemble` report for one twist-and-release run (flat dict)."""
     t, top = after_release(frames)
     swings = swing_extrema(t, top)
+    first = programme.turning_points(t, top, hysteresis_rad=2.0 * math.pi * FIRST_SWING_HYSTERESIS_TURNS) \
+        if t.size > 2 else ([], [])
+    first_t, first_v = (refine_extremum(t, top, first[0][1]) if len(first[0]) > 1 else (None, None))
     envelope = programme.swing_envelope(programme.swings_turns(t, top))
     out = {
-        "first_swing_extremum_turns": swings["extrema_turns"][0],
-        "first_swing_time_s": swings["extrema_times_s"][0],
+        "first_swing_extremum_turns": None if first_v is None else first_v / (2.0 * math.pi),
+        "first_swing_time_s": first_t,
         "front_speed_axial_m_s": summary.get("front_speed_axial_m_s"),
         "f1_hz": summary.get("f1_hz"),
         "radius_after_twist_m": summary.get("radius_after_twist_m"),

@@ -122,12 +122,17 @@ class RunResult:
 
 
 def options_for(protocol: Protocol, options: ModelOptions, slinky: Slinky) -> ModelOptions:
-    """The model options a protocol needs (drop: free base, and a step that resolves the collapse)."""
+    """The model options a protocol needs (drop: free base, and a step that resolves the collapse; twist:
+    the closing speed of the released top, which sets the contact's time constant)."""
     if isinstance(protocol, HangDrop):
         if not options.gravity:
             raise SlinkyInputError("a drop needs gravity; remove --no-gravity")
         return dataclasses.replace(options, free_base=True, fixed_base_turns=0.0,
                                    closing_speed_m_s=options.closing_speed_m_s or collapse_speed_m_s(slinky))
+    if isinstance(protocol, TwistRelease) and options.closing_speed_m_s is None:
+        # The released top slides over the coil below at its rim speed: contact must be stiff enough for it.
+        return dataclasses.replace(options, closing_speed_m_s=contact_lib.twist_impact_speed_m_s(
+            slinky, protocol.twist_turns))
     return options
 
 
@@ -350,7 +355,7 @@ def run_from(prepared: Prepared, options: Optional[ModelOptions] = None, *,
     `options` may differ from the preparation's only in `RELEASE_OPTIONS`; the result is the same run
     `run` would make with the preparation's options, and the recording holds the preparation's frames.
     """
-    options = prepared.options if options is None else options
+    options = prepared.options if options is None else options_for(prepared.protocol, options, prepared.slinky)
     changed = [f.name for f in dataclasses.fields(ModelOptions)
                if getattr(options, f.name) != getattr(prepared.options, f.name) and f.name not in RELEASE_OPTIONS]
     if changed:

@@ -1,0 +1,75 @@
+"""Contact in SI units (slinky_mj.contact): every geom gets the same solref, it does not follow the step, the
+step resolves it, and coils do not sink into each other or the floor by more than 10 % of the thickness."""
+
+import dataclasses
+import math
+import re
+
+import mujoco
+import numpy as np
+import pytest
+
+from slinky_mj import contact, generator, presets, simulate
+from slinky_mj.errors import SlinkyInputError
+from slinky_mj.params import Material, ModelOptions, RibbonSection, Slinky
+
+
+def _solrefs(model: mujoco.MjModel) -> np.ndarray:
+    return np.unique(model.geom_solref, axis=0)
+
+
+def test_every_geom_the_floor_included_has_the_contacts_time_constant_in_seconds():
+    slinky = presets.preset("mini")
+    built = generator.build(slinky, ModelOptions(segments_per_turn=12))
+    choice = built.step.contact
+    assert choice.timeconst_s == pytest.approx(math.e * contact.PENETRATION_DESIGN_FRACTION
+                                               * slinky.section.axial_thickness_m / contact.DEFAULT_IMPACT_SPEED_M_S)
+    np.testing.assert_array_equal(_solrefs(built.model), [[choice.timeconst_s, 1.0]])
+    floor = mujoco.mj_name2id(built.model, mujoco.mjtObj.mjOBJ_GEOM, "floor")
+    np.testing.assert_allclose(built.model.geom_solimp[floor], contact.SOLIMP)
+
+
+@pytest.mark.parametrize("dt", [1e-4, 5e-5])
+def test_contact_parameters_do_not_change_with_the_step(dt, tmp_path):
+    slinky, base = presets.preset("mini"), ModelOptions(segments_per_turn=12)
+    reference = generator.build(slinky, base).model.geom_solref
+    built = generator.build(slinky, dataclasses.replace(base, timestep_s=dt))
+    assert built.model.opt.timestep == dt
+    np.testing.assert_array_equal(built.model.geom_solref, reference)
+    # And in the written MJCF: the scene's floor carries the same values as the spring's geoms.
+    spring, scene = generator.write_mjcf(slinky, dataclasses.replace(base, timestep_s=dt), tmp_path / "s.xml")
+    floor = re.search(r'<geom name="floor"[^>]*solref="([^"]+)"', scene.read_text())
+    assert floor and [float(x) for x in floor.group(1).split()] == pytest.approx(list(reference[0]), rel=1e-5)
+    np.testing.assert_allclose(_solrefs(mujoco.MjModel.from_xml_path(str(scene))), reference[:1], rtol=1e-5)
+
+
+def test_the_step_is_capped_to_resolve_the_contact_and_a_users_step_that_cannot_is_refused():
+    slinky = presets.preset("mini")
+    stiff = ModelOptions(segments_per_turn=12, contact_timeconst_s=5e-5)
+    step = generator.build(slinky, stiff).step
+    assert step.timestep_s == pytest.approx(5e-5) and "contact time constant" in step.reason
+    with pytest.raises(SlinkyInputError, match="does not resolve the contact time constant") as info:
+        generator.build(slinky, dataclasses.replace(stiff, timestep_s=1e-4))
+    assert "\n" not in str(info.value)
+    # Without contact any step goes.
+    generator.build(slinky, dataclasses.replace(stiff, timestep_s=1e-4, contact=False))
+
+
+def _penetration_run(slinky, options, twist_turns, duration_s):
+    r = simulate.run(slinky, options, simulate.TwistRelease(twist_turns=twist_turns, duration_s=duration_s, fps=500))
+    return r.summary
+
+
+def test_round_wire_in_the_seed_setup_sinks_by_at_most_a_tenth_of_its_diameter():
+    s = _penetration_run(presets.preset("mini"), ModelOptions(segments_per_turn=12), 2.0, 0.4)
+    assert s["contact"]["timeconst_s"] > 0 and s["penetration_ok"] is True
+    assert s["max_penetration_m"] <= contact.PENETRATION_LIMIT_FRACTION * presets.preset("mini").section.axial_thickness_m
+
+
+def test_ribbon_sinks_by_at_most_a_tenth_of_its_thickness():
+    ribbon = Slinky(name="ribbon", mean_radius_m=35e-3, turns=6,
+                    section=RibbonSection(radial_width_m=5e-3, axial_thickness_m=1.4e-3),
+                    material=Material(name="sbc", young_pa=1.8e9, shear_pa=0.65e9, density_kg_m3=1010.0))
+    s = _penetration_run(ribbon, ModelOptions(segments_per_turn=12), 1.0, 0.3)
+    assert s["penetration_ok"] is True
+    assert s["penetration_fraction"] <= contact.PENETRATION_LIMIT_FRACTION

@@ -1,0 +1,61 @@
+"""The energy budget (slinky_mj.energy) against closed forms: friction takes a sliding box's kinetic energy,
+and hinge damping takes what a conservative integrator would otherwise keep."""
+
+import dataclasses
+
+import mujoco
+import numpy as np
+import pytest
+
+from slinky_mj import energy, presets, simulate
+from slinky_mj.params import ModelOptions
+
+# The box's work balance is exact in exact arithmetic (module docstring of slinky_mj.energy): measured
+# 8e-11 (discrete) and 4e-16 (implicitfast) of the kinetic energy over 1,500 steps; 1e-6 is round-off with a wide margin.
+BOX_WORK_REL = 1e-6
+# Semi-implicit Euler keeps the springs' energy to 1e-3 (tests/test_simulate.py), so with damping the
+# unexplained loss is that oscillation; measured 7e-4 of the loss at this damping (which takes 19 % of the energy).
+DAMPING_SHARE_ABS = 2e-2
+
+BOX = """<mujoco><option timestep="1e-3" integrator="{integrator}"/><worldbody>
+<geom type="plane" size="5 5 .1" solref="2e-3 1"/>
+<body pos="0 0 .1"><freejoint/><geom type="box" size=".1 .1 .1" mass="1" friction="0.3" solref="2e-3 1"/></body>
+</worldbody></mujoco>"""
+
+
+@pytest.mark.parametrize("integrator", ["discrete", "implicitfast"])
+def test_friction_takes_the_whole_kinetic_energy_of_a_sliding_box(integrator):
+    m = mujoco.MjModel.from_xml_string(BOX.format(integrator=integrator))
+    d = mujoco.MjData(m)
+    for _ in range(300):  # settle on the floor
+        mujoco.mj_step(m, d)
+    d.qvel[:] = 0.0
+    d.qvel[0] = 2.0
+    kinetic0 = 0.5 * m.body_mass[1] * 4.0
+    budget = energy.EnergyBudget(m, np.arange(m.nv))
+    for _ in range(1500):
+        before = d.qvel.copy()
+        mujoco.mj_step(m, d)
+        budget.step(d, before)
+    assert np.abs(d.qvel).max() < 1e-6  # it has stopped
+    work = budget.work
+    # The box's height does not change, so friction and the normal force account for all of it.
+    assert work["friction"] + work["impact"] == pytest.approx(kinetic0, rel=BOX_WORK_REL)
+    assert work["friction"] > 0.5 * kinetic0
+
+
+def test_hinge_damping_is_the_loss_under_a_conservative_integrator():
+    slinky = dataclasses.replace(presets.preset("mini"), turns=3)
+    options = ModelOptions(segments_per_turn=12, backend="chain", integrator="euler", gravity=False, contact=False,
+                           material_damping_s=2e-4)
+    r = simulate.run(slinky, options, simulate.TwistRelease(twist_turns=0.1, duration_s=0.15, fps=500))
+    budget = r.summary["energy_budget"]
+    assert budget["lost_j"] > 0.05 * r.summary["elastic_energy_at_release_j"]  # the damping does something
+    assert budget["joint_damping_share"] == pytest.approx(1.0, abs=DAMPING_SHARE_ABS)
+    assert abs(budget["integrator_share"]) < DAMPING_SHARE_ABS
+    for name in ("friction", "impact", "air"):
+        assert budget[f"{name}_j"] == 0.0
+    # Per frame in the record, 0 before release.
+    before = ~r.frames["released"].astype(bool)
+    assert np.all(r.frames["energy_joint_damping_j"][before] == 0.0)
+    assert np.all(np.diff(r.frames["energy_joint_damping_j"][~before]) >= 0.0)
