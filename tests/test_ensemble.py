@@ -1,0 +1,72 @@
+"""Ensembles (slinky_mj.ensemble): seeded draws, statistics that equal a direct computation from the member
+table, identical members that never part, and one-line errors."""
+
+import csv
+import json
+
+import numpy as np
+import pytest
+
+from slinky_mj import cli, ensemble, presets, simulate
+from slinky_mj.params import ModelOptions
+
+# Statistics are recomputed from members.csv, which holds Python's repr of each float: exact.
+STATS_EXACT = 1e-12
+
+SMALL = dict(segments_per_turn=12)
+PROTOCOL = simulate.TwistRelease(twist_turns=1.0, duration_s=0.3, fps=240)
+
+
+def test_draws_are_reproducible_per_member_and_seed():
+    a = ensemble.draws({"twist": 1e-3, "friction": 0.02}, 4, seed=7)
+    assert a == ensemble.draws({"twist": 1e-3, "friction": 0.02}, 4, seed=7)
+    assert a[:2] == ensemble.draws({"twist": 1e-3, "friction": 0.02}, 2, seed=7)
+    assert a != ensemble.draws({"twist": 1e-3, "friction": 0.02}, 4, seed=8)
+    assert len({d["friction"] for d in a}) == 4
+
+
+def test_statistics_equal_a_direct_computation_from_the_members(tmp_path):
+    summary = ensemble.ensemble(presets.preset("mini"), ModelOptions(**SMALL), PROTOCOL, tmp_path, members=3,
+                                perturb={"friction": 0.05}, seed=1, workers=1)
+    assert summary["shared_preparation"] is True
+    with open(tmp_path / ensemble.MEMBERS_FILE) as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 3 and len(list((tmp_path / "members").iterdir())) == 3
+    on_disk = json.loads((tmp_path / ensemble.ENSEMBLE_FILE).read_text())
+    checked = 0
+    for q, st in on_disk["statistics"].items():
+        x = np.array([float(r[q]) for r in rows if r[q] != ""])
+        assert st["n"] == x.size
+        if x.size < 2:
+            continue
+        assert st["mean"] == pytest.approx(x.mean(), abs=STATS_EXACT)
+        assert st["std"] == pytest.approx(x.std(ddof=1), abs=STATS_EXACT)
+        assert [st["p05"], st["p95"]] == pytest.approx(list(np.quantile(x, [0.05, 0.95])), abs=STATS_EXACT)
+        checked += 1
+    assert checked >= 5
+    # Each member ran with the friction it drew.
+    for row, member in zip(rows, on_disk["members"]):
+        s = json.loads((tmp_path / "members" / f"{member['member']:03d}" / "summary.json").read_text())
+        assert s["contact"] is not None
+        assert float(row["factor_friction"]) == pytest.approx(member["factor_friction"])
+
+
+def test_identical_members_have_no_finite_horizon(tmp_path):
+    summary = ensemble.ensemble(presets.preset("mini"), ModelOptions(**SMALL), PROTOCOL, tmp_path, members=2,
+                                perturb={}, workers=1)
+    assert summary["horizon_against_member_0"]["values_s"] == [None]
+    assert summary["horizon_against_member_0"]["earliest_s"] is None
+    assert summary["statistics"]["extremum_1_turns"]["std"] == 0.0
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--members", "1"], "at least 2 members"),
+    (["--perturb", "spin=0.1"], "not KEY=SIGMA"),
+    (["--perturb", "twist=abc"], "must be a number"),
+    (["--perturb", "twist=0.9"], "in [0, 0.5)"),
+    (["--protocol", "drop"], "use --protocol twist"),
+])
+def test_bad_ensemble_input_is_one_line_and_exit_2(argv, message, tmp_path, capsys):
+    assert cli.main(["ensemble", "--out", str(tmp_path / "e"), *argv]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1
