@@ -238,7 +238,8 @@ def _cmd_export_mesh(args) -> int:
 def _cmd_compare(args) -> int:
     from slinky_mj import report
 
-    metrics = report.compare(args.run_dir, args.out, integrator_damping=args.integrator_damping)
+    metrics = report.compare(args.run_dir, args.out, integrator_damping=args.integrator_damping,
+                             ensemble_dir=args.ensemble)
     for line in metrics["verdict"]["text"]:
         print(line)
     print(f"{args.out}/report.md")
@@ -428,6 +429,8 @@ def build_parser() -> argparse.ArgumentParser:
     com.add_argument("--out", required=True, help="folder for metrics.json, figures and report.md")
     com.add_argument("--integrator-damping", action=argparse.BooleanOptionalAction, default=True,
                      help="give the models the Kelvin-Voigt damping equivalent to the discrete integrator's")
+    com.add_argument("--ensemble", help="the --out of `slinky-mj ensemble` for this experiment: quantities past its "
+                     "predictability horizon are reported as its distribution")
     com.set_defaults(func=_cmd_compare)
     demo = sub.add_parser("demo", help="the main job: simulate, render a video, write a comparison report")
     add_model_arguments(demo)

@@ -31,6 +31,9 @@ FIRST_SWING_HYSTERESIS_TURNS = 0.05
 """The first swing ends where the top reverses by a twentieth of a turn: fifty times the top coil's azimuth
 jitter, and small enough that a dwell followed by a short reversal is not merged into a later, deeper
 extremum (the quarter-turn hysteresis of `programme.swings_turns` did that at 3 turns)."""
+F1_MIN_PERIODS = 2.0
+"""f1 of a run (the top angle's spectral peak) is reported only if the record holds two of its periods: the
+spectrum's resolution is 1 / record, and a dancing top that drifts puts its peak in the lowest bin."""
 SWING_COUNT = 3
 """Swing extrema reported: the seed quotes three swings of its 1080 degree record."""
 
@@ -98,12 +101,13 @@ def dance(frames: dict, summary: dict) -> dict:
     first = programme.turning_points(t, top, hysteresis_rad=2.0 * math.pi * FIRST_SWING_HYSTERESIS_TURNS) \
         if t.size > 2 else ([], [])
     first_t, first_v = (refine_extremum(t, top, first[0][1]) if len(first[0]) > 1 else (None, None))
+    f1 = summary.get("f1_hz")
     envelope = programme.swing_envelope(programme.swings_turns(t, top))
     out = {
         "first_swing_extremum_turns": None if first_v is None else first_v / (2.0 * math.pi),
         "first_swing_time_s": first_t,
         "front_speed_axial_m_s": summary.get("front_speed_axial_m_s"),
-        "f1_hz": summary.get("f1_hz"),
+        "f1_hz": f1 if f1 is not None and t.size and f1 * t[-1] >= F1_MIN_PERIODS else None,
         "radius_after_twist_m": summary.get("radius_after_twist_m"),
         "energy_lost_fraction": energy_lost_fraction(frames),
         "stopping_time_s": programme.stopping_time_s(t, top) if t.size > 1 else None,
@@ -112,7 +116,10 @@ def dance(frames: dict, summary: dict) -> dict:
         "max_penetration_m": summary.get("max_penetration_m"),
         "penetration_fraction": summary.get("penetration_fraction"),
     }
+    speed, length = summary.get("front_speed_axial_m_s"), summary.get("length_after_twist_m")
+    out["front_arrival_s"] = length / speed if speed and length else None
     for k in range(SWING_COUNT):
         out[f"extremum_{k + 1}_turns"] = swings["extrema_turns"][k]
+        out[f"extremum_{k + 1}_time_s"] = swings["extrema_times_s"][k]
         out[f"swing_{k + 1}_turns"] = swings["swings_turns"][k]
     return out

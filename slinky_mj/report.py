@@ -909,6 +909,12 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
             "coils can pass through each other); no model here describes that motion")
     if bool(run.attrs.get("truncated", False)):
         notes.append("the run was interrupted (truncated); the comparison uses the frames it has")
+    contact_entry = _contact_entry(run, geometry)
+    if contact_entry["penetration_ok"] is False:
+        notes.insert(0, f"PENETRATION: coils sank by {1e3 * contact_entry['max_penetration_m']:.3g} mm, "
+                     f"{contact_entry['penetration_fraction']:.0%} of the {1e3 * geometry.slinky.section.axial_thickness_m:.3g} mm "
+                     f"thickness, over the {contact_entry['penetration_limit_fraction']:.0%} limit: the contact is too soft "
+                     "for this run (lower --contact-timeconst-s)")
     if abs(geometry.twist_turns) > 0.1 * geometry.free_turns:
         notes.append(
             f"the twist ({geometry.twist_turns:.3g} turns on {geometry.free_turns:.3g}) is not small: the linear "
@@ -919,12 +925,34 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
         "simulation": simulation,
         **entries,
         "verdict": _verdict(entries, simulation),
+        "contact": contact_entry,
+        "energy_budget": _energy_entry(run),
         "notes": notes,
     }
     return Comparison(
         metrics=_json_ready(metrics), geometry=geometry, profile=profile, side=side, top=top,
         predictions=predictions, decay=decay, silhouettes=silhouettes,
     )
+
+
+def _contact_entry(run, geometry) -> dict:
+    """The run's contact parameters and its worst penetration against the 10 % limit (every frame)."""
+    from slinky_mj import contact
+
+    pen = float(np.max(run["max_penetration_m"])) if geometry.options.contact else None
+    return {"parameters": run.summary.get("contact"), "max_penetration_m": pen,
+            **contact.penetration_check(pen, geometry.slinky)}
+
+
+def _energy_entry(run) -> Optional[dict]:
+    """Where the energy went after release (the run's per-frame budget, `slinky_mj.energy`); None for a
+    run recorded before the budget existed."""
+    from slinky_mj import energy
+
+    if "energy_integrator_j" not in run.arrays:
+        return None
+    frames = {k: run[k] for k in ("energy_dissipated_j", *energy.FIELDS)}
+    return energy.summary(frames, run.released)
 
 
 def _run_entry(run, geometry, top, integrator_damping, tau_integrator) -> dict:
@@ -1251,6 +1279,12 @@ def render_markdown(metrics: dict, figures: dict) -> str:
         ]
     lines += [f"- {note}" for note in eq20["notes"]]
     lines += _silhouette_markdown(sim["silhouette"])
+    lines += _contact_energy_markdown(metrics)
+    if metrics.get("predictability") is not None:
+        from slinky_mj import predictability
+
+        pr = metrics["predictability"]
+        lines += [""] + predictability.markdown(pr["rows"], horizon_s=pr["horizon_s"], ensemble=pr["ensemble"])
     lines += ["", "## Figures", ""]
     captions = {
         "kymograph": "theta(x, t): simulation and models",
@@ -1269,6 +1303,27 @@ def render_markdown(metrics: dict, figures: dict) -> str:
         lines += [f"- {name}: {note}" for name, note in model_notes]
         lines.append("")
     return "\n".join(lines)
+
+
+def _contact_energy_markdown(metrics: dict) -> list:
+    c = metrics.get("contact") or {}
+    lines = ["", "## Contact and energy", ""]
+    params = c.get("parameters")
+    if params:
+        lines.append(f"- Contact: time constant {_fmt(params['timeconst_s'], '.3g')} s, damping ratio "
+                     f"{_fmt(params['dampratio'], '.3g')} ({params['reason']}).")
+    if c.get("max_penetration_m") is not None:
+        verdict = "within" if c["penetration_ok"] else "**over**"
+        lines.append(f"- Worst penetration {1e3 * c['max_penetration_m']:.3g} mm, {100 * c['penetration_fraction']:.3g} % "
+                     f"of the thickness: {verdict} the {100 * c['penetration_limit_fraction']:.0f} % limit.")
+    budget = metrics.get("energy_budget")
+    if budget:
+        lines += ["", f"Energy lost after release: {budget['lost_j']:.4g} J, taken by (slinky_mj.energy; the "
+                  "integrator is the remainder):", "", "| friction | impacts | joint damping | air | welds | integrator |",
+                  "| --- | --- | --- | --- | --- | --- |",
+                  "| " + " | ".join(f"{_pct(budget[f'{k}_share'])}" for k in
+                                   ("friction", "impact", "joint_damping", "air", "welds", "integrator")) + " |"]
+    return lines
 
 
 def _silhouette_markdown(entry: dict) -> list:
@@ -1308,11 +1363,25 @@ def _silhouette_markdown(entry: dict) -> list:
 # Files
 
 
+def _predictability_entry(run, ensemble_dir) -> dict:
+    from slinky_mj import measures, predictability
+
+    ens = predictability.load_ensemble(ensemble_dir) if ensemble_dir is not None else None
+    if ens is not None:
+        predictability.check_matches(ens, run.params)
+    horizon = predictability.horizon_of(ens)
+    values = measures.dance(run.arrays, run.summary)
+    t = run["time_s"][run.released]
+    rows = predictability.classify(values, float(t[-1]) if t.size else 0.0, horizon_s=horizon, ensemble=ens)
+    return _json_ready({"horizon_s": horizon, "ensemble": ens and {k: ens[k] for k in ("members_n", "seed", "protocol",
+                        "perturb_relative_sigma", "statistics")}, "rows": rows})
+
+
 def _write_atomic(path: pathlib.Path, data: bytes) -> None:
     atomic.write_bytes(path, data)
 
 
-def compare(run_dir, out_dir, *, integrator_damping: bool = True) -> dict:
+def compare(run_dir, out_dir, *, integrator_damping: bool = True, ensemble_dir=None) -> dict:
     """Compare the run in ``run_dir`` with the continuum models; write the report into ``out_dir``.
 
     Everything is computed and every figure rendered before the first file is written; each file is
@@ -1323,6 +1392,8 @@ def compare(run_dir, out_dir, *, integrator_damping: bool = True) -> dict:
         run_dir: the ``--out`` folder of ``slinky-mj simulate --protocol twist``.
         out_dir: folder for metrics.json, report.md and the PNG figures (created if needed).
         integrator_damping: see :func:`analyse`.
+        ensemble_dir: the --out of `slinky-mj ensemble` for the same experiment: quantities past its
+            horizon are reported as its distribution (`slinky_mj.predictability`).
 
     Returns:
         the metrics dict, as written to metrics.json.
@@ -1336,6 +1407,7 @@ def compare(run_dir, out_dir, *, integrator_damping: bool = True) -> dict:
         raise SlinkyInputError(f"cannot create output folder {str(out)!r}: a file is in the way; choose another --out")
     run = recording.Run(run_dir)
     comparison = analyse(run, integrator_damping=integrator_damping)
+    comparison.metrics["predictability"] = _predictability_entry(run, ensemble_dir)
     figures = {}
     for key, draw in (("kymograph", figure_kymographs), ("top_angle", figure_top_angle),
                       ("side_view", figure_side_view), ("envelope", figure_envelope),
