@@ -42,7 +42,7 @@ from typing import Optional
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from slinky_mj import atomic, batch, presets, programme, report, simulate
+from slinky_mj import atomic, batch, ensemble as ensemble_lib, presets, programme, report, simulate
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.params import ModelOptions
 
@@ -75,6 +75,9 @@ class Plan:
         frictions: coil-to-coil Coulomb coefficients swept at `long_twist_turns`.
         visible_twists: the grid (turns) for the smallest visible twist; `visible_duration_s` each.
         visible_min_s: how long after release the motion must stay visible (s); below the record.
+        ensemble_members: members of the 1080 degree run's ensemble (`slinky_mj.ensemble`), whose
+            distribution judges the seed's single record past the predictability horizon.
+        ensemble_perturb: its perturbations, ((key, relative sigma), ...).
         workers: processes for the runs (None: every core).
     """
 
@@ -90,6 +93,8 @@ class Plan:
     visible_twists: tuple = (0.1, 0.25, 0.5, 1.0)
     visible_duration_s: float = 2.0
     visible_min_s: float = programme.VISIBLE_MIN_S
+    ensemble_members: int = 8
+    ensemble_perturb: tuple = (("twist", 1e-3), ("friction", 0.02))
     workers: Optional[int] = None
 
     @classmethod
@@ -98,7 +103,7 @@ class Plan:
         # at 2 turns share the 2-turn run at mu = 0.3 and add mu = 0.05; the visibility grid shares 1 turn.
         return cls(material=material, twists=(1, 2), segments_per_turn=8, duration_s=1.0, fps=60.0,
                    limit_twists=(), long_twist_turns=2.0, long_duration_s=1.0, frictions=(0.05, 0.3),
-                   visible_twists=(0.25, 1.0), visible_duration_s=1.0, visible_min_s=0.5)
+                   visible_twists=(0.25, 1.0), visible_duration_s=1.0, visible_min_s=0.5, ensemble_members=2)
 
 
 def check_plan(plan: Plan) -> None:
@@ -122,6 +127,8 @@ def check_plan(plan: Plan) -> None:
     if not 0 < plan.visible_min_s < plan.visible_duration_s:
         raise SlinkyInputError(f"visible_min_s must be > 0 and below visible_duration_s "
                                f"(got {plan.visible_min_s!r} and {plan.visible_duration_s!r})")
+    if not isinstance(plan.ensemble_members, int) or plan.ensemble_members < 2:
+        raise SlinkyInputError(f"plan ensemble_members must be an integer >= 2 (got {plan.ensemble_members!r})")
     if plan.workers is not None and plan.workers < 1:
         raise SlinkyInputError(f"workers must be >= 1 (got {plan.workers!r})")
 
@@ -241,14 +248,6 @@ def limits_table(rows: list) -> dict:
 
 def _first(values, k):
     return values[k] if values is not None and len(values) > k else None
-
-
-def _swing_entry(res) -> dict:
-    m = res["measured"]
-    return {"twist_turns": m["twist_turns"], "friction": m["friction"],
-            "swings_turns": {name: (s["swings_turns"] if s else None) for name, s in m["swings"].items()},
-            "turning_times_s": m["swings"]["simulation"]["turning_times_s"],
-            "stopping_time_s": m["stopping_time_s"], "duration_s": m["duration_s"]}
 
 
 def _visible(measured: dict, min_s: float) -> bool:
@@ -378,7 +377,19 @@ def run(plan: Plan, out_dir, *, progress: bool = False) -> dict:
             from exc
     keys, tasks = plan_tasks(plan, out)
     results = dict(zip([t[3] for t in tasks], run_jobs([t[:3] for t in tasks], plan.workers)))
-    return write_outputs(plan, out, keys, results)
+    return write_outputs(plan, out, keys, results, run_ensemble(plan, out))
+
+
+ENSEMBLE_DIR = "ensemble_long"
+
+
+def run_ensemble(plan: Plan, out: pathlib.Path) -> dict:
+    """The 1080 degree run's ensemble (`Plan.ensemble_members`), into `out/ensemble_long/`."""
+    protocol = simulate.TwistRelease(twist_turns=float(plan.long_twist_turns), duration_s=plan.long_duration_s,
+                                     fps=plan.fps)
+    return ensemble_lib.ensemble(_slinky(plan), ModelOptions(segments_per_turn=plan.segments_per_turn), protocol,
+                                 out / ENSEMBLE_DIR, members=plan.ensemble_members,
+                                 perturb=dict(plan.ensemble_perturb), workers=plan.workers)
 
 
 def _slinky(plan: Plan):
@@ -401,9 +412,12 @@ def plan_tasks(plan: Plan, out: pathlib.Path) -> tuple:
     return keys, tasks
 
 
-def write_outputs(plan: Plan, out: pathlib.Path, keys: dict, results: dict) -> dict:
-    """Tables, figures and files from the per-run results (RunKey -> `_run_one`'s dict). Returns the numbers."""
+def write_outputs(plan: Plan, out: pathlib.Path, keys: dict, results: dict, ensemble: Optional[dict] = None) -> dict:
+    """Tables, figures and files from the per-run results (RunKey -> `_run_one`'s dict) and the 1080 degree
+    run's ensemble (`run_ensemble`). Returns the numbers."""
     numbers = assemble(plan, keys, results, _slinky(plan))
+    numbers["long_run"]["ensemble"] = ensemble_judgement(ensemble)
+    numbers["penetration"] = penetration_table(results, plan, ensemble)
     figures = {key: _png(draw(numbers)) for key, draw in (
         ("experiment1", figure_experiment1), ("experiment2", figure_experiment2), ("long_run", figure_long_run),
         ("friction", figure_friction), ("limits", figure_limits), ("visibility", figure_visibility))}
@@ -418,6 +432,46 @@ def write_outputs(plan: Plan, out: pathlib.Path, keys: dict, results: dict) -> d
 
 # ----------------------------------------------------------------------------------------------------
 # Figures
+
+
+def ensemble_judgement(ensemble: Optional[dict]) -> Optional[dict]:
+    """The seed's 1080 degree swings against the ensemble's 5-95 % range, swing by swing."""
+    if ensemble is None:
+        return None
+    stats = ensemble["statistics"]
+    rows = []
+    for k, seed in enumerate(SEED_SWINGS_TURNS, start=1):
+        st = stats[f"swing_{k}_turns"]
+        inside = None if st["n"] == 0 else bool(st["p05"] <= seed <= st["p95"])
+        rows.append({"swing": k, "seed_turns": seed, **{f"ensemble_{key}": st[key] for key in st},
+                     "seed_inside_5_95": inside})
+    hz = ensemble["horizon_against_member_0"]
+    return {"dir": ENSEMBLE_DIR, "members_n": ensemble["members_n"], "perturb": ensemble["perturb_relative_sigma"],
+            "horizon_s": hz["earliest_s"], "parted": hz["parted"], "swings": rows,
+            "statistics": {q: stats[q] for q in ("extremum_1_turns", "stopping_time_s", "decay_r_squared",
+                                                  "front_speed_axial_m_s", "energy_lost_fraction")}}
+
+
+def penetration_table(results: dict, plan: Plan, ensemble: Optional[dict]) -> dict:
+    """Every run's worst penetration against the 10 % limit (`slinky_mj.contact`); the over-limit ones listed."""
+    from slinky_mj import contact
+
+    rows = []
+    for k, r in sorted(results.items(), key=lambda kv: kv[0].name(plan)):
+        if r["error"]:
+            continue
+        s = r["summary"]
+        rows.append({"run": k.name(plan), "max_penetration_m": s.get("max_penetration_m"),
+                     "penetration_fraction": s.get("penetration_fraction"), "penetration_ok": s.get("penetration_ok")})
+    for m in (ensemble or {}).get("members", []):
+        frac = m.get("penetration_fraction")
+        rows.append({"run": f"{ENSEMBLE_DIR}/members/{m['member']:03d}", "max_penetration_m": m.get("max_penetration_m"),
+                     "penetration_fraction": frac,
+                     "penetration_ok": None if frac is None else bool(frac <= contact.PENETRATION_LIMIT_FRACTION)})
+    fractions = [r["penetration_fraction"] for r in rows if r["penetration_fraction"] is not None]
+    return {"limit_fraction": contact.PENETRATION_LIMIT_FRACTION, "rows": rows,
+            "over_limit": [r["run"] for r in rows if r["penetration_ok"] is False],
+            "worst_fraction": max(fractions) if fractions else None}
 
 
 def _figure(width_in: float = 7.0, height_in: float = 4.0, ncols: int = 1) -> tuple:
@@ -535,6 +589,45 @@ def _stop(x, duration) -> str:
     return f"> {duration:.2f} (moving at end)" if x is None else f"{x:.2f}"
 
 
+def _ensemble_markdown(ens: Optional[dict]) -> list:
+    if ens is None:
+        return []
+    hz = ens["horizon_s"]
+    lines = [f"**The seed's record against an ensemble** of {ens['members_n']} runs (`{ens['dir']}/`, perturbations "
+             + ", ".join(f"{k} {v:g}" for k, v in ens["perturb"].items()) + " relative sigma): members part from "
+             + (f"member 0 at {hz:.3f} s after release" if hz is not None else "member 0 nowhere in the record")
+             + ", so every swing after that time is a draw, and the seed's single record is judged against the "
+             "ensemble's 5-95 % range.", "",
+             "| swing | seed (turns) | ensemble mean +- std | 5-95 % | N | seed inside 5-95 % |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    for r in ens["swings"]:
+        inside = "-" if r["seed_inside_5_95"] is None else ("yes" if r["seed_inside_5_95"] else "**no**")
+        lines.append(f"| {r['swing']} | {r['seed_turns']:g} | {_num(r['ensemble_mean'], '.2f')} +- "
+                     f"{_num(r['ensemble_std'], '.2f')} | {_num(r['ensemble_p05'], '.2f')} to "
+                     f"{_num(r['ensemble_p95'], '.2f')} | {r['ensemble_n']} | {inside} |")
+    st = ens["statistics"]["stopping_time_s"]
+    lines += ["", f"Stopping time over the ensemble: {st['n']} of {ens['members_n']} members stopped within the "
+              "record" + (f", mean {_num(st['mean'], '.2f')} s (5-95 %: {_num(st['p05'], '.2f')} to "
+                          f"{_num(st['p95'], '.2f')} s)." if st["n"] else "."), ""]
+    return lines
+
+
+def _penetration_markdown(pen: Optional[dict]) -> list:
+    if not pen:
+        return []
+    limit = 100 * pen["limit_fraction"]
+    worst = pen["worst_fraction"]
+    lines = ["## Contact: penetration", "",
+             f"Worst penetration of any run: {_num(worst and 100 * worst, '.3g')} % of the wire thickness (limit "
+             f"{limit:.0f} %, `slinky_mj.contact`)."]
+    if pen["over_limit"]:
+        lines.append("**Over the limit** (their contact is too soft for them; rerun with a smaller "
+                     "`--contact-timeconst-s`): " + ", ".join(f"`{r}`" for r in pen["over_limit"]) + ".")
+    else:
+        lines.append("Every run is within it.")
+    return lines + [""]
+
+
 def markdown(numbers: dict) -> str:
     plan = numbers["plan"]
     lines = [
@@ -628,12 +721,15 @@ def markdown(numbers: dict) -> str:
             lines.append(f"| {name} | {_list(sw.get(name))} | {speeds(name)} | {life} "
                          f"| {_num(lr['front_speed_m_s'].get(name), missing='n/a')} |")
         lines += ["", f"Stopping time of the simulation: {_stop(lr['stopping_time_s'], lr['duration_s'])} s.", "",
-                  "Only the first swing is a robust reading. After it the top angle has brief reversals (up to "
-                  "0.9 turn within about 0.1 s, as wave fronts reach the top), and which of them count as turning "
-                  "points depends on the sampling: the same trajectory, bitwise identical, reads 5.17, 1.84, 0.87 "
-                  "turns sampled at 60 fps and 5.22, 0.85, 0.28 at 240 fps with this hysteresis (measured "
-                  "2026-12-15). The seed counted its swings from a video.", ""]
+                  "Swings after the first are read from one run only; the ensemble below gives their distribution.", ""]
+        lines += _ensemble_markdown(lr.get("ensemble"))
+    horizon = (lr.get("ensemble") or {}).get("horizon_s")
     lines += ["## Lubrication (§5.6): coil-to-coil friction", "", f"![friction]({FIGURES['friction']})", "",
+              "Each row is one run. "
+              + (f"Past the predictability horizon ({horizon:.2f} s at mu = 0.3, from the ensemble) its later swings "
+                 "and stopping time are single draws, not predictions; only the first swing compares across rows."
+                 if horizon is not None else "Without an ensemble per friction, only the first swing compares across "
+                 "rows."), "",
               f"Stopping time: the last time the top turns faster than {programme.STOP_SPEED_TURNS_S:g} turn/s "
               f"(angle differenced over {programme.STOP_WINDOW_S:g} s). The seed reports only that less friction makes "
               "the dance more pronounced.", "",
@@ -692,6 +788,7 @@ def markdown(numbers: dict) -> str:
               "length fell more than a wire thickness below the stacked length), so there is no twisted helix to "
               "compare; such rows are left out of the crossing. A length well below eq. 4 without that is a helix "
               "starting to give way: the linear model's axial speed c_wire L / S then follows the short L.", ""]
+    lines += _penetration_markdown(numbers.get("penetration"))
     vis = numbers["visibility"]
     lines += ["## Smallest visible twist", "", f"![visibility]({FIGURES['visibility']})", "",
               f"Criterion: {vis['criterion']}.", "",
