@@ -171,6 +171,10 @@ def _cmd_simulate(args) -> int:
     if result.summary.get("settled") is False:
         print(f"warning: the spring had not settled after {result.summary['settle_s']:.3g} s when it was released "
               "(in free space a large twist can buckle the coils through each other; use --contact)", file=sys.stderr)
+    if result.summary.get("penetration_ok") is False:
+        print(f"warning: coils sank by {100 * result.summary['penetration_fraction']:.3g} % of the wire thickness, over "
+              f"the {100 * result.summary['penetration_limit_fraction']:.0f} % limit; lower --contact-timeconst-s",
+              file=sys.stderr)
     if result.truncated:
         print(f"interrupted: {args.out}/run.h5 holds the {result.summary['frames']} frames recorded so far "
               "(marked truncated)", file=sys.stderr)
@@ -180,7 +184,8 @@ def _cmd_simulate(args) -> int:
 
 def _print_summary(summary: dict) -> None:
     keys = ("radius_after_twist_m", "length_after_twist_m", "top_angle_after_twist_rad", "f1_hz",
-            "front_speed_axial_m_s", "bottom_onset_s", "collapse_time_s", "hanging_length_m", "us_per_step",
+            "front_speed_axial_m_s", "bottom_onset_s", "collapse_time_s", "hanging_length_m", "max_penetration_m",
+            "penetration_fraction", "us_per_step",
             "sim_seconds_per_wall_second", "bodies", "timestep_s")
     for key in keys:
         value = summary.get(key)
