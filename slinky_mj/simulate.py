@@ -57,6 +57,10 @@ DROP_ONSET_THICKNESSES = 0.5
 # A threshold on the extent alone does not work: the 39-turn plastic spring's stack is still 2x its
 # stacked length when it rebounds (measured 0.12 m against 0.055 m at 0.28 s).
 COLLAPSE_STRETCH_FRACTION = 0.5
+# Drop: the collapsing stack hits the next coil faster than the ideal slinky's mean collapse speed. Measured
+# (worst penetration x at the contact's time constant tau, v = e x / tau): 1.9 times it on a 4-turn plastic
+# ribbon, 1.55 times on the mini slinky; the closing speed the drop gives the contact is twice it.
+DROP_IMPACT_FACTOR = 2.0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -128,7 +132,8 @@ def options_for(protocol: Protocol, options: ModelOptions, slinky: Slinky) -> Mo
         if not options.gravity:
             raise SlinkyInputError("a drop needs gravity; remove --no-gravity")
         return dataclasses.replace(options, free_base=True, fixed_base_turns=0.0,
-                                   closing_speed_m_s=options.closing_speed_m_s or collapse_speed_m_s(slinky))
+                                   closing_speed_m_s=options.closing_speed_m_s
+                                   or DROP_IMPACT_FACTOR * collapse_speed_m_s(slinky))
     if isinstance(protocol, TwistRelease) and options.closing_speed_m_s is None:
         # The released top slides over the coil below at its rim speed: contact must be stiff enough for it.
         return dataclasses.replace(options, closing_speed_m_s=contact_lib.twist_impact_speed_m_s(

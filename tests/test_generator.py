@@ -149,5 +149,7 @@ def test_closing_speed_caps_the_step_at_a_fraction_of_a_thickness_per_step():
     # Without contact nothing can tunnel, so the speed does not matter.
     no_contact = generator.build(plastic, ModelOptions(contact=False, closing_speed_m_s=v)).step
     assert no_contact.timestep_s == pytest.approx(generator.build(plastic, ModelOptions(contact=False)).step.timestep_s)
-    # The drop protocol sets it: the ideal slinky's top speed, stretch M g / 2k over sqrt(M / 3k).
-    assert simulate.options_for(simulate.HangDrop(), ModelOptions(), plastic).closing_speed_m_s == pytest.approx(v)
+    # The drop protocol sets it: the ideal slinky's top speed, stretch M g / 2k over sqrt(M / 3k), times the
+    # measured impact factor.
+    assert simulate.options_for(simulate.HangDrop(), ModelOptions(), plastic).closing_speed_m_s == pytest.approx(
+        simulate.DROP_IMPACT_FACTOR * v)

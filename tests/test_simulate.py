@@ -134,6 +134,8 @@ def test_drop_centre_of_mass_falls_freely_and_the_bottom_waits():
     assert s["bottom_onset_s"] is not None and s["bottom_onset_s"] > 0.5 * s["collapse_time_s"]
     ideal = math.sqrt(slinky.mass_kg / (3.0 * slinky.axial_rate_n_per_m))
     assert s["collapse_time_s"] == pytest.approx(ideal, rel=COLLAPSE_IDEAL_REL)
+    # The ribbon's coils close on each other at the collapse without sinking in (issue 11: 10 % of h).
+    assert s["penetration_ok"] is True
 
 
 def test_the_hung_spring_starts_near_its_static_shape():
