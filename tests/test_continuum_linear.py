@@ -194,5 +194,16 @@ def test_bad_inputs_are_rejected():
         linear.mode_coefficients_rad(twist_rad=1.0, n_modes=0)
     with pytest.raises(ValueError, match=">= 0"):
         linear.modal_damping_per_s(1.0, damping_per_s=-1.0)
-    with pytest.raises(ValueError, match="width"):
-        ribbon_section(width_m=1e-3, thickness_m=2e-3)
+    with pytest.raises(ValueError, match="positive"):
+        ribbon_section(width_m=-1e-3, thickness_m=2e-3)
+
+
+@pytest.mark.parametrize("b, h", [(3e-3, 1e-3), (1e-3, 2e-3)])
+def test_the_continuum_section_is_the_simulations_section(b, h):
+    from slinky_mj.params import RibbonSection
+
+    model = RibbonSection(radial_width_m=b, axial_thickness_m=h)
+    continuum = ribbon_section(width_m=b, thickness_m=h)
+    assert (continuum.second_moment_inplane_m4, continuum.second_moment_out_m4, continuum.torsion_constant_m4) \
+        == model.second_moments_m4
+    assert continuum.area_m2 == model.area_m2

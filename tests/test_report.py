@@ -15,7 +15,7 @@ import h5py
 import numpy as np
 import pytest
 
-from slinky_mj import exporters, generator, mesh, presets, recording, report, simulate
+from slinky_mj import cli, exporters, generator, mesh, presets, recording, report, simulate
 from slinky_mj.continuum import linear
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.params import ModelOptions
@@ -556,3 +556,12 @@ def test_seed_setup_three_turns_nonlinear_model_beats_linear(tmp_path_factory):
           f"linear {lin['top_angle_rms_first_period_rad']:.4g} rad")
     assert non["available"]
     assert non["top_angle_rms_first_period_rad"] < (1.0 - NONLINEAR_RMS_MARGIN) * lin["top_angle_rms_first_period_rad"]
+
+
+def test_compare_takes_an_edge_wound_ribbon_that_simulate_accepted(tmp_path):
+    # A ribbon with b < h (issue 13: compare ended in a ValueError from the continuum's own section model).
+    assert cli.main(["simulate", "--turns", "4", "--ribbon-width-mm", "1", "--ribbon-thickness-mm", "2",
+                     "--segments-per-turn", "8", "--twist-turns", "0.5", "--duration-s", "1.5",
+                     "--out", str(tmp_path / "run")]) == 0
+    assert cli.main(["compare", str(tmp_path / "run"), "--out", str(tmp_path / "report")]) == 0
+    assert (tmp_path / "report" / "report.md").exists()

@@ -7,8 +7,9 @@ Axes of the section, as the continuum models use them:
 * ``out-of-plane`` bending is about the in-plane normal (the radial direction of the coil).
 * ``torsion`` is twist about the wire tangent; it governs axial stretching of the spring.
 
-A ribbon has radial width ``b`` (in the coil plane) and axial thickness ``h`` (along the spring axis),
-with ``b >= h``, as in real Slinkys.
+A ribbon has radial width ``b`` (in the coil plane) and axial thickness ``h`` (along the spring axis);
+real Slinkys have ``b >= h``, an edge-wound spring ``b < h``. The formulas are `slinky_mj.derived`'s, the
+same the MuJoCo model is tuned from: one section model for the simulation and every continuum model.
 """
 
 from __future__ import annotations
@@ -16,11 +17,9 @@ from __future__ import annotations
 import dataclasses
 import math
 
+from slinky_mj import derived
+
 __all__ = ["Section", "circle_section", "ribbon_section"]
-
-_RIBBON_TORSION_COEFFICIENT = 0.63
-"""Thin-rectangle torsion correction, J ~= (b h^3 / 3)(1 - 0.63 h / b) (Roark, Table 10.7, PHYSICS §2)."""
-
 
 @dataclasses.dataclass(frozen=True)
 class Section:
@@ -58,33 +57,21 @@ def circle_section(*, diameter_m: float) -> Section:
     """Solid circle of diameter d (m): A = pi d^2/4, I = pi d^4/64 about either axis, J = pi d^4/32."""
     if not (math.isfinite(diameter_m) and diameter_m > 0.0):
         raise ValueError(f"diameter_m must be positive, got {diameter_m!r} (wire diameter in metres).")
-    second_moment = math.pi * diameter_m**4 / 64.0
-    return Section(
-        area_m2=math.pi * diameter_m**2 / 4.0,
-        second_moment_inplane_m4=second_moment,
-        second_moment_out_m4=second_moment,
-        torsion_constant_m4=2.0 * second_moment,
-    )
+    i_in, i_out, j = derived.circle_second_moments(diameter_m)
+    return Section(area_m2=math.pi * diameter_m**2 / 4.0, second_moment_inplane_m4=i_in,
+                   second_moment_out_m4=i_out, torsion_constant_m4=j)
 
 
 def ribbon_section(*, width_m: float, thickness_m: float) -> Section:
-    """Flat ribbon of radial width b and axial thickness h (m), b >= h (PHYSICS.md §2).
+    """Flat ribbon of radial width b and axial thickness h (m), either the larger (PHYSICS.md §2).
 
-    I_inplane = h b^3 / 12, I_out = b h^3 / 12, J ~= (b h^3 / 3)(1 - 0.63 h / b).
+    I_inplane = h b^3 / 12, I_out = b h^3 / 12, J ~= (w t^3 / 3)(1 - 0.63 t / w) with t, w the thinner and
+    wider side (`derived.ribbon_second_moments`).
     """
     if not (math.isfinite(width_m) and math.isfinite(thickness_m) and width_m > 0 and thickness_m > 0):
         raise ValueError(
             f"width_m and thickness_m must be positive, got {width_m!r} and {thickness_m!r} (metres)."
         )
-    if width_m < thickness_m:
-        raise ValueError(
-            f"ribbon width_m ({width_m}) is smaller than thickness_m ({thickness_m}); the radial width b "
-            "must be the larger side. Swap the arguments, or use circle_section for a round wire."
-        )
-    b, h = width_m, thickness_m
-    return Section(
-        area_m2=b * h,
-        second_moment_inplane_m4=h * b**3 / 12.0,
-        second_moment_out_m4=b * h**3 / 12.0,
-        torsion_constant_m4=(b * h**3 / 3.0) * (1.0 - _RIBBON_TORSION_COEFFICIENT * h / b),
-    )
+    i_in, i_out, j = derived.ribbon_second_moments(width_m, thickness_m)
+    return Section(area_m2=width_m * thickness_m, second_moment_inplane_m4=i_in, second_moment_out_m4=i_out,
+                   torsion_constant_m4=j)
