@@ -2,7 +2,9 @@
 
 import argparse
 import dataclasses
+import signal
 import sys
+import threading
 from typing import Optional, Sequence
 
 from slinky_mj import __version__, presets
@@ -474,8 +476,16 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _terminate_as_interrupt(signum, frame):
+    # Schedulers (and Dask, and `kill`) stop work with SIGTERM: handle it exactly as Ctrl-C, so a run keeps a
+    # valid truncated recording and a sweep its finished rows.
+    raise KeyboardInterrupt
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
     args = build_parser().parse_args(argv)
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, _terminate_as_interrupt)
     try:
         return args.func(args)
     except SlinkyInputError as exc:

@@ -180,3 +180,27 @@ def test_stacked_radius_follows_seed_eq_3(twist_turns):
 # l_chord / (2 sin(pi (N0 + n) / nseg)), 1.1 % above eq. 3 at n = 4 (measured +0.21, ..., +1.13 %, n = 1..4,
 # each coil fitted by a circle). 2 % bounds that.
 RADIUS_EQ3_REL = 2e-2
+
+
+def test_sigterm_on_the_command_line_leaves_a_valid_truncated_recording(tmp_path):
+    # Schedulers and Dask cancel work with SIGTERM; it is handled like Ctrl-C (issue 13).
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "run"
+    cmd = [sys.executable, "-m", "slinky_mj.cli", "simulate", "--turns", "2", "--segments-per-turn", "8",
+           "--no-gravity", "--no-contact", "--twist-turns", "0.2", "--duration-s", "30", "--out", str(out)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120.0
+    while time.monotonic() < deadline and proc.poll() is None and not (out / "run.h5.partial").exists():
+        time.sleep(0.05)
+    time.sleep(1.0)  # some frames after release
+    assert proc.poll() is None, "the run ended before it could be stopped"
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130 and "Traceback" not in err
+    run = recording.Run(out)
+    assert run.attrs["truncated"] and len(run["time_s"]) > 0
+    assert not (out / "run.h5.partial").exists()

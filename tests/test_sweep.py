@@ -153,7 +153,8 @@ def test_local_dask_cluster_gives_the_same_rows(tmp_path):
     assert _read_csv(tmp_path / "dask.csv")[2]["status"] == "error"
 
 
-def test_ctrl_c_on_the_command_line_keeps_finished_runs_and_a_rerun_does_the_rest(tmp_path):
+@pytest.mark.parametrize("signum", ["SIGINT", "SIGTERM"])
+def test_ctrl_c_on_the_command_line_keeps_finished_runs_and_a_rerun_does_the_rest(tmp_path, signum):
     import signal
     import subprocess
     import sys
@@ -169,7 +170,7 @@ def test_ctrl_c_on_the_command_line_keeps_finished_runs_and_a_rerun_does_the_res
     while time.monotonic() < deadline and proc.poll() is None and not (runs.exists() and any(runs.glob("*.json"))):
         time.sleep(0.05)
     assert proc.poll() is None, "the sweep ended before it could be interrupted"
-    proc.send_signal(signal.SIGINT)
+    proc.send_signal(getattr(signal, signum))
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130 and "interrupted" in err and "Traceback" not in err
     finished = {p.name: p.read_text() for p in runs.glob("*.json")}
