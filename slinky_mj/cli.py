@@ -60,6 +60,8 @@ def add_model_arguments(parser: argparse.ArgumentParser) -> None:
     m.add_argument("--contact-timeconst-s", type=float,
                    help="time constant of every contact's spring-damper, in s (default: from the wire's thickness, "
                         "see slinky_mj/contact.py); the step is capped to resolve it")
+    m.add_argument("--allow-large", action="store_true",
+                   help="build a model above the size guard (5,000 segments; memory grows about as bodies^1.8)")
     m.add_argument("--contact-dampratio", type=float, default=ModelOptions.contact_dampratio,
                    help="damping ratio of every contact (1: critical, no bounce)")
 
@@ -126,7 +128,7 @@ def options_from_args(args) -> ModelOptions:
                         air_damping_per_s=args.air_damping_per_s, fixed_base_turns=args.fixed_base_turns,
                         backend=args.backend, integrator=args.integrator, timestep_s=args.timestep_s,
                         closing_speed_m_s=args.closing_speed_m_s, contact_timeconst_s=args.contact_timeconst_s,
-                        contact_dampratio=args.contact_dampratio)
+                        contact_dampratio=args.contact_dampratio, allow_large=args.allow_large)
 
 
 def _cmd_generate(args) -> int:

@@ -223,6 +223,19 @@ INTEGRATORS = ("discrete", "implicitfast", "euler")
 # MuJoCo's XML parser (tinyxml2) refuses elements nested deeper than 500, and a serial chain nests one
 # body per segment inside <mujoco><worldbody>; keep a margin for the enclosing elements.
 MAX_CHAIN_SEGMENTS = 480
+# Size guard: above this many segments a model is refused unless `allow_large` (--allow-large). The 80-turn
+# metal Slinky at 24 per turn has 1,920. MuJoCo's arena per MjData was measured to grow as about
+# bodies^1.8 (0.12 GB at 300 bodies, 1.1 GB at 1,200, 3.8 GB at 2,400, MuJoCo 4.1.0), so 5,000 segments
+# (about 6,300 bodies) is already about 20 GB, near this machine's memory.
+MAX_SEGMENTS = 5000
+ARENA_BYTES_AT_300_BODIES = 1.24e8
+ARENA_BODY_EXPONENT = 1.8
+
+
+def memory_estimate_bytes(segments: int) -> float:
+    """MuJoCo's arena for one MjData of a subtree model with this many segments (measured scaling)."""
+    bodies = 1.25 * segments
+    return ARENA_BYTES_AT_300_BODIES * (bodies / 300.0) ** ARENA_BODY_EXPONENT
 
 
 @dataclasses.dataclass(frozen=True)
@@ -250,6 +263,7 @@ class ModelOptions:
         coil to floor), in seconds and as a damping ratio (MuJoCo's solref). None: from the wire's
         thickness and the closing speed (`slinky_mj.contact.choose`). Never scaled with the step; the
         step is capped to resolve it.
+      allow_large: build a model above the `MAX_SEGMENTS` size guard.
     """
 
     segments_per_turn: int = 24
@@ -266,6 +280,7 @@ class ModelOptions:
     closing_speed_m_s: Optional[float] = None
     contact_timeconst_s: Optional[float] = None
     contact_dampratio: float = 1.0
+    allow_large: bool = False
 
     def __post_init__(self):
         if not isinstance(self.segments_per_turn, int) or self.segments_per_turn < MIN_SEGMENTS_PER_TURN:
@@ -297,6 +312,11 @@ class ModelOptions:
             raise SlinkyInputError("the subtree backend's welds need the discrete integrator; "
                                    "use --backend chain for --integrator euler")
         nseg = round(slinky.turns * self.segments_per_turn)
+        if nseg > MAX_SEGMENTS and not self.allow_large:
+            raise SlinkyInputError(
+                f"{slinky.turns:g} turns at {self.segments_per_turn} segments per turn is {nseg:,} segments, above "
+                f"the {MAX_SEGMENTS:,} guard (about {memory_estimate_bytes(nseg) / 1e9:.3g} GB per simulation); "
+                "use fewer --turns or --segments-per-turn, or pass --allow-large to build it anyway")
         if self.backend == "chain" and nseg > MAX_CHAIN_SEGMENTS:
             raise SlinkyInputError(
                 f"the chain backend nests one body per segment and MJCF allows at most {MAX_CHAIN_SEGMENTS} "

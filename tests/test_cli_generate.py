@@ -58,3 +58,12 @@ def test_bad_input_is_one_line_exit_2_and_no_file(tmp_path, args, fragment):
 def test_missing_output_folder_is_reported(tmp_path):
     result = _run("generate", "-o", str(tmp_path / "nope" / "m.xml"))
     assert result.returncode == 2 and "does not exist" in result.stderr
+
+
+def test_a_model_beyond_the_size_guard_stops_at_once_with_the_estimate_and_the_override(tmp_path, capsys):
+    from slinky_mj import cli
+
+    assert cli.main(["generate", "--turns", "100000", "-o", str(tmp_path / "big.xml")]) == 2
+    err = capsys.readouterr().err
+    assert "2,400,000 segments" in err and "GB" in err and "--allow-large" in err and err.count("\n") == 1
+    assert not list(tmp_path.iterdir())
