@@ -156,6 +156,27 @@ STOP_MATCH_PERIODS = 0.5
 half cycle before the linear envelope reaches zero: a stop within half a linear period of that zero (either
 side, as the fitted line's zero has its own error) is what Coulomb friction predicts.  Measured: 0.05-0.07 s
 after it on the 1-turn seed run (period 0.4 s).  A viscous (exponential) envelope never reaches zero."""
+DAMPED_SINE_MIN_R2 = 0.9
+"""A damped sine (seed Appendix E) is accepted only if it explains 90 % of the top angle's variance; the
+seed reports R^2 = 0.97 for its own fit. Below that its parameters describe no oscillation."""
+DAMPED_SINE_MAX_AMPLITUDE_TWISTS = 2.0
+"""... and only if its amplitude is at most twice the twist: the top starts at Theta and a released twist
+cannot swing past -Theta, so a larger A is the fit trading amplitude against decay (measured on the demo
+before this rule: A = 4073 rad for a 3-turn, 18.8 rad twist)."""
+DAMPED_SINE_FREQUENCY_RESOLUTIONS = 1.0
+"""... and only if its frequency lies within one spectral resolution, 1 / record, of the spectrum's peak
+(the demo's rejected fit had omega = 0.005 rad/s against a 2.2 Hz peak)."""
+ENVELOPE_MAX_RESIDUAL = 0.15
+"""An amplitude envelope (exponential or linear) is accepted if it decays (a positive rate) and its RMS
+residual is at most 15 % of the mean amplitude of the extrema; otherwise it is "no fit" with the reason. Not
+R^2: an envelope that barely decays over the record has almost no variance to explain, so a good fit of it
+has a low R^2 (0.4 on a free-space run with only the integrator's damping)."""
+TOP_ANGLE_EXPLAINED_MAX = 0.25
+"""The verdict names a model closest on the top angle only if its RMS error is at most a quarter of the
+twist; above that it says no model explains the top angle (the demo's best was 46 %)."""
+WAVELENGTH_MAX_LENGTHS = 10.0
+"""A region's side-view wavelength longer than ten spring lengths is no wave pattern: the region barely
+turned (a 0.1-turn twist spread uniformly has exactly that wavelength). The ratio is then not given."""
 SILHOUETTE_ROWS_PER_THICKNESS = 10
 """Silhouette rows per axial wire thickness: the edges are exact along each row, so this only sets how
 finely the scalloped edge of each coil (a capsule's round side, a box's flat one) is sampled."""
@@ -249,6 +270,62 @@ def wavelength_ratio(theta_rad, axial_coordinate_m, *, region_fraction: float = 
     return rms_bottom / rms_top
 
 
+def wavelength_unresolved(theta_rad, axial_coordinate_m, *,
+                          region_fraction: float = WAVELENGTH_REGION_FRACTION) -> Optional[str]:
+    """Why `wavelength_ratio` means nothing for this record (None when both regions hold a wave): a region's
+    wavelength 2 pi / rms strain above `WAVELENGTH_MAX_LENGTHS` spring lengths."""
+    theta = np.asarray(theta_rad, dtype=float)
+    x = np.asarray(axial_coordinate_m, dtype=float)
+    strain = np.diff(theta, axis=1) / np.diff(x)[None, :]
+    mid = 0.5 * (x[1:] + x[:-1])
+    length = x.max() - x.min()
+    for name, region in (("bottom", mid <= x.min() + region_fraction * length),
+                         ("top", mid >= x.max() - region_fraction * length)):
+        if not region.any():
+            return f"the {name} region holds no points"
+        rms = math.sqrt(float(np.mean(strain[:, region] ** 2)))
+        if rms == 0.0 or 2.0 * math.pi / rms > WAVELENGTH_MAX_LENGTHS * length:
+            shown = "infinite" if rms == 0.0 else f"{2.0 * math.pi / rms / length:.3g} spring lengths"
+            return (f"no wave resolved in the {name} third (wavelength {shown}, above "
+                    f"{WAVELENGTH_MAX_LENGTHS:g})")
+    return None
+
+
+def checked_wavelength_ratio(theta_rad, axial_coordinate_m) -> tuple:
+    """(ratio or None, reason or None): `wavelength_ratio` where waves are resolved, else why not."""
+    reason = wavelength_unresolved(theta_rad, axial_coordinate_m)
+    if reason is not None:
+        return None, reason
+    return wavelength_ratio(theta_rad, axial_coordinate_m), None
+
+
+def damped_sine_rejection(fit: fitting.DampedSineFit, *, twist_rad: float, spectral_peak_hz: float,
+                          record_s: float) -> Optional[str]:
+    """Why a damped-sine fit is not accepted (None if it is): R^2, amplitude and frequency rules."""
+    if not (fit.r_squared >= DAMPED_SINE_MIN_R2):
+        return f"R^2 {fit.r_squared:.2f} below {DAMPED_SINE_MIN_R2:g}"
+    if not (0.0 < abs(fit.amplitude) <= DAMPED_SINE_MAX_AMPLITUDE_TWISTS * abs(twist_rad)):
+        return (f"amplitude {abs(fit.amplitude):.3g} rad outside (0, {DAMPED_SINE_MAX_AMPLITUDE_TWISTS:g} x the "
+                f"{abs(twist_rad):.3g} rad twist]")
+    f_fit = fit.angular_frequency_rad_s / (2.0 * math.pi)
+    resolution = DAMPED_SINE_FREQUENCY_RESOLUTIONS / record_s
+    if abs(f_fit - spectral_peak_hz) > resolution:
+        return (f"frequency {f_fit:.3g} Hz not within {resolution:.3g} Hz (1 / record) of the spectral peak "
+                f"{spectral_peak_hz:.3g} Hz")
+    return None
+
+
+def envelope_rejection(fit, t_s, amplitudes) -> Optional[str]:
+    """Why an envelope fit is not accepted (None if it is): it must decay and follow the extrema."""
+    if not (fit.rate > 0 and math.isfinite(fit.rate)):
+        return "the envelope does not decay (rate <= 0)"
+    a = np.asarray(amplitudes, dtype=float)
+    residual = math.sqrt(float(np.mean((fit(t_s) - a) ** 2))) / float(np.mean(np.abs(a)))
+    if not residual <= ENVELOPE_MAX_RESIDUAL:
+        return f"RMS residual {residual:.0%} of the mean amplitude, above {ENVELOPE_MAX_RESIDUAL:.0%}"
+    return None
+
+
 def decay_fits(time_s, top_angle_rad, *, twist_rad: float) -> dict:
     """Damped-sine fit (seed Appendix E) and exponential vs linear envelopes of a top angle.
 
@@ -264,7 +341,8 @@ def decay_fits(time_s, top_angle_rad, *, twist_rad: float) -> dict:
         dict with ``damped_sine`` (amplitude, decay rate lambda, angular frequency, phase, their standard
         errors, R^2, gamma = 2 lambda), ``exponential`` and ``linear`` envelope fits (A0, rate, standard
         errors, R^2), ``better`` (the envelope with the higher R^2), ``extrema_t_s`` and
-        ``extrema_rad``; entries that could not be fitted are None, with the reason in ``notes``.
+        ``extrema_rad``; entries that could not be fitted, or whose fit fails its acceptance rule
+        (`damped_sine_rejection`, `envelope_rejection`), are None, with "no fit" and the reason in ``notes``.
     """
     t = np.asarray(time_s, dtype=float)
     y = np.asarray(top_angle_rad, dtype=float)
@@ -272,6 +350,10 @@ def decay_fits(time_s, top_angle_rad, *, twist_rad: float) -> dict:
     result = {"damped_sine": None, "exponential": None, "linear": None, "better": None}
     try:
         sine = fitting.fit_damped_sine(t, y)
+        peak = fitting.dominant_frequency_hz(y - y.mean(), sample_interval_s=float(np.median(np.diff(t))))
+        rejected = damped_sine_rejection(sine, twist_rad=twist_rad, spectral_peak_hz=peak, record_s=float(t[-1] - t[0]))
+        if rejected:
+            raise ValueError(rejected)
         result["damped_sine"] = {
             "amplitude_rad": sine.amplitude, "decay_rate_per_s": sine.decay_rate_per_s,
             "angular_frequency_rad_s": sine.angular_frequency_rad_s, "phase_rad": sine.phase_rad,
@@ -279,7 +361,7 @@ def decay_fits(time_s, top_angle_rad, *, twist_rad: float) -> dict:
             "damping_per_s": sine.damping_per_s, "frequency_hz": sine.angular_frequency_rad_s / (2.0 * math.pi),
         }
     except (RuntimeError, ValueError) as exc:
-        notes.append(f"damped-sine fit failed: {exc}")
+        notes.append(f"damped sine (Appendix E): no fit ({exc})")
     peak_t, peak_a = fitting.envelope_extrema(t, y, hysteresis=ENVELOPE_HYSTERESIS_FRACTION * abs(twist_rad))
     peak_t = np.concatenate([[t[0]], peak_t])
     peak_a = np.concatenate([[abs(y[0])], peak_a])
@@ -291,15 +373,23 @@ def decay_fits(time_s, top_angle_rad, *, twist_rad: float) -> dict:
         except (RuntimeError, ValueError) as exc:
             notes.append(f"envelope fits failed: {exc}")
         else:
+            accepted = []
             for fit in (both.exponential, both.linear):
+                rejected = envelope_rejection(fit, peak_t, peak_a)
+                if rejected:
+                    notes.append(f"{fit.kind} envelope: no fit ({rejected})")
+                    continue
+                accepted.append(fit)
                 result[fit.kind] = {
                     "initial_amplitude_rad": fit.initial_amplitude,
                     "rate": fit.rate,
                     "rate_unit": "s (time constant tau)" if fit.kind == "exponential" else "rad/s",
                     "stderr": [float(v) for v in fit.stderr], "r_squared": fit.r_squared,
                 }
-            result["exponential"]["damping_per_s"] = 2.0 / both.exponential.rate
-            result["better"] = both.better.kind
+            if result["exponential"] is not None:
+                result["exponential"]["damping_per_s"] = 2.0 / both.exponential.rate
+            if accepted:
+                result["better"] = max(accepted, key=lambda f: f.r_squared).kind
     else:
         notes.append(f"only {peak_t.size} amplitude extrema in the record; envelope fits need 3 (record longer)")
     result["notes"] = notes
@@ -390,6 +480,8 @@ def stopping(time_s, top_angle_rad, *, speed_scale_rad_s: float, period_s: float
         elif zero is not None:
             text += (f" A linear (Coulomb) envelope reaches zero at {zero:.3g} s, after the record ends; "
                      "record longer to see whether the top stops there.")
+        else:
+            text += " No decaying linear envelope could be fitted."
     else:
         text = (f"The top stops at {stop:.3g} s (angular speed below {threshold:.3g} rad/s, "
                 f"{STOP_SPEED_FRACTION:.0%} of |Theta| c_wire / S, from then to the end of the record); ")
@@ -665,6 +757,7 @@ def measure(geometry: exporters.RunGeometry, profile: exporters.RotationProfile,
     period = 4.0 * geometry.wire_length_m / geometry.wire_wave_speed_m_s
     stop = stopping(t, top.angle_rad, speed_scale_rad_s=release_rate, period_s=period, linear_envelope=decay["linear"])
     scale = geometry.wire_length_m / geometry.axial_length_m
+    ratio, ratio_note = checked_wavelength_ratio(profile.theta_rad, profile.axial_coordinate_m)
     entry = {
         "c_wire_m_s": None if front is None else front.speed_m_s * scale,
         "front_speed_axial_m_s": None if front is None else front.speed_m_s,
@@ -677,8 +770,10 @@ def measure(geometry: exporters.RunGeometry, profile: exporters.RotationProfile,
         "stopping_time_s": stop.pop("stopping_time_s"),
         "linear_envelope_zero_s": stop.pop("linear_envelope_zero_s"),
         "stopping": stop,
-        "wavelength_ratio_top_to_bottom": wavelength_ratio(profile.theta_rad, profile.axial_coordinate_m),
-        "notes": list(decay["notes"]) + ([] if front is not None else [
+        "wavelength_ratio_top_to_bottom": ratio,
+        "wavelength_ratio_note": ratio_note,
+        "notes": list(decay["notes"]) + ([] if ratio_note is None else [f"wavelength ratio not given: {ratio_note}"])
+        + ([] if front is not None else [
             "the front could not be tracked (fewer than 3 points departed by "
             f"{FRONT_THRESHOLD_FRACTION:.0%} of the twist); raise --fps"]),
     }
@@ -728,7 +823,8 @@ def _model_entry(
             entry["front_speed_axial_m_s"] = front.speed_m_s
             entry["c_wire_m_s"] = front.speed_m_s * geometry.wire_length_m / geometry.axial_length_m
             entry["front_speed_source"] = "tracked on the model's theta(x, t)"
-        entry["wavelength_ratio_top_to_bottom"] = wavelength_ratio(prediction.theta_rad, profile.axial_coordinate_m)
+        entry["wavelength_ratio_top_to_bottom"] = checked_wavelength_ratio(prediction.theta_rad,
+                                                                           profile.axial_coordinate_m)[0]
         model_decay = decay_fits(t, prediction.top_angle_rad, twist_rad=geometry.twist_rad)
         entry["decay"].update({k: model_decay[k] for k in ("damped_sine", "exponential", "linear", "better")})
     else:
@@ -814,7 +910,13 @@ def _verdict(entries: dict, simulation: dict) -> dict:
             lines.append(f"No model could be compared on {labels[key]}.")
             continue
         entry = entries[name]
-        if key == "top_angle_rms_rad":
+        if key == "top_angle_rms_rad" and entry["top_angle_rms_over_twist"] > TOP_ANGLE_EXPLAINED_MAX:
+            closest[key] = None
+            lines.append(
+                f"No model explains the top angle: the closest, {name}, is off by an RMS "
+                f"{100 * entry['top_angle_rms_over_twist']:.0f} % of the twist (threshold "
+                f"{100 * TOP_ANGLE_EXPLAINED_MAX:.0f} %).")
+        elif key == "top_angle_rms_rad":
             lines.append(
                 f"Closest on {labels[key]}: {name} (RMS error {entry[key]:.3g} rad, "
                 f"{100 * entry['top_angle_rms_over_twist']:.1f} % of the twist).")
@@ -832,12 +934,16 @@ def _verdict(entries: dict, simulation: dict) -> dict:
         lines.append(
             f"Top-to-bottom wavelength ratio: {ratio:.3g} in the simulation against the seed's "
             f"{SEED_WAVELENGTH_RATIO[0]} +- {SEED_WAVELENGTH_RATIO[1]} (linear theory over whole periods: 2.24).")
+    elif simulation.get("wavelength_ratio_note"):
+        lines.append(f"Top-to-bottom wavelength ratio: not given, {simulation['wavelength_ratio_note']}.")
     better = simulation["decay"].get("better")
     if better is not None:
+        r2 = {k: (simulation["decay"][k] or {}).get("r_squared") for k in ("exponential", "linear")}
         lines.append(
             f"The amplitude envelope is better fitted by the {better} law "
-            f"(R^2 exponential {simulation['decay']['exponential']['r_squared']:.3f}, "
-            f"linear {simulation['decay']['linear']['r_squared']:.3f}).")
+            f"(R^2 exponential {_fmt(r2['exponential'], '.3f')}, linear {_fmt(r2['linear'], '.3f')}).")
+    else:
+        lines.append("No amplitude envelope could be fitted (see the notes).")
     lines.append(simulation["stopping"]["text"])
     return {"closest": closest, "text": lines}
 

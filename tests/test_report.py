@@ -222,14 +222,17 @@ def test_viscous_top_does_not_stop_and_stops_late_on_a_long_record():
 
     t = np.linspace(0.0, 30.0, 15001)
     long = STOP_TWIST * np.exp(-gamma * t / 2) * np.cos(STOP_OMEGA * t)
-    _, stop = _stopping(t, long)
+    fits, stop = _stopping(t, long)
     threshold = report.STOP_SPEED_FRACTION * STOP_SCALE
     envelope_crossing = (2.0 / gamma) * math.log(STOP_TWIST * math.hypot(STOP_OMEGA, gamma / 2) / threshold)
     dt = t[1] - t[0]
     # The speed peaks every half period, so the last exceedance lies within half a period before the crossing.
     assert envelope_crossing - STOP_PERIOD / 2 - STOP_SAMPLES_ATOL * dt <= stop["stopping_time_s"]
     assert stop["stopping_time_s"] <= envelope_crossing + STOP_SAMPLES_ATOL * dt
-    assert stop["stop_matches_linear_envelope"] is False
+    # Over 30 s (nine time constants) no straight line follows the extrema: the linear envelope is "no fit",
+    # so nothing matches Coulomb friction's signature.
+    assert fits["linear"] is None and any(n.startswith("linear envelope: no fit") for n in fits["notes"])
+    assert stop["stop_matches_linear_envelope"] is not True
 
 
 def test_stopping_time_at_the_ends_of_the_record():
@@ -344,9 +347,12 @@ def test_small_run_is_still_moving_at_the_end(small_report):
     out, metrics = small_report
     sim = metrics["simulation"]
     assert sim["stopping_time_s"] is None
-    assert sim["linear_envelope_zero_s"] > metrics["run"]["duration_after_release_s"]
+    # Either no straight line follows the extrema (they beat between close modes), or it ends after the record.
+    zero = sim["linear_envelope_zero_s"]
+    assert zero is None or zero > metrics["run"]["duration_after_release_s"]
     line = sim["stopping"]["text"]
-    assert line.startswith("The top is still moving") and "after the record ends" in line
+    assert line.startswith("The top is still moving")
+    assert ("after the record ends" in line) if zero is not None else ("linear" in line)
     assert line in metrics["verdict"]["text"]
     assert line in (out / report.REPORT_FILE).read_text()
 
@@ -385,7 +391,9 @@ def test_report_files_and_metrics_keys(small_report):
     assert {"stopping_time_s", "linear_envelope_zero_s", "stopping", "silhouette"} <= set(metrics["simulation"])
     sim_decay = metrics["simulation"]["decay"]
     assert {"damped_sine", "exponential", "linear", "better"} <= set(sim_decay)
-    assert sim_decay["exponential"]["r_squared"] is not None
+    # Each envelope is a fit or "no fit" with its reason (the small run's extrema beat between close modes).
+    for kind in ("exponential", "linear"):
+        assert sim_decay[kind] is not None or any(n.startswith(f"{kind} envelope: no fit") for n in sim_decay["notes"])
     eq20 = metrics["simulation"]["eq20_fit"]
     assert eq20["fitted"] and eq20["wave_speed_stderr_m_s"] > 0 and eq20["damping_stderr_per_s"] > 0
     assert set(metrics["verdict"]["closest"]) == {"f1_hz", "front_speed_axial_m_s", "top_angle_rms_rad"}
@@ -565,3 +573,74 @@ def test_compare_takes_an_edge_wound_ribbon_that_simulate_accepted(tmp_path):
                      "--out", str(tmp_path / "run")]) == 0
     assert cli.main(["compare", str(tmp_path / "run"), "--out", str(tmp_path / "report")]) == 0
     assert (tmp_path / "report" / "report.md").exists()
+
+
+# Fits that fail say so (issue 13): each acceptance rule, on a signal built to break it.
+FIT_T = np.linspace(0.0, 2.0, 401)
+
+
+def test_a_damped_sine_that_explains_little_is_no_fit():
+    rng = np.random.default_rng(0)
+    noise = rng.standard_normal(FIT_T.size)
+    fits = report.decay_fits(FIT_T, noise, twist_rad=1.0)
+    assert fits["damped_sine"] is None
+    assert any(n.startswith("damped sine (Appendix E): no fit") for n in fits["notes"])
+
+
+def test_a_damped_sine_fit_is_rejected_for_its_r2_amplitude_or_frequency():
+    good = fitting_damped(1.0, 0.5, 2 * math.pi * 2.0, 0.99)
+    assert report.damped_sine_rejection(good, twist_rad=1.0, spectral_peak_hz=2.0, record_s=2.0) is None
+    assert "R^2" in report.damped_sine_rejection(fitting_damped(1.0, 0.5, 4 * math.pi, 0.5), twist_rad=1.0,
+                                                 spectral_peak_hz=2.0, record_s=2.0)
+    assert "amplitude" in report.damped_sine_rejection(fitting_damped(4073.0, 0.5, 4 * math.pi, 0.95), twist_rad=18.8,
+                                                       spectral_peak_hz=2.0, record_s=2.0)
+    assert "frequency" in report.damped_sine_rejection(fitting_damped(1.0, 0.5, 0.005, 0.95), twist_rad=1.0,
+                                                       spectral_peak_hz=2.2, record_s=2.0)
+
+
+def fitting_damped(amplitude, decay, omega, r2):
+    from slinky_mj.continuum import fitting
+
+    return fitting.DampedSineFit(amplitude=amplitude, decay_rate_per_s=decay, angular_frequency_rad_s=omega,
+                                 phase_rad=0.0, stderr=np.zeros(4), r_squared=r2)
+
+
+def test_a_growing_or_scattered_envelope_is_no_fit():
+    from slinky_mj.continuum import fitting
+
+    t = np.linspace(0.0, 1.0, 6)
+    growing = fitting.EnvelopeFit(kind="linear", initial_amplitude=1.0, rate=-0.5, stderr=np.zeros(2), r_squared=0.99)
+    assert "does not decay" in report.envelope_rejection(growing, t, 1.0 + 0.5 * t)
+    line = fitting.EnvelopeFit(kind="linear", initial_amplitude=1.0, rate=0.5, stderr=np.zeros(2), r_squared=0.9)
+    assert report.envelope_rejection(line, t, 1.0 - 0.5 * t) is None
+    scattered = 1.0 - 0.5 * t + 0.4 * np.array([1, -1, 1, -1, 1, -1])
+    assert "residual" in report.envelope_rejection(line, t, scattered)
+
+
+def test_a_record_with_too_few_extrema_has_no_envelope():
+    fits = report.decay_fits(FIT_T, np.cos(0.5 * FIT_T), twist_rad=1.0)
+    assert fits["exponential"] is None and fits["linear"] is None and fits["better"] is None
+    assert any("extrema" in n for n in fits["notes"])
+
+
+def test_the_wavelength_ratio_is_given_only_where_waves_are_resolved():
+    x = np.linspace(0.0, 0.04, 41)
+    wave = np.sin(2 * math.pi * x / 0.01)[None, :] * np.ones((5, 1))
+    assert report.checked_wavelength_ratio(wave, x)[1] is None
+    still_bottom = wave * (x > 0.02)[None, :]  # the lower half never turns
+    ratio, reason = report.checked_wavelength_ratio(still_bottom, x)
+    assert ratio is None and "bottom" in reason
+
+
+def test_the_verdict_says_no_model_explains_a_top_angle_they_all_miss():
+    entries = {name: {"relative_error": {"f1_hz": 0.01, "front_speed_axial_m_s": 0.01}, "f1_hz": 1.0,
+                      "front_speed_axial_m_s": 1.0, "top_angle_rms_rad": 8.0 + i,
+                      "top_angle_rms_over_twist": 0.46 + 0.01 * i}
+               for i, name in enumerate(exporters.MODEL_NAMES)}
+    simulation = {"f1_hz": 1.0, "front_speed_axial_m_s": 1.0, "wavelength_ratio_top_to_bottom": None,
+                  "wavelength_ratio_note": "no wave resolved in the bottom third",
+                  "decay": {"better": None}, "stopping": {"text": "stop"}}
+    verdict = report._verdict(entries, simulation)
+    assert verdict["closest"]["top_angle_rms_rad"] is None
+    assert any(line.startswith("No model explains the top angle") for line in verdict["text"])
+    assert any("not given, no wave resolved" in line for line in verdict["text"])
