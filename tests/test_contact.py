@@ -90,3 +90,17 @@ def test_compare_and_reproduce_flag_a_run_over_the_penetration_limit(tmp_path):
     table = reproduce.penetration_table({key: {"error": None, "summary": result.summary}}, plan, None)
     assert table["over_limit"] == [key.name(plan)]
     assert "Over the limit" in "\n".join(reproduce._penetration_markdown(table))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("turns", [1.0, 2.0, 3.0, 4.0])
+def test_the_seed_setup_at_its_defaults_stays_within_the_penetration_limit(turns):
+    # Issue 11: penetration at most 10 % of the thickness at every frame, in the seed setup at 1-4 turns.
+    s = _penetration_run(presets.preset("mini"), ModelOptions(), turns, 1.0)
+    assert s["penetration_ok"] is True, s["penetration_fraction"]
+
+
+@pytest.mark.slow
+def test_the_plastic_slinky_ribbon_stays_within_the_penetration_limit_when_twisted():
+    s = _penetration_run(presets.preset("plastic"), ModelOptions(), 1.0, 0.5)
+    assert s["penetration_ok"] is True, s["penetration_fraction"]
