@@ -13,7 +13,7 @@ What is matched. A twisted slinky's dance with coil friction is a stick-slip pro
 friction by a percent moves the later samples of the top angle by tenths of a radian, back and forth,
 so a sample-by-sample misfit is a rough function of the parameters and least squares stalls on it. The
 fit matches the record's *swings* instead, the sequence the seed itself reports (§5.7.1): the turns
-between successive turning points of the top angle, the release first (`programme.turning_points`), as
+between successive turning points of the top angle, the release first (`measures.turning_points`), as
 fractions of the twist, and, when E is fitted, the turning points' times as fractions of the record's
 mean half period. Swings do not care where the top comes to rest (with friction it rests off zero).
 Viscous damping shrinks successive swings by a ratio, Coulomb friction by a step (PHYSICS.md §4), and E
@@ -48,7 +48,7 @@ import mujoco
 import numpy as np
 import scipy.optimize
 
-from slinky_mj import __version__, atomic, batch, programme, simulate
+from slinky_mj import __version__, atomic, batch, measures, simulate
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.params import ModelOptions, Slinky
 
@@ -56,12 +56,10 @@ from slinky_mj.params import ModelOptions, Slinky
 # 6 rad twist when damping or friction change by a few per cent (measured), and a step this wide averages
 # over that roughness.
 DIFF_STEP = 0.1
-# Swings: a reversal of the top angle counts once it has come back 10 % of the twist from its running
-# extreme, and at most `programme.SWING_HYSTERESIS_TURNS` (a quarter turn, the resolution of the seed's
-# swing counts). After the first swing of a 3-turn release the simulated top wiggles by about 0.2 turn
-# (measured); at 2 % of the twist those wiggles counted as swings, and the sequence read 5.2, 0.8, 0.2
-# where the quarter-turn reading is 5.2, 1.8, 0.9. A small twist needs the hysteresis to scale with it.
-HYSTERESIS_OF_TWIST = 0.1
+# Swings: `measures.swing_hysteresis_rad` (a tenth of the twist, at most a quarter turn). After the first
+# swing of a 3-turn release the simulated top wiggles by about 0.2 turn (measured); at 2 % of the twist
+# those wiggles counted as swings, and the sequence read 5.2, 0.8, 0.2 where the quarter-turn reading is
+# 5.2, 1.8, 0.9.
 # Fewest samples a record must have, and fewest swings it must show, to carry a fit.
 MIN_SAMPLES = 8
 MIN_SWINGS = 2
@@ -131,8 +129,7 @@ def swings(time_s: np.ndarray, angle_rad: np.ndarray, twist_rad: float) -> tuple
     """(turning times, swings in rad) of the top angle after release, at most MAX_SWINGS.
 
     The release is the first turning point, so swing k ends at turning time k (both arrays length k)."""
-    hysteresis = min(HYSTERESIS_OF_TWIST * abs(twist_rad), 2.0 * math.pi * programme.SWING_HYSTERESIS_TURNS)
-    t, a = programme.turning_points(time_s, angle_rad, hysteresis_rad=hysteresis)
+    t, a = measures.turning_points(time_s, angle_rad, hysteresis_rad=measures.swing_hysteresis_rad(twist_rad))
     return np.asarray(t[1:MAX_SWINGS + 1], dtype=float), np.abs(np.diff(a))[:MAX_SWINGS]
 
 

@@ -31,10 +31,10 @@ simulations and assembles the tables. Definitions (every one in SI units unless 
 * **Swing envelope** (damping): the half swings against the mid times of their turning points, fitted
   by the exponential and the linear envelope (:func:`swing_envelope`); unlike extrema about 0 it does not
   care where the top comes to rest.
-* **Stopping time** (§5.6, damping): the last time the top's angular speed, the top angle differenced over
-  :data:`STOP_WINDOW_S`, exceeds :data:`STOP_SPEED_TURNS_S`; None when that is within one window of the
-  end of the record (still moving).  An exponential envelope never reaches zero; a Coulomb (linear)
-  envelope reaches it at A0 / rate, which is reported beside it.
+* **Stopping time** (§5.6, damping): `measures.stopping_time_for_s`, the same definition as the run's
+  comparison report (`report.stopping`): the top below 1 % of its release rate for half a linear period.
+  An exponential envelope never reaches zero; a Coulomb (linear) envelope reaches it at A0 / rate, which
+  is reported beside it.
 * **Visible** (smallest visible twist): A(t) exceeds one wire thickness (the section's axial thickness)
   for at least :data:`VISIBLE_MIN_S` after release, i.e. the last window with A above it ends at or after
   that time (:func:`measure_run` gives that end as ``visible_until_s``; the caller applies the duration).
@@ -48,6 +48,10 @@ from typing import Optional
 import numpy as np
 
 from slinky_mj import exporters, recording, report
+from slinky_mj.measures import (  # noqa: F401  (one definition; re-exported under their old names)
+    SWING_HYSTERESIS_TURNS, _finite_or_none, linear_envelope_zero_s, swing_envelope, swing_hysteresis_rad, swings_turns,
+    turning_points,
+)
 from slinky_mj.continuum import fitting
 
 AMPLITUDE_WINDOW_S = 0.2
@@ -55,18 +59,11 @@ AMPLITUDE_WINDOW_S = 0.2
 the mini slinky), so a window holds a crest and a trough of an oscillating marker whatever its phase."""
 WAVELENGTH_MAX_LENGTHS = 100.0
 """A wavelength above 100 spring lengths is no pattern (a rigid rotation of the markers); reported None."""
-SWING_HYSTERESIS_TURNS = 0.25
-"""Turning points of the top angle count once it comes back a quarter turn, the resolution to which the
-seed quotes its 2.5-5-turn swings: above the jitter of the top coil's azimuth as its centre rocks."""
 PEAK_MAX_JUMP_FRACTION = 0.2
 """A crest moving more than a fifth of the spring's height in one frame (about 5 m/s at 60 fps) is not
 the crest tracked before: it has vanished and another crossing of its phase was found."""
 PEAK_MIN_FRAMES = 3
 """A crest's speed needs at least three tracked frames for a line with a residual."""
-STOP_WINDOW_S = 0.1
-"""The top's angular speed is the angle differenced over 0.1 s: averages out the rocking of the top coil."""
-STOP_SPEED_TURNS_S = 0.25
-"""Stopped: the top turns by less than a quarter turn per second (hard to see on video at 60 fps)."""
 VISIBLE_MIN_S = 1.0
 """The smallest visible twist's criterion: one wire thickness of side-view motion for at least 1 s
 (the default of `reproduce.Plan.visible_min_s`)."""
@@ -74,8 +71,6 @@ SERIES_MAX_POINTS = 200
 """Time series stored in reproduce.json are decimated to at most this many points."""
 
 
-def _finite_or_none(x) -> Optional[float]:
-    return None if x is None or not math.isfinite(float(x)) else float(x)
 
 
 def decimate(t, *series, max_points: int = SERIES_MAX_POINTS):
@@ -139,45 +134,8 @@ def wavelength_series_m(theta_rad, axial_coordinate_m, *, region_fraction: float
     return out
 
 
-def turning_points(time_s, angle_rad, *, hysteresis_rad: float):
-    """Turning points of a signal with hysteresis (zig-zag): the first sample, then every running extreme
-    the signal has come back from by more than `hysteresis_rad`.
-
-    Returns:
-        (times (s), values (rad)) of the turning points, the first sample included; the running extreme
-        at the end of the record is not a turning point (it has not been left).
-    """
-    t = np.asarray(time_s, dtype=float)
-    y = np.asarray(angle_rad, dtype=float)
-    times, values = [t[0]], [y[0]]
-    direction = 0  # +1 rising toward a maximum, -1 falling toward a minimum, 0 not yet known
-    ext_i = 0
-    for i in range(1, y.size):
-        if direction == 0:
-            if abs(y[i] - y[0]) > hysteresis_rad:
-                direction = 1 if y[i] > y[0] else -1
-                ext_i = i
-            continue
-        if (y[i] - y[ext_i]) * direction > 0:
-            ext_i = i
-        elif (y[ext_i] - y[i]) * direction > hysteresis_rad:
-            times.append(t[ext_i])
-            values.append(y[ext_i])
-            direction = -direction
-            ext_i = i
-    return np.asarray(times), np.asarray(values)
 
 
-def swings_turns(time_s, angle_rad, *, hysteresis_turns: float = SWING_HYSTERESIS_TURNS) -> dict:
-    """Swings of the top angle (module docstring): turns between successive turning points.
-
-    Returns:
-        dict with ``swings_turns`` (list, first swing first), ``turning_times_s`` and ``turning_angles_turns``.
-    """
-    tt, vv = turning_points(time_s, angle_rad, hysteresis_rad=2.0 * math.pi * hysteresis_turns)
-    swings = np.abs(np.diff(vv)) / (2.0 * math.pi)
-    return {"swings_turns": [float(s) for s in swings], "turning_times_s": [float(v) for v in tt],
-            "turning_angles_turns": [float(v / (2.0 * math.pi)) for v in vv]}
 
 
 def crest_track_m(theta_rad, height_m, phase_rad: float):
@@ -249,57 +207,10 @@ def peak_speeds_m_s(time_s, theta_rad, height_m, *, twist_rad: float, count: int
     return out
 
 
-def stopping_time_s(time_s, angle_rad, *, window_s: float = STOP_WINDOW_S,
-                    threshold_turns_s: float = STOP_SPEED_TURNS_S) -> Optional[float]:
-    """Last time the top's angular speed exceeds the threshold (module docstring), None if still moving
-    at the end of the record, 0 if never moving."""
-    t = np.asarray(time_s, dtype=float)
-    y = np.asarray(angle_rad, dtype=float)
-    dt = float(np.median(np.diff(t)))
-    lag = max(1, int(round(window_s / dt)))
-    if t.size <= lag:
-        return None
-    speed = np.abs(y[lag:] - y[:-lag]) / (t[lag:] - t[:-lag]) / (2.0 * math.pi)
-    fast = np.flatnonzero(speed > threshold_turns_s)
-    if fast.size == 0:
-        return 0.0
-    last = float(t[fast[-1] + lag])
-    return None if last >= t[-1] - window_s else last
 
 
-def swing_envelope(swings: dict) -> Optional[dict]:
-    """Exponential against linear envelope of the half swings (module docstring), or None.
-
-    Half swing k, |theta(e_k) - theta(e_{k-1})| / 2, is the oscillation's amplitude at the mid time of
-    its two turning points whatever angle the top oscillates about; that matters here, because with
-    coil friction the top often comes to rest away from its untwisted angle, and the extrema about 0 of
-    `report.decay_fits` then miss most half cycles.  Needs three swings.
-
-    Returns:
-        dict with ``t_s``, ``amplitude_rad``, and for ``exponential`` and ``linear`` their A0 (rad), rate
-        (tau in s; rad/s) and R^2, ``better``, and ``linear_zero_s`` = A0 / rate (when a Coulomb envelope
-        reaches zero).
-    """
-    times = np.asarray(swings["turning_times_s"], dtype=float)
-    half = 0.5 * 2.0 * math.pi * np.asarray(swings["swings_turns"], dtype=float)
-    if half.size < 3:
-        return None
-    mid = 0.5 * (times[1:] + times[:-1])
-    both = fitting.compare_envelopes(mid, half)
-    out = {"t_s": mid.tolist(), "amplitude_rad": half.tolist(), "better": both.better.kind}
-    for fit in (both.exponential, both.linear):
-        out[fit.kind] = {"initial_amplitude_rad": float(fit.initial_amplitude), "rate": float(fit.rate),
-                         "r_squared": float(fit.r_squared)}
-    out["linear_zero_s"] = _finite_or_none(both.linear.initial_amplitude / both.linear.rate) \
-        if both.linear.rate > 0 else None
-    return out
 
 
-def _linear_zero_s(decay: dict) -> Optional[float]:
-    lin = decay.get("linear") if decay else None
-    if not lin or not lin.get("rate"):
-        return None
-    return _finite_or_none(lin["initial_amplitude_rad"] / lin["rate"])
 
 
 def measure_run(run_dir, metrics: dict, *, models: bool = False) -> dict:
@@ -328,6 +239,7 @@ def measure_run(run_dir, metrics: dict, *, models: bool = False) -> dict:
     waves = wavelength_series_m(coils.theta_rad, coils.axial_coordinate_m)
     sim = metrics["simulation"]
     decay = sim.get("decay") or {}
+    hysteresis_turns = swing_hysteresis_rad(2.0 * math.pi * metrics["run"]["twist_turns_at_release"]) / (2.0 * math.pi)
     out = {
         "twist_turns": geometry.twist_turns,
         "friction": geometry.options.friction,
@@ -343,10 +255,10 @@ def measure_run(run_dir, metrics: dict, *, models: bool = False) -> dict:
         "wavelength_ratio": {name: _finite_or_none(metrics[name].get("wavelength_ratio_top_to_bottom")
                                                    if name != "simulation" else sim.get("wavelength_ratio_top_to_bottom"))
                              for name in ("simulation", "linear", "nonlinear")},
-        "swings": {"simulation": swings_turns(top.time_s, top.angle_rad)},
+        "swings": {"simulation": swings_turns(top.time_s, top.angle_rad, hysteresis_turns=hysteresis_turns)},
         "peak_speeds": {"simulation": peak_speeds_m_s(wire.time_s, wire.theta_rad, wire.height_m,
                                                       twist_rad=geometry.twist_rad)},
-        "stopping_time_s": stopping_time_s(top.time_s, top.angle_rad),
+        "stopping_time_s": sim["stopping_time_s"],
         "top_angle": dict(zip(("t_s", "turns"), decimate(top.time_s, top.angle_rad / (2.0 * math.pi),
                                                          max_points=4 * SERIES_MAX_POINTS))),
         "damping": {
@@ -358,7 +270,7 @@ def measure_run(run_dir, metrics: dict, *, models: bool = False) -> dict:
                 "better": (metrics[name]["decay"] if name != "simulation" else decay).get("better"),
                 "exponential_tau_s": _finite_or_none(((metrics[name]["decay"] if name != "simulation" else decay)
                                                       .get("exponential") or {}).get("rate")),
-                "linear_envelope_zero_s": _linear_zero_s(metrics[name]["decay"] if name != "simulation" else decay),
+                "linear_envelope_zero_s": linear_envelope_zero_s((metrics[name]["decay"] if name != "simulation" else decay).get("linear")),
             } for name in ("simulation", "linear", "nonlinear")},
     }
     out["swing_envelope"] = {"simulation": swing_envelope(out["swings"]["simulation"])}
@@ -370,7 +282,7 @@ def measure_run(run_dir, metrics: dict, *, models: bool = False) -> dict:
                 out["swings"][name] = out["swing_envelope"][name] = None
                 out["peak_speeds"][name] = None
                 continue
-            out["swings"][name] = swings_turns(p.time_s, p.top_angle_rad)
+            out["swings"][name] = swings_turns(p.time_s, p.top_angle_rad, hysteresis_turns=hysteresis_turns)
             out["swing_envelope"][name] = swing_envelope(out["swings"][name])
             # The model's theta on the simulation's wire points, at the heights the simulation had at release.
             heights = np.broadcast_to(comparison.profile.height_m[0], p.theta_rad.shape)

@@ -17,6 +17,7 @@ Layout of `run.h5` (frames along the first axis; time is 0 at release, negative 
 import json
 import os
 import pathlib
+from typing import Optional
 
 import h5py
 import mujoco
@@ -120,6 +121,22 @@ def _json_default(value):
     if isinstance(value, np.ndarray):
         return value.tolist()
     raise TypeError(f"not JSON serialisable: {type(value)}")
+
+
+class MemoryRun:
+    """A run still in memory, with the reading interface of `Run` (arrays by name, `released`, `params`,
+    `summary`, `attrs`): so that `summary.json` is measured by the same code as a recorded run's report."""
+
+    def __init__(self, arrays: dict, *, params: dict, summary: dict, attrs: Optional[dict] = None):
+        self.dir = pathlib.Path("(in memory)")
+        self.arrays, self.params, self.summary, self.attrs = arrays, params, summary, dict(attrs or {})
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.arrays[name]
+
+    @property
+    def released(self) -> np.ndarray:
+        return np.asarray(self.arrays["released"]).astype(bool)
 
 
 class Run:

@@ -59,6 +59,20 @@ from matplotlib.figure import Figure
 from slinky_mj import atomic, exporters, helix, mesh, recording
 from slinky_mj.continuum import fitting
 from slinky_mj.errors import SlinkyInputError
+from slinky_mj.measures import (  # noqa: F401  (one definition; re-exported under their old names)
+    FRONT_THRESHOLD_FRACTION,
+    FRONT_MIN_INITIAL_FRACTION,
+    WAVELENGTH_REGION_FRACTION,
+    WAVELENGTH_MAX_LENGTHS,
+    STOP_SPEED_FRACTION,
+    STOP_MIN_STILL_PERIODS,
+    tracked_front,
+    wavelength_ratio,
+    wavelength_unresolved,
+    checked_wavelength_ratio,
+    stopping_time_s,
+    linear_envelope_zero_s,
+)
 
 __all__ = [
     "FORMAT",
@@ -118,16 +132,6 @@ MIN_PERIODS_RECORDED = 2.0
 (main-lobe half width 2 / T); the period is the linear model's 4 S / c_wire."""
 MIN_FRAMES_PER_PERIOD = 8.0
 """Frames per linear period: below 8 the triangle-wave top angle and the front's passage are aliased."""
-FRONT_THRESHOLD_FRACTION = 0.05
-"""A point's rotation counts as reached by the front when it departs by 5 % of the twist, as in
-:mod:`slinky_mj.simulate`: well above the chain's ripple and early in the front's ramp."""
-FRONT_MIN_INITIAL_FRACTION = 0.2
-"""Points tracked for the front: those turned by at least 20 % of the twist at release.  Behind a
-linear front a point at s relaxes at the rate Theta c / S and the base's reflection reaches it 2 s / c
-after the front, so it crosses the 5 % threshold before that reflection only if s > 0.025 S; 20 %
-leaves a factor 8, and it excludes the nearly still coils at the base of a twist that is not uniform."""
-WAVELENGTH_REGION_FRACTION = 1.0 / 3.0
-"""Top and bottom regions of :func:`wavelength_ratio`: the upper and lower third of the axis."""
 SEED_WAVELENGTH_RATIO = (1.38, 0.12)
 """Seed §9.2: observed top-to-bottom wavelength ratio 1.38 +- 0.12 (model: about 1.4)."""
 EQ20_MAX_FRAMES = 400
@@ -141,16 +145,6 @@ BUCKLED_RADIUS_FRACTION = 0.5
 the radius by n / N0 (seed eq. 3), a few tens of per cent at most in the runs these models describe."""
 SIDE_VIEW_FRAMES = 6
 """Panels of the side-view figure, spread over the first linear period."""
-STOP_SPEED_FRACTION = 0.01
-"""The top counts as still below 1 % of the release rate |Theta| c_wire / S (the undamped linear top's
-constant rate, PHYSICS.md §3).  Measured on the seed setup (1, 3 and 4 turns; 12 and 24 segments per
-turn): from two frames after a stop the top creeps at a median 0.03-0.1 % of that rate, with twitches up
-to 0.8 %, while the last half period before the stop peaks at 3-38 %.  The speed falls to rest over a
-few frames, so 2 % instead of 1 % moves the stop by about one frame (16-18 ms at 60 fps)."""
-STOP_MIN_STILL_PERIODS = 0.5
-"""A stop needs the top still for half a linear period 4 S / c_wire before the record ends: an oscillating
-top reaches its peak speed once every half period, so half a period below the threshold means a swing
-below threshold / omega_1, 0.6 % of the twist; anything less is a turning point, not a stop."""
 STOP_MATCH_PERIODS = 0.5
 """Coulomb friction stops the top at the first turning point inside its dead band, which lies in the last
 half cycle before the linear envelope reaches zero: a stop within half a linear period of that zero (either
@@ -174,9 +168,6 @@ has a low R^2 (0.4 on a free-space run with only the integrator's damping)."""
 TOP_ANGLE_EXPLAINED_MAX = 0.25
 """The verdict names a model closest on the top angle only if its RMS error is at most a quarter of the
 twist; above that it says no model explains the top angle (the demo's best was 46 %)."""
-WAVELENGTH_MAX_LENGTHS = 10.0
-"""A region's side-view wavelength longer than ten spring lengths is no wave pattern: the region barely
-turned (a 0.1-turn twist spread uniformly has exactly that wavelength). The ratio is then not given."""
 SILHOUETTE_ROWS_PER_THICKNESS = 10
 """Silhouette rows per axial wire thickness: the edges are exact along each row, so this only sets how
 finely the scalloped edge of each coil (a capsule's round side, a box's flat one) is sampled."""
@@ -188,115 +179,12 @@ _MODEL_COLOURS = {"seed": "tab:red", "linear": "tab:blue", "nonlinear": "tab:ora
 # Measurements (pure functions of arrays)
 
 
-def tracked_front(
-    time_s, theta_rad, axial_coordinate_m, *, twist_rad: float, threshold_fraction: float = FRONT_THRESHOLD_FRACTION,
-    min_initial_fraction: float = FRONT_MIN_INITIAL_FRACTION
-) -> Optional[fitting.FrontSpeedFit]:
-    """Speed of the released front along the axis from first-arrival times, or None if unmeasurable.
-
-    A point's arrival is the first time its rotation departs from its value at release by
-    ``threshold_fraction`` |Theta| (:func:`slinky_mj.continuum.fitting.arrival_times_s`), for the points
-    turned by at least ``min_initial_fraction`` |Theta| at release (:data:`FRONT_MIN_INITIAL_FRACTION`).
-    Arrival times are regressed on the distance below the top, x_top - x, so ``direction_sign`` is +1
-    for a front that runs down from the released top (-1 for one that starts at the base, as the
-    seed's eq. 11 state makes it).
-
-    Args:
-        time_s: shape (nt,), release-relative (s).
-        theta_rad: shape (nt, n).
-        axial_coordinate_m: shape (n,), the points' heights (m).
-        twist_rad: Theta (rad), sets the threshold.
-
-    Returns:
-        the regression (:class:`~slinky_mj.continuum.fitting.FrontSpeedFit`), or None where fewer than
-        three points are reached or the arrivals do not vary with height.
-    """
-    x = np.asarray(axial_coordinate_m, dtype=float)
-    theta = np.asarray(theta_rad, dtype=float)
-    tracked = np.abs(theta[0]) >= min_initial_fraction * abs(twist_rad)
-    arrivals = np.full(x.shape, np.nan)
-    if tracked.any():
-        arrivals[tracked] = fitting.arrival_times_s(
-            time_s, theta[:, tracked], threshold=threshold_fraction * abs(twist_rad))
-    keep = np.isfinite(arrivals)
-    if keep.sum() < 3 or np.ptp(arrivals[keep]) == 0:
-        return None
-    return fitting.front_speed_m_s(x.max() - x[keep], arrivals[keep])
 
 
-def wavelength_ratio(theta_rad, axial_coordinate_m, *, region_fraction: float = WAVELENGTH_REGION_FRACTION):
-    """Top-to-bottom ratio of the side-view wavelength, lambda_top / lambda_bottom.
-
-    Definition.  A marker at height x is seen at R sin(theta(x, t)) (PHYSICS.md §3), so the side-view
-    pattern repeats where theta changes by 2 pi: its local wavelength is lambda = 2 pi / |theta_x|.  Here
-    theta_x is the finite-difference strain between neighbouring points, and a region's wavelength is
-    2 pi over the root-mean-square strain of all point pairs in the region over all frames given.  The
-    regions are the top and the bottom ``region_fraction`` of the axis (by the pairs' midpoints).  The
-    ratio is lambda_top / lambda_bottom = rms strain (bottom) / rms strain (top): above 1 when the
-    wavelength shrinks with distance from the released top, the trend of seed §9.2 and its
-    1.38 +- 0.12 : 1 (§5.5.2 states the opposite trend, which would read below 1).
-
-    Caveat.  theta is each point's azimuth about the fixed axis, which also changes when a coil's centre
-    moves sideways (the rocking modes, largest at the free top).  A 3D helix therefore shows strain at
-    the one-turn scale near its top: the simulation and the frame model give 0.3-0.6 on 3 and 10 turns
-    where the 1D models give 2.5-2.8.
-
-    Reference value.  For the undamped linear model over whole periods the strain at s is +-Theta / S a
-    fraction 1 - s / S of the time and 0 otherwise, so for thirds the ratio is sqrt(5) = 2.236 whatever
-    the twist; nonlinear and 3D effects move it.
-
-    Args:
-        theta_rad: shape (nt, n).
-        axial_coordinate_m: shape (n,), increasing (m).
-
-    Returns:
-        the ratio (float), NaN if either region has no strain.
-    """
-    theta = np.asarray(theta_rad, dtype=float)
-    x = np.asarray(axial_coordinate_m, dtype=float)
-    if not 0.0 < region_fraction <= 0.5:
-        raise ValueError(f"region_fraction must be in (0, 0.5], got {region_fraction!r}.")
-    strain = np.diff(theta, axis=1) / np.diff(x)[None, :]
-    mid = 0.5 * (x[1:] + x[:-1])
-    length = x.max() - x.min()
-    bottom = mid <= x.min() + region_fraction * length
-    top = mid >= x.max() - region_fraction * length
-    if not bottom.any() or not top.any():
-        return float("nan")
-    rms_bottom = math.sqrt(float(np.mean(strain[:, bottom] ** 2)))
-    rms_top = math.sqrt(float(np.mean(strain[:, top] ** 2)))
-    if rms_top == 0.0 or rms_bottom == 0.0:
-        return float("nan")
-    return rms_bottom / rms_top
 
 
-def wavelength_unresolved(theta_rad, axial_coordinate_m, *,
-                          region_fraction: float = WAVELENGTH_REGION_FRACTION) -> Optional[str]:
-    """Why `wavelength_ratio` means nothing for this record (None when both regions hold a wave): a region's
-    wavelength 2 pi / rms strain above `WAVELENGTH_MAX_LENGTHS` spring lengths."""
-    theta = np.asarray(theta_rad, dtype=float)
-    x = np.asarray(axial_coordinate_m, dtype=float)
-    strain = np.diff(theta, axis=1) / np.diff(x)[None, :]
-    mid = 0.5 * (x[1:] + x[:-1])
-    length = x.max() - x.min()
-    for name, region in (("bottom", mid <= x.min() + region_fraction * length),
-                         ("top", mid >= x.max() - region_fraction * length)):
-        if not region.any():
-            return f"the {name} region holds no points"
-        rms = math.sqrt(float(np.mean(strain[:, region] ** 2)))
-        if rms == 0.0 or 2.0 * math.pi / rms > WAVELENGTH_MAX_LENGTHS * length:
-            shown = "infinite" if rms == 0.0 else f"{2.0 * math.pi / rms / length:.3g} spring lengths"
-            return (f"no wave resolved in the {name} third (wavelength {shown}, above "
-                    f"{WAVELENGTH_MAX_LENGTHS:g})")
-    return None
 
 
-def checked_wavelength_ratio(theta_rad, axial_coordinate_m) -> tuple:
-    """(ratio or None, reason or None): `wavelength_ratio` where waves are resolved, else why not."""
-    reason = wavelength_unresolved(theta_rad, axial_coordinate_m)
-    if reason is not None:
-        return None, reason
-    return wavelength_ratio(theta_rad, axial_coordinate_m), None
 
 
 def damped_sine_rejection(fit: fitting.DampedSineFit, *, twist_rad: float, spectral_peak_hz: float,
@@ -396,47 +284,8 @@ def decay_fits(time_s, top_angle_rad, *, twist_rad: float) -> dict:
     return result
 
 
-def stopping_time_s(time_s, top_angle_rad, *, threshold_rad_s: float, min_still_s: float) -> Optional[float]:
-    """When the top stops: the last time its angular speed exceeds ``threshold_rad_s``, or None.
-
-    The speed is the central difference of the unwrapped top angle (``np.gradient``); the stop is where
-    |d theta / dt| last falls through the threshold, interpolated linearly between the two frames
-    around it.  A top that is still above the threshold within ``min_still_s`` of the record's end has
-    not stopped as far as the record shows: None.  A top never above the threshold stopped at the
-    first frame.
-
-    Args:
-        time_s, top_angle_rad: shape (nt,), increasing times (s), unwrapped angle (rad).
-        threshold_rad_s: speed below which the top counts as still (rad/s), > 0.
-        min_still_s: how long it must stay still before the record ends (s), >= 0.
-    """
-    t = np.asarray(time_s, dtype=float)
-    y = np.asarray(top_angle_rad, dtype=float)
-    if t.ndim != 1 or t.shape != y.shape or t.size < 2:
-        raise ValueError("time_s and top_angle_rad must be 1-D of the same length >= 2.")
-    if not (threshold_rad_s > 0 and min_still_s >= 0):
-        raise ValueError(f"threshold_rad_s must be > 0 and min_still_s >= 0, got {threshold_rad_s!r}, "
-                         f"{min_still_s!r}.")
-    speed = np.abs(np.gradient(y, t))
-    moving = np.flatnonzero(speed > threshold_rad_s)
-    if moving.size == 0:
-        return float(t[0])
-    i = int(moving[-1])
-    if i == t.size - 1:
-        return None
-    stop = t[i] + (t[i + 1] - t[i]) * (speed[i] - threshold_rad_s) / (speed[i] - speed[i + 1])
-    return float(stop) if t[-1] - stop >= min_still_s else None
 
 
-def linear_envelope_zero_s(linear_envelope: Optional[dict]) -> Optional[float]:
-    """Where a fitted linear (Coulomb) envelope A0 - r t reaches zero, A0 / r (s); None without a decaying fit.
-
-    ``linear_envelope`` is the ``linear`` entry of :func:`decay_fits`
-    (:func:`slinky_mj.continuum.fitting.fit_linear_envelope`).
-    """
-    if linear_envelope is None or not linear_envelope["rate"] > 0 or not linear_envelope["initial_amplitude_rad"] > 0:
-        return None
-    return float(linear_envelope["initial_amplitude_rad"] / linear_envelope["rate"])
 
 
 def stopping(time_s, top_angle_rad, *, speed_scale_rad_s: float, period_s: float,

@@ -42,7 +42,7 @@ from typing import Optional
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from slinky_mj import atomic, batch, ensemble as ensemble_lib, presets, programme, report, simulate
+from slinky_mj import atomic, batch, ensemble as ensemble_lib, measures, presets, programme, report, simulate
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.params import ModelOptions
 
@@ -730,8 +730,9 @@ def markdown(numbers: dict) -> str:
                  "and stopping time are single draws, not predictions; only the first swing compares across rows."
                  if horizon is not None else "Without an ensemble per friction, only the first swing compares across "
                  "rows."), "",
-              f"Stopping time: the last time the top turns faster than {programme.STOP_SPEED_TURNS_S:g} turn/s "
-              f"(angle differenced over {programme.STOP_WINDOW_S:g} s). The seed reports only that less friction makes "
+              "Stopping time: `measures.stopping_time_for_s`, as in each run's report (the top below "
+              f"{100 * measures.STOP_SPEED_FRACTION:g} % of its release rate for {measures.STOP_MIN_STILL_PERIODS:g} "
+              "linear period). The seed reports only that less friction makes "
               "the dance more pronounced.", "",
               "| friction | swings 1-3 (turns) | stopping time (s) | swing R^2 exponential | swing R^2 linear "
               "| extrema R^2 exponential | extrema R^2 linear |",

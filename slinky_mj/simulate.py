@@ -45,8 +45,6 @@ CLAMP_INERTIA_FRACTION = 1e-2
 RADIUS_END_COILS = 1
 # Time constant of the clamp and hanger welds (see `_weld`).
 WELD_TIMECONST_S = 1e-5
-# The wave front has arrived at a coil when its rotation departs by this fraction of the twist.
-FRONT_THRESHOLD_FRACTION = 0.05
 # Sign of the twist-hinge angle that lengthens the spring (a property of the helix frames, see
 # `hang_prestretch`; tests/test_simulate.py checks the prestretched length against the settled one).
 HANG_TWIST_SIGN = 1.0
@@ -664,10 +662,9 @@ def slinky_dict(slinky: Slinky) -> dict:
 def _summary(built, protocol, frames, prepared, steps_after, wall_after, truncated) -> dict:
     m = built.model
     after = frames["released"].astype(bool) if len(frames["released"]) else np.zeros(0, bool)
-    t = frames["time_s"][after] if after.any() else np.zeros(0)
     summary = {key: None for key in (
         "radius_after_twist_m", "length_after_twist_m", "top_angle_after_twist_rad", "f1_hz",
-        "front_speed_axial_m_s", "collapse_time_s", "bottom_onset_s", "hanging_length_m",
+        "front_speed_axial_m_s", "stopping_time_s", "collapse_time_s", "bottom_onset_s", "hanging_length_m",
         "com_free_fall_max_error_m", "max_penetration_m")}
     summary.update(prepared)
     summary.update({
@@ -686,30 +683,33 @@ def _summary(built, protocol, frames, prepared, steps_after, wall_after, truncat
     summary.update(contact_lib.penetration_check(summary["max_penetration_m"], built.slinky))
     summary["energy_budget"] = energy_lib.summary(frames, after) or None
     if after.sum() >= 8:
-        dt_frame = float(np.median(np.diff(t)))
         if protocol.name == "twist":
-            top = frames["top_angle_rad"][after]
-            summary["f1_hz"] = fitting.dominant_frequency_hz(top - top.mean(), sample_interval_s=dt_frame)
-            summary["front_speed_axial_m_s"] = _front_speed(frames, after, protocol)
+            summary.update(_twist_observables(built, protocol, frames, summary))
         else:
             summary.update(_drop_observables(built, frames, after))
     return summary
 
 
-def _front_speed(frames, after, protocol) -> Optional[float]:
-    twist = 2.0 * math.pi * protocol.twist_turns
-    if twist == 0:
-        return None
-    t = frames["time_s"][after]
-    theta = frames["coil_theta_rad"][after]
-    heights = frames["coil_height_m"][after][0]
-    arrivals = fitting.arrival_times_s(t, theta, threshold=FRONT_THRESHOLD_FRACTION * abs(twist))
-    ok = np.isfinite(arrivals)
-    # The first wave runs down from the top: fit arrival against distance from the top.
-    if ok.sum() < 3:
-        return None
-    fit = fitting.front_speed_m_s(heights.max() - heights[ok], arrivals[ok])
-    return float(abs(fit.speed_m_s))
+def _twist_observables(built, protocol, frames, summary) -> dict:
+    """f1, front speed and stopping time, measured exactly as `report.compare` measures the recorded run
+    (the same reading of the frames, `exporters`, and the same definitions, `measures`)."""
+    from slinky_mj import exporters, measures
+
+    run = recording.MemoryRun(frames, params=params_dict(built, protocol), summary=summary,
+                              attrs={"step_json": json.dumps(built.step.as_dict())})
+    geometry = exporters.run_geometry(run)
+    profile = exporters.rotation_profile(run, points="wire", geometry=geometry)
+    top = exporters.top_angle(run)
+    front = measures.tracked_front(profile.time_s, profile.theta_rad, profile.axial_coordinate_m,
+                                   twist_rad=geometry.twist_rad)
+    interval = float(np.median(np.diff(top.time_s)))
+    return {
+        "f1_hz": fitting.dominant_frequency_hz(top.angle_rad - top.angle_rad.mean(), sample_interval_s=interval),
+        "front_speed_axial_m_s": None if front is None else float(front.speed_m_s),
+        "stopping_time_s": measures.stopping_time_for_s(
+            top.time_s, top.angle_rad, twist_rad=geometry.twist_rad,
+            wave_speed_wire_m_s=geometry.wire_wave_speed_m_s, wire_length_m=geometry.wire_length_m),
+    }
 
 
 def _drop_observables(built, frames, after) -> dict:

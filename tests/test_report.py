@@ -644,3 +644,13 @@ def test_the_verdict_says_no_model_explains_a_top_angle_they_all_miss():
     assert verdict["closest"]["top_angle_rms_rad"] is None
     assert any(line.startswith("No model explains the top angle") for line in verdict["text"])
     assert any("not given, no wave resolved" in line for line in verdict["text"])
+
+
+def test_summary_and_metrics_give_the_same_front_speed_f1_and_stopping_time(small_report, small_run_dir):
+    # One definition per quantity (issue 13): summary.json is measured by the code that writes metrics.json.
+    _, metrics = small_report
+    summary = json.loads((small_run_dir / recording.SUMMARY_FILE).read_text())
+    sim = metrics["simulation"]
+    assert summary["front_speed_axial_m_s"] == sim["front_speed_axial_m_s"]
+    assert summary["f1_hz"] == sim["f1_hz"]
+    assert summary["stopping_time_s"] == sim["stopping_time_s"]

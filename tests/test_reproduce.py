@@ -154,10 +154,14 @@ def test_swing_envelope_tells_exponential_from_coulomb_decay():
 
 
 def test_stopping_time_of_a_spin_that_stops():
+    # The one definition (measures.stopping_time_for_s): below 1 % of |Theta| c / S for half a period 4 S / c.
+    from slinky_mj import measures
+
     t = np.linspace(0.0, 4.0, 241)
     angle = 2 * np.pi * np.minimum(t, 2.0)  # one turn a second, then still
-    assert programme.stopping_time_s(t, angle) == pytest.approx(2.0, abs=2 * programme.STOP_WINDOW_S)
-    assert programme.stopping_time_s(t, 2 * np.pi * t) is None  # still turning at the end
+    kwargs = dict(twist_rad=2 * np.pi, wave_speed_wire_m_s=1.0, wire_length_m=0.5)  # period 2 s: still for 1 s
+    assert measures.stopping_time_for_s(t, angle, **kwargs) == pytest.approx(2.0, abs=t[1] - t[0])
+    assert measures.stopping_time_for_s(t, 2 * np.pi * t, **kwargs) is None  # still turning at the end
 
 
 def test_wavelength_of_a_uniform_twist():
