@@ -7,6 +7,7 @@ as its error message, never silently dropped. Results keep the order of the jobs
 """
 
 import concurrent.futures
+import contextlib
 import dataclasses
 import multiprocessing
 import functools
@@ -72,12 +73,31 @@ class _Inline(concurrent.futures.Executor):
         return future
 
 
-def executor(workers: Optional[int] = None) -> concurrent.futures.Executor:
-    """The process pool every workflow uses (`workers` processes, default every core; 1: inline).
+@contextlib.contextmanager
+def executor(workers: Optional[int] = None, *, scheduler: Optional[str] = None, scheduler_timeout_s: float = 10.0):
+    """The pool every workflow uses, as a `concurrent.futures.Executor` (a context manager).
 
-    "spawn": each worker imports MuJoCo afresh, nothing GL- or thread-related is inherited by fork.
+    Local: `workers` processes (default every core; 1: inline, here). "spawn": each worker imports MuJoCo
+    afresh, nothing GL- or thread-related is inherited by fork. With `scheduler` (a Dask address, or
+    "local" for a loopback cluster) the work goes to Dask through its `concurrent.futures` face
+    (`Client.get_executor`), so the same code runs on one machine or many.
     """
+    if scheduler is not None:
+        from slinky_mj import sweep
+
+        client, cluster = sweep._dask_client(scheduler, scheduler_timeout_s)
+        try:
+            with client.get_executor(pure=False) as pool:
+                yield pool
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+        return
     workers = workers or os.cpu_count() or 1
     if workers == 1:
-        return _Inline()
-    return concurrent.futures.ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
+        yield _Inline()
+        return
+    with concurrent.futures.ProcessPoolExecutor(max_workers=workers,
+                                                mp_context=multiprocessing.get_context("spawn")) as pool:
+        yield pool

@@ -360,7 +360,7 @@ def _cmd_ensemble(args) -> int:
     perturb = ensemble.parse_perturb(args.perturb)
     summary = ensemble.ensemble(slinky_from_args(args), options_from_args(args), _twist_protocol(args), args.out,
                                 members=args.members, perturb=perturb, seed=args.seed, workers=args.workers,
-                                progress=True)
+                                scheduler=args.scheduler, progress=True)
     for q in ("swing_1_turns", "swing_2_turns", "swing_3_turns"):
         st = summary["statistics"][q]
         if st["n"]:
@@ -410,6 +410,7 @@ def build_parser() -> argparse.ArgumentParser:
     ens.add_argument("--seed", type=int, default=0, help="random seed; member i draws from (seed, i)")
     ens.add_argument("--out", required=True, help="output folder")
     ens.add_argument("--workers", type=int, help="local processes (default: every core)")
+    ens.add_argument("--scheduler", help="Dask scheduler ADDRESS (tcp://host:port), or 'local' for a loopback cluster")
     ens.set_defaults(func=_cmd_ensemble)
     ren = sub.add_parser("render", help="headless video of a recorded run (MP4 or GIF)")
     ren.add_argument("run_dir")

@@ -110,8 +110,12 @@ def _release_member(prepared, options, out_dir) -> dict:
 
 def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRelease, out_dir, *, members: int,
              perturb: Optional[dict] = None, seed: int = 0, workers: Optional[int] = None,
-             progress: bool = False) -> dict:
-    """Runs the ensemble (module docstring) into `out_dir`; returns what `ensemble.json` holds."""
+             scheduler: Optional[str] = None, progress: bool = False) -> dict:
+    """Runs the ensemble (module docstring) into `out_dir`; returns what `ensemble.json` holds.
+
+    Members run on `batch.executor`: `workers` local processes, or Dask when `scheduler` is given (an
+    address, or "local"); the member folders must then be on storage the Dask workers share.
+    """
     if not isinstance(protocol, simulate.TwistRelease):
         raise SlinkyInputError("ensemble runs the twist-and-release protocol; use --protocol twist")
     if members < 2:
@@ -128,7 +132,7 @@ def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
     from tqdm import tqdm
 
     bar = tqdm(total=members + int(shared), unit="run", disable=not progress, leave=False)
-    with batch.executor(workers) as pool:
+    with batch.executor(workers, scheduler=scheduler) as pool:
         pending = {}
         if shared:
             pending[pool.submit(simulate.prepare, slinky, options, protocol)] = "prepare"

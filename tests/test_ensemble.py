@@ -70,3 +70,14 @@ def test_bad_ensemble_input_is_one_line_and_exit_2(argv, message, tmp_path, caps
     assert cli.main(["ensemble", "--out", str(tmp_path / "e"), *argv]) == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1
+
+
+@pytest.mark.slow
+def test_an_ensemble_on_dask_gives_the_pool_s_statistics(tmp_path):
+    pytest.importorskip("dask.distributed")
+    kwargs = dict(members=2, perturb={"friction": 0.05}, seed=3)
+    local = ensemble.ensemble(presets.preset("mini"), ModelOptions(**SMALL), PROTOCOL, tmp_path / "local",
+                              workers=1, **kwargs)
+    dask = ensemble.ensemble(presets.preset("mini"), ModelOptions(**SMALL), PROTOCOL, tmp_path / "dask",
+                             scheduler="local", **kwargs)
+    assert dask["statistics"] == local["statistics"]  # the same runs, bitwise, wherever they ran
