@@ -418,23 +418,10 @@ class Frames:
                 yield image
 
 
-class _NoBar:
-    def update(self, _):
-        pass
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *_):
-        pass
-
-
 def _bar(enabled: bool, total: int):
-    if not enabled:
-        return _NoBar()
     from tqdm import tqdm
 
-    return tqdm(total=total, unit="frame", leave=False)
+    return tqdm(total=total, unit="frame", leave=False, disable=not enabled)
 
 
 def render_frames(run: recording.Run, *, views: Union[str, Sequence[str]] = ("side",), width: int = 1280,

@@ -1332,10 +1332,6 @@ def _predictability_entry(run, ensemble_dir) -> dict:
                         "perturb_relative_sigma", "statistics")}, "rows": rows})
 
 
-def _write_atomic(path: pathlib.Path, data: bytes) -> None:
-    atomic.write_bytes(path, data)
-
-
 def compare(run_dir, out_dir, *, integrator_damping: bool = True, ensemble_dir=None) -> dict:
     """Compare the run in ``run_dir`` with the continuum models; write the report into ``out_dir``.
 
@@ -1376,7 +1372,7 @@ def compare(run_dir, out_dir, *, integrator_damping: bool = True, ensemble_dir=N
         raise SlinkyInputError(f"cannot create output folder {str(out)!r}: {exc.strerror}; choose another --out") \
             from exc
     for key, data in figures.items():
-        _write_atomic(out / FIGURE_FILES[key], data)
-    _write_atomic(out / METRICS_FILE, metrics_text.encode())
-    _write_atomic(out / REPORT_FILE, markdown.encode())
+        atomic.write_bytes(out / FIGURE_FILES[key], data)
+    atomic.write_bytes(out / METRICS_FILE, metrics_text.encode())
+    atomic.write_bytes(out / REPORT_FILE, markdown.encode())
     return comparison.metrics

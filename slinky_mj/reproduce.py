@@ -29,12 +29,10 @@ The measurements are defined in :mod:`slinky_mj.programme`. Outputs: `table1.jso
 `reproduce.json` (every number), `reproduce.md` and its PNG figures, and one `run_NAME/` folder per run.
 """
 
-import concurrent.futures
 import dataclasses
 import io
 import json
 import math
-import multiprocessing
 import os
 import pathlib
 from typing import Optional
@@ -179,18 +177,21 @@ def _run_one(args) -> dict:
         return {"error": f"{type(exc).__name__}: {exc}"}
 
 
-def run_jobs(tasks: list, workers: Optional[int]) -> list:
+def run_jobs(tasks: list, workers: Optional[int], *, progress: bool = False) -> list:
     """Runs (batch.Job, run folder, with_models) tasks on `workers` processes, in order.
 
     `batch.run_many` returns summaries only; the parts here need each run's recording and comparison,
-    so its spawn pool is used the same way with a worker that writes the run folder.
+    so the same pool (`batch.executor`) runs a worker that writes the run folder.
     """
+    from tqdm import tqdm
+
     workers = min(workers or os.cpu_count() or 1, max(1, len(tasks)))
-    if workers == 1:
-        return [_run_one(t) for t in tasks]
-    with concurrent.futures.ProcessPoolExecutor(max_workers=workers,
-                                                mp_context=multiprocessing.get_context("spawn")) as pool:
-        return list(pool.map(_run_one, tasks))
+    with batch.executor(workers) as pool, tqdm(total=len(tasks), unit="run", disable=not progress,
+                                                leave=False) as bar:
+        futures = [pool.submit(_run_one, t) for t in tasks]
+        for future in futures:
+            future.add_done_callback(lambda _: bar.update(1))
+        return [f.result() for f in futures]
 
 
 def _relative(value: Optional[float], reference: Optional[float]) -> Optional[float]:
@@ -367,7 +368,7 @@ def assemble(plan: Plan, keys: dict, results: dict, slinky) -> dict:
 def run(plan: Plan, out_dir, *, progress: bool = False) -> dict:
     """Runs the plan into `out_dir` (one folder per run, with its comparison report), writes
     `table1.json`, `experiment3.json`, `reproduce.json`, `reproduce.md` and the figures. Returns the
-    numbers. `progress` is accepted for the CLI; pooled runs report nothing while they run."""
+    numbers. `progress` shows a bar over the finished runs (and the ensemble's members)."""
     check_plan(plan)
     out = pathlib.Path(out_dir)
     try:
@@ -376,20 +377,20 @@ def run(plan: Plan, out_dir, *, progress: bool = False) -> dict:
         raise SlinkyInputError(f"cannot create output folder {str(out)!r}: {exc.strerror}; choose another --out") \
             from exc
     keys, tasks = plan_tasks(plan, out)
-    results = dict(zip([t[3] for t in tasks], run_jobs([t[:3] for t in tasks], plan.workers)))
-    return write_outputs(plan, out, keys, results, run_ensemble(plan, out))
+    results = dict(zip([t[3] for t in tasks], run_jobs([t[:3] for t in tasks], plan.workers, progress=progress)))
+    return write_outputs(plan, out, keys, results, run_ensemble(plan, out, progress=progress))
 
 
 ENSEMBLE_DIR = "ensemble_long"
 
 
-def run_ensemble(plan: Plan, out: pathlib.Path) -> dict:
+def run_ensemble(plan: Plan, out: pathlib.Path, *, progress: bool = False) -> dict:
     """The 1080 degree run's ensemble (`Plan.ensemble_members`), into `out/ensemble_long/`."""
     protocol = simulate.TwistRelease(twist_turns=float(plan.long_twist_turns), duration_s=plan.long_duration_s,
                                      fps=plan.fps)
     return ensemble_lib.ensemble(_slinky(plan), ModelOptions(segments_per_turn=plan.segments_per_turn), protocol,
                                  out / ENSEMBLE_DIR, members=plan.ensemble_members,
-                                 perturb=dict(plan.ensemble_perturb), workers=plan.workers)
+                                 perturb=dict(plan.ensemble_perturb), workers=plan.workers, progress=progress)
 
 
 def _slinky(plan: Plan):

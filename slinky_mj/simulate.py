@@ -744,22 +744,10 @@ def _first_minimum_time(t: np.ndarray, y: np.ndarray, *, below: float) -> Option
     return float(t[under[0] + rising[0]]) if rising.size else None
 
 
-class _NoBar:
-    n = 0.0
-
-    def update(self, _):
-        pass
-
-    def close(self):
-        pass
-
-
 def _progress(enabled: bool, total_s: float):
-    if not enabled:
-        return _NoBar()
     from tqdm import tqdm
 
-    return tqdm(total=round(total_s, 3), unit="sim s", bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} sim s "
+    return tqdm(total=round(total_s, 3), unit="sim s", disable=not enabled, bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} sim s "
                 "[{elapsed}<{remaining}]", leave=False)
 
 

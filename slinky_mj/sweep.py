@@ -19,7 +19,6 @@ import hashlib
 import io
 import itertools
 import json
-import multiprocessing
 import os
 import pathlib
 import time
@@ -246,9 +245,7 @@ def _results_local(jobs: dict, workers: int):
         for rid, job in jobs.items():
             yield rid, _run_job(job)
         return
-    # "spawn", as in `batch.run_many`: each worker imports MuJoCo afresh.
-    with concurrent.futures.ProcessPoolExecutor(max_workers=workers,
-                                                mp_context=multiprocessing.get_context("spawn")) as pool:
+    with batch.executor(workers) as pool:
         futures = {pool.submit(_run_job, job): rid for rid, job in jobs.items()}
         try:
             for future in concurrent.futures.as_completed(futures):
