@@ -79,6 +79,10 @@ def build_spec(slinky: Slinky, options: ModelOptions, *, scene: bool = True):
     _add_cameras(spec, slinky)
     if scene:
         add_scene(spec, slinky)
+    if scene:
+        # MuJoCo takes a contact's friction as the larger of its two geoms': left at its default (1), the
+        # floor would hold every coil that touches it at mu = 1 whatever --friction says.
+        spec.geom("floor").friction = [options.friction, 0.0, 0.0]
     if step.contact is not None:
         # After the scene: a contact mixes its two geoms' solref, so the floor needs the same values.
         contact_lib.apply(spec, step.contact)
@@ -115,7 +119,7 @@ SCENE_XML = """<mujoco model="{model} scene">
     <material name="grid" texture="grid" texrepeat="8 8" reflectance="0.1"/>
   </asset>
   <worldbody>
-    <geom name="floor" type="plane" size="{floor} {floor} 0.05" material="grid"{contact}/>
+    <geom name="floor" type="plane" size="{floor} {floor} 0.05" material="grid" friction="{friction} 0 0"{contact}/>
     <light name="key" pos="0 {ky} {kz}" dir="0 0.45 -0.9" castshadow="false"/>
     <light name="top" pos="0 0 {tz}" dir="0 0 -1" castshadow="false"/>
   </worldbody>
@@ -127,15 +131,16 @@ def to_xml(slinky: Slinky, options: ModelOptions) -> tuple[str, str]:
     """MJCF text of the spring file and of its scene.xml (which includes the spring by file name)."""
     spec, _, _, step = build_spec(slinky, options, scene=False)
     spring_xml = spec.to_xml()
-    return spring_xml, _scene_xml(slinky, spec.modelname, f"{spec.modelname}.xml", step.contact)
+    return spring_xml, _scene_xml(slinky, spec.modelname, f"{spec.modelname}.xml", step.contact, options.friction)
 
 
-def _scene_xml(slinky: Slinky, model_name: str, include: str, contact) -> str:
+def _scene_xml(slinky: Slinky, model_name: str, include: str, contact, friction: float) -> str:
     """The scene file; its floor gets the spring's contact parameters (a contact mixes both geoms')."""
     extent = _extent_m(slinky)
     solref = "" if contact is None else (f' solref="{contact.timeconst_s:.6g} {contact.dampratio:.6g}"'
                                          f' solimp="{" ".join(f"{x:g}" for x in contact.solimp)}"')
-    return SCENE_XML.format(model=model_name, include=include, contact=solref, floor=f"{4 * extent:.6g}",
+    return SCENE_XML.format(model=model_name, include=include, contact=solref, friction=f"{friction:.6g}",
+                            floor=f"{4 * extent:.6g}",
                             ky=f"{-2 * extent:.6g}", kz=f"{4 * extent:.6g}", tz=f"{5 * extent:.6g}")
 
 
@@ -154,7 +159,7 @@ def write_mjcf(slinky: Slinky, options: ModelOptions, path: os.PathLike) -> list
     scene_path = path.parent / "scene.xml"
     if scene_path.resolve() == path.resolve():
         raise SlinkyInputError("-o scene.xml would be overwritten by the scene file; choose another name")
-    scene_xml = _scene_xml(slinky, spec.modelname, path.name, step.contact)
+    scene_xml = _scene_xml(slinky, spec.modelname, path.name, step.contact, options.friction)
     _check_loads(spring_xml, scene_xml, path.name)
     written = []
     for target, text in ((path, spring_xml), (scene_path, scene_xml)):

@@ -104,3 +104,14 @@ def test_the_seed_setup_at_its_defaults_stays_within_the_penetration_limit(turns
 def test_the_plastic_slinky_ribbon_stays_within_the_penetration_limit_when_twisted():
     s = _penetration_run(presets.preset("plastic"), ModelOptions(), 1.0, 0.5)
     assert s["penetration_ok"] is True, s["penetration_fraction"]
+
+
+@pytest.mark.parametrize("friction", [0.0, 0.3])
+def test_the_floor_has_the_coils_friction(friction, tmp_path):
+    # A contact's friction is the larger of its geoms': the floor at MuJoCo's default 1 made --friction 0
+    # frictionless only between coils (measured: friction still took 33 % of the energy lost).
+    slinky, options = presets.preset("mini"), ModelOptions(segments_per_turn=12, friction=friction)
+    model = generator.build(slinky, options).model
+    np.testing.assert_array_equal(np.unique(model.geom_friction[:, 0]), [friction])
+    _, scene = generator.write_mjcf(slinky, options, tmp_path / "s.xml")
+    assert np.unique(mujoco.MjModel.from_xml_path(str(scene)).geom_friction[:, 0]).tolist() == [friction]
