@@ -43,7 +43,6 @@ simulations and assembles the tables. Definitions (every one in SI units unless 
 from __future__ import annotations
 
 import math
-from typing import Optional
 
 import numpy as np
 
