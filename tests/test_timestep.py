@@ -1,0 +1,48 @@
+"""The step choice (slinky_mj.timestep) against its stated rules."""
+
+import dataclasses
+import math
+
+import mujoco
+import pytest
+
+from slinky_mj import generator, helix, presets, timestep
+from slinky_mj.params import ModelOptions
+
+FREE = dict(gravity=False, contact=False)
+
+
+def _choose(options, slinky=None):
+    slinky = slinky or presets.preset("mini")
+    return timestep.choose(slinky, options, helix.discretise(slinky, options.segments_per_turn))
+
+
+def test_discrete_step_is_the_numerical_damping_budget_of_the_fundamental():
+    step = _choose(ModelOptions(**FREE))
+    # Amplitude lost per period ~ pi omega h: the budget fixes h = budget / (pi omega_1), below the cap.
+    assert step.timestep_s == pytest.approx(timestep.NUMERICAL_DECAY_BUDGET / (math.pi * step.fundamental_rad_s))
+    assert step.timestep_s < timestep.MAX_STEP_S and step.integrator == mujoco.mjtIntegrator.mjINT_DISCRETE
+    # omega_1 = 2 pi c_wire / 4 S, the fixed-free rotational fundamental (PHYSICS §3).
+    mini = presets.preset("mini")
+    assert step.fundamental_rad_s == pytest.approx(2 * math.pi * mini.wire_wave_speed_m_s / (4 * mini.wire_length_m))
+
+
+def test_euler_step_is_a_margin_below_the_explicit_limit_of_the_stiffest_local_mode():
+    step = _choose(ModelOptions(backend="chain", integrator="euler", **FREE))
+    assert step.explicit_stable_step_s == pytest.approx(2.0 / step.stiffest_local_mode_rad_s)
+    assert step.timestep_s == pytest.approx(timestep.EXPLICIT_SAFETY * step.explicit_stable_step_s)
+
+
+def test_with_contact_the_step_resolves_the_contact_and_a_user_step_wins_when_it_can():
+    with_contact = _choose(ModelOptions())
+    assert with_contact.timestep_s <= with_contact.contact.max_step_s("discrete")
+    assert _choose(ModelOptions(timestep_s=5e-5)).timestep_s == 5e-5
+    assert _choose(ModelOptions(**FREE)).contact is None
+
+
+def test_the_recorded_choice_is_what_the_model_uses():
+    built = generator.build(presets.preset("mini"), ModelOptions(segments_per_turn=12))
+    record = built.step.as_dict()
+    assert record["timestep_s"] == built.model.opt.timestep
+    assert record["contact"]["timeconst_s"] == built.model.geom_solref[0, 0]
+    assert dataclasses.asdict(built.step.contact)["timeconst_s"] == record["contact"]["timeconst_s"]
