@@ -509,9 +509,9 @@ def test_ten_turn_large_twist_nonlinear_model_beats_linear(tmp_path_factory):
 # The seed's setup: standing under gravity, coil contact with friction (slow)
 
 
-SEED_OPTIONS = ModelOptions(segments_per_turn=12, backend="subtree", integrator="discrete", timestep_s=2e-4)
+SEED_OPTIONS = ModelOptions(segments_per_turn=12, backend="subtree", integrator="discrete")
 """The default ModelOptions (gravity, contact, friction 0.3) at 12 segments per turn, a quarter of the cost
-of 24.  The released motion with contact is sensitive: the 3-turn first-period RMS errors are, nonlinear
+of 24, at the automatic step (a fixed 2e-4 s no longer resolves the 3-turn twist's contact, 1.15e-4 s).  The released motion with contact is sensitive: the 3-turn first-period RMS errors are, nonlinear
 against linear, 7.02 vs 8.65 rad here, 8.50 vs 10.23 at 24 per turn, and 7.87 vs 9.61 and 7.89 vs 9.61 at
 12 and 24 per turn with the automatic step (2.03e-4 s); the 1-turn stop 1.37 s here, 1.40 s at 24."""
 SEED_ONE_TURN = simulate.TwistRelease(twist_turns=1.0, duration_s=2.0, fps=60)
@@ -520,7 +520,8 @@ SEED_THREE_TURNS = simulate.TwistRelease(twist_turns=3.0, duration_s=2.0, fps=60
 In free space the same twist buckles the helix and the coils pass through each other."""
 NONLINEAR_RMS_MARGIN = 0.10
 """The nonlinear model's first-period top-angle RMS error must be at least 10 % below the linear one's.
-Measured at 3 turns: 18.8 % below with SEED_OPTIONS, 17-18 % in the three variants named there; with
+Measured at 3 turns: 20 % below with SEED_OPTIONS since the contact is in SI units (6.65 against
+8.35 rad); before it, 18.8 % at a fixed 2e-4 s, 17-18 % in the three variants named there; with
 SEED_OPTIONS at 2 and 4 turns 14 % (1.97 against 2.30 rad) and 28 % (10.3 against 14.2).  Over the whole
 2 s record the nonlinear model is not reliably the better one (10.6 against 9.5 rad here, 13.4 against
 14.7 at 24 per turn): after the first period friction and contact, which neither model has, dominate."""
