@@ -167,13 +167,18 @@ def test_ctrl_c_on_the_command_line_keeps_finished_runs_and_a_rerun_does_the_res
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     runs = sweep.runs_dir(out)
     deadline = time.monotonic() + 120.0
-    while time.monotonic() < deadline and proc.poll() is None and not (runs.exists() and any(runs.glob("*.json"))):
+    # Saved runs only: pathlib's glob also matches the atomic writer's hidden ".NAME.XXXX.partial.json", and an
+    # interrupt that lands while one is being written removes it (seen under load: no run left to count).
+    def saved():
+        return [p for p in runs.glob("*.json") if not p.name.startswith(".")] if runs.exists() else []
+
+    while time.monotonic() < deadline and proc.poll() is None and not saved():
         time.sleep(0.05)
     assert proc.poll() is None, "the sweep ended before it could be interrupted"
     proc.send_signal(getattr(signal, signum))
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130 and "interrupted" in err and "Traceback" not in err
-    finished = {p.name: p.read_text() for p in runs.glob("*.json")}
+    finished = {p.name: p.read_text() for p in saved()}
     assert 1 <= len(finished) < 4 and len(_read_csv(out)) == len(finished)
     # The rerun completes the grid and leaves the finished runs' results as they were.
     rerun = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
