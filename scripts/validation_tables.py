@@ -13,7 +13,7 @@ import json
 import pathlib
 import sys
 
-SEED_SWINGS_TURNS = (5.0, 3.75, 2.5)
+from slinky_mj.continuum.seed import SWINGS_1080_TURNS as SEED_SWINGS_TURNS
 QUANTITIES = ("first_swing_extremum_turns", "first_swing_time_s", "front_speed_axial_m_s", "radius_after_twist_m",
               "energy_lost_fraction", "max_penetration_m")
 

@@ -49,6 +49,7 @@ import numpy as np
 import scipy.optimize
 
 from slinky_mj import __version__, atomic, batch, measures, simulate
+from slinky_mj.continuum import seed as seed_data
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.params import ModelOptions, Slinky
 
@@ -118,7 +119,7 @@ class Target:
 def seed_1080(duration_s: float = 2.0) -> Target:
     """The seed's §5.7.1 record: released from 1080 degrees (3 turns), the top swung about 5 turns one
     way, then 3.75 back, then 2.5."""
-    turns = np.array([5.0, 3.75, 2.5])
+    turns = np.array(seed_data.SWINGS_1080_TURNS)
     return Target(name="seed-1080", twist_turns=3.0, duration_s=duration_s, swings_rad=2.0 * math.pi * turns)
 
 

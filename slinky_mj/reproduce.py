@@ -41,14 +41,16 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from slinky_mj import atomic, batch, ensemble as ensemble_lib, measures, presets, programme, report, simulate
+from slinky_mj.continuum import seed as seed_data
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.params import ModelOptions
 
-# Seed Table 1 (§9.1), m/s.
-SEED_TABLE1 = {1: (0.42, 0.39), 2: (0.55, 0.52), 3: (0.67, 0.65), 4: (0.78, 0.75)}
-# Seed §5.7.1, the 1080 degree run: swings of the top (turns) and speeds of the first three crests (m/s).
-SEED_SWINGS_TURNS = (5.0, 3.75, 2.5)
-SEED_PEAK_SPEEDS_M_S = (0.42857, 0.66667, 0.76190)
+# The seed's data, typed once in `continuum.seed`: Table 1 (§9.1, m/s: theoretical, experimental), and the
+# 1080 degree run (§5.7.1): swings of the top (turns) and speeds of the first three crests (m/s).
+SEED_TABLE1 = {n: (t, e) for n, t, e in zip(seed_data.TABLE1_TWIST_TURNS, seed_data.TABLE1_THEORETICAL_SPEED_M_S,
+                                            seed_data.TABLE1_EXPERIMENTAL_SPEED_M_S)}
+SEED_SWINGS_TURNS = seed_data.SWINGS_1080_TURNS
+SEED_PEAK_SPEEDS_M_S = seed_data.PEAK_SPEEDS_1080_M_S
 # Seed §9.1: R^2 of the exponential amplitude decay.
 SEED_EXPONENTIAL_R2 = 0.97
 # Seed §9.3: the linear model's error passes this beyond 5 turns (about 12 % there).

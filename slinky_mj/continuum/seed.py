@@ -52,6 +52,8 @@ __all__ = [
     "TABLE1_TWIST_TURNS",
     "TABLE1_THEORETICAL_SPEED_M_S",
     "TABLE1_EXPERIMENTAL_SPEED_M_S",
+    "SWINGS_1080_TURNS",
+    "PEAK_SPEEDS_1080_M_S",
     "Table1Fit",
     "wire_length_eq1_m",
     "radius_eq3_m",
@@ -92,6 +94,10 @@ TABLE1_THEORETICAL_SPEED_M_S = (0.42, 0.55, 0.67, 0.78)
 """Seed Table 1: "theoretical" wave speeds (m/s)."""
 TABLE1_EXPERIMENTAL_SPEED_M_S = (0.39, 0.52, 0.65, 0.75)
 """Seed Table 1: measured wave speeds (m/s)."""
+SWINGS_1080_TURNS = (5.0, 3.75, 2.5)
+"""Seed §5.7.1: released from 1080 degrees (3 turns), the top swung about 5 turns, then 3.75, then 2.5."""
+PEAK_SPEEDS_1080_M_S = (0.42857, 0.66667, 0.76190)
+"""Seed §5.7.1: speeds of the first three side-view peaks of the 1080 degree run (m/s)."""
 
 
 def wire_length_eq1_m(*, radius_m: float, pitch_m: float, turns: float) -> float:
