@@ -49,9 +49,6 @@ DEFAULT_IMPACT_SPEED_M_S = 2.0
 RIM_SPEED_FRACTION = 0.5
 # Below one turn of twist the rim speed of one turn is used: contact still has to hold the stack.
 MIN_RIM_TWIST_TURNS = 1.0
-# Critical damping: an impact leaves the coils touching instead of bouncing (a slinky's coils do not
-# rebound visibly off each other); restitution is not modelled.
-DEFAULT_DAMPRATIO = 1.0
 # Impedance (solimp): MuJoCo's default shape, d from 0.9 to 0.95 over a width of 1 mm. Under d < 1 a
 # fraction (1 - d) of the unconstrained acceleration leaks through; at rest that sinks a coil by
 # g (1 - d) tau^2 (MuJoCo's documentation), 1e-7 m at tau = 0.5 ms: negligible.
@@ -132,7 +129,7 @@ def check_step(choice: ContactChoice, timestep_s: float, integrator: str) -> Non
 
 
 def penetration_check(max_penetration_m, slinky: Slinky) -> dict:
-    """{max_penetration_m, penetration_fraction, penetration_limit_fraction, penetration_ok} for a run."""
+    """{penetration_fraction, penetration_limit_fraction, penetration_ok} of a run's worst penetration (m)."""
     h = slinky.section.axial_thickness_m
     if max_penetration_m is None:
         return {"penetration_fraction": None, "penetration_limit_fraction": PENETRATION_LIMIT_FRACTION,

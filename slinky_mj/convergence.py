@@ -74,14 +74,8 @@ class _Task:
     out_dir: str
 
 
-def _series(result: simulate.RunResult) -> dict:
-    t, top = measures.after_release(result.frames)
-    return {"time_s": t, "top_rad": top, "measures": measures.dance(result.frames, result.summary),
-            "summary": result.summary}
-
-
 def _run_task(task: _Task) -> dict:
-    return _series(simulate.run_to_dir(task.slinky, task.options, task.protocol, task.out_dir))
+    return measures.dance_series(simulate.run_to_dir(task.slinky, task.options, task.protocol, task.out_dir))
 
 
 def _prepare_task(task: _Task) -> simulate.Prepared:
@@ -89,7 +83,7 @@ def _prepare_task(task: _Task) -> simulate.Prepared:
 
 
 def _release_task(prepared: simulate.Prepared, options: ModelOptions, out_dir: str) -> dict:
-    return _series(simulate.run_from_to_dir(prepared, options, out_dir))
+    return measures.dance_series(simulate.run_from_to_dir(prepared, options, out_dir))
 
 
 def converge(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRelease, out_dir, *,

@@ -5,7 +5,7 @@ The mechanical energy of the spring, E = elastic + kinetic + gravitational, can 
 mechanism's dissipated work over that step, -h f . (v + v+) / 2, with the force f that MuJoCo applied in
 the step and the mean of the velocities before (v) and after (v+) it. That is the exact discrete work:
 the step changes the momentum by M (v+ - v) = h F, so the kinetic energy by h F . (v + v+) / 2 (checked
-in tests/test_energy.py on a sliding box, where friction takes the whole kinetic energy to 1e-9). Under
+in tests/test_energy.py on a sliding box, whose friction and normal work equal its kinetic energy to 1e-9). Under
 `discrete` the hinge damping acts at the end of the step, so its force is -D v+:
 
 - `friction`: the tangential part of the contact forces, times the tangential slip velocity;
@@ -46,6 +46,7 @@ class EnergyBudget:
         self._m = model
         self._dofs = np.asarray(spring_dofs, dtype=int)
         self._jv = np.zeros(0)
+        self._v_mid = np.zeros(model.nv)
         self.reset()
 
     def reset(self) -> None:
@@ -55,7 +56,9 @@ class EnergyBudget:
         """Adds the step just taken: call right after `mj_step`, with the velocities from before it."""
         m, h = self._m, self._m.opt.timestep
         v_end = d.qvel
-        v = 0.5 * (qvel_before + v_end)
+        v = self._v_mid
+        np.add(qvel_before, v_end, out=v)
+        v *= 0.5
         nefc = d.nefc
         if nefc:
             if self._jv.size < nefc:

@@ -95,17 +95,12 @@ def statistics(values) -> dict:
     return out
 
 
-def _member_series(result: simulate.RunResult) -> dict:
-    t, top = measures.after_release(result.frames)
-    return {"measures": measures.dance(result.frames, result.summary), "time_s": t, "top_rad": top}
-
-
 def _run_member(slinky, options, protocol, out_dir) -> dict:
-    return _member_series(simulate.run_to_dir(slinky, options, protocol, out_dir))
+    return measures.dance_series(simulate.run_to_dir(slinky, options, protocol, out_dir))
 
 
 def _release_member(prepared, options, out_dir) -> dict:
-    return _member_series(simulate.run_from_to_dir(prepared, options, out_dir))
+    return measures.dance_series(simulate.run_from_to_dir(prepared, options, out_dir))
 
 
 def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRelease, out_dir, *, members: int,

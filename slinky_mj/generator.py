@@ -79,7 +79,6 @@ def build_spec(slinky: Slinky, options: ModelOptions, *, scene: bool = True):
     _add_cameras(spec, slinky)
     if scene:
         add_scene(spec, slinky)
-    if scene:
         # MuJoCo takes a contact's friction as the larger of its two geoms': left at its default (1), the
         # floor would hold every coil that touches it at mu = 1 whatever --friction says.
         spec.geom("floor").friction = [options.friction, 0.0, 0.0]

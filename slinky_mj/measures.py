@@ -156,6 +156,13 @@ def dance(frames: dict, summary: dict) -> dict:
     return out
 
 
+
+def dance_series(result) -> dict:
+    """What `converge` and `ensemble` keep of a finished run (a `simulate.RunResult`): the top angle after
+    release, `dance` of it, and the summary. Plain data, for the process pool."""
+    t, top = after_release(result.frames)
+    return {"time_s": t, "top_rad": top, "measures": dance(result.frames, result.summary), "summary": result.summary}
+
 # ----------------------------------------------------------------------------------------------------
 # The one definition of each measured quantity of the dance (issue 13): `report` (metrics.json),
 # `simulate` (summary.json), `programme`/`reproduce`, `calibrate`, `converge` and `ensemble` all use these.

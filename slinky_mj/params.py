@@ -262,7 +262,8 @@ class ModelOptions:
       contact_timeconst_s, contact_dampratio: the contact spring-damper of every contact (coil to coil,
         coil to floor), in seconds and as a damping ratio (MuJoCo's solref). None: from the wire's
         thickness and the closing speed (`slinky_mj.contact.choose`). Never scaled with the step; the
-        step is capped to resolve it.
+        step is capped to resolve it. The damping ratio's default 1 is critical: an impact leaves the coils
+        touching instead of bouncing (a slinky's coils do not rebound visibly); restitution is not modelled.
       allow_large: build a model above the `MAX_SEGMENTS` size guard.
     """
 

@@ -369,7 +369,7 @@ def run_from(prepared: Prepared, options: Optional[ModelOptions] = None, *,
         protocol = dataclasses.replace(protocol, duration_s=duration_s)
     session = _Session(prepared.slinky, options, protocol)
     session.restore(prepared)
-    return session.execute(writer_factory=writer_factory, progress=progress, prepared=True)
+    return session.execute(writer_factory=writer_factory, progress=progress)
 
 
 class _Session:
@@ -410,6 +410,8 @@ class _Session:
         self.released, self.t_release = False, 0.0
         self.observables = {}
         self.prep_wall_s = 0.0
+        self.restored_frames = None  # the preparation's frames, when restored from a `Prepared`
+        self._qvel_before = np.zeros(m.nv)
 
     # -- the record ------------------------------------------------------------------------------------
     def record(self) -> None:
@@ -444,8 +446,9 @@ class _Session:
     def _step(self, n: int, *, budget: bool = False) -> None:
         m, d = self.m, self.d
         if budget:
+            before = self._qvel_before
             for _ in range(n):
-                before = d.qvel.copy()
+                before[:] = d.qvel
                 mujoco.mj_step(m, d)
                 self.budget.step(d, before)
         else:
@@ -536,7 +539,7 @@ class _Session:
         self.observables = dict(prepared.observables)
         self.energy0 = prepared.energy0_j
         self.prep_wall_s = prepared.wall_s
-        self._restored_frames = prepared.frames
+        self.restored_frames = prepared.frames
 
     def release(self) -> None:
         m, d = self.m, self.d
@@ -553,9 +556,10 @@ class _Session:
         self.budget.reset()
         self.record()
 
-    def execute(self, *, writer_factory=None, progress: bool = False, prepared: bool = False) -> RunResult:
+    def execute(self, *, writer_factory=None, progress: bool = False) -> RunResult:
         """Prepares (unless restored), releases, runs the protocol's duration; returns the result."""
         protocol, dt = self.protocol, self.dt
+        prepared = self.restored_frames is not None
         truncated, steps_after, wall_after = False, 0, 0.0
         bar = _progress(progress, protocol.duration_s + (0.0 if prepared else self.twist_s))
         t0 = time.perf_counter()
@@ -563,7 +567,7 @@ class _Session:
             if writer_factory is not None:
                 self.writer = writer_factory(self.built, _run_attrs(self.built, protocol))
             if prepared:
-                for frame in self._restored_frames:
+                for frame in self.restored_frames:
                     self._append(frame)
             else:
                 self.prepare(bar)
