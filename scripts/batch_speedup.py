@@ -6,8 +6,9 @@ Run from the repository root: python scripts/batch_speedup.py
 import dataclasses
 import time
 
-from slinky_mj import batch, presets, simulate
-from slinky_mj.params import ModelOptions
+from slinky_mj.sim import batch, simulate
+from slinky_mj.model import presets
+from slinky_mj.model.params import ModelOptions
 
 
 def main() -> None:

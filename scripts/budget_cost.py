@@ -1,8 +1,9 @@
 """Cost of the per-step energy budget: the same released state stepped 200 steps with mj_step(nstep) and
 with the budgeted loop, alternated 5 times in one run; median ratio."""
 import time, statistics, mujoco, numpy as np
-from slinky_mj import presets, simulate
-from slinky_mj.params import ModelOptions
+from slinky_mj.model import presets
+from slinky_mj.sim import simulate
+from slinky_mj.model.params import ModelOptions
 s = presets.preset("mini")
 prep = simulate.prepare(s, ModelOptions(), simulate.TwistRelease(twist_turns=3.0, duration_s=0.1))
 sess = simulate._Session(s, prep.options, prep.protocol); sess.restore(prep); sess.release()

@@ -6,8 +6,8 @@ Run from the repository root: python scripts/regenerate_models.py
 import pathlib
 import sys
 
-from slinky_mj import generator, presets
-from slinky_mj.params import ModelOptions
+from slinky_mj.model import generator, presets
+from slinky_mj.model.params import ModelOptions
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent / "models"
 

@@ -4,9 +4,9 @@ Run from the repository root: python scripts/solver_trial.py   (numbers in BENCH
 """
 import time, statistics
 import mujoco
-from slinky_mj import generator, presets
-from slinky_mj.params import ModelOptions
-from slinky_mj.bench import _prime
+from slinky_mj.model import generator, presets
+from slinky_mj.model.params import ModelOptions
+from slinky_mj.workflows.bench import _prime
 mini = presets.preset("mini")
 def trial(label, mutate, dt=None, steps=100, reps=3):
     built = generator.build(mini, ModelOptions() if dt is None else ModelOptions(timestep_s=dt))

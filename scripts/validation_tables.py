@@ -13,7 +13,7 @@ import json
 import pathlib
 import sys
 
-from slinky_mj.continuum.seed import SWINGS_1080_TURNS as SEED_SWINGS_TURNS
+from slinky_mj.analysis.continuum.seed import SWINGS_1080_TURNS as SEED_SWINGS_TURNS
 QUANTITIES = ("first_swing_extremum_turns", "first_swing_time_s", "front_speed_axial_m_s", "radius_after_twist_m",
               "energy_lost_fraction", "max_penetration_m")
 
@@ -31,7 +31,9 @@ def _axis(entry):
 def _remeasure_front(study_dir, study):
     """The front speed of every run of a study, measured again from its run.h5 with the current definition
     (`measures.tracked_front` on the wire, as `compare` does), and the study's table entry rebuilt."""
-    from slinky_mj import convergence, exporters, measures, recording
+    from slinky_mj.workflows import converge as convergence
+    from slinky_mj.analysis import extract as exporters, measures
+    from slinky_mj.sim import recording
 
     values = {}
     for key in study["runs"]:
@@ -74,7 +76,9 @@ def converge_tables(dirs):
 
 
 def ensemble_table(path):
-    from slinky_mj import ensemble, exporters, measures, recording
+    from slinky_mj.workflows import ensemble
+    from slinky_mj.analysis import extract as exporters, measures
+    from slinky_mj.sim import recording
 
     e = json.loads((pathlib.Path(path) / "ensemble.json").read_text())
     st = e["statistics"]

@@ -7,9 +7,10 @@ import sys
 import threading
 from typing import Optional, Sequence
 
-from slinky_mj import __version__, presets
+from slinky_mj import __version__
+from slinky_mj.model import presets
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.params import BACKENDS, INTEGRATORS, CircularSection, Material, ModelOptions, RibbonSection, Slinky
+from slinky_mj.model.params import BACKENDS, INTEGRATORS, CircularSection, Material, ModelOptions, RibbonSection, Slinky
 
 MM = 1e-3
 
@@ -132,7 +133,7 @@ def options_from_args(args) -> ModelOptions:
 
 
 def _cmd_generate(args) -> int:
-    from slinky_mj import generator
+    from slinky_mj.model import generator
 
     written = generator.write_mjcf(slinky_from_args(args), options_from_args(args), args.output)
     for path in written:
@@ -141,7 +142,7 @@ def _cmd_generate(args) -> int:
 
 
 def add_protocol_arguments(parser: argparse.ArgumentParser) -> None:
-    from slinky_mj import simulate
+    from slinky_mj.sim import simulate
 
     g = parser.add_argument_group("experiment")
     g.add_argument("--protocol", default="twist", help="twist (dancing slinky) or drop (falling slinky)")
@@ -154,7 +155,7 @@ def add_protocol_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def protocol_from_args(args):
-    from slinky_mj import simulate
+    from slinky_mj.sim import simulate
 
     if args.protocol not in simulate.PROTOCOLS:
         raise SlinkyInputError(f"unknown protocol {args.protocol!r}; choose one of {', '.join(simulate.PROTOCOLS)}")
@@ -167,7 +168,7 @@ def protocol_from_args(args):
 
 
 def _cmd_simulate(args) -> int:
-    from slinky_mj import simulate
+    from slinky_mj.sim import simulate
 
     protocol = protocol_from_args(args)
     result = simulate.run_to_dir(slinky_from_args(args), options_from_args(args), protocol, args.out, progress=True)
@@ -200,7 +201,7 @@ def _print_summary(summary: dict) -> None:
 def _cmd_bench(args) -> int:
     import pathlib
 
-    from slinky_mj import bench
+    from slinky_mj.workflows import bench
 
     out = pathlib.Path(args.out)
     if not out.is_dir():
@@ -215,13 +216,13 @@ def _cmd_bench(args) -> int:
 
 
 def _run(path):
-    from slinky_mj import recording
+    from slinky_mj.sim import recording
 
     return recording.Run(path)
 
 
 def _cmd_render(args) -> int:
-    from slinky_mj import render
+    from slinky_mj.viz import render
 
     frames = render.render_video(_run(args.run_dir), path=args.out, views=args.view, fps=args.fps,
                                  width=args.width, height=args.height, slowmo=args.slowmo, progress=True)
@@ -230,7 +231,7 @@ def _cmd_render(args) -> int:
 
 
 def _cmd_still(args) -> int:
-    from slinky_mj import render
+    from slinky_mj.viz import render
 
     print(render.write_still(_run(args.run_dir), time_s=args.time_s, path=args.out, view=args.view,
                              width=args.width, height=args.height))
@@ -238,14 +239,14 @@ def _cmd_still(args) -> int:
 
 
 def _cmd_export_mesh(args) -> int:
-    from slinky_mj import mesh
+    from slinky_mj.viz import mesh
 
     print(mesh.export_mesh(_run(args.run_dir), time_s=args.time_s, path=args.out))
     return 0
 
 
 def _cmd_compare(args) -> int:
-    from slinky_mj import report
+    from slinky_mj.workflows import compare as report
 
     metrics = report.compare(args.run_dir, args.out, integrator_damping=args.integrator_damping,
                              ensemble_dir=args.ensemble)
@@ -259,7 +260,9 @@ def _cmd_demo(args) -> int:
     """The main job: simulate the default slinky, render a side video, write the comparison report."""
     import pathlib
 
-    from slinky_mj import recording, render, report, simulate
+    from slinky_mj.sim import recording, simulate
+    from slinky_mj.viz import render
+    from slinky_mj.workflows import compare as report
 
     out = pathlib.Path(args.out)
     protocol = protocol_from_args(args)
@@ -277,7 +280,7 @@ def _cmd_demo(args) -> int:
 
 
 def _cmd_reproduce(args) -> int:
-    from slinky_mj import reproduce
+    from slinky_mj.workflows import reproduce
 
     plan = reproduce.Plan.quick(args.material) if args.quick else reproduce.Plan(material=args.material)
     plan = dataclasses.replace(plan, workers=args.workers)
@@ -289,7 +292,7 @@ def _cmd_reproduce(args) -> int:
 def _cmd_calibrate(args) -> int:
     import pathlib
 
-    from slinky_mj import calibrate
+    from slinky_mj.workflows import calibrate
 
     if (args.data is None) == (args.example is None):
         raise SlinkyInputError("give a DATA.csv record or --example NAME (one of them)")
@@ -321,7 +324,7 @@ def _cmd_calibrate(args) -> int:
 
 
 def _cmd_sweep(args) -> int:
-    from slinky_mj import sweep
+    from slinky_mj.workflows import sweep
 
     grid = sweep.Grid.parse(args.grid)
     table = sweep.run_sweep(grid.points(), base_slinky=slinky_from_args(args), base_options=options_from_args(args),
@@ -333,7 +336,7 @@ def _cmd_sweep(args) -> int:
 
 
 def _twist_protocol(args):
-    from slinky_mj import simulate
+    from slinky_mj.sim import simulate
 
     protocol = protocol_from_args(args)
     if not isinstance(protocol, simulate.TwistRelease):
@@ -342,7 +345,7 @@ def _twist_protocol(args):
 
 
 def _cmd_converge(args) -> int:
-    from slinky_mj import convergence
+    from slinky_mj.workflows import converge as convergence
 
     study = convergence.converge(slinky_from_args(args), options_from_args(args), _twist_protocol(args), args.out,
                                  workers=args.workers, progress=True)
@@ -355,7 +358,7 @@ def _cmd_converge(args) -> int:
 
 
 def _cmd_ensemble(args) -> int:
-    from slinky_mj import ensemble
+    from slinky_mj.workflows import ensemble
 
     perturb = ensemble.parse_perturb(args.perturb)
     summary = ensemble.ensemble(slinky_from_args(args), options_from_args(args), _twist_protocol(args), args.out,

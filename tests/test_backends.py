@@ -5,8 +5,9 @@ import dataclasses
 import numpy as np
 import pytest
 
-from slinky_mj import presets, simulate
-from slinky_mj.params import ModelOptions
+from slinky_mj.model import presets
+from slinky_mj.sim import simulate
+from slinky_mj.model.params import ModelOptions
 
 # The accuracy bar for a fast backend, against the converged chain reference.
 F1_REL = 1e-2

@@ -2,8 +2,9 @@
 
 import dataclasses
 
-from slinky_mj import batch, presets, simulate
-from slinky_mj.params import ModelOptions
+from slinky_mj.sim import batch, simulate
+from slinky_mj.model import presets
+from slinky_mj.model.params import ModelOptions
 
 # Wall-clock keys differ between runs; everything else must be identical (runs are deterministic).
 TIMING_KEYS = {"us_per_step", "sim_seconds_per_wall_second"}

@@ -2,7 +2,8 @@
 
 import json
 
-from slinky_mj import bench, cli
+from slinky_mj import cli
+from slinky_mj.workflows import bench
 
 # The CI bound on the fitted cost exponent in turns (the target, 1.2, is checked by hand).
 MAX_EXPONENT = 1.5

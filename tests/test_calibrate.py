@@ -7,8 +7,11 @@ import math
 import numpy as np
 import pytest
 
-from slinky_mj import calibrate, cli, presets, simulate
-from slinky_mj.params import ModelOptions
+from slinky_mj import cli
+from slinky_mj.workflows import calibrate
+from slinky_mj.model import presets
+from slinky_mj.sim import simulate
+from slinky_mj.model.params import ModelOptions
 
 # Free space: no coil friction, so the record is a smooth function of damping and E (with friction the
 # stick-slip dance is not; see the calibrate module docstring). Measured recovery error ~1e-6 (the

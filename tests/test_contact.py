@@ -1,4 +1,4 @@
-"""Contact in SI units (slinky_mj.contact): every geom gets the same solref, it does not follow the step, the
+"""Contact in SI units (slinky_mj.model.contact): every geom gets the same solref, it does not follow the step, the
 step resolves it, and coils do not sink into each other or the floor by more than 10 % of the thickness."""
 
 import dataclasses
@@ -9,9 +9,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from slinky_mj import contact, generator, presets, simulate
+from slinky_mj.model import contact, generator, presets
+from slinky_mj.sim import simulate
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.params import Material, ModelOptions, RibbonSection, Slinky
+from slinky_mj.model.params import Material, ModelOptions, RibbonSection, Slinky
 
 
 def _solrefs(model: mujoco.MjModel) -> np.ndarray:
@@ -76,7 +77,7 @@ def test_ribbon_sinks_by_at_most_a_tenth_of_its_thickness():
 
 
 def test_compare_and_reproduce_flag_a_run_over_the_penetration_limit(tmp_path):
-    from slinky_mj import report, reproduce
+    from slinky_mj.workflows import compare as report, reproduce
 
     slinky = presets.preset("mini")
     soft = ModelOptions(segments_per_turn=8, contact_timeconst_s=2e-2)  # MuJoCo's default 20 ms: coils sink

@@ -7,8 +7,8 @@ import pytest
 import scipy.sparse.linalg
 from numpy.testing import assert_allclose
 
-from slinky_mj.continuum import fe3d, seed
-from slinky_mj.continuum.section import circle_section, ribbon_section
+from slinky_mj.analysis.continuum import fe3d, seed
+from slinky_mj.analysis.continuum.section import circle_section, ribbon_section
 
 E, NU, RHO = 1.2e9, 0.4, 900.0
 """PP copolymer (PHYSICS.md §6)."""

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from slinky_mj.continuum import fitting, linear, seed
+from slinky_mj.analysis.continuum import fitting, linear, seed
 
 Z_MAX = 4.0
 """A fitted value within 4 standard errors of the truth: fails by chance with probability ~6e-5."""

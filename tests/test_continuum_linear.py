@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from slinky_mj.continuum import linear
-from slinky_mj.continuum.section import circle_section, ribbon_section
+from slinky_mj.analysis.continuum import linear
+from slinky_mj.analysis.continuum.section import circle_section, ribbon_section
 
 HAND_RTOL = 1e-4
 """Hand-worked values are quoted to 5 significant figures."""
@@ -200,7 +200,7 @@ def test_bad_inputs_are_rejected():
 
 @pytest.mark.parametrize("b, h", [(3e-3, 1e-3), (1e-3, 2e-3)])
 def test_the_continuum_section_is_the_simulations_section(b, h):
-    from slinky_mj.params import RibbonSection
+    from slinky_mj.model.params import RibbonSection
 
     model = RibbonSection(radial_width_m=b, axial_thickness_m=h)
     continuum = ribbon_section(width_m=b, thickness_m=h)

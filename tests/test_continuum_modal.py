@@ -5,7 +5,7 @@ import pytest
 from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 
-from slinky_mj.continuum._modal import released_mode_response
+from slinky_mj.analysis.continuum._modal import released_mode_response
 
 ODE_ATOL = 1e-9
 """solve_ivp (DOP853) at rtol = atol = 1e-12 is accurate to ~1e-11 on these unit-amplitude decays."""

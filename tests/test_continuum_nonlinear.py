@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from slinky_mj.continuum import linear, nonlinear, seed
-from slinky_mj.continuum.section import circle_section
+from slinky_mj.analysis.continuum import linear, nonlinear, seed
+from slinky_mj.analysis.continuum.section import circle_section
 
 E, RHO = 1.2e9, 900.0
 """PP copolymer (PHYSICS.md §6)."""

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from slinky_mj.continuum import linear, seed
+from slinky_mj.analysis.continuum import linear, seed
 
 HAND_RTOL = 1e-4
 """Hand-worked values below are quoted to 5 significant figures."""

@@ -1,4 +1,4 @@
-"""Convergence (slinky_mj.convergence, slinky_mj.measures): the observed order of a closed form, the
+"""Convergence (slinky_mj.workflows.converge, slinky_mj.analysis.measures): the observed order of a closed form, the
 horizon of two records, and the first swing of a run with contact converging with the step."""
 
 import math
@@ -6,8 +6,11 @@ import math
 import numpy as np
 import pytest
 
-from slinky_mj import convergence, measures, presets, simulate
-from slinky_mj.params import ModelOptions
+from slinky_mj.workflows import converge as convergence
+from slinky_mj.analysis import measures
+from slinky_mj.model import presets
+from slinky_mj.sim import simulate
+from slinky_mj.model.params import ModelOptions
 
 # The order recovered from q = q* + C h^p at h, h/2, h/4 is exact up to round-off.
 ORDER_EXACT = 1e-9

@@ -1,4 +1,4 @@
-"""The energy budget (slinky_mj.energy) against closed forms: friction takes a sliding box's kinetic energy,
+"""The energy budget (slinky_mj.sim.energy) against closed forms: friction takes a sliding box's kinetic energy,
 and hinge damping takes what a conservative integrator would otherwise keep."""
 
 import dataclasses
@@ -7,10 +7,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from slinky_mj import energy, presets, simulate
-from slinky_mj.params import ModelOptions
+from slinky_mj.sim import energy, simulate
+from slinky_mj.model import presets
+from slinky_mj.model.params import ModelOptions
 
-# The box's work balance is exact in exact arithmetic (module docstring of slinky_mj.energy): measured
+# The box's work balance is exact in exact arithmetic (module docstring of slinky_mj.sim.energy): measured
 # 8e-11 (discrete) and 4e-16 (implicitfast) of the kinetic energy over 1,500 steps; 1e-6 is round-off with a wide margin.
 BOX_WORK_REL = 1e-6
 # Semi-implicit Euler keeps the springs' energy to 1e-3 (tests/test_simulate.py), so with damping the

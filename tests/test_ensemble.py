@@ -1,4 +1,4 @@
-"""Ensembles (slinky_mj.ensemble): seeded draws, statistics that equal a direct computation from the member
+"""Ensembles (slinky_mj.workflows.ensemble): seeded draws, statistics that equal a direct computation from the member
 table, identical members that never part, and one-line errors."""
 
 import csv
@@ -7,8 +7,11 @@ import json
 import numpy as np
 import pytest
 
-from slinky_mj import cli, ensemble, presets, simulate
-from slinky_mj.params import ModelOptions
+from slinky_mj import cli
+from slinky_mj.workflows import ensemble
+from slinky_mj.model import presets
+from slinky_mj.sim import simulate
+from slinky_mj.model.params import ModelOptions
 
 # Statistics are recomputed from members.csv, which holds Python's repr of each float: exact.
 STATS_EXACT = 1e-12

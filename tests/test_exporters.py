@@ -8,10 +8,12 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from slinky_mj import exporters, presets, recording, simulate
-from slinky_mj.continuum import fe3d, seed
+from slinky_mj.analysis import extract as exporters
+from slinky_mj.model import presets
+from slinky_mj.sim import recording, simulate
+from slinky_mj.analysis.continuum import fe3d, seed
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.params import ModelOptions, RibbonSection
+from slinky_mj.model.params import ModelOptions, RibbonSection
 
 TURNS = 3
 TWIST_TURNS = 0.05
@@ -26,7 +28,7 @@ ROUND_OFF_ATOL = 1e-12
 MARKER_LATERAL_ATOL = 1e-9
 """m; the marker site is the vertex, so x_world = r sin(theta) holds to the recorded digits."""
 SERVO_LAG_RTOL = 2e-3
-"""The clamp servo lags the commanded twist by < 1e-3 of it (simulate.CLAMP_STIFFNESS_FACTOR)."""
+"""The clamp servo lags the commanded twist by < 1e-3 of it (protocols.CLAMP_STIFFNESS_FACTOR)."""
 PITCH_RTOL = 1e-3
 """S exceeds 2 pi R0 N0 by (p / (2 pi R0))^2 / 2 = 8e-5 for stacked coils."""
 FIRST_ORDER_RTOL = 0.1

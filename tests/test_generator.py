@@ -7,8 +7,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from slinky_mj import generator, helix, presets
-from slinky_mj.params import ModelOptions, RibbonSection
+from slinky_mj.model import generator, helix, presets
+from slinky_mj.model.params import ModelOptions, RibbonSection
 
 # Geometry is written with 6 significant digits in MJCF; compiled quantities agree to that.
 GEOMETRY_REL = 1e-5
@@ -134,13 +134,14 @@ def test_written_files_load_and_match_the_in_memory_model(tmp_path):
 
 
 def test_closing_speed_caps_the_step_at_a_fraction_of_a_thickness_per_step():
-    from slinky_mj import simulate, timestep
+    from slinky_mj.sim import simulate
+    from slinky_mj.model import timestep
 
     plastic = presets.preset("plastic")
     free = generator.build(plastic, ModelOptions()).step
     v = simulate.collapse_speed_m_s(plastic)
     capped = generator.build(plastic, ModelOptions(closing_speed_m_s=v)).step
-    # The closing speed sets both the travel cap and the contact's time constant (slinky_mj.contact); the
+    # The closing speed sets both the travel cap and the contact's time constant (slinky_mj.model.contact); the
     # step obeys the stricter of the two.
     assert capped.timestep_s <= timestep.CONTACT_TRAVEL_FRACTION * plastic.section.axial_thickness_m / v
     assert capped.timestep_s <= capped.contact.max_step_s("discrete")

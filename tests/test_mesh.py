@@ -8,9 +8,11 @@ import numpy as np
 import pytest
 import trimesh
 
-from slinky_mj import generator, mesh, presets, recording, simulate
+from slinky_mj.model import generator, presets
+from slinky_mj.viz import mesh
+from slinky_mj.sim import recording, simulate
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.params import BACKENDS, ModelOptions, RibbonSection
+from slinky_mj.model.params import BACKENDS, ModelOptions, RibbonSection
 
 SEGMENTS_PER_TURN = 12  # vertices every 30 degrees, so some sit at azimuth 0, 90, 180 and 270
 # The tessellation's vertices lie on the true surface and its cells span 2 pi / 16 around the axis and

@@ -5,8 +5,8 @@ import pathlib
 import mujoco
 import pytest
 
-from slinky_mj import generator, presets
-from slinky_mj.params import ModelOptions
+from slinky_mj.model import generator, presets
+from slinky_mj.model.params import ModelOptions
 
 MODELS = pathlib.Path(__file__).resolve().parent.parent / "models"
 

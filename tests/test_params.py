@@ -5,9 +5,9 @@ import math
 
 import pytest
 
-from slinky_mj import derived, presets
+from slinky_mj.model import derived, presets
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.params import CircularSection, Material, ModelOptions, RibbonSection, Slinky
+from slinky_mj.model.params import CircularSection, Material, ModelOptions, RibbonSection, Slinky
 
 # Hand-worked values are quoted to 4 significant figures.
 HAND_REL = 5e-4

@@ -1,4 +1,4 @@
-"""The run file (slinky_mj.recording) and the angle unwrapper (slinky_mj.observe), on synthetic data."""
+"""The run file (slinky_mj.sim.recording) and the angle unwrapper (slinky_mj.sim.observe), on synthetic data."""
 
 import json
 import math
@@ -8,9 +8,9 @@ import mujoco
 import numpy as np
 import pytest
 
-from slinky_mj import recording
+from slinky_mj.sim import recording
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.observe import AngleUnwrapper
+from slinky_mj.sim.observe import AngleUnwrapper
 
 MODEL = mujoco.MjModel.from_xml_string("<mujoco><worldbody><body><freejoint/><geom size='.1'/></body></worldbody></mujoco>")
 SHAPES = {"time_s": (), "released": (), "qpos": (7,)}

@@ -6,9 +6,11 @@ import os
 import numpy as np
 import pytest
 
-from slinky_mj import presets, recording, render, simulate
+from slinky_mj.model import presets
+from slinky_mj.sim import recording, simulate
+from slinky_mj.viz import render
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.params import ModelOptions
+from slinky_mj.model.params import ModelOptions
 
 # Small images keep software rendering fast; the camera still resolves every coil.
 WIDTH, HEIGHT = 240, 160

@@ -15,10 +15,15 @@ import h5py
 import numpy as np
 import pytest
 
-from slinky_mj import cli, exporters, generator, mesh, presets, recording, report, simulate
-from slinky_mj.continuum import linear
+from slinky_mj import cli
+from slinky_mj.analysis import extract as exporters
+from slinky_mj.model import generator, presets
+from slinky_mj.viz import mesh
+from slinky_mj.sim import recording, simulate
+from slinky_mj.workflows import compare as report
+from slinky_mj.analysis.continuum import linear
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.params import ModelOptions
+from slinky_mj.model.params import ModelOptions
 
 SHORT_TURNS = 3
 OPTIONS = ModelOptions(
@@ -600,14 +605,14 @@ def test_a_damped_sine_fit_is_rejected_for_its_r2_amplitude_or_frequency():
 
 
 def fitting_damped(amplitude, decay, omega, r2):
-    from slinky_mj.continuum import fitting
+    from slinky_mj.analysis.continuum import fitting
 
     return fitting.DampedSineFit(amplitude=amplitude, decay_rate_per_s=decay, angular_frequency_rad_s=omega,
                                  phase_rad=0.0, stderr=np.zeros(4), r_squared=r2)
 
 
 def test_a_growing_or_scattered_envelope_is_no_fit():
-    from slinky_mj.continuum import fitting
+    from slinky_mj.analysis.continuum import fitting
 
     t = np.linspace(0.0, 1.0, 6)
     growing = fitting.EnvelopeFit(kind="linear", initial_amplitude=1.0, rate=-0.5, stderr=np.zeros(2), r_squared=0.99)

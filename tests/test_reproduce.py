@@ -7,7 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from slinky_mj import cli, derived, presets, programme, reproduce
+from slinky_mj import cli
+from slinky_mj.model import derived, presets
+from slinky_mj.analysis import programme
+from slinky_mj.workflows import reproduce
 from slinky_mj.errors import SlinkyInputError
 
 # The stacked radius against the chord-polygon form of eq. 3 (`derived.polygon_twisted_radius_m`):
@@ -155,7 +158,7 @@ def test_swing_envelope_tells_exponential_from_coulomb_decay():
 
 def test_stopping_time_of_a_spin_that_stops():
     # The one definition (measures.stopping_time_for_s): below 1 % of |Theta| c / S for half a period 4 S / c.
-    from slinky_mj import measures
+    from slinky_mj.analysis import measures
 
     t = np.linspace(0.0, 4.0, 241)
     angle = 2 * np.pi * np.minimum(t, 2.0)  # one turn a second, then still

@@ -6,10 +6,11 @@ import math
 import numpy as np
 import pytest
 
-from slinky_mj import presets, recording, simulate
-from slinky_mj.continuum import fe3d, section as continuum_section
+from slinky_mj.model import presets
+from slinky_mj.sim import recording, simulate
+from slinky_mj.analysis.continuum import fe3d, section as continuum_section
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.params import ModelOptions
+from slinky_mj.model.params import ModelOptions
 
 FREE = dict(gravity=False, contact=False)
 # The clamp holds the top's lateral position as the seed's peg does; at small twist on 10 turns that

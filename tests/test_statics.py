@@ -6,8 +6,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from slinky_mj import generator, presets
-from slinky_mj.params import ModelOptions, RibbonSection
+from slinky_mj.model import generator, presets
+from slinky_mj.model.params import ModelOptions, RibbonSection
 
 # T S / (E I) assumes a zero helix angle; the chain's exact answer adds sin^2(alpha) (E I / G J - 1), about
 # 1e-4 for the stacked mini slinky. 0.1 % bounds that and the settling residual.

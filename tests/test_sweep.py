@@ -7,9 +7,11 @@ import time
 
 import pytest
 
-from slinky_mj import presets, simulate, sweep
+from slinky_mj.model import presets
+from slinky_mj.sim import simulate
+from slinky_mj.workflows import sweep
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.params import ModelOptions
+from slinky_mj.model.params import ModelOptions
 
 # Wall-clock columns differ between runs; everything else must be identical (runs are deterministic).
 TIMING_KEYS = {"us_per_step", "sim_seconds_per_wall_second", "wall_s"}

@@ -3,8 +3,9 @@
 import dataclasses
 import math
 
-from slinky_mj import presets, task
-from slinky_mj.params import ModelOptions
+from slinky_mj.model import presets
+from slinky_mj.sim import task
+from slinky_mj.model.params import ModelOptions
 
 # The servo tracks the integrated rate within this fraction of the twist (its stiffness is 1000 x the
 # spring's rate, and the turning is slow).

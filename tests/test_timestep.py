@@ -1,4 +1,4 @@
-"""The step choice (slinky_mj.timestep) against its stated rules."""
+"""The step choice (slinky_mj.model.timestep) against its stated rules."""
 
 import dataclasses
 import math
@@ -6,8 +6,8 @@ import math
 import mujoco
 import pytest
 
-from slinky_mj import generator, helix, presets, timestep
-from slinky_mj.params import ModelOptions
+from slinky_mj.model import generator, helix, presets, timestep
+from slinky_mj.model.params import ModelOptions
 
 FREE = dict(gravity=False, contact=False)
 

@@ -1,0 +1,159 @@
+"""Pieces every rigid-segment backend shares: segment inertia, hinge springs, geoms, names."""
+
+import dataclasses
+import math
+from typing import Optional
+
+import mujoco
+import numpy as np
+
+from slinky_mj.model import timestep
+from slinky_mj.model.helix import HelixDiscretisation
+from slinky_mj.model.params import CircularSection, ModelOptions, Slinky
+
+# Joint names per segment, in the order of the segment frame axes x, y, z (see `slinky_mj.model.helix`).
+JOINT_SUFFIXES = ("twist", "bend_out", "bend_in")
+
+
+def segment_name(i: int) -> str:
+    return f"seg_{i:04d}"
+
+
+def joint_name(i: int, k: int) -> str:
+    return f"{segment_name(i)}_{JOINT_SUFFIXES[k]}"
+
+
+@dataclasses.dataclass(frozen=True)
+class SegmentProperties:
+    """Mass, inertia and the three hinge stiffnesses of one segment.
+
+    Attributes:
+      mass_kg: rho A l.
+      stiffness_n_m_per_rad: (3,) twist G J / l, out-of-plane bending E I_out / l, in-plane bending
+        E I_inplane / l, about the segment axes x, y, z.
+      damping_n_m_s_per_rad: (3,) Kelvin-Voigt damping, stiffness times the retardation time.
+      armature_kg_m2: (3,) joint armature per family (see `slinky_mj.model.timestep`).
+      rod_inertia_factors_m2: (3,) inertia about x, y, z through the centre divided by the mass, without
+        the l^2 / 12 term (added per segment since chords differ at the ends by round-off only).
+    """
+
+    slinky: Slinky
+    mass_kg: float
+    stiffness_n_m_per_rad: np.ndarray
+    damping_n_m_s_per_rad: np.ndarray
+    rod_inertia_factors_m2: np.ndarray
+    contact: bool
+    friction: float
+    armature_kg_m2: tuple = (0.0, 0.0, 0.0)
+
+    @classmethod
+    def of(cls, slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) -> "SegmentProperties":
+        section, mat = slinky.section, slinky.material
+        i_in, i_out, j = section.second_moments_m4
+        l = helix.arc_length_m
+        stiffness = np.array([mat.shear_pa * j, mat.young_pa * i_out, mat.young_pa * i_in]) / l
+        area = section.area_m2
+        return cls(slinky=slinky, mass_kg=mat.density_kg_m3 * area * l, stiffness_n_m_per_rad=stiffness,
+                   damping_n_m_s_per_rad=stiffness * options.material_damping_s,
+                   rod_inertia_factors_m2=np.array([(i_in + i_out) / area, i_out / area, i_in / area]),
+                   contact=options.contact, friction=options.friction,
+                   armature_kg_m2=timestep.choose(slinky, options, helix).armature_kg_m2)
+
+    def inertia_kg_m2(self, chord_m: float) -> np.ndarray:
+        """(3,) principal moments about the segment's centre, axes x, y, z."""
+        bending = chord_m**2 / 12.0
+        return self.mass_kg * (self.rod_inertia_factors_m2 + np.array([0.0, bending, bending]))
+
+
+@dataclasses.dataclass(frozen=True)
+class SpringLayout:
+    """What a backend built: the body of each segment (None where fixed to the world)."""
+
+    segment_bodies: list
+    num_fixed_segments: int
+
+
+def num_fixed_segments(slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) -> int:
+    return int(round(options.fixed_base_turns / slinky.turns * helix.num_segments))
+
+
+def mat_to_quat(rot: np.ndarray) -> np.ndarray:
+    quat = np.zeros(4)
+    mujoco.mju_mat2Quat(quat, np.ascontiguousarray(rot).ravel())
+    return quat
+
+
+def add_chained_segment(parent, parent_pos: np.ndarray, parent_rot: np.ndarray, seg: "SegmentProperties", i: int,
+                        helix: HelixDiscretisation, *, free: bool):
+    """Segment i as a child of `parent` (whose frame is parent_pos, parent_rot in the world), at its rest
+    pose, with its hinge springs to the parent (or a free joint if `free`) and its geom. Returns the body."""
+    pos_w, rot_w = helix.vertices_m[i], helix.frames[i]
+    body = parent.add_body(name=segment_name(i))
+    body.pos = parent_rot.T @ (pos_w - parent_pos)
+    body.quat = mat_to_quat(parent_rot.T @ rot_w)
+    set_segment_inertial(body, seg, helix.chord_lengths_m[i])
+    if free:
+        body.add_freejoint(name=f"{segment_name(i)}_free")
+    else:
+        add_segment_joints(body, seg, i)
+    add_segment_geom(body, seg, i, helix)
+    return body
+
+
+def set_segment_inertial(body, seg: SegmentProperties, chord_m: float) -> None:
+    body.explicitinertial = True
+    body.mass = seg.mass_kg
+    body.ipos = [chord_m / 2.0, 0.0, 0.0]
+    body.iquat = [1.0, 0.0, 0.0, 0.0]
+    body.inertia = seg.inertia_kg_m2(chord_m)
+
+
+def add_segment_joints(body, seg: SegmentProperties, i: int) -> None:
+    for k, axis in enumerate(np.eye(3)):
+        body.add_joint(name=joint_name(i, k), type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis, pos=[0, 0, 0],
+                       stiffness=[float(seg.stiffness_n_m_per_rad[k]), 0, 0], springref=0.0,
+                       damping=[float(seg.damping_n_m_s_per_rad[k]), 0, 0],
+                       armature=float(seg.armature_kg_m2[k]))
+
+
+def add_segment_geom(parent, seg: SegmentProperties, i: int, helix: HelixDiscretisation, *,
+                     world_pos: Optional[np.ndarray] = None, world_rot: Optional[np.ndarray] = None) -> None:
+    """A capsule (round wire) or box (ribbon) along the segment chord, in the segment's frame.
+
+    With `world_pos`/`world_rot` the geom is placed in `parent` (the world body) at that frame, for
+    segments fixed to the world.
+    """
+    chord = float(helix.chord_lengths_m[i])
+    pos, rot = np.zeros(3), np.eye(3)
+    if world_pos is not None:
+        pos, rot = world_pos, world_rot
+    centre = pos + rot @ np.array([chord / 2.0, 0.0, 0.0])
+    geom = parent.add_geom(name=f"{segment_name(i)}_geom", pos=centre, quat=mat_to_quat(rot),
+                           rgba=[0.72, 0.74, 0.78, 1.0], group=0)
+    section = seg.slinky.section
+    if isinstance(section, CircularSection):
+        geom.type = mujoco.mjtGeom.mjGEOM_CAPSULE
+        # Capsule axis is local z: turn it onto the chord (local x).
+        geom.quat = mat_to_quat(rot @ _x_to_z())
+        geom.size = [section.wire_diameter_m / 2.0, chord / 2.0, 0.0]
+    else:
+        geom.type = mujoco.mjtGeom.mjGEOM_BOX
+        geom.size = [chord / 2.0, section.radial_width_m / 2.0, section.axial_thickness_m / 2.0]
+    geom.contype = 1 if seg.contact else 0
+    geom.conaffinity = 1 if seg.contact else 0
+    geom.condim = 3
+    geom.friction = [seg.friction, 0.0, 0.0]
+
+
+def _x_to_z() -> np.ndarray:
+    """Rotation whose z column is the x axis: maps a capsule's local z onto the chord."""
+    return np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])
+
+
+def equivalent_sphere_radius_m(seg: SegmentProperties, chord_m: float) -> float:
+    """r_eq = (r_x + r_y + r_z) / 3 of MuJoCo's equivalent inertia box (computation/fluid.rst)."""
+    ix, iy, iz = seg.inertia_kg_m2(chord_m)
+    m = seg.mass_kg
+    half = [math.sqrt(max(3.0 * (b + c - a) / (2.0 * m), 0.0)) for a, b, c in ((ix, iy, iz), (iy, iz, ix),
+                                                                              (iz, ix, iy))]
+    return sum(half) / 3.0

@@ -1,0 +1,139 @@
+"""Contact in physical units: one time constant and damping ratio for every contact, fixed in seconds.
+
+MuJoCo's soft contact replaces a rigid impact by a critically damped spring-damper in the constraint's
+own coordinate (solref = (timeconst, dampratio)). A contact mixes the solref of its two geoms, so every
+geom that can touch another is given the same values here, the floor included (a floor left at MuJoCo's
+default 20 ms let coils sink by two wire diameters, PHYSICS §5b).
+
+Why a time constant and not a stiffness from contact mechanics: two polymer or steel wires touching
+along a line (Hertz line contact) have contact times of microseconds, far below any step the dance can
+afford. What matters for the experiment is that a coil does not sink noticeably into the one below, so
+the time constant is the longest that keeps the penetration of an impact small against the wire's axial
+thickness h. A critically damped spring-damper hit at speed v penetrates at most v tau / e (the maximum
+of v t exp(-t / tau)), so
+
+    tau = e * PENETRATION_DESIGN_FRACTION * h / v_impact.
+
+v_impact is the closing speed between coils, `ModelOptions.closing_speed_m_s`: the user's, or the
+protocol's (the drop: the ideal collapse speed; the twist: half the released top's rim speed,
+`twist_impact_speed_m_s`, measured below), or `DEFAULT_IMPACT_SPEED_M_S` for a bare model. `ModelOptions.
+contact_timeconst_s` overrides the rule. The value never depends on the step: it is the step that must
+resolve it (`max_step_s`), and `slinky_mj.model.timestep` caps the step to it (or refuses a user's step that
+would not resolve it).
+"""
+
+import dataclasses
+import math
+
+import mujoco
+
+from slinky_mj.errors import SlinkyInputError
+from slinky_mj.model.params import ModelOptions, Slinky
+
+# The penetration an impact at the design speed may reach, as a fraction of the axial thickness: half the
+# 10 % acceptance limit (`PENETRATION_LIMIT_FRACTION`), the other half a margin for impacts faster than the
+# design speed and for several contacts loading one coil.
+PENETRATION_DESIGN_FRACTION = 0.05
+# Acceptance: a run whose worst penetration exceeds this fraction of the axial thickness is flagged.
+PENETRATION_LIMIT_FRACTION = 0.10
+# Closing speed when neither the user nor the protocol gives one (`generate`, free experiments): 2 m/s, the
+# order of the twist protocol's at 1-2 turns on the mini slinky (below).
+DEFAULT_IMPACT_SPEED_M_S = 2.0
+# The twist protocol's closing speed, as a fraction of the top coil's rim speed R c_wire Theta / S (the
+# linear theory's constant top rate, PHYSICS §3): the released top coil slides over the one below at that
+# speed, over polygons of chords, and its contacts close at a good part of it. Measured (frames at 500 fps,
+# worst penetration x over the run, v = e x / tau): mini slinky at 3 turns (rim 6.9 m/s), 24 per turn, tau
+# 0.2 / 0.4 / 0.8 ms: v = 3.5 / 2.7 / 1.8 m/s, 0.26-0.5 of the rim speed; at 2 turns, 12 per turn: 0.47;
+# a 6-turn PP-like ribbon (5 x 1.4 mm) at 1 turn, 12 per turn: 0.75 (box corners catch). Half the rim
+# speed with the 5 % design penetration predicts 2.6-7.5 % on these, under the 10 % limit.
+RIM_SPEED_FRACTION = 0.5
+# Below one turn of twist the rim speed of one turn is used: contact still has to hold the stack.
+MIN_RIM_TWIST_TURNS = 1.0
+# Impedance (solimp): MuJoCo's default shape, d from 0.9 to 0.95 over a width of 1 mm. Under d < 1 a
+# fraction (1 - d) of the unconstrained acceleration leaks through; at rest that sinks a coil by
+# g (1 - d) tau^2 (MuJoCo's documentation), 1e-7 m at tau = 0.5 ms: negligible.
+SOLIMP = (0.9, 0.95, 0.001, 0.5, 2.0)
+
+
+@dataclasses.dataclass(frozen=True)
+class ContactChoice:
+    """The contact parameters of a model, in SI units, with the reason for them."""
+
+    timeconst_s: float
+    dampratio: float
+    impact_speed_m_s: float
+    design_penetration_m: float
+    limit_penetration_m: float
+    reason: str
+    solimp: tuple = SOLIMP
+
+    @property
+    def solref(self) -> list:
+        return [self.timeconst_s, self.dampratio]
+
+    def max_step_s(self, integrator: str) -> float:
+        """The longest step that resolves the contact spring.
+
+        Under `discrete` MuJoCo replaces a contact row whose timeconst * dampratio is below the step by the
+        stiffest row the step allows (a different, step-dependent contact); the explicit integrators clamp
+        timeconst to 2 steps (MuJoCo's `refsafe`). Either way the step must stay below these bounds.
+        """
+        if integrator == "discrete":
+            return self.timeconst_s * self.dampratio
+        return self.timeconst_s / 2.0
+
+    def as_dict(self) -> dict:
+        return {"timeconst_s": self.timeconst_s, "dampratio": self.dampratio,
+                "impact_speed_m_s": self.impact_speed_m_s, "design_penetration_m": self.design_penetration_m,
+                "limit_penetration_m": self.limit_penetration_m, "solimp": list(self.solimp),
+                "reason": self.reason}
+
+
+def twist_impact_speed_m_s(slinky: Slinky, twist_turns: float) -> float:
+    """The twist protocol's closing speed: `RIM_SPEED_FRACTION` of the released top's rim speed."""
+    theta = 2.0 * math.pi * max(abs(twist_turns), MIN_RIM_TWIST_TURNS)
+    return RIM_SPEED_FRACTION * slinky.mean_radius_m * slinky.wire_wave_speed_m_s * theta / slinky.wire_length_m
+
+
+def choose(slinky: Slinky, options: ModelOptions) -> ContactChoice:
+    """The contact time constant and damping ratio for this spring (see the module docstring)."""
+    h = slinky.section.axial_thickness_m
+    v = options.closing_speed_m_s or DEFAULT_IMPACT_SPEED_M_S
+    ratio = options.contact_dampratio
+    if options.contact_timeconst_s is not None:
+        tau, reason = options.contact_timeconst_s, "set by the user"
+    else:
+        tau = math.e * PENETRATION_DESIGN_FRACTION * h / v
+        reason = (f"impact at {v:.3g} m/s penetrates at most {PENETRATION_DESIGN_FRACTION:.0%} of the "
+                  f"{1e3 * h:.3g} mm axial thickness")
+    return ContactChoice(timeconst_s=tau, dampratio=ratio, impact_speed_m_s=v,
+                         design_penetration_m=v * tau / math.e,
+                         limit_penetration_m=PENETRATION_LIMIT_FRACTION * h, reason=reason, solimp=SOLIMP)
+
+
+def apply(spec: mujoco.MjSpec, choice: ContactChoice) -> None:
+    """Every geom of the spec gets the contact's solref and solimp (call after all geoms are added)."""
+    for geom in spec.geoms:
+        geom.solref = choice.solref
+        geom.solimp = list(choice.solimp)
+
+
+def check_step(choice: ContactChoice, timestep_s: float, integrator: str) -> None:
+    """Refuses a user's step that the contact spring cannot resolve."""
+    limit = choice.max_step_s(integrator)
+    if timestep_s > limit * (1.0 + 1e-9):
+        raise SlinkyInputError(
+            f"--timestep-s {timestep_s:.3g} does not resolve the contact time constant "
+            f"{choice.timeconst_s:.3g} s (at most {limit:.3g} s with --integrator {integrator}); lower "
+            f"--timestep-s, raise --contact-timeconst-s, or use --no-contact")
+
+
+def penetration_check(max_penetration_m, slinky: Slinky) -> dict:
+    """{penetration_fraction, penetration_limit_fraction, penetration_ok} of a run's worst penetration (m)."""
+    h = slinky.section.axial_thickness_m
+    if max_penetration_m is None:
+        return {"penetration_fraction": None, "penetration_limit_fraction": PENETRATION_LIMIT_FRACTION,
+                "penetration_ok": None}
+    frac = float(max_penetration_m) / h
+    return {"penetration_fraction": frac, "penetration_limit_fraction": PENETRATION_LIMIT_FRACTION,
+            "penetration_ok": bool(frac <= PENETRATION_LIMIT_FRACTION)}

@@ -1,0 +1,145 @@
+"""Time step and integrator, chosen from the physics of the segments.
+
+The stiffest local mode of a chain of identical rigid segments joined by hinge springs k with inertia
+I about the hinge axis is the zig-zag mode, omega_max = 2 sqrt(k / I). For the twist of a segment about
+its own axis (k = G J / l, I = rho l (I1 + I2)) this is by far the stiffest: omega ~ (2 / l) sqrt(G / rho),
+so an explicit integrator needs dt < 2 / omega_max, about 1e-5 s for the seed's slinky.
+
+Three choices (`ModelOptions.integrator`):
+
+- `discrete` (the default), below.
+- `implicitfast` (experimental): MuJoCo's implicit-in-velocity integrator, explicit in the springs and so
+  free of numerical damping. Joint armature a slows each hinge family's zig-zag mode to
+  2 sqrt(k / (I + a)); it is set so that mode sits at `EXPLICIT_SAFETY` of the stability limit of the
+  chosen step. Armature adds inertia to relative rotation only, which long waves barely have: the step
+  is the largest at which no armature exceeds `ARMATURE_BUDGET` times a segment's share m R^2 of the
+  global rotation inertia (measured on 10 turns: armature of 1.3 m R^2 moved f1 by -0.003 %, 13 m R^2 by
+  -0.026 %), and at most `MAX_STEP_S`. The spring alone is stable so; with the twist clamp's stiff
+  weld it went unstable in trials (10 turns at 5e-4 s), so it is not the default.
+- `euler`: semi-implicit Euler with no armature, at `EXPLICIT_SAFETY` of the explicit limit (tiny steps;
+  the reference for energy conservation).
+- `discrete`: MuJoCo 4's implicit-in-position integrator, the default. It puts joint stiffness and damping into the solver's metric
+  M + h D + h^2 K and treats constraint rows implicitly, so it is stable far beyond that limit. Its price
+  is numerical damping of a resolved mode of angular frequency w at about w^2 h / 2 per second
+  (backward-Euler like), and the loss of whatever the step cannot resolve. The step is chosen so that the
+  rotational fundamental loses at most `NUMERICAL_DECAY_BUDGET` of its amplitude per period, and is never
+  longer than `MAX_STEP_S`.
+"""
+
+import dataclasses
+import math
+from typing import Optional
+
+import mujoco
+
+from slinky_mj.model import contact as contact_lib
+from slinky_mj.model.helix import HelixDiscretisation
+from slinky_mj.model.params import ModelOptions, Slinky
+
+# Fraction of amplitude the fundamental may lose per period to the integrator's numerical damping
+# (measured zeta ~ omega h / 2, so pi omega h per period). 1 % per period keeps a 5-period record within
+# 5 % of an exact integration; smaller budgets cost proportionally more steps.
+NUMERICAL_DECAY_BUDGET = 1e-2
+# Contact between coils (one wire thickness apart) needs a step that resolves a collision at the
+# wave's particle speeds; 1 ms is the largest step at which the stacked slinky settled without
+# visible chatter in trials.
+MAX_STEP_S = 1e-3
+# Semi-implicit Euler is stable below 2 / omega_max; keep a margin for the estimate (it ignores the
+# coupling of the three hinge families and the end segments).
+EXPLICIT_SAFETY = 0.7
+# With a closing speed v between coils (`ModelOptions.closing_speed_m_s`), a coil may move at most this
+# fraction of the wire's axial thickness h per step: dt <= fraction * h / v. At a full thickness per step
+# the 39-turn plastic slinky's coils passed into each other at the collapse (1.5 mm of a 1.4 mm ribbon,
+# persisting after the impact); a quarter leaves the contact a few steps to act.
+CONTACT_TRAVEL_FRACTION = 0.25
+# Largest armature per hinge, in units of the segment's m R^2 (see the module docstring for the measurement).
+ARMATURE_BUDGET = 3.0
+
+
+@dataclasses.dataclass(frozen=True)
+class StepChoice:
+    """The chosen step, and the numbers behind it (all recorded in run summaries)."""
+
+    timestep_s: float
+    integrator: int
+    integrator_name: str
+    stiffest_local_mode_rad_s: float
+    explicit_stable_step_s: float
+    fundamental_rad_s: float
+    reason: str
+    armature_kg_m2: tuple = (0.0, 0.0, 0.0)
+    contact: Optional[contact_lib.ContactChoice] = None
+
+    def as_dict(self) -> dict:
+        return {"contact": self.contact.as_dict() if self.contact is not None else None,
+                "timestep_s": self.timestep_s, "integrator": self.integrator_name,
+                "stiffest_local_mode_rad_s": self.stiffest_local_mode_rad_s,
+                "explicit_stable_step_s": self.explicit_stable_step_s,
+                "fundamental_rad_s": self.fundamental_rad_s, "reason": self.reason,
+                "armature_kg_m2": list(self.armature_kg_m2)}
+
+
+def hinge_families(slinky: Slinky, helix: HelixDiscretisation) -> tuple:
+    """((k, I) for twist, out-of-plane and in-plane bending): stiffness and inertia about each hinge axis."""
+    section, mat = slinky.section, slinky.material
+    i_in, i_out, j = section.second_moments_m4
+    l, area, rho = helix.arc_length_m, section.area_m2, mat.density_kg_m3
+    m = rho * area * l
+    pairs = ((mat.shear_pa * j / l, m * (i_in + i_out) / area),
+             (mat.young_pa * i_out / l, m * (l**2 / 12.0 + i_out / area)),
+             (mat.young_pa * i_in / l, m * (l**2 / 12.0 + i_in / area)))
+    return pairs
+
+
+def stiffest_local_mode_rad_s(slinky: Slinky, helix: HelixDiscretisation) -> float:
+    """omega_max = 2 sqrt(k / I) over the three hinge families (twist, two bendings)."""
+    return max(2.0 * math.sqrt(k / inertia) for k, inertia in hinge_families(slinky, helix))
+
+
+def armature_for(slinky: Slinky, helix: HelixDiscretisation, timestep_s: float) -> tuple:
+    """(3,) armature that puts each family's zig-zag mode at EXPLICIT_SAFETY of the step's limit."""
+    omega_target = 2.0 * EXPLICIT_SAFETY / timestep_s
+    return tuple(max(0.0, 4.0 * k / omega_target**2 - inertia) for k, inertia in hinge_families(slinky, helix))
+
+
+def choose(slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) -> StepChoice:
+    omega_max = stiffest_local_mode_rad_s(slinky, helix)
+    explicit = 2.0 / omega_max
+    omega_1 = 2.0 * math.pi * slinky.wire_wave_speed_m_s / (4.0 * slinky.wire_length_m)
+    # Amplitude lost per period ~ (w^2 h / 2) * (2 pi / w) = pi w h.
+    accuracy = NUMERICAL_DECAY_BUDGET / (math.pi * omega_1)
+    armature = (0.0, 0.0, 0.0)
+    if options.integrator == "euler":
+        integrator = mujoco.mjtIntegrator.mjINT_EULER
+        dt, reason = EXPLICIT_SAFETY * explicit, "explicit stability limit of the stiffest local mode"
+    elif options.integrator == "implicitfast":
+        integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+        segment_mass = slinky.material.density_kg_m3 * slinky.section.area_m2 * helix.arc_length_m
+        budget = ARMATURE_BUDGET * segment_mass * slinky.mean_radius_m**2
+        # a = 4 k / omega_t^2 - I <= budget with omega_t = 2 EXPLICIT_SAFETY / dt.
+        dt = min(EXPLICIT_SAFETY * math.sqrt((budget + inertia) / k) for k, inertia in hinge_families(slinky, helix))
+        reason = "armature budget of the stiffest hinge family"
+        if dt > MAX_STEP_S:
+            dt, reason = MAX_STEP_S, "contact resolution cap"
+    else:
+        integrator = mujoco.mjtIntegrator.mjINT_DISCRETE
+        dt = min(accuracy, MAX_STEP_S)
+        reason = ("numerical-damping budget of the fundamental" if accuracy < MAX_STEP_S
+                  else "contact resolution cap")
+    if options.contact and options.closing_speed_m_s is not None:
+        travel = CONTACT_TRAVEL_FRACTION * slinky.section.axial_thickness_m / options.closing_speed_m_s
+        if travel < dt:
+            dt, reason = travel, f"contact travel at a closing speed of {options.closing_speed_m_s:.3g} m/s"
+    contact = contact_lib.choose(slinky, options) if options.contact else None
+    if contact is not None and contact.max_step_s(options.integrator) < dt:
+        dt = contact.max_step_s(options.integrator)
+        reason = f"resolves the contact time constant {contact.timeconst_s:.3g} s"
+    if options.timestep_s is not None:
+        dt, reason = options.timestep_s, "set by the user"
+        if contact is not None:
+            contact_lib.check_step(contact, dt, options.integrator)
+    if options.integrator == "implicitfast":
+        armature = armature_for(slinky, helix, dt)
+    return StepChoice(timestep_s=dt, integrator=integrator, integrator_name=options.integrator,
+                      stiffest_local_mode_rad_s=omega_max, explicit_stable_step_s=explicit,
+                      fundamental_rad_s=omega_1, reason=reason, armature_kg_m2=armature, contact=contact)

@@ -1,0 +1,103 @@
+"""Many independent runs at once, on every core.
+
+A protocol run is Python-driven (the clamp's servo, the settling test, angle unwrapping), so the unit of
+parallel work is a whole run in its own process: a process pool, not `mujoco.rollout`, whose threads
+step open-loop controls. Each worker returns the run's summary (plain data); a failed run comes back
+as its error message, never silently dropped. Results keep the order of the jobs.
+"""
+
+import concurrent.futures
+import contextlib
+import dataclasses
+import multiprocessing
+import functools
+import os
+from typing import Any, Callable, Optional, Sequence
+
+from slinky_mj.sim import simulate
+from slinky_mj.model.params import ModelOptions, Slinky
+
+
+@dataclasses.dataclass(frozen=True)
+class Job:
+    slinky: Slinky
+    options: ModelOptions
+    protocol: simulate.Protocol
+
+
+@dataclasses.dataclass(frozen=True)
+class Outcome:
+    """summary is None exactly when error is set; extra is what `run_many`'s `extract` took from the run."""
+
+    job: Job
+    summary: Optional[dict]
+    error: Optional[str]
+    extra: Any = None
+
+
+def _run_one(job: Job, extract: Optional[Callable] = None) -> Outcome:
+    try:
+        result = simulate.run(job.slinky, job.options, job.protocol)
+    except Exception as exc:  # a failed run is a result, recorded with its reason
+        return Outcome(job=job, summary=None, error=f"{type(exc).__name__}: {exc}")
+    return Outcome(job=job, summary=result.summary, error=None,
+                   extra=None if extract is None else extract(result))
+
+
+def run_many(jobs: Sequence[Job], *, workers: Optional[int] = None,
+             extract: Optional[Callable[[simulate.RunResult], Any]] = None) -> list[Outcome]:
+    """Runs the jobs on `workers` processes (default: every core); workers=1 runs them here, in order.
+
+    `extract`, a module-level function (it is pickled to the workers), takes what else a caller needs
+    from each finished run (e.g. a recorded trace) into `Outcome.extra`.
+    """
+    workers = workers or os.cpu_count() or 1
+    one = functools.partial(_run_one, extract=extract)
+    if workers == 1 or len(jobs) == 1:
+        return [one(job) for job in jobs]
+    with executor(min(workers, len(jobs))) as pool:
+        return list(pool.map(one, jobs))
+
+
+class _Inline(concurrent.futures.Executor):
+    """An executor that runs each call at once, here (workers=1: no processes, easy to debug)."""
+
+    def submit(self, fn, /, *args, **kwargs):
+        future = concurrent.futures.Future()
+        try:
+            future.set_result(fn(*args, **kwargs))
+        except BaseException as exc:  # the future carries it, as a pool's would
+            if isinstance(exc, KeyboardInterrupt):
+                raise
+            future.set_exception(exc)
+        return future
+
+
+@contextlib.contextmanager
+def executor(workers: Optional[int] = None, *, scheduler: Optional[str] = None, scheduler_timeout_s: float = 10.0):
+    """The pool every workflow uses, as a `concurrent.futures.Executor` (a context manager).
+
+    Local: `workers` processes (default every core; 1: inline, here). "spawn": each worker imports MuJoCo
+    afresh, nothing GL- or thread-related is inherited by fork. With `scheduler` (a Dask address, or
+    "local" for a loopback cluster) the work goes to Dask through its `concurrent.futures` face
+    (`Client.get_executor`), so the same code runs on one machine or many.
+    """
+    if scheduler is not None:
+        from slinky_mj.workflows import sweep
+
+        client, cluster = sweep._dask_client(scheduler, scheduler_timeout_s)
+        try:
+            with client.get_executor(pure=False) as pool:
+                yield pool
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+        return
+    workers = workers or os.cpu_count() or 1
+    if workers == 1:
+        yield _Inline()
+        return
+    with concurrent.futures.ProcessPoolExecutor(max_workers=workers,
+                                                mp_context=multiprocessing.get_context("spawn")) as pool:
+        yield pool

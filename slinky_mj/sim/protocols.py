@@ -1,0 +1,389 @@
+"""The experiments as protocols: what each fixes, drives, releases and measures.
+
+A protocol is a frozen dataclass of its settings plus the behaviour the run loop (`simulate`) calls, in
+this order, without knowing which protocol it runs:
+
+1. `model_options(options, slinky)`: the model options it needs (a free base, a contact closing speed);
+2. `add_fixture(spec, ...)`: the bodies, joints, actuators and welds that hold the spring before release;
+3. `fixture_ids(model)`: the ids of those, once compiled;
+4. `initial_state(built, data, fixture)`: the state preparation starts from;
+5. `drive(data, fixture, time_s)`: commands while preparing; returns True while still driving (the
+   settling test starts once it returns False);
+6. `prepared_observables(model, data, fixture)`: what is measured at the end of preparation;
+7. `release(model, data, fixture)`: what t = 0 switches off;
+8. `observables(built, run, after)`: what `summary.json` measures on the record.
+
+Twist-and-release (seed §5.2-5.3): a top clamp, like the seed's servo, is welded to the top segment. It
+can slide freely along the spring axis (twisting changes the length, seed eq. 4) and a stiff position
+servo turns it about the axis by n turns at a set rate. At t = 0 the weld is switched off.
+
+Hang-and-drop: the base is free, the top segment is welded to the world, the spring settles to its
+hanging equilibrium, and at t = 0 the weld is switched off.
+"""
+
+import dataclasses
+import math
+from typing import Optional, Union
+
+import mujoco
+import numpy as np
+
+from slinky_mj.errors import SlinkyInputError
+from slinky_mj.model import contact as contact_lib, generator, timestep as timestep_lib
+from slinky_mj.model.generator import BuiltModel
+from slinky_mj.model.params import ModelOptions, Slinky
+
+# Position servo of the clamp: stiff enough that the clamp lags the commanded angle by less than 1e-3 of
+# the twist at the spring's static torque, critically damped. Both are implicit under `discrete`.
+CLAMP_STIFFNESS_FACTOR = 1e3
+# The clamp's inertia about the axis, as a fraction of the spring's m R^2: small against the spring.
+CLAMP_INERTIA_FRACTION = 1e-2
+# Time constant of the clamp and hanger welds (see `_weld`).
+WELD_TIMECONST_S = 1e-5
+# Sign of the twist-hinge angle that lengthens the spring (a property of the helix frames, see
+# `hang_prestretch`; tests/test_simulate.py checks the prestretched length against the settled one).
+HANG_TWIST_SIGN = 1.0
+# Drop: the bottom has started to move when it is this many wire thicknesses from where it hung.
+DROP_ONSET_THICKNESSES = 0.5
+# Drop: the collapse (the top has caught up with the bottom) is the first minimum of the axial extent
+# once the stretch has fallen below this fraction of the hanging stretch; from there the stack rebounds.
+# A threshold on the extent alone does not work: the 39-turn plastic spring's stack is still 2x its
+# stacked length when it rebounds (measured 0.12 m against 0.055 m at 0.28 s).
+COLLAPSE_STRETCH_FRACTION = 0.5
+# Drop: the collapsing stack hits the next coil faster than the ideal slinky's mean collapse speed. Measured
+# (worst penetration x at the contact's time constant tau, v = e x / tau): 1.9 times it on a 4-turn plastic
+# ribbon, 1.55 times on the mini slinky; the closing speed the drop gives the contact is twice it.
+DROP_IMPACT_FACTOR = 2.0
+
+
+def _check_common(p) -> None:
+    if not (math.isfinite(p.duration_s) and p.duration_s > 0):
+        raise SlinkyInputError(f"duration must be > 0 s (got {p.duration_s!r}); fix --duration-s")
+    if not (math.isfinite(p.fps) and p.fps > 0):
+        raise SlinkyInputError(f"frame rate must be > 0 (got {p.fps!r}); fix --fps")
+    if not (p.settle_kinetic_ratio > 0 and p.max_settle_s > 0):
+        raise SlinkyInputError("settling needs a positive kinetic-energy ratio and a positive longest wait")
+
+
+@dataclasses.dataclass(frozen=True)
+class TwistRelease:
+    """The dancing slinky: base fixed, top twisted `twist_turns` (any real) at a rate, released."""
+
+    twist_turns: float = 3.0
+    twist_rate_turns_s: float = 2.0
+    duration_s: float = 2.0
+    fps: float = 60.0
+    settle_kinetic_ratio: float = 1e-4
+    max_settle_s: float = 5.0
+    settle_damping_s: Optional[float] = None
+
+    name = "twist"
+
+    def __post_init__(self):
+        _check_common(self)
+        if not math.isfinite(self.twist_turns):
+            raise SlinkyInputError(f"twist turns must be a finite number (got {self.twist_turns!r})")
+        if not (math.isfinite(self.twist_rate_turns_s) and self.twist_rate_turns_s > 0):
+            raise SlinkyInputError(f"twist rate must be > 0 turns/s (got {self.twist_rate_turns_s!r}); "
+                                   "fix --twist-rate-turns-s")
+
+    @property
+    def twist_rad(self) -> float:
+        """The twist the top is given, in radians (signed)."""
+        return 2.0 * math.pi * self.twist_turns
+
+    @property
+    def drive_s(self) -> float:
+        """How long the servo turns the top before settling starts."""
+        return abs(self.twist_turns) / self.twist_rate_turns_s
+
+    def model_options(self, options: ModelOptions, slinky: Slinky) -> ModelOptions:
+        if options.closing_speed_m_s is not None:
+            return options
+        # The released top slides over the coil below at its rim speed: contact must be stiff enough for it.
+        return dataclasses.replace(options, closing_speed_m_s=contact_lib.twist_impact_speed_m_s(
+            slinky, self.twist_turns))
+
+    def add_fixture(self, spec: mujoco.MjSpec, built_parts: "FixtureParts") -> None:
+        """The clamp: a body on the axis at the top vertex, sliding and turning, servoed, welded on."""
+        slinky, options, step = built_parts.slinky, built_parts.options, built_parts.step
+        z_top = built_parts.helix.vertices_m[-1][2]
+        clamp = spec.worldbody.add_body(name="clamp", pos=[0.0, 0.0, z_top], gravcomp=1.0)
+        kp = CLAMP_STIFFNESS_FACTOR * slinky.torsion_rate_n_m_per_rad
+        # Heavy enough that the servo's own mode, sqrt(kp / I), is stable at the step under the explicit
+        # integrators (2 / omega with the timestep module's margin); a servo horn is not weightless either.
+        inertia = max(CLAMP_INERTIA_FRACTION * slinky.mass_kg * slinky.mean_radius_m**2,
+                      kp * (step.timestep_s / (2.0 * timestep_lib.EXPLICIT_SAFETY))**2)
+        clamp.explicitinertial = True
+        clamp.mass = slinky.mass_kg * CLAMP_INERTIA_FRACTION
+        clamp.inertia = [inertia, inertia, inertia]
+        clamp.ipos, clamp.iquat = [0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0]
+        clamp.add_joint(name="clamp_slide", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
+        clamp.add_joint(name="clamp_turn", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+        servo = spec.add_actuator(name="clamp_servo", target="clamp_turn", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        servo.set_to_position(kp=kp, kv=2.0 * math.sqrt(kp * inertia))
+        _weld(spec, "clamp_weld", "clamp", built_parts.top_body, implicit=options.integrator == "discrete")
+
+    def fixture_ids(self, model: mujoco.MjModel) -> dict:
+        joint = lambda name: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+        return {
+            "equality": mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, "clamp_weld"),
+            "clamp_turn_qpos": model.jnt_qposadr[joint("clamp_turn")],
+            "clamp_dofs": [model.jnt_dofadr[joint(j)] for j in ("clamp_slide", "clamp_turn")],
+            "servo": mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, "clamp_servo"),
+        }
+
+    def initial_state(self, built: BuiltModel, data: mujoco.MjData, fixture: dict) -> None:
+        """The spring at rest, as built."""
+
+    def drive(self, data: mujoco.MjData, fixture: dict, time_s: float) -> bool:
+        """Turns the servo at the twist rate up to the twist; True while it is still turning."""
+        full = abs(self.twist_rad)
+        target = math.copysign(min(full, 2.0 * math.pi * self.twist_rate_turns_s * time_s), self.twist_rad)
+        data.ctrl[fixture["servo"]] = target
+        return abs(target) < full
+
+    def prepared_observables(self, model: mujoco.MjModel, data: mujoco.MjData, fixture: dict) -> dict:
+        """The torque the clamp holds at release (the static torque of the twisted spring)."""
+        return {"clamp_torque_at_release_n_m": float(-data.qfrc_actuator[fixture["clamp_dofs"][1]])}
+
+    def release(self, model: mujoco.MjModel, data: mujoco.MjData, fixture: dict) -> None:
+        """The weld lets go; the servo stops where it is, and the clamp, now disconnected, no longer moves."""
+        data.eq_active[fixture["equality"]] = 0
+        data.qvel[fixture["clamp_dofs"]] = 0.0
+        data.ctrl[fixture["servo"]] = data.qpos[fixture["clamp_turn_qpos"]]
+
+    def observables(self, built: BuiltModel, run, after: np.ndarray) -> dict:
+        """f1, front speed and stopping time, measured exactly as `compare` measures the recorded run
+        (the same reading of the frames, `extract`, and the same definitions, `measures`)."""
+        from slinky_mj.analysis import extract, measures
+        from slinky_mj.analysis.continuum import fitting
+
+        geometry = extract.run_geometry(run)
+        profile = extract.rotation_profile(run, points="wire", geometry=geometry)
+        top = extract.top_angle(run)
+        front = measures.tracked_front(profile.time_s, profile.theta_rad, profile.axial_coordinate_m,
+                                       twist_rad=geometry.twist_rad)
+        interval = float(np.median(np.diff(top.time_s)))
+        return {
+            "f1_hz": fitting.dominant_frequency_hz(top.angle_rad - top.angle_rad.mean(),
+                                                   sample_interval_s=interval),
+            "front_speed_axial_m_s": None if front is None else float(front.speed_m_s),
+            "stopping_time_s": measures.stopping_time_for_s(
+                top.time_s, top.angle_rad, twist_rad=geometry.twist_rad,
+                wave_speed_wire_m_s=geometry.wire_wave_speed_m_s, wire_length_m=geometry.wire_length_m),
+        }
+
+
+@dataclasses.dataclass(frozen=True)
+class HangDrop:
+    """The falling slinky: hung from its top end, settled, released."""
+
+    duration_s: float = 1.0
+    fps: float = 240.0
+    settle_kinetic_ratio: float = 1e-4
+    max_settle_s: float = 10.0
+    settle_damping_s: Optional[float] = None
+
+    name = "drop"
+    twist_rad = 0.0
+    drive_s = 0.0
+
+    def __post_init__(self):
+        _check_common(self)
+
+    def model_options(self, options: ModelOptions, slinky: Slinky) -> ModelOptions:
+        """A free base, and contact stiff enough for the collapsing stack (`DROP_IMPACT_FACTOR`)."""
+        if not options.gravity:
+            raise SlinkyInputError("a drop needs gravity; remove --no-gravity")
+        return dataclasses.replace(options, free_base=True, fixed_base_turns=0.0,
+                                   closing_speed_m_s=options.closing_speed_m_s
+                                   or DROP_IMPACT_FACTOR * collapse_speed_m_s(slinky))
+
+    def add_fixture(self, spec: mujoco.MjSpec, built_parts: "FixtureParts") -> None:
+        """The hanger: the top segment welded to the world; the floor out of reach and out of contact.
+
+        The falling slinky falls freely: the floor is drawn far below the longest hanging length but takes
+        no part in contact (a record of a few seconds would otherwise end in an impact at ~10 m/s, whose
+        penetration is not the spring's)."""
+        slinky = built_parts.slinky
+        _weld(spec, "hanger", built_parts.top_body, "world", implicit=built_parts.options.integrator == "discrete")
+        stretch = slinky.mass_kg * generator.GRAVITY_M_S2 / slinky.axial_rate_n_per_m
+        floor = spec.geom("floor")
+        floor.pos = [0.0, 0.0, -(1.5 * stretch + 10 * slinky.axial_length_m)]
+        floor.contype, floor.conaffinity = 0, 0
+
+    def fixture_ids(self, model: mujoco.MjModel) -> dict:
+        return {"equality": mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, "hanger")}
+
+    def initial_state(self, built: BuiltModel, data: mujoco.MjData, fixture: dict) -> None:
+        """Near the static hanging shape, so that settling is short (`hang_prestretch`)."""
+        hang_prestretch(built, data, fixture["equality"])
+
+    def drive(self, data: mujoco.MjData, fixture: dict, time_s: float) -> bool:
+        """Nothing is driven: the spring settles from the start."""
+        return False
+
+    def prepared_observables(self, model: mujoco.MjModel, data: mujoco.MjData, fixture: dict) -> dict:
+        return {}
+
+    def release(self, model: mujoco.MjModel, data: mujoco.MjData, fixture: dict) -> None:
+        """The hanger lets go."""
+        data.eq_active[fixture["equality"]] = 0
+
+    def observables(self, built: BuiltModel, run, after: np.ndarray) -> dict:
+        """The bottom's onset, the collapse time, the hanging length and the free fall of the centre of mass."""
+        return _drop_observables(built, run.arrays, after)
+
+
+Protocol = Union[TwistRelease, HangDrop]
+PROTOCOLS = {"twist": TwistRelease, "drop": HangDrop}
+
+
+@dataclasses.dataclass(frozen=True)
+class FixtureParts:
+    """What a protocol's fixture is built from: the spring, its options and step, the helix, and the name
+    of the top segment's body."""
+
+    slinky: Slinky
+    options: ModelOptions
+    step: object
+    helix: object
+    top_body: str
+
+
+def collapse_speed_m_s(slinky: Slinky) -> float:
+    """The falling top's speed in the ideal slinky: the hanging stretch M g / (2 k) over the collapse
+    time sqrt(M / (3 k)); the collapsed top closes on the coils below at about this speed."""
+    k, m = slinky.axial_rate_n_per_m, slinky.mass_kg
+    return (m * generator.GRAVITY_M_S2 / (2.0 * k)) / math.sqrt(m / (3.0 * k))
+
+
+def hang_prestretch(built: BuiltModel, d: mujoco.MjData, hanger: int) -> None:
+    """Puts `d` near the static shape of the spring hung from its top, so settling is short.
+
+    A close-coiled spring carries an axial load F mostly as torsion of the wire, F R about the wire's
+    tangent (the bending share, F R sin(pitch angle), is left to the settling). Each junction carries the
+    weight of the segments below it, so its twist hinge turns by F R / k_twist. The pieces of the subtree
+    backend are then placed end to end (each root on the dummy that ends the piece below, as its weld
+    wants), and the whole spring is turned so its axis hangs vertically; the hanger (equality `hanger`)
+    is set to hold the top segment where it then is.
+    """
+    m, slinky = built.model, built.slinky
+    # Each segment weighs rho A l (the generator's explicit inertia).
+    weight = (slinky.material.density_kg_m3 * slinky.section.area_m2 * built.helix.arc_length_m
+              * float(np.linalg.norm(m.opt.gravity)))
+    radius = slinky.mean_radius_m
+    spt = built.options.segments_per_turn
+    for j in range(m.njnt):
+        name = m.joint(j).name
+        if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE and name.startswith("seg_") and name.endswith("_twist"):
+            # The weight below the middle of the junction's coil: constant over each whole turn, so each
+            # turn's small rotations about its tangents add up to no net tilt of the spring.
+            below = (int(name[4:8]) // spt + 0.5) * spt
+            d.qpos[m.jnt_qposadr[j]] = HANG_TWIST_SIGN * below * weight * radius / m.jnt_stiffness[j]
+    # Each piece's root onto the dummy of the piece below it, in order up the spring.
+    roots = sorted((int(m.joint(j).name[4:8]), j) for j in range(m.njnt)
+                   if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE and m.joint(j).name.startswith("seg_"))
+    for i, j in roots:
+        dummy = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"seg_{i:04d}_dummy")
+        if dummy < 0:
+            continue
+        mujoco.mj_kinematics(m, d)
+        adr = m.jnt_qposadr[j]
+        d.qpos[adr:adr + 3] = d.xpos[dummy]
+        d.qpos[adr + 3:adr + 7] = d.xquat[dummy]
+    # Rigidly onto the hanger: the axis (the line through the centres of the end coils) vertical, the top
+    # coil's centre where it was at rest. The top segment then hangs tilted a little (by the change of
+    # pitch angle), and the hanger holds it as it now is.
+    mujoco.mj_kinematics(m, d)
+    rest = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, rest)
+    ids = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, b.name)
+                    for b in built.layout.segment_bodies if b is not None])
+    whole = (len(ids) // spt) * spt
+
+    def end_coil_centres(data):
+        return data.xpos[ids[:spt]].mean(axis=0), data.xpos[ids[whole - spt:whole]].mean(axis=0)
+
+    bottom, top_centre = end_coil_centres(d)
+    _, top_rest = end_coil_centres(rest)
+    axis = (top_centre - bottom) / np.linalg.norm(top_centre - bottom)
+    rot = _rotation_onto(axis, np.array([0.0, 0.0, 1.0]))
+    shift = top_rest - rot @ top_centre
+    qrot = np.zeros(4)
+    mujoco.mju_mat2Quat(qrot, rot.ravel())
+    for _, j in roots:
+        adr = m.jnt_qposadr[j]
+        d.qpos[adr:adr + 3] = rot @ d.qpos[adr:adr + 3] + shift
+        q = np.zeros(4)
+        mujoco.mju_mulQuat(q, qrot, d.qpos[adr + 3:adr + 7].copy())
+        d.qpos[adr + 3:adr + 7] = q
+    mujoco.mj_kinematics(m, d)
+    # The hanger (top body to the world): anchor at the world origin, which sits at R1^T (0 - x1) in the top
+    # body's frame, and the world's orientation relative to the top body, conj(q1). eq_data[11] = 0 keeps
+    # mj_setConst from putting back the relative pose of qpos0.
+    top = ids[-1]
+    data = m.eq_data[hanger]
+    data[0:3] = 0.0
+    data[3:6] = d.xmat[top].reshape(3, 3).T @ (-d.xpos[top])
+    mujoco.mju_negQuat(data[6:10], d.xquat[top].copy())
+    data[11] = 0.0
+
+
+def _rotation_onto(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The smallest rotation taking unit vector a onto unit vector b (Rodrigues)."""
+    v, c = np.cross(a, b), float(np.dot(a, b))
+    vx = np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+    return np.eye(3) + vx + vx @ vx / (1.0 + c)
+
+
+def _weld(spec: mujoco.MjSpec, name: str, body1: str, body2: str, *, implicit: bool) -> None:
+    """A weld holding the bodies' pose at qpos0: anchor at body1's origin, relpose from qpos0.
+
+    MjSpec's default `data` starts with the connect anchor (0, 1, 0), which for a weld would measure the
+    constraint 1 m away from the body; the XML defaults (anchor 0, relpose from qpos0) are written out.
+    """
+    eq = spec.add_equality(name=name, type=mujoco.mjtEq.mjEQ_WELD, objtype=mujoco.mjtObj.mjOBJ_BODY,
+                           name1=body1, name2=body2)
+    eq.data = [0.0] * 10 + [1.0, 0.0]
+    # A clamp, not a spring: MuJoCo scales a row's stiffness by the effective mass behind it, and one
+    # segment's mass at the default timeconst (20 ms) gives way to the spring's torque by tenths of a
+    # radian. Under the `discrete` integrator equality rows are stable at any timeconst, so use the
+    # stiffest the solver allows: the violation is removed within about one step.
+    # Under the explicit integrators MuJoCo raises the time constant to 2 steps, and an impedance of
+    # 0.9999 then diverged in trials; MuJoCo's default impedance stays stable there.
+    eq.solref = [WELD_TIMECONST_S, 1.0]
+    eq.solimp = [0.9999, 0.9999, 0.001, 0.5, 2.0] if implicit else [0.9, 0.95, 0.001, 0.5, 2.0]
+
+
+def _drop_observables(built, frames, after) -> dict:
+    slinky = built.slinky
+    t = frames["time_s"][after]
+    z = frames["wire_height_m"][after]
+    bottom, top = z[:, 0], z[:, -1]
+    thickness = slinky.section.axial_thickness_m
+    moved = np.abs(bottom - bottom[0]) > DROP_ONSET_THICKNESSES * thickness
+    extent = top - bottom
+    collapse = _first_minimum_time(t, extent, below=slinky.axial_length_m + COLLAPSE_STRETCH_FRACTION
+                                   * (extent[0] - slinky.axial_length_m))
+    # Free fall of the centre of mass holds until the collapsed spring lands on anything; compare up to collapse.
+    com_z = frames["com_m"][after][:, 2]
+    window = t <= (collapse if collapse is not None else t[-1])
+    free_fall = com_z[0] - 0.5 * generator.GRAVITY_M_S2 * t**2
+    return {
+        "bottom_onset_s": float(t[np.argmax(moved)]) if moved.any() else None,
+        "collapse_time_s": collapse,
+        "hanging_length_m": float(extent[0]),
+        "com_free_fall_max_error_m": float(np.abs(com_z - free_fall)[window].max()),
+    }
+
+
+def _first_minimum_time(t: np.ndarray, y: np.ndarray, *, below: float) -> Optional[float]:
+    """The time of the first local minimum of y after y first falls below `below` (None if it does not,
+    or if y is still falling at the end of the record)."""
+    under = np.flatnonzero(y < below)
+    if under.size == 0:
+        return None
+    rising = np.flatnonzero(np.diff(y[under[0]:]) > 0)
+    return float(t[under[0] + rising[0]]) if rising.size else None

@@ -1,0 +1,516 @@
+"""The run loop: build a protocol's model, prepare (twist or hang, settle), release, record, summarise.
+
+The protocols themselves (what is fixed, driven, released and measured) live in `protocols`; this
+module knows none of them by name. Preparation ends when the kinetic energy is below
+`settle_kinetic_ratio` times the stored elastic energy *and* the stored energy changed by less than that
+fraction over the last period of the fundamental. At t = 0 the protocol's fixture lets go and the run
+goes on for `duration_s`.
+
+While preparing, extra Kelvin-Voigt damping (`settle_damping_s`, default: critical for the fundamental)
+shortens the wait; it is removed at release, so the run after t = 0 has only the model's own damping.
+
+Angles about the axis are unwrapped every `track interval`, short enough that no point turns by more
+than pi/4 between two readings, even at the top's fastest spin (c_wire Theta / S, PHYSICS §3).
+"""
+
+import collections
+import dataclasses
+import json
+import math
+import pathlib
+import time
+from typing import Callable, Optional
+
+import mujoco
+import numpy as np
+
+from slinky_mj.model import contact as contact_lib, generator
+from slinky_mj.sim import energy as energy_lib, recording
+from slinky_mj.errors import SlinkyInputError
+from slinky_mj.model.generator import BuiltModel
+from slinky_mj.model.helix import marker_vertex_indices
+from slinky_mj.sim.observe import AngleUnwrapper, SpringObserver
+from slinky_mj.model.params import ModelOptions, Slinky
+from slinky_mj.sim.protocols import (  # noqa: F401  (the documented names simulate.TwistRelease, ...)
+    DROP_IMPACT_FACTOR, PROTOCOLS, FixtureParts, HangDrop, Protocol, TwistRelease, collapse_speed_m_s,
+    hang_prestretch)
+
+# The protocol's observables are measured on records of at least this many frames after release (fewer
+# cannot hold a period of the fundamental at the default frame rates).
+MIN_RELEASED_FRAMES = 8
+# Coils at each end left out of the radius after preparation (see `_coil_radius_m`).
+RADIUS_END_COILS = 1
+
+@dataclasses.dataclass
+class RunResult:
+    """What a run produced. `frames` maps each `recording.FRAME_FIELDS` name to an array (nframes, ...)."""
+
+    summary: dict
+    frames: dict
+    built: BuiltModel
+    truncated: bool = False
+
+
+def options_for(protocol: Protocol, options: ModelOptions, slinky: Slinky) -> ModelOptions:
+    """The model options a protocol needs (`Protocol.model_options`)."""
+    return protocol.model_options(options, slinky)
+
+
+def build_for(slinky: Slinky, options: ModelOptions, protocol: Protocol) -> tuple[BuiltModel, dict]:
+    """Builds the model with the protocol's fixture. Returns (built, the fixture's ids)."""
+    options = options_for(protocol, options, slinky)
+    spec, helix, layout, step = generator.build_spec(slinky, options, scene=True)
+    protocol.add_fixture(spec, FixtureParts(slinky=slinky, options=options, step=step, helix=helix,
+                                            top_body=layout.segment_bodies[-1].name))
+    try:
+        model = spec.compile()
+    except ValueError as exc:
+        raise SlinkyInputError(f"MuJoCo could not compile the model: {exc}") from exc
+    built = BuiltModel(slinky=slinky, options=options, spec=spec, model=model, helix=helix, layout=layout, step=step)
+    return built, protocol.fixture_ids(model)
+
+
+def _check_stable(m: mujoco.MjModel, d: mujoco.MjData) -> None:
+    """MuJoCo resets the data when it diverges; stop instead of restarting the experiment silently."""
+    if d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number:
+        raise SlinkyInputError(
+            f"the simulation diverged (MuJoCo reset it); with --integrator {_integrator_name(m)} at "
+            f"{m.opt.timestep:.3g} s this model is unstable: lower --timestep-s or use --integrator discrete")
+
+
+def _integrator_name(m: mujoco.MjModel) -> str:
+    return mujoco.mjtIntegrator(m.opt.integrator).name.removeprefix("mjINT_").lower()
+
+
+@dataclasses.dataclass
+class Prepared:
+    """A spring twisted (or hung) and settled, not yet released: one preparation shared by many runs.
+
+    Plain data (picklable for process pools): the MuJoCo integration state (`mj_getState`), the angle
+    unwrapper's state, the frames recorded while preparing, and the observables of the prepared state.
+    `run_from` releases it under the same or slightly different options (step, friction, damping).
+    """
+
+    slinky: Slinky
+    options: ModelOptions
+    protocol: "Protocol"
+    state: np.ndarray
+    unwrap_last: np.ndarray
+    unwrap_value: np.ndarray
+    frames: list
+    observables: dict
+    energy0_j: float
+    wall_s: float
+
+
+# ModelOptions that may differ between a preparation and its release (they leave the model's structure
+# and the prepared state valid); anything else needs its own preparation.
+RELEASE_OPTIONS = ("timestep_s", "friction", "material_damping_s", "air_damping_per_s")
+
+
+def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
+        writer_factory: Optional[Callable[[BuiltModel, dict], recording.RunWriter]] = None,
+        progress: bool = False) -> RunResult:
+    """Runs the protocol. Frames go to memory and, if given, to the writer that `writer_factory` makes.
+
+    Ctrl-C (KeyboardInterrupt) ends the run early: the frames so far are kept, the result says
+    `truncated`, and the writer is closed as a valid, truncated recording.
+    """
+    session = _Session(slinky, options, protocol)
+    return session.execute(writer_factory=writer_factory, progress=progress)
+
+
+def prepare(slinky: Slinky, options: ModelOptions, protocol: Protocol, *, progress: bool = False) -> Prepared:
+    """Twists (or hangs) and settles the spring, and returns the state at the moment of release."""
+    session = _Session(slinky, options, protocol)
+    bar = _progress(progress, protocol.drive_s)
+    try:
+        session.prepare(bar)
+    finally:
+        bar.close()
+    return session.snapshot()
+
+
+def run_from(prepared: Prepared, options: Optional[ModelOptions] = None, *,
+             writer_factory: Optional[Callable[[BuiltModel, dict], recording.RunWriter]] = None,
+             progress: bool = False, duration_s: Optional[float] = None) -> RunResult:
+    """Releases a prepared spring and runs `duration_s` (default: the protocol's) under `options`.
+
+    `options` may differ from the preparation's only in `RELEASE_OPTIONS`; the result is the same run
+    `run` would make with the preparation's options, and the recording holds the preparation's frames.
+    """
+    options = prepared.options if options is None else options_for(prepared.protocol, options, prepared.slinky)
+    changed = [f.name for f in dataclasses.fields(ModelOptions)
+               if getattr(options, f.name) != getattr(prepared.options, f.name) and f.name not in RELEASE_OPTIONS]
+    if changed:
+        raise SlinkyInputError(f"a prepared spring cannot be released with other {', '.join(changed)}; "
+                               "prepare it again with those options")
+    protocol = prepared.protocol
+    if duration_s is not None:
+        protocol = dataclasses.replace(protocol, duration_s=duration_s)
+    session = _Session(prepared.slinky, options, protocol)
+    session.restore(prepared)
+    return session.execute(writer_factory=writer_factory, progress=progress)
+
+
+class _Session:
+    """One MuJoCo model and data running one protocol: preparation, release, and the record."""
+
+    def __init__(self, slinky: Slinky, options: ModelOptions, protocol: Protocol):
+        self.slinky, self.protocol = slinky, protocol
+        self.built, self.fixture = build_for(slinky, options, protocol)
+        m = self.m = self.built.model
+        d = self.d = mujoco.MjData(m)
+        protocol.initial_state(self.built, d, self.fixture)
+        mujoco.mj_forward(m, d)
+        self.obs = SpringObserver(self.built)
+        self.base_damping = m.dof_damping.copy()
+        settle_tau = protocol.settle_damping_s
+        if settle_tau is None:
+            # Kelvin-Voigt damping ratio of mode w is w tau / 2: critical for the fundamental.
+            settle_tau = 2.0 / self.built.step.fundamental_rad_s
+        spring_dofs = _spring_dofs(m)
+        self.prep_damping = self.base_damping.copy()
+        self.prep_damping[spring_dofs] += _spring_stiffness_per_dof(m)[spring_dofs] * settle_tau
+        self.budget = energy_lib.EnergyBudget(m, self.obs.spring_dofs)
+
+        self.dt = dt = m.opt.timestep
+        frame_dt = 1.0 / protocol.fps
+        spin = slinky.wire_wave_speed_m_s * max(abs(protocol.twist_rad), 1.0) / slinky.wire_length_m * 2.0
+        self.track_steps = max(1, min(int(frame_dt / dt), int((math.pi / 4.0) / (spin * dt))))
+        self.frame_steps = max(self.track_steps, int(round(frame_dt / dt / self.track_steps)) * self.track_steps)
+
+        self.unwrap = AngleUnwrapper(self.obs.wire_azimuth_rad(d), self.obs.rest_azimuth_rad)
+        self.marker_vertices = np.array([int(v) for v in _marker_vertices(self.built)])
+        self.writer = None
+        self.frames = {name: [] for name in recording.FRAME_FIELDS}
+        self.energy0 = None
+        self.released, self.t_release = False, 0.0
+        self.observables = {}
+        self.prep_wall_s = 0.0
+        self.restored_frames = None  # the preparation's frames, when restored from a `Prepared`
+        self._qvel_before = np.zeros(m.nv)
+
+    # -- the record ------------------------------------------------------------------------------------
+    def record(self) -> None:
+        d, obs = self.d, self.obs
+        theta = self.unwrap.value - obs.rest_azimuth_rad
+        pts = obs.wire_points_m(d)
+        e_el, e_k, e_g = obs.elastic_energy_j(d), obs.kinetic_energy_j(d), obs.gravity_energy_j(d)
+        if self.energy0 is None:
+            self.energy0 = e_el + e_k + e_g
+        lost = self.energy0 - (e_el + e_k + e_g)
+        ncon, pen = obs.contact_stats(d)
+        frame = {
+            "time_s": d.time,
+            "released": self.released, "qpos": d.qpos.copy(), "body_pos_m": d.xpos.copy(),
+            "body_quat": d.xquat.copy(), "marker_pos_m": obs.marker_points_m(d).copy(),
+            "wire_theta_rad": theta.copy(), "wire_height_m": pts[:, 2].copy(),
+            "wire_radius_m": np.hypot(pts[:, 0], pts[:, 1]),
+            "coil_theta_rad": theta[self.marker_vertices], "coil_height_m": pts[self.marker_vertices, 2],
+            "top_angle_rad": theta[-1], "energy_elastic_j": e_el, "energy_kinetic_j": e_k,
+            "energy_gravity_j": e_g, "energy_dissipated_j": lost,
+            "contact_count": ncon, "max_penetration_m": pen, "com_m": obs.centre_of_mass_m(d),
+            **(self.budget.frame(lost) if self.released else energy_lib.empty_frame()),
+        }
+        self._append(frame)
+
+    def _append(self, frame: dict) -> None:
+        for k, v in frame.items():
+            self.frames[k].append(v)
+        if self.writer is not None:
+            self.writer.append(frame)
+
+    def _step(self, n: int, *, budget: bool = False) -> None:
+        m, d = self.m, self.d
+        if budget:
+            before = self._qvel_before
+            for _ in range(n):
+                before[:] = d.qvel
+                mujoco.mj_step(m, d)
+                self.budget.step(d, before)
+        else:
+            mujoco.mj_step(m, d, nstep=n)
+        # mj_step leaves positions derived at the start of its last step; bring them to the new qpos.
+        mujoco.mj_kinematics(m, d)
+        _check_stable(m, d)
+        self.unwrap.update(self.obs.wire_azimuth_rad(d))
+
+    # -- phases ----------------------------------------------------------------------------------------
+    def prepare(self, bar) -> None:
+        """Twist (or hang) with extra damping, then settle; fills `observables`."""
+        m, d, protocol = self.m, self.d, self.protocol
+        t0 = time.perf_counter()
+        m.dof_damping[:] = self.prep_damping
+        try:
+            settle_start = None
+            steps = 0
+            # Settled: kinetic energy below ratio x stored energy, and the stored energy changed by less
+            # than that ratio over the last fundamental period (a heavily damped spring can creep with
+            # almost no kinetic energy, so the first test alone ends too early).
+            period_s = 2.0 * math.pi / self.built.step.fundamental_rad_s
+            history = collections.deque()
+            past = (0.0, math.inf)
+            while True:
+                driving = protocol.drive(d, self.fixture, d.time)
+                self._step(self.track_steps)
+                steps += self.track_steps
+                if steps % self.frame_steps == 0:
+                    self.record()
+                    bar.update(min(self.frame_steps * self.dt, max(0.0, protocol.drive_s - bar.n)) if driving else 0.0)
+                if driving:
+                    continue
+                if settle_start is None:
+                    settle_start = d.time
+                stored = self.obs.elastic_energy_j(d)
+                history.append((d.time, stored))
+                while history and history[0][0] < d.time - period_s:
+                    past = history.popleft()
+                if (stored > 0 and self.obs.kinetic_energy_j(d) < protocol.settle_kinetic_ratio * stored
+                        and d.time - settle_start >= period_s
+                        and abs(stored - past[1]) < protocol.settle_kinetic_ratio * stored):
+                    break
+                if d.time - settle_start > protocol.max_settle_s:
+                    break
+        finally:
+            m.dof_damping[:] = self.base_damping
+            self.prep_wall_s = time.perf_counter() - t0
+        settled_s = d.time - settle_start
+        obs, unwrap = self.obs, self.unwrap
+        pts = obs.wire_points_m(d)
+        self.observables = {
+            "radius_after_twist_m": _coil_radius_m(pts[obs.num_fixed:], unwrap.value[obs.num_fixed:]),
+            "length_after_twist_m": float(pts[-1, 2] - pts[0, 2]),
+            "top_angle_after_twist_rad": float(unwrap.value[-1] - obs.rest_azimuth_rad[-1]),
+            "settle_s": settled_s,
+            "settled": bool(settled_s <= protocol.max_settle_s),
+            "elastic_energy_at_release_j": obs.elastic_energy_j(d),
+        }
+        self.observables.update(protocol.prepared_observables(m, d, self.fixture))
+
+    def snapshot(self) -> Prepared:
+        spec = mujoco.mjtState.mjSTATE_INTEGRATION
+        state = np.zeros(mujoco.mj_stateSize(self.m, spec))
+        mujoco.mj_getState(self.m, self.d, state, spec)
+        frames = [{k: v[i] for k, v in self.frames.items()} for i in range(len(self.frames["time_s"]))]
+        return Prepared(slinky=self.slinky, options=self.built.options, protocol=self.protocol, state=state,
+                        unwrap_last=self.unwrap._last.copy(), unwrap_value=self.unwrap.value.copy(),
+                        frames=frames, observables=dict(self.observables), energy0_j=self.energy0,
+                        wall_s=self.prep_wall_s)
+
+    def restore(self, prepared: Prepared) -> None:
+        spec = mujoco.mjtState.mjSTATE_INTEGRATION
+        if prepared.state.size != mujoco.mj_stateSize(self.m, spec):
+            raise SlinkyInputError("the prepared state does not fit this model; prepare it again")
+        mujoco.mj_setState(self.m, self.d, prepared.state, spec)
+        mujoco.mj_forward(self.m, self.d)
+        self.unwrap._last = prepared.unwrap_last.copy()
+        self.unwrap._unwrapped = prepared.unwrap_value.copy()
+        self.observables = dict(prepared.observables)
+        self.energy0 = prepared.energy0_j
+        self.prep_wall_s = prepared.wall_s
+        self.restored_frames = prepared.frames
+
+    def release(self) -> None:
+        m, d = self.m, self.d
+        m.dof_damping[:] = self.base_damping
+        self.protocol.release(m, d, self.fixture)
+        self.released, self.t_release = True, d.time
+        self.energy0 = None
+        self.budget.reset()
+        self.record()
+
+    def execute(self, *, writer_factory=None, progress: bool = False) -> RunResult:
+        """Prepares (unless restored), releases, runs the protocol's duration; returns the result."""
+        protocol, dt = self.protocol, self.dt
+        prepared = self.restored_frames is not None
+        truncated, steps_after, wall_after = False, 0, 0.0
+        bar = _progress(progress, protocol.duration_s + (0.0 if prepared else protocol.drive_s))
+        t0 = time.perf_counter()
+        try:
+            if writer_factory is not None:
+                self.writer = writer_factory(self.built, _run_attrs(self.built, protocol))
+            if prepared:
+                for frame in self.restored_frames:
+                    self._append(frame)
+            else:
+                self.prepare(bar)
+            self.release()
+            n_after = int(round(protocol.duration_s / dt))
+            t0 = time.perf_counter()
+            while steps_after < n_after:
+                n = min(self.track_steps, n_after - steps_after)
+                self._step(n, budget=True)
+                steps_after += n
+                if steps_after % self.frame_steps == 0:
+                    self.record()
+                    bar.update(self.frame_steps * dt)
+            wall_after = time.perf_counter() - t0
+        except KeyboardInterrupt:
+            truncated = True
+            wall_after = wall_after or (time.perf_counter() - t0)
+        except BaseException:
+            if self.writer is not None:
+                self.writer.abort()
+            raise
+        finally:
+            bar.close()
+            self.m.dof_damping[:] = self.base_damping
+        arrays = {k: np.asarray(v) for k, v in self.frames.items()}
+        t_release = self.t_release if self.released else self.d.time
+        arrays["time_s"] = arrays["time_s"] - t_release
+        summary = _summary(self.built, protocol, arrays, self.observables, steps_after, wall_after, truncated)
+        if self.writer is not None:
+            self.writer.close(truncated=truncated, time_offset_s=t_release)
+        return RunResult(summary=summary, frames=arrays, built=self.built, truncated=truncated)
+
+
+def _coil_radius_m(points_m: np.ndarray, azimuth_rad: np.ndarray) -> float:
+    """Median radius of the coils between the end coils, each fitted by a circle (centre and radius).
+
+    Vertices are grouped into whole turns by their unwrapped azimuth; each turn gets an algebraic
+    least-squares circle (Kasa fit), so a coil pushed off the axis still reports its own radius. The
+    first and last `RADIUS_END_COILS` turns are left out: the clamps hold the ends at their rest radius.
+
+    Args:
+      points_m: (n, 3) wire vertices.
+      azimuth_rad: (n,) their unwrapped azimuths.
+    """
+    turn = np.floor((azimuth_rad - azimuth_rad[0]) / (2.0 * math.pi)).astype(int)
+    radii = []
+    for k in range(RADIUS_END_COILS, turn.max() - RADIUS_END_COILS + 1):
+        xy = points_m[turn == k, :2]
+        if len(xy) < 6:
+            continue
+        a = np.column_stack([2.0 * xy, np.ones(len(xy))])
+        (cx, cy, c), *_ = np.linalg.lstsq(a, (xy**2).sum(axis=1), rcond=None)
+        radii.append(math.sqrt(c + cx**2 + cy**2))
+    if not radii:
+        return float(np.median(np.hypot(points_m[:, 0], points_m[:, 1])))
+    return float(np.median(radii))
+
+
+def _marker_vertices(built: BuiltModel):
+    return marker_vertex_indices(built.slinky, built.options.segments_per_turn)
+
+
+def _spring_dofs(m: mujoco.MjModel) -> np.ndarray:
+    return np.array([m.jnt_dofadr[j] for j in range(m.njnt) if m.jnt_stiffness[j] > 0], dtype=int)
+
+
+def _spring_stiffness_per_dof(m: mujoco.MjModel) -> np.ndarray:
+    k = np.zeros(m.nv)
+    for j in range(m.njnt):
+        if m.jnt_stiffness[j] > 0:
+            k[m.jnt_dofadr[j]] = m.jnt_stiffness[j]
+    return k
+
+
+def _run_attrs(built: BuiltModel, protocol: Protocol) -> dict:
+    return {
+        "protocol": protocol.name,
+        "params_json": json.dumps(params_dict(built, protocol), default=str),
+        "step_json": json.dumps(built.step.as_dict()),
+        "model_xml": built.spec.to_xml(),
+    }
+
+
+def params_dict(built: BuiltModel, protocol: Protocol) -> dict:
+    return {"slinky": slinky_dict(built.slinky), "options": dataclasses.asdict(built.options),
+            "protocol": {"name": protocol.name, **dataclasses.asdict(protocol)}}
+
+
+def slinky_dict(slinky: Slinky) -> dict:
+    """The slinky as plain data, with its section's kind (CircularSection or RibbonSection)."""
+    d = dataclasses.asdict(slinky)
+    d["section"]["kind"] = type(slinky.section).__name__
+    return d
+
+
+def _summary(built, protocol, frames, prepared, steps_after, wall_after, truncated) -> dict:
+    m = built.model
+    after = frames["released"].astype(bool) if len(frames["released"]) else np.zeros(0, bool)
+    summary = {key: None for key in (
+        "radius_after_twist_m", "length_after_twist_m", "top_angle_after_twist_rad", "f1_hz",
+        "front_speed_axial_m_s", "stopping_time_s", "collapse_time_s", "bottom_onset_s", "hanging_length_m",
+        "com_free_fall_max_error_m", "max_penetration_m")}
+    summary.update(prepared)
+    summary.update({
+        "protocol": protocol.name, "truncated": truncated, "bodies": int(m.nbody - 1), "dofs": int(m.nv),
+        "segments": int(built.helix.num_segments), "backend": built.options.backend,
+        "mujoco_version": mujoco.__version__, "timestep_s": float(m.opt.timestep),
+        "integrator": built.step.integrator_name, "step_choice": built.step.as_dict(),
+        "us_per_step": 1e6 * wall_after / steps_after if steps_after else None,
+        "sim_seconds_per_wall_second": steps_after * m.opt.timestep / wall_after if wall_after > 0 else None,
+        "frames": int(len(frames["time_s"])),
+    })
+    summary["contact"] = built.step.contact.as_dict() if built.step.contact is not None else None
+    if len(frames["time_s"]):
+        # Every frame, preparation included: a coil sunk while stacking is as wrong as one sunk dancing.
+        summary["max_penetration_m"] = float(frames["max_penetration_m"].max())
+    summary.update(contact_lib.penetration_check(summary["max_penetration_m"], built.slinky))
+    summary["energy_budget"] = energy_lib.summary(frames, after) or None
+    if after.sum() >= MIN_RELEASED_FRAMES:
+        run = recording.MemoryRun(frames, params=params_dict(built, protocol), summary=summary,
+                                  attrs={"step_json": json.dumps(built.step.as_dict())})
+        summary.update(protocol.observables(built, run, after))
+    return summary
+
+
+def _progress(enabled: bool, total_s: float):
+    from tqdm import tqdm
+
+    return tqdm(total=round(total_s, 3), unit="sim s", disable=not enabled, bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} sim s "
+                "[{elapsed}<{remaining}]", leave=False)
+
+
+def run_to_dir(slinky: Slinky, options: ModelOptions, protocol: Protocol, out_dir, *,
+               progress: bool = False) -> RunResult:
+    """`run`, writing `out_dir/run.h5` and `out_dir/summary.json` (the folder is created if needed).
+
+    Nothing is half-written: the recording is `run.h5.partial` until it closes, and an interrupted run
+    closes it as a valid recording marked truncated.
+    """
+    out = pathlib.Path(out_dir)
+    options_for(protocol, options, slinky).check_against(slinky)  # fail before anything touches the disk
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise SlinkyInputError(f"cannot create output folder {str(out)!r}: {exc.strerror}; choose another --out") \
+            from exc
+
+    result = run(slinky, options, protocol, writer_factory=writer_to(out), progress=progress)
+    recording.write_summary(out, result.summary)
+    return result
+
+
+def run_from_to_dir(prepared: Prepared, options: Optional[ModelOptions], out_dir, *, progress: bool = False,
+                    duration_s: Optional[float] = None) -> RunResult:
+    """`run_from`, writing `out_dir/run.h5` and `out_dir/summary.json` like `run_to_dir`."""
+    out = pathlib.Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    result = run_from(prepared, options, writer_factory=writer_to(out), progress=progress, duration_s=duration_s)
+    recording.write_summary(out, result.summary)
+    return result
+
+
+def writer_to(out: pathlib.Path) -> Callable[[BuiltModel, dict], recording.RunWriter]:
+    """A writer factory for `run`: the recording goes to `out/run.h5` (via `run.h5.partial`)."""
+
+    def writer(built: BuiltModel, attrs: dict) -> recording.RunWriter:
+        return recording.RunWriter(out, attrs=attrs, frame_shapes=frame_shapes(built), model=built.model)
+
+    return writer
+
+
+def frame_shapes(built: BuiltModel) -> dict:
+    """Per-frame shape of every recorded field, for this model."""
+    m = built.model
+    nvert = built.helix.num_segments + 1
+    ncoil = len(_marker_vertices(built))
+    return {"time_s": (), "released": (), "qpos": (m.nq,), "body_pos_m": (m.nbody, 3),
+            "body_quat": (m.nbody, 4), "marker_pos_m": (ncoil, 3), "wire_theta_rad": (nvert,),
+            "wire_height_m": (nvert,), "wire_radius_m": (nvert,), "coil_theta_rad": (ncoil,),
+            "coil_height_m": (ncoil,), "top_angle_rad": (), "energy_elastic_j": (), "energy_kinetic_j": (),
+            "energy_gravity_j": (), "energy_dissipated_j": (), "contact_count": (), "max_penetration_m": (),
+            "com_m": (3,), **{name: () for name in energy_lib.FIELDS}}

@@ -1,0 +1,1 @@
+"""Pictures: offscreen rendering, the spring mesh, and figures."""

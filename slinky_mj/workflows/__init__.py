@@ -1,0 +1,1 @@
+"""The workflows the CLI runs: compare, reproduce, calibrate, sweep, bench, converge, ensemble."""

@@ -1,0 +1,159 @@
+"""`slinky-mj bench`: cost per step of each backend, and its scaling with the number of turns.
+
+Each case builds the model, steps it from a small twisted state (so contacts and springs are active),
+and reports the median of `repeats` timings of `steps` steps. The machine is shared and noisy: compare
+the ratios within one run (each backend against the chain reference), not absolute times across runs.
+"""
+
+import dataclasses
+import json
+import platform
+import statistics
+import time
+from typing import Optional
+
+import mujoco
+import numpy as np
+
+from slinky_mj import __version__, atomic
+from slinky_mj.model import generator, presets
+from slinky_mj.sim import simulate
+from slinky_mj.model.params import MAX_CHAIN_SEGMENTS, ModelOptions, Slinky
+
+SCALING_TURNS = (10, 20, 40, 80)
+
+
+@dataclasses.dataclass(frozen=True)
+class Case:
+    label: str
+    slinky: Slinky
+    options: ModelOptions
+
+
+@dataclasses.dataclass(frozen=True)
+class Timing:
+    label: str
+    backend: str
+    turns: float
+    bodies: int
+    dofs: int
+    timestep_s: float
+    us_per_step: float
+    sim_seconds_per_wall_second: float
+    mean_contacts: float
+
+    def as_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+
+def time_case(case: Case, *, steps: int, repeats: int) -> Timing:
+    built = generator.build(case.slinky, case.options)
+    m = built.model
+    d = mujoco.MjData(m)
+    _prime(m, d)
+    mujoco.mj_step(m, d, nstep=max(10, steps // 4))  # warm up: contacts form, caches fill
+    samples, contacts = [], []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        mujoco.mj_step(m, d, nstep=steps)
+        samples.append((time.perf_counter() - t0) / steps)
+        contacts.append(d.ncon)
+    us = 1e6 * statistics.median(samples)
+    return Timing(label=case.label, backend=case.options.backend, turns=case.slinky.turns, bodies=m.nbody - 1,
+                  dofs=m.nv, timestep_s=m.opt.timestep, us_per_step=us,
+                  sim_seconds_per_wall_second=m.opt.timestep / (us * 1e-6), mean_contacts=float(np.mean(contacts)))
+
+
+def _prime(m: mujoco.MjModel, d: mujoco.MjData) -> None:
+    """A small in-plane bend at every hinge that has one: the spring starts loaded, not at rest."""
+    for j in range(m.njnt):
+        if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE and m.joint(j).name.endswith("bend_in"):
+            d.qpos[m.jnt_qposadr[j]] = 1e-3
+    mujoco.mj_forward(m, d)
+
+
+def cases(*, backends, quick: bool) -> list[Case]:
+    mini, metal, plastic = presets.preset("mini"), presets.preset("metal"), presets.preset("plastic")
+    free = dict(gravity=False, contact=False)
+    out = []
+    for be in backends:
+        out.append(Case("mini free space", mini, ModelOptions(backend=be, **free)))
+        out.append(Case("mini gravity+contact", mini, ModelOptions(backend=be)))
+        if not quick:
+            out.append(Case("metal 80-turn ribbon", metal, ModelOptions(backend=be)))
+            # The drop's own options: free base, and the step that resolves the collapse's impacts.
+            out.append(Case("plastic 39-turn drop", plastic,
+                            simulate.options_for(simulate.HangDrop(), ModelOptions(backend=be), plastic)))
+    return [c for c in out if _fits(c)]
+
+
+def scaling_cases(*, backend: str, turns=SCALING_TURNS, segments_per_turn: int = 24) -> list[Case]:
+    mini = presets.preset("mini")
+    out = [Case(f"scaling {n} turns", dataclasses.replace(mini, turns=n),
+                ModelOptions(backend=backend, segments_per_turn=segments_per_turn, gravity=False, contact=False,
+                             timestep_s=1e-4)) for n in turns]
+    return [c for c in out if _fits(c)]
+
+
+def _fits(case: Case) -> bool:
+    return case.options.backend != "chain" or round(case.slinky.turns * case.options.segments_per_turn) <= \
+        MAX_CHAIN_SEGMENTS // 2
+
+
+def fit_exponent(turns, us_per_step) -> float:
+    """Slope of log(cost) against log(turns), least squares."""
+    x, y = np.log(np.asarray(turns, float)), np.log(np.asarray(us_per_step, float))
+    return float(np.polyfit(x, y, 1)[0])
+
+
+def run(*, backends=("subtree", "chain"), quick: bool = False, steps: Optional[int] = None,
+        repeats: int = 5, scaling_turns=SCALING_TURNS, progress=None) -> dict:
+    steps = steps or (20 if quick else 100)
+    results = []
+    all_cases = cases(backends=backends, quick=quick)
+    for case in all_cases:
+        if progress:
+            progress(case.label, case.options.backend)
+        results.append(time_case(case, steps=steps, repeats=repeats))
+    scaling = {}
+    for be in backends:
+        sc = scaling_cases(backend=be, turns=scaling_turns)
+        rows = []
+        for case in sc:
+            if progress:
+                progress(case.label, be)
+            rows.append(time_case(case, steps=steps, repeats=repeats))
+        if len(rows) >= 2:
+            scaling[be] = {"turns": [r.turns for r in rows], "us_per_step": [r.us_per_step for r in rows],
+                           "exponent": fit_exponent([r.turns for r in rows], [r.us_per_step for r in rows])}
+    return {"slinky_mj_version": __version__, "mujoco_version": mujoco.__version__,
+            "machine": platform.platform(), "processor": platform.processor(), "steps": steps, "repeats": repeats,
+            "cases": [r.as_dict() for r in results], "scaling": scaling, "ratios_vs_chain": _ratios(results)}
+
+
+def _ratios(results: list[Timing]) -> dict:
+    chain = {r.label: r.us_per_step for r in results if r.backend == "chain"}
+    return {f"{r.backend}: {r.label}": chain[r.label] / r.us_per_step for r in results
+            if r.backend != "chain" and r.label in chain}
+
+
+def markdown(report: dict) -> str:
+    lines = ["| case | backend | turns | bodies | dofs | dt (s) | us/step | sim s / wall s | contacts |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for c in report["cases"]:
+        lines.append(f"| {c['label']} | {c['backend']} | {c['turns']:g} | {c['bodies']} | {c['dofs']} | "
+                     f"{c['timestep_s']:.3g} | {c['us_per_step']:.0f} | {c['sim_seconds_per_wall_second']:.3g} | "
+                     f"{c['mean_contacts']:.0f} |")
+    lines += ["", "| backend | turns | us/step | fitted exponent |", "| --- | --- | --- | --- |"]
+    for be, sc in report["scaling"].items():
+        lines.append(f"| {be} | {', '.join(f'{t:g}' for t in sc['turns'])} | "
+                     f"{', '.join(f'{u:.0f}' for u in sc['us_per_step'])} | {sc['exponent']:.2f} |")
+    if report["ratios_vs_chain"]:
+        lines += ["", "| speed-up against the chain, same run | x |", "| --- | --- |"]
+        lines += [f"| {k} | {v:.1f} |" for k, v in report["ratios_vs_chain"].items()]
+    return "\n".join(lines) + "\n"
+
+
+def write(report: dict, json_path, md_path) -> None:
+    for path, text in ((json_path, json.dumps(report, indent=2) + "\n"), (md_path, markdown(report))):
+        atomic.write_text(path, text)
