@@ -246,9 +246,9 @@ def _cmd_export_mesh(args) -> int:
 
 
 def _cmd_compare(args) -> int:
-    from slinky_mj.workflows import compare as report
+    from slinky_mj.workflows import compare
 
-    metrics = report.compare(args.run_dir, args.out, integrator_damping=args.integrator_damping,
+    metrics = compare.compare(args.run_dir, args.out, integrator_damping=args.integrator_damping,
                              ensemble_dir=args.ensemble)
     for line in metrics["verdict"]["text"]:
         print(line)
@@ -262,7 +262,7 @@ def _cmd_demo(args) -> int:
 
     from slinky_mj.sim import recording, simulate
     from slinky_mj.viz import render
-    from slinky_mj.workflows import compare as report
+    from slinky_mj.workflows import compare
 
     out = pathlib.Path(args.out)
     protocol = protocol_from_args(args)
@@ -273,7 +273,7 @@ def _cmd_demo(args) -> int:
     run = recording.Run(out / "run")
     render.render_video(run, path=out / "side.mp4", views="side", progress=True)
     print("3/3 comparing with the continuum models", file=sys.stderr)
-    report.compare(out / "run", out / "report")
+    compare.compare(out / "run", out / "report")
     for path in (out / "run" / "run.h5", out / "run" / "summary.json", out / "side.mp4", out / "report" / "report.md"):
         print(path)
     return 0

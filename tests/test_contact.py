@@ -77,20 +77,20 @@ def test_ribbon_sinks_by_at_most_a_tenth_of_its_thickness():
 
 
 def test_compare_and_reproduce_flag_a_run_over_the_penetration_limit(tmp_path):
-    from slinky_mj.workflows import compare as report, reproduce
+    from slinky_mj.workflows import compare, reproduce, reproduce_markdown
 
     slinky = presets.preset("mini")
     soft = ModelOptions(segments_per_turn=8, contact_timeconst_s=2e-2)  # MuJoCo's default 20 ms: coils sink
     result = simulate.run_to_dir(slinky, soft, simulate.TwistRelease(twist_turns=1.0, duration_s=0.9), tmp_path / "run")
     assert result.summary["penetration_ok"] is False
-    metrics = report.compare(tmp_path / "run", tmp_path / "report")
+    metrics = compare.compare(tmp_path / "run", tmp_path / "report")
     assert metrics["contact"]["penetration_ok"] is False and metrics["notes"][0].startswith("PENETRATION")
     assert "**over**" in (tmp_path / "report" / "report.md").read_text()
     plan = reproduce.Plan.quick()
     key = reproduce.RunKey(1.0, 0.3, plan.duration_s)
     table = reproduce.penetration_table({key: {"error": None, "summary": result.summary}}, plan, None)
     assert table["over_limit"] == [key.name(plan)]
-    assert "Over the limit" in "\n".join(reproduce._penetration_markdown(table))
+    assert "Over the limit" in "\n".join(reproduce_markdown._penetration_markdown(table))
 
 
 @pytest.mark.slow

@@ -20,7 +20,8 @@ from slinky_mj.analysis import extract as exporters
 from slinky_mj.model import generator, presets
 from slinky_mj.viz import mesh
 from slinky_mj.sim import recording, simulate
-from slinky_mj.workflows import compare as report
+from slinky_mj.analysis import comparison, measures
+from slinky_mj.workflows import compare
 from slinky_mj.analysis.continuum import linear
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions
@@ -98,13 +99,13 @@ def small_run_dir(tmp_path_factory):
 @pytest.fixture(scope="module")
 def small_report(small_run_dir, tmp_path_factory):
     out = tmp_path_factory.mktemp("small_report")
-    return out, report.compare(small_run_dir, out)
+    return out, compare.compare(small_run_dir, out)
 
 
 @pytest.fixture(scope="module")
 def large_report(tmp_path_factory):
     run_dir = _simulate(tmp_path_factory, "large_twist", LARGE_TWIST)
-    return report.compare(run_dir, tmp_path_factory.mktemp("large_report"))
+    return compare.compare(run_dir, tmp_path_factory.mktemp("large_report"))
 
 
 def _print_numbers(metrics, label):
@@ -133,7 +134,7 @@ def _linear_history(n_points=121, periods=4, samples_per_period=400):
 
 def test_tracked_front_is_exact_on_the_linear_solution():
     t, theta, x, axial_speed, twist = _linear_history()
-    front = report.tracked_front(t, theta, x, twist_rad=twist)
+    front = measures.tracked_front(t, theta, x, twist_rad=twist)
     assert front.speed_m_s == pytest.approx(axial_speed, rel=CLOSED_FORM_RTOL)
     assert front.direction_sign == 1 and front.r_squared == pytest.approx(1.0, rel=CLOSED_FORM_RTOL)
 
@@ -141,23 +142,23 @@ def test_tracked_front_is_exact_on_the_linear_solution():
 def test_wavelength_ratio_of_the_linear_solution_is_sqrt5():
     """Strain +-Theta/S a fraction 1 - s/S of the time: RMS over the lower vs the upper third is sqrt(5)."""
     t, theta, x, _, _ = _linear_history()
-    assert report.wavelength_ratio(theta, x) == pytest.approx(math.sqrt(5.0), rel=WAVELENGTH_GRID_RTOL)
+    assert measures.wavelength_ratio(theta, x) == pytest.approx(math.sqrt(5.0), rel=WAVELENGTH_GRID_RTOL)
     uniform = np.outer(np.ones(5), x)
-    assert report.wavelength_ratio(uniform, x) == pytest.approx(1.0, rel=CLOSED_FORM_RTOL)
+    assert measures.wavelength_ratio(uniform, x) == pytest.approx(1.0, rel=CLOSED_FORM_RTOL)
 
 
 def test_decay_fits_tell_viscous_from_coulomb_decay():
     t = np.linspace(0.0, 4.0, 2001)
     omega, gamma = 2 * math.pi * 2.5, 0.6
     viscous = 1.5 * np.exp(-gamma * t / 2) * np.cos(omega * t)
-    fits = report.decay_fits(t, viscous, twist_rad=1.5)
+    fits = comparison.decay_fits(t, viscous, twist_rad=1.5)
     assert fits["better"] == "exponential"
     assert fits["exponential"]["damping_per_s"] == pytest.approx(gamma, rel=FIT_RTOL)
     assert fits["damped_sine"]["damping_per_s"] == pytest.approx(gamma, rel=FIT_RTOL)
     assert fits["damped_sine"]["angular_frequency_rad_s"] == pytest.approx(omega, rel=FIT_RTOL)
     # Coulomb friction: the same amplitude lost every half cycle, 0.1 rad per half period here.
     coulomb = np.clip(1.5 - 0.1 * np.floor(2 * 2.5 * t + 0.5), 0, None) * np.cos(omega * t)
-    fits = report.decay_fits(t, coulomb, twist_rad=1.5)
+    fits = comparison.decay_fits(t, coulomb, twist_rad=1.5)
     assert fits["better"] == "linear"
     assert fits["linear"]["rate"] == pytest.approx(0.1 * 2 * 2.5, rel=0.02)
 
@@ -191,8 +192,8 @@ STOP_SCALE = STOP_TWIST * 4.0 / STOP_PERIOD
 
 
 def _stopping(t, y):
-    fits = report.decay_fits(t, y, twist_rad=STOP_TWIST)
-    return fits, report.stopping(t, y, speed_scale_rad_s=STOP_SCALE, period_s=STOP_PERIOD,
+    fits = comparison.decay_fits(t, y, twist_rad=STOP_TWIST)
+    return fits, comparison.stopping(t, y, speed_scale_rad_s=STOP_SCALE, period_s=STOP_PERIOD,
                                  linear_envelope=fits["linear"])
 
 
@@ -200,7 +201,7 @@ def test_coulomb_top_stops_where_its_linear_envelope_ends():
     dead_band = 0.065
     x, turning = _coulomb_oscillator(STOP_T, amplitude=STOP_TWIST, omega=STOP_OMEGA, dead_band=dead_band)
     fits, stop = _stopping(STOP_T, x)
-    threshold = report.STOP_SPEED_FRACTION * STOP_SCALE
+    threshold = measures.STOP_SPEED_FRACTION * STOP_SCALE
     # The last swing faster than the threshold: speed (|x_k| - dead_band) omega |sin|, about its centre.
     peaks = (turning - dead_band) * STOP_OMEGA
     k = int(np.flatnonzero(peaks > threshold)[-1])
@@ -228,7 +229,7 @@ def test_viscous_top_does_not_stop_and_stops_late_on_a_long_record():
     t = np.linspace(0.0, 30.0, 15001)
     long = STOP_TWIST * np.exp(-gamma * t / 2) * np.cos(STOP_OMEGA * t)
     fits, stop = _stopping(t, long)
-    threshold = report.STOP_SPEED_FRACTION * STOP_SCALE
+    threshold = measures.STOP_SPEED_FRACTION * STOP_SCALE
     envelope_crossing = (2.0 / gamma) * math.log(STOP_TWIST * math.hypot(STOP_OMEGA, gamma / 2) / threshold)
     dt = t[1] - t[0]
     # The speed peaks every half period, so the last exceedance lies within half a period before the crossing.
@@ -243,25 +244,25 @@ def test_viscous_top_does_not_stop_and_stops_late_on_a_long_record():
 def test_stopping_time_at_the_ends_of_the_record():
     t = np.linspace(0.0, 1.0, 101)
     still = np.full_like(t, 0.3)
-    assert report.stopping_time_s(t, still, threshold_rad_s=0.1, min_still_s=0.5) == 0.0
+    assert measures.stopping_time_s(t, still, threshold_rad_s=0.1, min_still_s=0.5) == 0.0
     turning = np.sin(2 * math.pi * t)
-    assert report.stopping_time_s(t, turning, threshold_rad_s=0.1, min_still_s=0.0) is None
+    assert measures.stopping_time_s(t, turning, threshold_rad_s=0.1, min_still_s=0.0) is None
     # Stopped at 0.75 s, but not still for the half second asked for.
     ramp = np.minimum(t, 0.75)
-    assert report.stopping_time_s(t, ramp, threshold_rad_s=0.5, min_still_s=0.0) == pytest.approx(0.75, abs=0.01)
-    assert report.stopping_time_s(t, ramp, threshold_rad_s=0.5, min_still_s=0.5) is None
+    assert measures.stopping_time_s(t, ramp, threshold_rad_s=0.5, min_still_s=0.0) == pytest.approx(0.75, abs=0.01)
+    assert measures.stopping_time_s(t, ramp, threshold_rad_s=0.5, min_still_s=0.5) is None
     with pytest.raises(ValueError, match="threshold_rad_s"):
-        report.stopping_time_s(t, ramp, threshold_rad_s=0.0, min_still_s=0.0)
-    assert report.linear_envelope_zero_s(None) is None
-    assert report.linear_envelope_zero_s({"initial_amplitude_rad": 1.0, "rate": -0.5}) is None
+        measures.stopping_time_s(t, ramp, threshold_rad_s=0.0, min_still_s=0.0)
+    assert measures.linear_envelope_zero_s(None) is None
+    assert measures.linear_envelope_zero_s({"initial_amplitude_rad": 1.0, "rate": -0.5}) is None
 
 
 def _helix_silhouette_radius(surface, slinky):
     r = slinky.section.radial_width_m / 2
     bottom, top = surface.bounds[0, 2] + r, surface.bounds[1, 2] - r
-    resolution = slinky.section.axial_thickness_m / report.SILHOUETTE_ROWS_PER_THICKNESS
+    resolution = slinky.section.axial_thickness_m / comparison.SILHOUETTE_ROWS_PER_THICKNESS
     sil = mesh.side_silhouette(surface, resolution_m=resolution)
-    return report.silhouette_radius_m(sil, bottom_m=bottom, top_m=top, pitch_m=slinky.effective_pitch_m,
+    return comparison.silhouette_radius_m(sil, bottom_m=bottom, top_m=top, pitch_m=slinky.effective_pitch_m,
                                       radial_half_width_m=r)
 
 
@@ -290,7 +291,7 @@ def test_eq20_fit_recovers_the_linear_models_speed_and_damping():
     t = np.linspace(0.0, 4 * 4 * wire / speed, 300)
     theta = linear.theta_series_rad(s, t, twist_rad=twist, wire_length_m=wire, wave_speed_wire_m_s=speed,
                                     damping_per_s=gamma)
-    fit = report.fit_eq20(t, theta, s * axial / wire, axial_length_m=axial, radius_m=radius, twist_rad=twist,
+    fit = comparison.fit_eq20(t, theta, s * axial / wire, axial_length_m=axial, radius_m=radius, twist_rad=twist,
                           speed_guesses_m_s=(1.1 * speed * axial / wire,), damping_guess_per_s=0.0)
     assert fit.wave_speed_m_s == pytest.approx(speed * axial / wire, rel=EQ20_RTOL)
     assert fit.damping_per_s == pytest.approx(gamma, rel=EQ20_RTOL)
@@ -320,7 +321,7 @@ def test_taped_base_turns_are_not_part_of_the_spring(small_report, tmp_path_fact
     _, three = small_report
     options = dataclasses.replace(OPTIONS, fixed_base_turns=1.0)
     run_dir = _simulate(tmp_path_factory, "taped", SMALL_TWIST, turns=SHORT_TURNS + 1, options=options)
-    taped = report.compare(run_dir, tmp_path_factory.mktemp("taped_report"))
+    taped = compare.compare(run_dir, tmp_path_factory.mktemp("taped_report"))
     assert taped["run"]["free_turns"] == SHORT_TURNS
     assert taped["run"]["wire_length_m"] == pytest.approx(three["run"]["wire_length_m"], rel=TAPED_RTOL)
     for name in ("simulation", "linear", "fe3d"):
@@ -359,14 +360,14 @@ def test_small_run_is_still_moving_at_the_end(small_report):
     assert line.startswith("The top is still moving")
     assert ("after the record ends" in line) if zero is not None else ("linear" in line)
     assert line in metrics["verdict"]["text"]
-    assert line in (out / report.REPORT_FILE).read_text()
+    assert line in (out / compare.REPORT_FILE).read_text()
 
 
 def test_silhouette_at_release_matches_eq3_and_the_recorded_length(small_report):
     _, metrics = small_report
     entry = metrics["simulation"]["silhouette"]
     release = entry["at_release"]
-    assert len(entry["frames"]) == report.SIDE_VIEW_FRAMES and entry["frames"][0]["time_s"] == 0.0
+    assert len(entry["frames"]) == comparison.SIDE_VIEW_FRAMES and entry["frames"][0]["time_s"] == 0.0
     assert release["radius_chord_bound_relative"] - SILHOUETTE_RADIUS_ATOL <= release["radius_relative_to_eq3"]
     assert release["radius_relative_to_eq3"] <= SILHOUETTE_RADIUS_ATOL
     assert abs(release["axial_length_relative_to_recorded"]) < SILHOUETTE_LENGTH_RTOL
@@ -385,7 +386,7 @@ REQUIRED_KEYS = ("c_wire_m_s", "front_speed_axial_m_s", "f1_hz", "decay")
 
 def test_report_files_and_metrics_keys(small_report):
     out, metrics = small_report
-    on_disk = json.loads((out / report.METRICS_FILE).read_text())
+    on_disk = json.loads((out / compare.METRICS_FILE).read_text())
     assert on_disk == metrics
     for name in ("simulation", *exporters.MODEL_NAMES):
         for key in REQUIRED_KEYS:
@@ -402,8 +403,8 @@ def test_report_files_and_metrics_keys(small_report):
     eq20 = metrics["simulation"]["eq20_fit"]
     assert eq20["fitted"] and eq20["wave_speed_stderr_m_s"] > 0 and eq20["damping_stderr_per_s"] > 0
     assert set(metrics["verdict"]["closest"]) == {"f1_hz", "front_speed_axial_m_s", "top_angle_rms_rad"}
-    markdown = (out / report.REPORT_FILE).read_text()
-    for file_name in report.FIGURE_FILES.values():
+    markdown = (out / compare.REPORT_FILE).read_text()
+    for file_name in compare.FIGURE_FILES.values():
         assert (out / file_name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert f"]({file_name})" in markdown
     for name in exporters.MODEL_NAMES:
@@ -424,7 +425,7 @@ def _copy_run(src, dst):
 
 def _expect_refusal(run_dir, out, match):
     with pytest.raises(SlinkyInputError, match=match):
-        report.compare(run_dir, out)
+        compare.compare(run_dir, out)
     assert not out.exists() or not any(out.iterdir())
 
 
@@ -463,7 +464,7 @@ def test_an_output_path_that_is_a_file_is_refused(small_run_dir, tmp_path):
     blocker = tmp_path / "taken"
     blocker.write_text("a file, not a folder")
     with pytest.raises(SlinkyInputError, match="output folder"):
-        report.compare(small_run_dir, blocker)
+        compare.compare(small_run_dir, blocker)
     assert blocker.read_text() == "a file, not a folder"
 
 
@@ -491,7 +492,7 @@ front's n / N0 (the nonlinear model is -1.5 % off), the rest the chain's and the
 @pytest.mark.slow
 def test_ten_turn_spring_matches_the_linear_model(tmp_path_factory):
     run_dir = _simulate(tmp_path_factory, "ten_small", TEN_TURN_SMALL, turns=TEN_TURNS, options=TEN_TURN_OPTIONS)
-    metrics = report.compare(run_dir, tmp_path_factory.mktemp("ten_small_report"))
+    metrics = compare.compare(run_dir, tmp_path_factory.mktemp("ten_small_report"))
     _print_numbers(metrics, "10 turns, 0.1 turn twist")
     lin = metrics["linear"]
     assert abs(lin["relative_error"]["f1_hz"]) < TEN_TURN_F1_RTOL
@@ -501,7 +502,7 @@ def test_ten_turn_spring_matches_the_linear_model(tmp_path_factory):
 @pytest.mark.slow
 def test_ten_turn_large_twist_nonlinear_model_beats_linear(tmp_path_factory):
     run_dir = _simulate(tmp_path_factory, "ten_large", TEN_TURN_LARGE, turns=TEN_TURNS, options=TEN_TURN_OPTIONS)
-    metrics = report.compare(run_dir, tmp_path_factory.mktemp("ten_large_report"))
+    metrics = compare.compare(run_dir, tmp_path_factory.mktemp("ten_large_report"))
     _print_numbers(metrics, "10 turns, 0.5 turn twist")
     lin, non = metrics["linear"], metrics["nonlinear"]
     assert non["top_angle_rms_rad"] < lin["top_angle_rms_rad"]
@@ -537,7 +538,7 @@ of which 0.29 mm (0.9 %) is the first coil sunk into the floor by the soft conta
 
 def _seed_report(tmp_path_factory, name, protocol):
     run_dir = _simulate(tmp_path_factory, name, protocol, turns=TEN_TURNS, options=SEED_OPTIONS)
-    return report.compare(run_dir, tmp_path_factory.mktemp(f"{name}_report"))
+    return compare.compare(run_dir, tmp_path_factory.mktemp(f"{name}_report"))
 
 
 def _print_stop(metrics, label):
@@ -588,19 +589,19 @@ FIT_T = np.linspace(0.0, 2.0, 401)
 def test_a_damped_sine_that_explains_little_is_no_fit():
     rng = np.random.default_rng(0)
     noise = rng.standard_normal(FIT_T.size)
-    fits = report.decay_fits(FIT_T, noise, twist_rad=1.0)
+    fits = comparison.decay_fits(FIT_T, noise, twist_rad=1.0)
     assert fits["damped_sine"] is None
     assert any(n.startswith("damped sine (Appendix E): no fit") for n in fits["notes"])
 
 
 def test_a_damped_sine_fit_is_rejected_for_its_r2_amplitude_or_frequency():
     good = fitting_damped(1.0, 0.5, 2 * math.pi * 2.0, 0.99)
-    assert report.damped_sine_rejection(good, twist_rad=1.0, spectral_peak_hz=2.0, record_s=2.0) is None
-    assert "R^2" in report.damped_sine_rejection(fitting_damped(1.0, 0.5, 4 * math.pi, 0.5), twist_rad=1.0,
+    assert comparison.damped_sine_rejection(good, twist_rad=1.0, spectral_peak_hz=2.0, record_s=2.0) is None
+    assert "R^2" in comparison.damped_sine_rejection(fitting_damped(1.0, 0.5, 4 * math.pi, 0.5), twist_rad=1.0,
                                                  spectral_peak_hz=2.0, record_s=2.0)
-    assert "amplitude" in report.damped_sine_rejection(fitting_damped(4073.0, 0.5, 4 * math.pi, 0.95), twist_rad=18.8,
+    assert "amplitude" in comparison.damped_sine_rejection(fitting_damped(4073.0, 0.5, 4 * math.pi, 0.95), twist_rad=18.8,
                                                        spectral_peak_hz=2.0, record_s=2.0)
-    assert "frequency" in report.damped_sine_rejection(fitting_damped(1.0, 0.5, 0.005, 0.95), twist_rad=1.0,
+    assert "frequency" in comparison.damped_sine_rejection(fitting_damped(1.0, 0.5, 0.005, 0.95), twist_rad=1.0,
                                                        spectral_peak_hz=2.2, record_s=2.0)
 
 
@@ -616,15 +617,15 @@ def test_a_growing_or_scattered_envelope_is_no_fit():
 
     t = np.linspace(0.0, 1.0, 6)
     growing = fitting.EnvelopeFit(kind="linear", initial_amplitude=1.0, rate=-0.5, stderr=np.zeros(2), r_squared=0.99)
-    assert "does not decay" in report.envelope_rejection(growing, t, 1.0 + 0.5 * t)
+    assert "does not decay" in comparison.envelope_rejection(growing, t, 1.0 + 0.5 * t)
     line = fitting.EnvelopeFit(kind="linear", initial_amplitude=1.0, rate=0.5, stderr=np.zeros(2), r_squared=0.9)
-    assert report.envelope_rejection(line, t, 1.0 - 0.5 * t) is None
+    assert comparison.envelope_rejection(line, t, 1.0 - 0.5 * t) is None
     scattered = 1.0 - 0.5 * t + 0.4 * np.array([1, -1, 1, -1, 1, -1])
-    assert "residual" in report.envelope_rejection(line, t, scattered)
+    assert "residual" in comparison.envelope_rejection(line, t, scattered)
 
 
 def test_a_record_with_too_few_extrema_has_no_envelope():
-    fits = report.decay_fits(FIT_T, np.cos(0.5 * FIT_T), twist_rad=1.0)
+    fits = comparison.decay_fits(FIT_T, np.cos(0.5 * FIT_T), twist_rad=1.0)
     assert fits["exponential"] is None and fits["linear"] is None and fits["better"] is None
     assert any("extrema" in n for n in fits["notes"])
 
@@ -632,9 +633,9 @@ def test_a_record_with_too_few_extrema_has_no_envelope():
 def test_the_wavelength_ratio_is_given_only_where_waves_are_resolved():
     x = np.linspace(0.0, 0.04, 41)
     wave = np.sin(2 * math.pi * x / 0.01)[None, :] * np.ones((5, 1))
-    assert report.checked_wavelength_ratio(wave, x)[1] is None
+    assert measures.checked_wavelength_ratio(wave, x)[1] is None
     still_bottom = wave * (x > 0.02)[None, :]  # the lower half never turns
-    ratio, reason = report.checked_wavelength_ratio(still_bottom, x)
+    ratio, reason = measures.checked_wavelength_ratio(still_bottom, x)
     assert ratio is None and "bottom" in reason
 
 
@@ -646,7 +647,7 @@ def test_the_verdict_says_no_model_explains_a_top_angle_they_all_miss():
     simulation = {"f1_hz": 1.0, "front_speed_axial_m_s": 1.0, "wavelength_ratio_top_to_bottom": None,
                   "wavelength_ratio_note": "no wave resolved in the bottom third",
                   "decay": {"better": None}, "stopping": {"text": "stop"}}
-    verdict = report._verdict(entries, simulation)
+    verdict = comparison._verdict(entries, simulation)
     assert verdict["closest"]["top_angle_rms_rad"] is None
     assert any(line.startswith("No model explains the top angle") for line in verdict["text"])
     assert any("not given, no wave resolved" in line for line in verdict["text"])

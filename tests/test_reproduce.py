@@ -64,7 +64,7 @@ def test_every_part_is_in_the_json_and_the_report(quick):
     assert all(part in numbers for part in PARTS)
     text = (out / "reproduce.md").read_text()
     assert all(heading in text for heading in HEADINGS)
-    for name in reproduce.FIGURES.values():
+    for name in reproduce.FIGURE_FILES.values():
         assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert f"]({name})" in text
 

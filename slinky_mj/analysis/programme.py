@@ -5,7 +5,7 @@ where asked, to the linear and nonlinear models evaluated on it). :mod:`slinky_m
 simulations and assembles the tables. Definitions (every one in SI units unless it says turns):
 
 * **Top-angle envelope** (experiment 1): the extrema of the top angle about its rest value, one per half
-  cycle, as :func:`slinky_mj.workflows.compare.decay_fits` finds them (the release frame first).
+  cycle, as :func:`slinky_mj.analysis.comparison.decay_fits` finds them (the release frame first).
 * **Side-view amplitude** A(t) (experiment 1): how far the coil markers move in the side view.  The side
   camera sees a marker at the lateral image coordinate x (R sin(theta) for a marker at rest on the line
   x = 0); over each of the consecutive windows of :data:`AMPLITUDE_WINDOW_S`, A is the largest half range
@@ -13,7 +13,7 @@ simulations and assembles the tables. Definitions (every one in SI units unless 
   measures the dance, not the twist.
 * **Wavelength** lambda(t) (experiment 2): 2 pi over the root-mean-square axial strain theta_x of the
   coil markers at time t (over the whole free length, and over the top and bottom thirds), the
-  per-frame form of :func:`slinky_mj.workflows.compare.wavelength_ratio`.  A marker at height x appears at
+  per-frame form of :func:`slinky_mj.analysis.measures.wavelength_ratio`.  A marker at height x appears at
   R sin(theta(x, t)), so the side-view pattern repeats where theta changes by 2 pi.  None where the rms
   strain is below 2 pi / (:data:`WAVELENGTH_MAX_LENGTHS` L): no pattern to see.
 * **Swings** (§5.7.1): turning points of the unwrapped top angle, found with hysteresis
@@ -46,13 +46,11 @@ import math
 
 import numpy as np
 
-from slinky_mj.analysis import extract as exporters
-from slinky_mj.sim import recording
-from slinky_mj.workflows import compare as report
-from slinky_mj.analysis.measures import (  # noqa: F401  (one definition; re-exported under their old names)
-    SWING_HYSTERESIS_TURNS, _finite_or_none, linear_envelope_zero_s, swing_envelope, swing_hysteresis_rad, swings_turns,
-    turning_points,
+from slinky_mj.analysis import comparison as comparison_lib, extract, measures
+from slinky_mj.analysis.measures import (
+    _finite_or_none, linear_envelope_zero_s, swing_envelope, swing_hysteresis_rad, swings_turns,
 )
+from slinky_mj.sim import recording
 from slinky_mj.analysis.continuum import fitting
 
 AMPLITUDE_WINDOW_S = 0.2
@@ -105,7 +103,7 @@ def side_amplitude_m(time_s, lateral_m, *, window_s: float = AMPLITUDE_WINDOW_S)
     return np.asarray(starts), np.asarray(amps)
 
 
-def wavelength_series_m(theta_rad, axial_coordinate_m, *, region_fraction: float = report.WAVELENGTH_REGION_FRACTION):
+def wavelength_series_m(theta_rad, axial_coordinate_m, *, region_fraction: float = measures.WAVELENGTH_REGION_FRACTION):
     """lambda(t) = 2 pi / rms theta_x per frame, whole free length, top and bottom regions (m).
 
     Args:
@@ -219,7 +217,7 @@ def measure_run(run_dir, metrics: dict, *, models: bool = False) -> dict:
 
     Args:
         run_dir: the run folder (run.h5).
-        metrics: its `report.compare` metrics (decay fits and wavelength ratio are taken from there).
+        metrics: its `compare.compare` metrics (decay fits and wavelength ratio are taken from there).
         models: also evaluate the swings and crest speeds on the linear and nonlinear models
             (`report.analyse` once more: the cost of a comparison).
 
@@ -227,11 +225,11 @@ def measure_run(run_dir, metrics: dict, *, models: bool = False) -> dict:
         plain data for reproduce.json.
     """
     run = recording.Run(run_dir)
-    geometry = exporters.run_geometry(run)
-    top = exporters.top_angle(run)
-    side = exporters.side_view(run, geometry=geometry)
-    coils = exporters.rotation_profile(run, points="coils", geometry=geometry)
-    wire = exporters.rotation_profile(run, points="wire", geometry=geometry)
+    geometry = extract.run_geometry(run)
+    top = extract.top_angle(run)
+    side = extract.side_view(run, geometry=geometry)
+    coils = extract.rotation_profile(run, points="coils", geometry=geometry)
+    wire = extract.rotation_profile(run, points="wire", geometry=geometry)
     slinky = geometry.slinky
     amp_t, amp = side_amplitude_m(side.time_s, side.marker_lateral_m)
     thickness = slinky.section.axial_thickness_m
@@ -276,7 +274,7 @@ def measure_run(run_dir, metrics: dict, *, models: bool = False) -> dict:
     }
     out["swing_envelope"] = {"simulation": swing_envelope(out["swings"]["simulation"])}
     if models:
-        comparison = report.analyse(run)
+        comparison = comparison_lib.analyse(run)
         for name in ("linear", "nonlinear"):
             p = comparison.predictions.get(name)
             if p is None or not p.available:

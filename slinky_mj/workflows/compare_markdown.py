@@ -1,0 +1,187 @@
+"""report.md of `compare`: the comparison's metrics as Markdown, with its figures embedded."""
+
+from __future__ import annotations
+
+from slinky_mj.analysis import extract
+from slinky_mj.analysis.comparison import SEED_WAVELENGTH_RATIO
+from slinky_mj.formats import num, pct
+
+
+def render_markdown(metrics: dict, figures: dict) -> str:
+    """report.md from the metrics and {figure key: file name}."""
+    run, sim = metrics["run"], metrics["simulation"]
+    lines = [
+        "# Dancing slinky: simulation against continuum theory",
+        "",
+        f"Run `{run['dir']}`: spring `{run['spring']}`, {run['free_turns']:g} free turns, R0 = "
+        f"{1e3 * run['mean_radius_m']:.4g} mm, {run['section']}, {run['material']['name']} "
+        f"(E = {run['material']['young_pa']:.3g} Pa, rho = {run['material']['density_kg_m3']:.4g} kg/m^3).",
+        f"Twist {run['twist_turns_at_release']:.4g} turns at release (commanded {run['twist_turns_commanded']:.4g}); "
+        f"S = {run['wire_length_m']:.4g} m, L = {1e3 * run['axial_length_at_release_m']:.4g} mm, "
+        f"R at release = {1e3 * run['radius_at_release_m']:.4g} mm.",
+        f"{run['frames_after_release']} frames over {run['duration_after_release_s']:.4g} s after release "
+        f"({run['duration_after_release_s'] / run['linear_period_s']:.3g} linear periods); backend "
+        f"`{run['options']['backend']}`, integrator `{run['integrator']}`, step {num(run['timestep_s'])} s; "
+        f"gravity {run['options']['gravity']}, contact {run['options']['contact']}.",
+        "",
+        "Damping given to the linear, nonlinear and fe3d models: gamma = "
+        f"{run['options']['air_damping_per_s']:.4g} 1/s, "
+        f"Kelvin-Voigt tau = {run['options']['material_damping_s']:.4g} s (material)"
+        + (f" + {run['integrator_kelvin_voigt_time_s']:.3g} s (the integrator's numerical damping)."
+           if run["integrator_damping_in_models"] and run["integrator_kelvin_voigt_time_s"] else ".")
+        + f" The seed model: gamma = {metrics['seed']['decay']['model_damping'].get('damping_per_s', 0.0):.4g} 1/s "
+        f"({metrics['seed']['decay']['gamma_source']}).",
+        "",
+        "## Verdict",
+        "",
+        *[f"- {line}" for line in metrics["verdict"]["text"]],
+        "",
+        "## Numbers",
+        "",
+        "c_wire is the speed of the released front along the wire; the front speed is the same front on the "
+        "axis. Models: their own prediction (closed form; fe3d, which has none for the front, the front "
+        "tracked on its theta(x, t), and its dominant mode for f1), then the same front tracking and "
+        "spectral f1 applied to the model's theta(x, t) as to the simulation's.",
+        "",
+        "| | c_wire (m/s) | front, axial (m/s) | f1 (Hz) | f1 error | front error | tracked front (m/s) "
+        "| spectral f1 (Hz) | top-angle RMS (rad) | RMS / twist | wavelength ratio |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        f"| simulation | {num(sim['c_wire_m_s'])} | {num(sim['front_speed_axial_m_s'])} | {num(sim['f1_hz'])} "
+        f"| | | | | | | {num(sim['wavelength_ratio_top_to_bottom'], '.3g')} |",
+    ]
+    for name in extract.MODEL_NAMES:
+        m = metrics[name]
+        err = m["relative_error"]
+        lines.append(
+            f"| {name} | {num(m['c_wire_m_s'])} | {num(m['front_speed_axial_m_s'])} | {num(m['f1_hz'])} "
+            f"| {pct(err['f1_hz'])} | {pct(err['front_speed_axial_m_s'])} "
+            f"| {num(m['front_speed_axial_tracked_m_s'])} | {num(m['f1_spectral_hz'])} "
+            f"| {num(m['top_angle_rms_rad'], '.3g')} | {num(m['top_angle_rms_over_twist'], '.3g')} "
+            f"| {num(m['wavelength_ratio_top_to_bottom'], '.3g')} |")
+    lines += [
+        "",
+        f"Wavelength ratio: lambda_top / lambda_bottom from the RMS strain of the upper and lower third "
+        f"(`report.wavelength_ratio`); the seed reports {SEED_WAVELENGTH_RATIO[0]} +- {SEED_WAVELENGTH_RATIO[1]}.",
+        "",
+        "## Decay of the simulated top angle",
+        "",
+    ]
+    decay = sim["decay"]
+    sine = decay["damped_sine"]
+    if sine is not None:
+        lines.append(
+            f"- Damped sine (seed Appendix E): A = {sine['amplitude_rad']:.4g} rad, lambda = "
+            f"{sine['decay_rate_per_s']:.4g} +- {sine['stderr'][1]:.2g} 1/s (gamma = 2 lambda = "
+            f"{sine['damping_per_s']:.4g} 1/s), omega = {sine['angular_frequency_rad_s']:.4g} rad/s "
+            f"({sine['frequency_hz']:.4g} Hz), R^2 = {sine['r_squared']:.3f}.")
+    for kind in ("exponential", "linear"):
+        fit = decay[kind]
+        if fit is not None:
+            unit = "s" if kind == "exponential" else "rad/s"
+            name = "tau" if kind == "exponential" else "rate"
+            lines.append(
+                f"- {kind.capitalize()} envelope: A0 = {fit['initial_amplitude_rad']:.4g} rad, {name} = "
+                f"{fit['rate']:.4g} +- {fit['stderr'][1]:.2g} {unit}, R^2 = {fit['r_squared']:.3f}.")
+    if decay["better"] is not None:
+        lines.append(f"- Better envelope: **{decay['better']}**.")
+    stop = sim["stopping"]
+    lines.append(
+        f"- Stopping time: {num(sim['stopping_time_s'], '.4g')} s (last time the top's angular speed exceeds "
+        f"{stop['speed_threshold_rad_s']:.3g} rad/s, with at least {stop['min_still_s']:.3g} s still after it; "
+        f"- means still moving at the end); the linear envelope reaches zero at "
+        f"{num(sim['linear_envelope_zero_s'], '.4g')} s, the exponential never.")
+    lines += [f"- {note}" for note in decay["notes"]]
+    eq20 = sim["eq20_fit"]
+    lines += ["", "## Seed eq. 20: fitted gamma and c", ""]
+    if eq20["fitted"]:
+        mat = eq20["material"]
+        lines += [
+            f"- c = {eq20['wave_speed_axial_m_s']:.4g} +- {eq20['wave_speed_stderr_m_s']:.2g} m/s on the axis; "
+            f"material prediction c_wire L / S = {mat['wave_speed_axial_m_s']:.4g} m/s "
+            f"({pct(eq20['speed_relative_to_material'])}, {num(eq20['speed_sigmas_from_material'], '.3g')} sigma).",
+            f"- gamma = {eq20['damping_per_s']:.4g} +- {eq20['damping_stderr_per_s']:.2g} 1/s; material "
+            f"{mat['damping_per_s']:.4g} 1/s ({num(eq20['damping_sigmas_from_material'], '.3g')} sigma), with the "
+            f"integrator's damping {mat['damping_with_integrator_per_s']:.4g} 1/s "
+            f"({num(eq20['damping_sigmas_from_material_with_integrator'], '.3g')} sigma).",
+            f"- R^2 = {eq20['r_squared']:.3f}, residual RMS {1e3 * eq20['residual_rms_m']:.3g} mm.",
+        ]
+    lines += [f"- {note}" for note in eq20["notes"]]
+    lines += _silhouette_markdown(sim["silhouette"])
+    lines += _contact_energy_markdown(metrics)
+    if metrics.get("predictability") is not None:
+        from slinky_mj.analysis import predict as predictability
+
+        pr = metrics["predictability"]
+        lines += [""] + predictability.markdown(pr["rows"], horizon_s=pr["horizon_s"], ensemble=pr["ensemble"])
+    lines += ["", "## Figures", ""]
+    captions = {
+        "kymograph": "theta(x, t): simulation and models",
+        "top_angle": "Top angle after release",
+        "side_view": "Side view (camera along +y): wire (grey), simulated markers (dots), model markers (crosses)",
+        "envelope": "Amplitude envelope and its two fits",
+        "silhouette": "Side-view silhouette of the coil mesh (grey), its edges (blue), the markers (dots) and "
+                      "eq. 3's outer radius at release (dashed)",
+    }
+    for key, file_name in figures.items():
+        lines += [f"![{captions[key]}]({file_name})", "", f"*{captions[key]}.*", ""]
+    model_notes = [(name, note) for name in extract.MODEL_NAMES for note in metrics[name]["notes"]]
+    if metrics["notes"] or model_notes:
+        lines += ["## Notes", ""]
+        lines += [f"- {note}" for note in metrics["notes"]]
+        lines += [f"- {name}: {note}" for name, note in model_notes]
+        lines.append("")
+    return "\n".join(lines)
+
+
+def _contact_energy_markdown(metrics: dict) -> list:
+    c = metrics.get("contact") or {}
+    lines = ["", "## Contact and energy", ""]
+    params = c.get("parameters")
+    if params:
+        lines.append(f"- Contact: time constant {num(params['timeconst_s'], '.3g')} s, damping ratio "
+                     f"{num(params['dampratio'], '.3g')} ({params['reason']}).")
+    if c.get("max_penetration_m") is not None:
+        verdict = "within" if c["penetration_ok"] else "**over**"
+        lines.append(f"- Worst penetration {1e3 * c['max_penetration_m']:.3g} mm, {100 * c['penetration_fraction']:.3g} % "
+                     f"of the thickness: {verdict} the {100 * c['penetration_limit_fraction']:.0f} % limit.")
+    budget = metrics.get("energy_budget")
+    if budget:
+        lines += ["", f"Energy lost after release: {budget['lost_j']:.4g} J, taken by (slinky_mj.sim.energy; the "
+                  "integrator is the remainder):", "", "| friction | impacts | joint damping | air | welds | integrator |",
+                  "| --- | --- | --- | --- | --- | --- |",
+                  "| " + " | ".join(f"{pct(budget[f'{k}_share'])}" for k in
+                                   ("friction", "impact", "joint_damping", "air", "welds", "integrator")) + " |"]
+    return lines
+
+
+def _silhouette_markdown(entry: dict) -> list:
+    lines = [
+        "", "## Side-view silhouette", "",
+        "The coil mesh's outline seen along y (`mesh.side_silhouette`, rows "
+        f"{1e3 * entry['resolution_m']:.3g} mm apart). R: half the width of each one-pitch window (rightmost "
+        "right edge minus leftmost left edge), median over the windows, less half the wire's radial width (a "
+        "chain of chords reads up to 1 - cos(pi / segments per turn) low). Axial length: the silhouette's "
+        "height less one wire thickness (the centreline's extent; the recorded length is top minus base vertex, "
+        "shorter where the first coil sinks into the floor). Once coils tilt or scatter after release, R is a "
+        "half width rather than a coil radius.", "",
+    ]
+    release = entry["at_release"]
+    if release is not None:
+        lines.append(
+            f"- At release: R = {num(None if release['radius_m'] is None else 1e3 * release['radius_m'])} mm against "
+            f"seed eq. 3's {1e3 * release['radius_eq3_m']:.4g} mm ({pct(release['radius_relative_to_eq3'])}; chord "
+            f"bound {pct(release['radius_chord_bound_relative'])}) and the recorded mean vertex radius "
+            f"{1e3 * release['radius_recorded_m']:.4g} mm; axial length {1e3 * release['axial_length_m']:.4g} mm "
+            f"against the recorded {1e3 * release['axial_length_recorded_m']:.4g} mm "
+            f"({pct(release['axial_length_relative_to_recorded'])})"
+            + ("." if release["axial_length_eq4_m"] is None else
+               f" and seed eq. 4's {1e3 * release['axial_length_eq4_m']:.4g} mm "
+               f"({pct(release['axial_length_relative_to_eq4'])})."))
+    lines += ["", "| t (s) | R, silhouette (mm) | R, nonlinear model (mm) | axial length, silhouette (mm) "
+              "| axial length, recorded (mm) |", "| --- | --- | --- | --- | --- |"]
+    for row in entry["frames"]:
+        mm = {k: None if row[k] is None else 1e3 * row[k] for k in
+              ("radius_m", "nonlinear_radius_m", "axial_length_m", "axial_length_recorded_m")}
+        lines.append(f"| {row['time_s']:.3g} | {num(mm['radius_m'])} | {num(mm['nonlinear_radius_m'])} "
+                     f"| {num(mm['axial_length_m'])} | {num(mm['axial_length_recorded_m'])} |")
+    return lines
