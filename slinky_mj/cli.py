@@ -60,7 +60,7 @@ def add_model_arguments(parser: argparse.ArgumentParser) -> None:
                         "(drop: set from the collapse); also sets the contact time constant")
     m.add_argument("--contact-timeconst-s", type=float,
                    help="time constant of every contact's spring-damper, in s (default: from the wire's thickness, "
-                        "see slinky_mj/contact.py); the step is capped to resolve it")
+                        "see slinky_mj/model/contact.py); the step is capped to resolve it")
     m.add_argument("--allow-large", action="store_true",
                    help="build a model above the size guard (5,000 segments; memory grows about as bodies^1.8)")
     m.add_argument("--contact-dampratio", type=float, default=ModelOptions.contact_dampratio,

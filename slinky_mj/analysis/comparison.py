@@ -53,18 +53,11 @@ import numpy as np
 
 from slinky_mj.formats import json_ready, num
 from slinky_mj.analysis import extract
-from slinky_mj.viz import mesh
+from slinky_mj.analysis.decay import decay_fits, fit_eq20, stopping
+from slinky_mj.analysis.silhouette import silhouette_entry, silhouette_frames
 from slinky_mj.analysis.continuum import fitting
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.analysis.measures import (
-    FRONT_THRESHOLD_FRACTION,
-    STOP_MIN_STILL_PERIODS,
-    STOP_SPEED_FRACTION,
-    checked_wavelength_ratio,
-    linear_envelope_zero_s,
-    stopping_time_s,
-    tracked_front,
-)
+from slinky_mj.analysis.measures import FRONT_THRESHOLD_FRACTION, checked_wavelength_ratio, relative_error, tracked_front
 
 
 FORMAT = "slinky_mj.compare/1"
@@ -78,46 +71,14 @@ MIN_FRAMES_PER_PERIOD = 8.0
 """Frames per linear period: below 8 the triangle-wave top angle and the front's passage are aliased."""
 SEED_WAVELENGTH_RATIO = (1.38, 0.12)
 """Seed §9.2: observed top-to-bottom wavelength ratio 1.38 +- 0.12 (model: about 1.4)."""
-EQ20_MAX_FRAMES = 400
-"""Frames used by the eq. 20 fit (evenly subsampled): enough to resolve the front, cheap to refit."""
-EQ20_MODES = 100
-"""Modes of the eq. 20 damped-wave model; the uniform-strain series converges like 1/k^2."""
-ENVELOPE_HYSTERESIS_FRACTION = 0.02
-"""Extrema of the top angle: a zero crossing counts once the angle passes 2 % of the twist beyond it."""
 BUCKLED_RADIUS_FRACTION = 0.5
 """A vertex this close to the axis (as a fraction of R0) means the helix has buckled: twisting changes
 the radius by n / N0 (seed eq. 3), a few tens of per cent at most in the runs these models describe."""
 SIDE_VIEW_FRAMES = 6
 """Panels of the side-view figure, spread over the first linear period."""
-STOP_MATCH_PERIODS = 0.5
-"""Coulomb friction stops the top at the first turning point inside its dead band, which lies in the last
-half cycle before the linear envelope reaches zero: a stop within half a linear period of that zero (either
-side, as the fitted line's zero has its own error) is what Coulomb friction predicts.  Measured: 0.05-0.07 s
-after it on the 1-turn seed run (period 0.4 s).  A viscous (exponential) envelope never reaches zero."""
-DAMPED_SINE_MIN_R2 = 0.9
-"""A damped sine (seed Appendix E) is accepted only if it explains 90 % of the top angle's variance; the
-seed reports R^2 = 0.97 for its own fit. Below that its parameters describe no oscillation."""
-DAMPED_SINE_MAX_AMPLITUDE_TWISTS = 2.0
-"""... and only if its amplitude is at most twice the twist: the top starts at Theta and a released twist
-cannot swing past -Theta, so a larger A is the fit trading amplitude against decay (measured on the demo
-before this rule: A = 4073 rad for a 3-turn, 18.8 rad twist)."""
-DAMPED_SINE_FREQUENCY_RESOLUTIONS = 1.0
-"""... and only if its frequency lies within one spectral resolution, 1 / record, of the spectrum's peak
-(the demo's rejected fit had omega = 0.005 rad/s against a 2.2 Hz peak)."""
-ENVELOPE_MAX_RESIDUAL = 0.15
-"""An amplitude envelope (exponential or linear) is accepted if it decays (a positive rate) and its RMS
-residual is at most 15 % of the mean amplitude of the extrema; otherwise it is "no fit" with the reason. Not
-R^2: an envelope that barely decays over the record has almost no variance to explain, so a good fit of it
-has a low R^2 (0.4 on a free-space run with only the integrator's damping)."""
 TOP_ANGLE_EXPLAINED_MAX = 0.25
 """The verdict names a model closest on the top angle only if its RMS error is at most a quarter of the
 twist; above that it says no model explains the top angle (the demo's best was 46 %)."""
-SILHOUETTE_ROWS_PER_THICKNESS = 10
-"""Silhouette rows per axial wire thickness: the edges are exact along each row, so this only sets how
-finely the scalloped edge of each coil (a capsule's round side, a box's flat one) is sampled."""
-
-
-
 # ----------------------------------------------------------------------------------------------------
 # Measurements (pure functions of arrays)
 
@@ -128,350 +89,6 @@ finely the scalloped edge of each coil (a capsule's round side, a box's flat one
 
 
 
-
-
-def damped_sine_rejection(fit: fitting.DampedSineFit, *, twist_rad: float, spectral_peak_hz: float,
-                          record_s: float) -> Optional[str]:
-    """Why a damped-sine fit is not accepted (None if it is): R^2, amplitude and frequency rules."""
-    if not (fit.r_squared >= DAMPED_SINE_MIN_R2):
-        return f"R^2 {fit.r_squared:.2f} below {DAMPED_SINE_MIN_R2:g}"
-    if not (0.0 < abs(fit.amplitude) <= DAMPED_SINE_MAX_AMPLITUDE_TWISTS * abs(twist_rad)):
-        return (f"amplitude {abs(fit.amplitude):.3g} rad outside (0, {DAMPED_SINE_MAX_AMPLITUDE_TWISTS:g} x the "
-                f"{abs(twist_rad):.3g} rad twist]")
-    f_fit = fit.angular_frequency_rad_s / (2.0 * math.pi)
-    resolution = DAMPED_SINE_FREQUENCY_RESOLUTIONS / record_s
-    if abs(f_fit - spectral_peak_hz) > resolution:
-        return (f"frequency {f_fit:.3g} Hz not within {resolution:.3g} Hz (1 / record) of the spectral peak "
-                f"{spectral_peak_hz:.3g} Hz")
-    return None
-
-
-def envelope_rejection(fit, t_s, amplitudes) -> Optional[str]:
-    """Why an envelope fit is not accepted (None if it is): it must decay and follow the extrema."""
-    if not (fit.rate > 0 and math.isfinite(fit.rate)):
-        return "the envelope does not decay (rate <= 0)"
-    a = np.asarray(amplitudes, dtype=float)
-    residual = math.sqrt(float(np.mean((fit(t_s) - a) ** 2))) / float(np.mean(np.abs(a)))
-    if not residual <= ENVELOPE_MAX_RESIDUAL:
-        return f"RMS residual {residual:.0%} of the mean amplitude, above {ENVELOPE_MAX_RESIDUAL:.0%}"
-    return None
-
-
-def decay_fits(time_s, top_angle_rad, *, twist_rad: float) -> dict:
-    """Damped-sine fit (seed Appendix E) and exponential vs linear envelopes of a top angle.
-
-    The envelope's extrema are the largest |theta_top| of each half cycle about the rest angle 0
-    (:func:`slinky_mj.analysis.continuum.fitting.envelope_extrema`, hysteresis
-    :data:`ENVELOPE_HYSTERESIS_FRACTION` |Theta|), the release frame included as the first.
-
-    Args:
-        time_s, top_angle_rad: shape (nt,).
-        twist_rad: Theta (rad).
-
-    Returns:
-        dict with ``damped_sine`` (amplitude, decay rate lambda, angular frequency, phase, their standard
-        errors, R^2, gamma = 2 lambda), ``exponential`` and ``linear`` envelope fits (A0, rate, standard
-        errors, R^2), ``better`` (the envelope with the higher R^2), ``extrema_t_s`` and
-        ``extrema_rad``; entries that could not be fitted, or whose fit fails its acceptance rule
-        (`damped_sine_rejection`, `envelope_rejection`), are None, with "no fit" and the reason in ``notes``.
-    """
-    t = np.asarray(time_s, dtype=float)
-    y = np.asarray(top_angle_rad, dtype=float)
-    notes = []
-    result = {"damped_sine": None, "exponential": None, "linear": None, "better": None}
-    try:
-        sine = fitting.fit_damped_sine(t, y)
-        peak = fitting.dominant_frequency_hz(y - y.mean(), sample_interval_s=float(np.median(np.diff(t))))
-        rejected = damped_sine_rejection(sine, twist_rad=twist_rad, spectral_peak_hz=peak, record_s=float(t[-1] - t[0]))
-        if rejected:
-            raise ValueError(rejected)
-        result["damped_sine"] = {
-            "amplitude_rad": sine.amplitude, "decay_rate_per_s": sine.decay_rate_per_s,
-            "angular_frequency_rad_s": sine.angular_frequency_rad_s, "phase_rad": sine.phase_rad,
-            "stderr": [float(v) for v in sine.stderr], "r_squared": sine.r_squared,
-            "damping_per_s": sine.damping_per_s, "frequency_hz": sine.angular_frequency_rad_s / (2.0 * math.pi),
-        }
-    except (RuntimeError, ValueError) as exc:
-        notes.append(f"damped sine (Appendix E): no fit ({exc})")
-    peak_t, peak_a = fitting.envelope_extrema(t, y, hysteresis=ENVELOPE_HYSTERESIS_FRACTION * abs(twist_rad))
-    peak_t = np.concatenate([[t[0]], peak_t])
-    peak_a = np.concatenate([[abs(y[0])], peak_a])
-    result["extrema_t_s"] = peak_t.tolist()
-    result["extrema_rad"] = peak_a.tolist()
-    if peak_t.size >= 3:
-        try:
-            both = fitting.compare_envelopes(peak_t, peak_a)
-        except (RuntimeError, ValueError) as exc:
-            notes.append(f"envelope fits failed: {exc}")
-        else:
-            accepted = []
-            for fit in (both.exponential, both.linear):
-                rejected = envelope_rejection(fit, peak_t, peak_a)
-                if rejected:
-                    notes.append(f"{fit.kind} envelope: no fit ({rejected})")
-                    continue
-                accepted.append(fit)
-                result[fit.kind] = {
-                    "initial_amplitude_rad": fit.initial_amplitude,
-                    "rate": fit.rate,
-                    "rate_unit": "s (time constant tau)" if fit.kind == "exponential" else "rad/s",
-                    "stderr": [float(v) for v in fit.stderr], "r_squared": fit.r_squared,
-                }
-            if result["exponential"] is not None:
-                result["exponential"]["damping_per_s"] = 2.0 / both.exponential.rate
-            if accepted:
-                result["better"] = max(accepted, key=lambda f: f.r_squared).kind
-    else:
-        notes.append(f"only {peak_t.size} amplitude extrema in the record; envelope fits need 3 (record longer)")
-    result["notes"] = notes
-    return result
-
-
-
-
-
-
-def stopping(time_s, top_angle_rad, *, speed_scale_rad_s: float, period_s: float,
-             linear_envelope: Optional[dict]) -> dict:
-    """Stopping time of the top against the Coulomb prediction, and a verdict line (PHYSICS.md §4).
-
-    Coulomb friction takes a fixed amplitude per half cycle, so the envelope reaches zero at a finite
-    time and the top stops dead; a viscous envelope decays exponentially and never does.  On short
-    records the two envelopes' R^2 are close (0.988 against 0.984 on a 1-turn seed run that stops at
-    1.4 s), so the stop is the sharper test.
-
-    Args:
-        time_s, top_angle_rad: shape (nt,), release-relative times (s), unwrapped top angle (rad).
-        speed_scale_rad_s: |Theta| c_wire / S (rad/s); the stop threshold is :data:`STOP_SPEED_FRACTION`
-            of it.
-        period_s: the linear period 4 S / c_wire (s), for :data:`STOP_MIN_STILL_PERIODS` and
-            :data:`STOP_MATCH_PERIODS`.
-        linear_envelope: the ``linear`` entry of :func:`decay_fits`, or None.
-
-    Returns:
-        dict with ``stopping_time_s`` (None if still moving at the end), ``linear_envelope_zero_s``
-        (None without a decaying linear fit), ``speed_threshold_rad_s``, ``min_still_s``,
-        ``stop_minus_linear_zero_s``, ``stop_matches_linear_envelope`` (None where either is missing)
-        and ``text``, the verdict line.
-    """
-    t = np.asarray(time_s, dtype=float)
-    threshold = STOP_SPEED_FRACTION * abs(speed_scale_rad_s)
-    still = STOP_MIN_STILL_PERIODS * period_s
-    stop = stopping_time_s(t, top_angle_rad, threshold_rad_s=threshold, min_still_s=still)
-    zero = linear_envelope_zero_s(linear_envelope)
-    difference = None if stop is None or zero is None else stop - zero
-    matches = None if difference is None else bool(abs(difference) <= STOP_MATCH_PERIODS * period_s)
-    exponential = "an exponential (viscous) envelope never does"
-    if stop is None:
-        text = (f"The top is still moving at the end of the record ({t[-1]:.3g} s): its angular speed exceeds "
-                f"{threshold:.3g} rad/s ({STOP_SPEED_FRACTION:.0%} of |Theta| c_wire / S) within "
-                f"{still:.3g} s of the end.")
-        if zero is not None and zero < t[-1]:
-            text += (f" A linear (Coulomb) envelope would have reached zero at {zero:.3g} s, inside the record, "
-                     "so the decay is not Coulomb friction's alone.")
-        elif zero is not None:
-            text += (f" A linear (Coulomb) envelope reaches zero at {zero:.3g} s, after the record ends; "
-                     "record longer to see whether the top stops there.")
-        else:
-            text += " No decaying linear envelope could be fitted."
-    else:
-        text = (f"The top stops at {stop:.3g} s (angular speed below {threshold:.3g} rad/s, "
-                f"{STOP_SPEED_FRACTION:.0%} of |Theta| c_wire / S, from then to the end of the record); ")
-        if zero is None:
-            text += f"no decaying linear envelope could be fitted; {exponential}."
-        elif matches:
-            text += (f"a linear (Coulomb) envelope reaches zero at {zero:.3g} s, {exponential}: a dead stop within "
-                     f"{STOP_MATCH_PERIODS:g} period ({STOP_MATCH_PERIODS * period_s:.3g} s) of the linear "
-                     "envelope's zero is Coulomb friction's signature, whichever envelope has the higher R^2.")
-        else:
-            text += (f"a linear (Coulomb) envelope reaches zero at {zero:.3g} s, more than {STOP_MATCH_PERIODS:g} "
-                     f"period ({STOP_MATCH_PERIODS * period_s:.3g} s) away, and {exponential}: the stop is not "
-                     "the end of a Coulomb decay (a jam, or friction that is not the whole story).")
-    return {
-        "stopping_time_s": stop,
-        "linear_envelope_zero_s": zero,
-        "speed_threshold_rad_s": threshold,
-        "min_still_s": still,
-        "stop_minus_linear_zero_s": difference,
-        "stop_matches_linear_envelope": matches,
-        "text": text,
-    }
-
-
-def silhouette_radius_m(silhouette, *, bottom_m: float, top_m: float, pitch_m: float,
-                        radial_half_width_m: float) -> Optional[float]:
-    """Coil radius R as the side camera sees it: half the silhouette's width, less the wire's half width.
-
-    The rows are taken in windows one pitch high from ``bottom_m``, so that each window holds one pass of
-    the wire at each edge; a window's width is its rightmost right edge minus its leftmost left edge (the
-    two lie half a pitch apart in height, and a coil that drifts sideways keeps its width).  R is the
-    median of half the windows' widths less ``radial_half_width_m`` (d / 2, or b / 2 of a ribbon).  On a
-    smooth helix that is R; on a chain of chords whose vertices sit at the coil's radius the outermost
-    point lies between R cos(pi / segments per turn) and R, depending on where the vertices fall
-    relative to the viewing direction.
-
-    Args:
-        silhouette: :class:`slinky_mj.viz.mesh.Silhouette` of the spring, seen along y (world z rows).
-        bottom_m, top_m: heights (world z, m) between which rows count: the base and top vertices.
-        pitch_m: window height (m), the axial length per free turn.
-        radial_half_width_m: the wire section's radial half extent (m).
-
-    Returns:
-        R (m), or None where no whole window holds a row of the silhouette.
-    """
-    if not pitch_m > 0:
-        return None
-    z = silhouette.heights_m
-    windows = int(math.floor((top_m - bottom_m) / pitch_m))
-    index = np.floor((z - bottom_m) / pitch_m).astype(int)
-    use = np.isfinite(silhouette.width_m) & (z >= bottom_m) & (index < windows)
-    if not use.any():
-        return None
-    right = np.full(windows, -np.inf)
-    left = np.full(windows, np.inf)
-    np.maximum.at(right, index[use], silhouette.lateral_max_m[use])
-    np.minimum.at(left, index[use], silhouette.lateral_min_m[use])
-    width = (right - left)[np.isfinite(right) & np.isfinite(left)]
-    return float(0.5 * np.median(width) - radial_half_width_m)
-
-
-@dataclasses.dataclass(frozen=True)
-class SilhouetteFrame:
-    """The side camera's silhouette of the spring's mesh at one released frame.
-
-    Attributes:
-        frame: index among the frames after release.
-        time_s: release-relative time (s).
-        silhouette: :func:`slinky_mj.viz.mesh.side_silhouette` of the surface mesh, seen along y; world z.
-        base_height_m: world z of the base vertex at release, the side view's height origin (m).
-        bottom_m, top_m: the mesh's lowest and highest z (m): the silhouette's exact vertical extent.
-        base_vertex_m, top_vertex_m: world z of the base and the top vertex at this frame (m).
-    """
-
-    frame: int
-    time_s: float
-    silhouette: mesh.Silhouette
-    base_height_m: float
-    bottom_m: float
-    top_m: float
-    base_vertex_m: float
-    top_vertex_m: float
-
-
-def _silhouette_frames(run, geometry: extract.RunGeometry, frames) -> tuple:
-    """:class:`SilhouetteFrame` at each of ``frames`` (indices among the released frames)."""
-    released = np.flatnonzero(run.released)
-    model = run.model()
-    heights = run["wire_height_m"]
-    times = run["time_s"]
-    base_height = float(heights[released[0], geometry.base_vertex])
-    resolution = geometry.slinky.section.axial_thickness_m / SILHOUETTE_ROWS_PER_THICKNESS
-    result = []
-    for frame in frames:
-        i = int(released[frame])
-        surface = mesh.surface_mesh((model, run["qpos"][i]))
-        result.append(SilhouetteFrame(
-            frame=int(frame), time_s=float(times[i] - times[released[0]]),
-            silhouette=mesh.side_silhouette(surface, axis="y", resolution_m=resolution), base_height_m=base_height,
-            bottom_m=float(surface.bounds[0, 2]), top_m=float(surface.bounds[1, 2]),
-            base_vertex_m=float(heights[i, geometry.base_vertex]), top_vertex_m=float(heights[i, -1]),
-        ))
-    return tuple(result)
-
-
-def silhouette_entry(frames, geometry: extract.RunGeometry, nonlinear: Optional[extract.ModelPrediction]) -> dict:
-    """The silhouette numbers of metrics.json: radius and axial length per frame, and at release against theory.
-
-    Per frame: R seen from the side (:func:`silhouette_radius_m`), the nonlinear model's mean local radius
-    1 / kappa at that time where it was evaluated, the silhouette's axial length (its height less one axial
-    wire thickness: the centreline's extent) and the recorded length, top vertex minus base vertex.  At
-    release (the first frame) R is set against seed eq. 3, R0 N0 / (N0 + n) (the nonlinear model's
-    radius at the uniformly twisted state), and against the recorded mean vertex radius (which a coil
-    centred off the axis inflates; the silhouette's width does not see the offset); the length against the
-    recorded one and, for a stacked spring with contact, against seed eq. 4, (N + n) p.  After release
-    coils that tilt or scatter sideways widen the silhouette: R is then a half width, not a coil radius.
-    """
-    slinky = geometry.slinky
-    thickness = slinky.section.axial_thickness_m
-    half_width = 0.5 * slinky.section.radial_width_m
-    rows = []
-    for f in frames:
-        pitch = (f.top_vertex_m - f.base_vertex_m) / geometry.free_turns
-        model_radius = None
-        if nonlinear is not None and nonlinear.available and nonlinear.radius_m is not None:
-            model_radius = float(np.mean(nonlinear.radius_m[f.frame]))
-        rows.append({
-            "time_s": f.time_s,
-            "radius_m": silhouette_radius_m(f.silhouette, bottom_m=f.base_vertex_m, top_m=f.top_vertex_m,
-                                            pitch_m=pitch, radial_half_width_m=half_width),
-            "nonlinear_radius_m": model_radius,
-            "axial_length_m": f.top_m - f.bottom_m - thickness,
-            "axial_length_recorded_m": f.top_vertex_m - f.base_vertex_m,
-        })
-    entry = {"resolution_m": thickness / SILHOUETTE_ROWS_PER_THICKNESS, "frames": rows, "at_release": None}
-    if rows and frames[0].frame == 0:
-        first = rows[0]
-        eq3 = geometry.free_slinky.twisted_radius_m(geometry.twist_turns)
-        eq4 = None
-        if geometry.options.contact and slinky.stacked:
-            eq4 = slinky.twisted_length_m(geometry.twist_turns)
-        entry["at_release"] = {
-            "radius_m": first["radius_m"],
-            "radius_eq3_m": eq3,
-            "radius_relative_to_eq3": _relative(first["radius_m"], eq3),
-            "radius_recorded_m": geometry.radius_at_release_m,
-            "radius_chord_bound_relative": math.cos(math.pi / geometry.segments_per_turn) - 1.0,
-            "axial_length_m": first["axial_length_m"],
-            "axial_length_recorded_m": geometry.axial_length_m,
-            "axial_length_relative_to_recorded": _relative(first["axial_length_m"], geometry.axial_length_m),
-            "axial_length_eq4_m": eq4,
-            "axial_length_relative_to_eq4": _relative(first["axial_length_m"], eq4),
-        }
-    return entry
-
-
-def fit_eq20(
-    time_s, theta_rad, axial_coordinate_m, *, axial_length_m: float, radius_m: float, twist_rad: float,
-    speed_guesses_m_s, damping_guess_per_s: float = 0.0, max_frames: int = EQ20_MAX_FRAMES, n_modes: int = EQ20_MODES
-) -> Optional[fitting.DampedWaveFit]:
-    """Seed eq. 20: least-squares gamma and c of eq. 19 against the side view y = R theta (eq. 10).
-
-    y_exp is R times the tracked rotation of each point, not the raw marker coordinate R sin(theta),
-    because eq. 10 is the small-angle form: fitting eq. 12 to R sin(theta) would make the fitted speed
-    depend on the twist through the projection alone.  The model is
-    :func:`slinky_mj.analysis.continuum.fitting.damped_wave_model` with the uniform-strain initial state (the
-    consistent one; eq. 11's uniform angle cannot start from a quasi-static twist).  The fit is
-    started from each of ``speed_guesses_m_s`` (its cost has aliased minima) and the lowest residual
-    kept.
-
-    Args:
-        time_s: shape (nt,); at most ``max_frames`` evenly spaced frames are used.
-        theta_rad: shape (nt, n).
-        axial_coordinate_m: shape (n,) (m).
-        axial_length_m, radius_m, twist_rad: L, R, Theta, held fixed.
-        speed_guesses_m_s: axial speeds to start from (m/s), e.g. the tracked front and c_wire L / S.
-        damping_guess_per_s: gamma to start from (1/s).
-
-    Returns:
-        the best :class:`~slinky_mj.analysis.continuum.fitting.DampedWaveFit`, or None if every start failed.
-    """
-    t = np.asarray(time_s, dtype=float)
-    stride = max(1, int(math.ceil(t.size / max_frames)))
-    t, theta = t[::stride], np.asarray(theta_rad, dtype=float)[::stride]
-    best = None
-    for speed in speed_guesses_m_s:
-        if speed is None or not (math.isfinite(speed) and speed > 0):
-            continue
-        try:
-            fit = fitting.fit_damped_wave(
-                axial_coordinate_m, t, radius_m * theta, axial_length_m=axial_length_m, radius_m=radius_m,
-                twist_rad=twist_rad, initial_guess=(max(damping_guess_per_s, 0.0), speed), n_modes=n_modes,
-            )
-        except (RuntimeError, ValueError, np.linalg.LinAlgError):
-            continue
-        if best is None or fit.residual_rms_m < best.residual_rms_m:
-            best = fit
-    return best
 
 
 def side_view_frames(time_s, period_s: float) -> np.ndarray:
@@ -584,12 +201,6 @@ def _rms(a, b) -> float:
     return float(np.sqrt(np.mean((np.asarray(a) - np.asarray(b)) ** 2)))
 
 
-def _relative(model_value, sim_value) -> Optional[float]:
-    if model_value is None or sim_value is None or sim_value == 0 or not math.isfinite(sim_value):
-        return None
-    return float(model_value / sim_value - 1.0)
-
-
 def _model_entry(
     prediction: extract.ModelPrediction, simulation: dict, geometry: extract.RunGeometry,
     profile: extract.RotationProfile, top: extract.TopAngle
@@ -633,7 +244,7 @@ def _model_entry(
                     "wavelength_ratio_top_to_bottom"):
             entry[key] = None
     entry["relative_error"] = {
-        key: _relative(entry[key], simulation[sim_key]) for key, sim_key in (
+        key: relative_error(entry[key], simulation[sim_key]) for key, sim_key in (
             ("c_wire_m_s", "c_wire_m_s"), ("front_speed_axial_m_s", "front_speed_axial_m_s"), ("f1_hz", "f1_hz"),
             ("f1_spectral_hz", "f1_hz"), ("front_speed_axial_tracked_m_s", "front_speed_axial_m_s"),
         )
@@ -795,7 +406,7 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
         damping_guess_per_s=seed_gamma,
     )
     simulation["eq20_fit"] = _eq20_entry(eq20, material)
-    silhouettes = _silhouette_frames(
+    silhouettes = silhouette_frames(
         run, geometry, side_view_frames(top.time_s, 4.0 * geometry.wire_length_m / geometry.wire_wave_speed_m_s))
     simulation["silhouette"] = silhouette_entry(silhouettes, geometry, predictions["nonlinear"])
     entries = {name: _model_entry(p, simulation, geometry, profile, top) for name, p in predictions.items()}

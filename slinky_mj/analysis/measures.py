@@ -337,6 +337,13 @@ def _finite_or_none(x) -> Optional[float]:
     return None if x is None or not math.isfinite(float(x)) else float(x)
 
 
+def relative_error(value, reference) -> Optional[float]:
+    """value / reference - 1; None where either is missing or the reference is 0 or not finite."""
+    if value is None or reference is None or reference == 0 or not math.isfinite(reference):
+        return None
+    return float(value / reference - 1.0)
+
+
 def turning_points(time_s, angle_rad, *, hysteresis_rad: float):
     """Turning points of a signal with hysteresis (zig-zag): the first sample, then every running extreme
     the signal has come back from by more than `hysteresis_rad`.

@@ -5,7 +5,7 @@ where asked, to the linear and nonlinear models evaluated on it). :mod:`slinky_m
 simulations and assembles the tables. Definitions (every one in SI units unless it says turns):
 
 * **Top-angle envelope** (experiment 1): the extrema of the top angle about its rest value, one per half
-  cycle, as :func:`slinky_mj.analysis.comparison.decay_fits` finds them (the release frame first).
+  cycle, as :func:`slinky_mj.analysis.decay.decay_fits` finds them (the release frame first).
 * **Side-view amplitude** A(t) (experiment 1): how far the coil markers move in the side view.  The side
   camera sees a marker at the lateral image coordinate x (R sin(theta) for a marker at rest on the line
   x = 0); over each of the consecutive windows of :data:`AMPLITUDE_WINDOW_S`, A is the largest half range

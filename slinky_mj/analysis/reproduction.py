@@ -10,6 +10,7 @@ import dataclasses
 from typing import Optional
 
 from slinky_mj.analysis import comparison, programme
+from slinky_mj.analysis.measures import relative_error
 from slinky_mj.analysis.continuum import seed as seed_data
 
 # The seed's data, typed once in `continuum.seed`: Table 1 (§9.1, m/s: theoretical, experimental), and the
@@ -28,12 +29,6 @@ SEED_LIMIT = (5.0, 0.12)
 ENSEMBLE_DIR = "ensemble_long"
 
 
-def _relative(value: Optional[float], reference: Optional[float]) -> Optional[float]:
-    if value is None or reference is None or reference == 0:
-        return None
-    return value / reference - 1.0
-
-
 def _table1_row(n, res) -> dict:
     theory, experiment = SEED_TABLE1.get(n, (None, None))
     row = {"twist_turns": n, "seed_theoretical_m_s": theory, "seed_experimental_m_s": experiment}
@@ -45,10 +40,10 @@ def _table1_row(n, res) -> dict:
     nonlinear = metrics["nonlinear"]["front_speed_axial_m_s"] if metrics["nonlinear"]["available"] else None
     return {**row, "simulated_m_s": simulated, "linear_m_s": linear, "nonlinear_m_s": nonlinear,
             "nonlinear_available": bool(metrics["nonlinear"]["available"]),
-            "simulated_vs_seed_theoretical": _relative(simulated, theory),
-            "simulated_vs_seed_experimental": _relative(simulated, experiment),
-            "linear_vs_simulated": _relative(linear, simulated),
-            "nonlinear_vs_simulated": _relative(nonlinear, simulated)}
+            "simulated_vs_seed_theoretical": relative_error(simulated, theory),
+            "simulated_vs_seed_experimental": relative_error(simulated, experiment),
+            "linear_vs_simulated": relative_error(linear, simulated),
+            "nonlinear_vs_simulated": relative_error(nonlinear, simulated)}
 
 
 def limits_table(rows: list) -> dict:
