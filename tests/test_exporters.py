@@ -6,22 +6,21 @@ import types
 
 import numpy as np
 import pytest
+
+import conftest
 from numpy.testing import assert_allclose
 
 from slinky_mj.analysis import extract as exporters
 from slinky_mj.model import presets
-from slinky_mj.sim import recording, simulate
+from slinky_mj.sim import recording
 from slinky_mj.analysis.continuum import fe3d, seed
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.model.params import ModelOptions, RibbonSection
+from slinky_mj.model.params import RibbonSection
 
-TURNS = 3
-TWIST_TURNS = 0.05
-"""A small twist on a short spring: n / N0 = 1.7 %, the linear regime."""
-OPTIONS = ModelOptions(
-    segments_per_turn=12, gravity=False, contact=False, backend="subtree", integrator="discrete", timestep_s=2e-4
-)
-PROTOCOL = simulate.TwistRelease(twist_turns=TWIST_TURNS, duration_s=0.3, fps=500)
+TURNS = conftest.SHARED_TURNS
+TWIST_TURNS = conftest.LINEAR_TWIST.twist_turns
+"""A small twist on a short spring: n / N0 = 1.7 %, the linear regime (the session's `linear_run_dir`)."""
+OPTIONS = conftest.FREE_OPTIONS
 
 ROUND_OFF_ATOL = 1e-12
 """Quantities that are the same arithmetic on the same numbers."""
@@ -38,10 +37,8 @@ FE3D_SUM_RTOL = 1e-8
 
 
 @pytest.fixture(scope="module")
-def run(tmp_path_factory):
-    out = tmp_path_factory.mktemp("exporters_run")
-    simulate.run_to_dir(dataclasses.replace(presets.preset("mini"), turns=TURNS), OPTIONS, PROTOCOL, out)
-    return recording.Run(out)
+def run(linear_run_dir):
+    return recording.Run(linear_run_dir)
 
 
 @pytest.fixture(scope="module")

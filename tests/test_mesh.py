@@ -10,7 +10,7 @@ import trimesh
 
 from slinky_mj.model import generator, presets
 from slinky_mj.viz import mesh
-from slinky_mj.sim import recording, simulate
+from slinky_mj.sim import recording
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import BACKENDS, ModelOptions, RibbonSection
 
@@ -42,12 +42,8 @@ def model(request, slinky):
 
 
 @pytest.fixture(scope="module")
-def run(tmp_path_factory, slinky):
-    options = ModelOptions(segments_per_turn=SEGMENTS_PER_TURN, gravity=False, contact=False, timestep_s=2e-4)
-    protocol = simulate.TwistRelease(twist_turns=0.5, duration_s=0.1, fps=60)
-    out = tmp_path_factory.mktemp("run_mesh")
-    simulate.run_to_dir(slinky, options, protocol, out)
-    return recording.Run(out)
+def run(visible_run_dir):
+    return recording.Run(visible_run_dir)
 
 
 def test_each_segment_is_watertight_with_the_capsule_volume(model, slinky):

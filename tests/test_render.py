@@ -1,6 +1,5 @@
 """Rendering: real MuJoCo, real OpenGL (Mesa's software EGL works without a GPU or display)."""
 
-import dataclasses
 import os
 
 import numpy as np
@@ -31,13 +30,8 @@ GOAL_FPS = 5.0
 
 
 @pytest.fixture(scope="module")
-def run(tmp_path_factory):
-    slinky = dataclasses.replace(presets.preset("mini"), turns=3)
-    options = ModelOptions(segments_per_turn=12, gravity=False, contact=False, timestep_s=2e-4)
-    protocol = simulate.TwistRelease(twist_turns=0.5, duration_s=0.3, fps=60)
-    out = tmp_path_factory.mktemp("run_small")
-    simulate.run_to_dir(slinky, options, protocol, out)
-    return recording.Run(out)
+def run(visible_run_dir):
+    return recording.Run(visible_run_dir)
 
 
 @pytest.fixture(scope="module")

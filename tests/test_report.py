@@ -15,23 +15,23 @@ import h5py
 import numpy as np
 import pytest
 
+import conftest
+
 from slinky_mj import cli
 from slinky_mj.analysis import extract as exporters
 from slinky_mj.model import generator, presets
 from slinky_mj.viz import mesh
 from slinky_mj.sim import recording, simulate
-from slinky_mj.analysis import comparison, measures
+from slinky_mj.analysis import comparison, decay, measures, silhouette
 from slinky_mj.workflows import compare
 from slinky_mj.analysis.continuum import linear
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions
 
-SHORT_TURNS = 3
-OPTIONS = ModelOptions(
-    segments_per_turn=12, gravity=False, contact=False, backend="subtree", integrator="discrete", timestep_s=2e-4
-)
-SMALL_TWIST = simulate.TwistRelease(twist_turns=0.05, duration_s=0.5, fps=500)
-"""n / N0 = 1.7 %: linear.  0.5 s is four linear periods of the 3-turn spring."""
+SHORT_TURNS = conftest.SHARED_TURNS
+OPTIONS = conftest.FREE_OPTIONS
+SMALL_TWIST = conftest.LINEAR_TWIST
+"""n / N0 = 1.7 %: linear.  0.5 s is four linear periods of the 3-turn spring (the session's `linear_run_dir`)."""
 LARGE_TWIST = simulate.TwistRelease(twist_turns=0.5, duration_s=0.5, fps=500)
 """n / N0 = 17 %.  The largest twist on 3 turns where the 1D nonlinear model still beats the linear one:
 at 1 turn the 3-turn spring's response is 3D (lateral and rocking modes take over within a period) and
@@ -92,8 +92,8 @@ def _simulate(tmp_path_factory, name, protocol, turns=SHORT_TURNS, options=OPTIO
 
 
 @pytest.fixture(scope="module")
-def small_run_dir(tmp_path_factory):
-    return _simulate(tmp_path_factory, "small_twist", SMALL_TWIST)
+def small_run_dir(linear_run_dir):
+    return linear_run_dir
 
 
 @pytest.fixture(scope="module")
@@ -151,14 +151,14 @@ def test_decay_fits_tell_viscous_from_coulomb_decay():
     t = np.linspace(0.0, 4.0, 2001)
     omega, gamma = 2 * math.pi * 2.5, 0.6
     viscous = 1.5 * np.exp(-gamma * t / 2) * np.cos(omega * t)
-    fits = comparison.decay_fits(t, viscous, twist_rad=1.5)
+    fits = decay.decay_fits(t, viscous, twist_rad=1.5)
     assert fits["better"] == "exponential"
     assert fits["exponential"]["damping_per_s"] == pytest.approx(gamma, rel=FIT_RTOL)
     assert fits["damped_sine"]["damping_per_s"] == pytest.approx(gamma, rel=FIT_RTOL)
     assert fits["damped_sine"]["angular_frequency_rad_s"] == pytest.approx(omega, rel=FIT_RTOL)
     # Coulomb friction: the same amplitude lost every half cycle, 0.1 rad per half period here.
     coulomb = np.clip(1.5 - 0.1 * np.floor(2 * 2.5 * t + 0.5), 0, None) * np.cos(omega * t)
-    fits = comparison.decay_fits(t, coulomb, twist_rad=1.5)
+    fits = decay.decay_fits(t, coulomb, twist_rad=1.5)
     assert fits["better"] == "linear"
     assert fits["linear"]["rate"] == pytest.approx(0.1 * 2 * 2.5, rel=0.02)
 
@@ -192,8 +192,8 @@ STOP_SCALE = STOP_TWIST * 4.0 / STOP_PERIOD
 
 
 def _stopping(t, y):
-    fits = comparison.decay_fits(t, y, twist_rad=STOP_TWIST)
-    return fits, comparison.stopping(t, y, speed_scale_rad_s=STOP_SCALE, period_s=STOP_PERIOD,
+    fits = decay.decay_fits(t, y, twist_rad=STOP_TWIST)
+    return fits, decay.stopping(t, y, speed_scale_rad_s=STOP_SCALE, period_s=STOP_PERIOD,
                                  linear_envelope=fits["linear"])
 
 
@@ -260,9 +260,9 @@ def test_stopping_time_at_the_ends_of_the_record():
 def _helix_silhouette_radius(surface, slinky):
     r = slinky.section.radial_width_m / 2
     bottom, top = surface.bounds[0, 2] + r, surface.bounds[1, 2] - r
-    resolution = slinky.section.axial_thickness_m / comparison.SILHOUETTE_ROWS_PER_THICKNESS
+    resolution = slinky.section.axial_thickness_m / silhouette.SILHOUETTE_ROWS_PER_THICKNESS
     sil = mesh.side_silhouette(surface, resolution_m=resolution)
-    return comparison.silhouette_radius_m(sil, bottom_m=bottom, top_m=top, pitch_m=slinky.effective_pitch_m,
+    return silhouette.silhouette_radius_m(sil, bottom_m=bottom, top_m=top, pitch_m=slinky.effective_pitch_m,
                                       radial_half_width_m=r)
 
 
@@ -291,7 +291,7 @@ def test_eq20_fit_recovers_the_linear_models_speed_and_damping():
     t = np.linspace(0.0, 4 * 4 * wire / speed, 300)
     theta = linear.theta_series_rad(s, t, twist_rad=twist, wire_length_m=wire, wave_speed_wire_m_s=speed,
                                     damping_per_s=gamma)
-    fit = comparison.fit_eq20(t, theta, s * axial / wire, axial_length_m=axial, radius_m=radius, twist_rad=twist,
+    fit = decay.fit_eq20(t, theta, s * axial / wire, axial_length_m=axial, radius_m=radius, twist_rad=twist,
                           speed_guesses_m_s=(1.1 * speed * axial / wire,), damping_guess_per_s=0.0)
     assert fit.wave_speed_m_s == pytest.approx(speed * axial / wire, rel=EQ20_RTOL)
     assert fit.damping_per_s == pytest.approx(gamma, rel=EQ20_RTOL)
@@ -589,19 +589,19 @@ FIT_T = np.linspace(0.0, 2.0, 401)
 def test_a_damped_sine_that_explains_little_is_no_fit():
     rng = np.random.default_rng(0)
     noise = rng.standard_normal(FIT_T.size)
-    fits = comparison.decay_fits(FIT_T, noise, twist_rad=1.0)
+    fits = decay.decay_fits(FIT_T, noise, twist_rad=1.0)
     assert fits["damped_sine"] is None
     assert any(n.startswith("damped sine (Appendix E): no fit") for n in fits["notes"])
 
 
 def test_a_damped_sine_fit_is_rejected_for_its_r2_amplitude_or_frequency():
     good = fitting_damped(1.0, 0.5, 2 * math.pi * 2.0, 0.99)
-    assert comparison.damped_sine_rejection(good, twist_rad=1.0, spectral_peak_hz=2.0, record_s=2.0) is None
-    assert "R^2" in comparison.damped_sine_rejection(fitting_damped(1.0, 0.5, 4 * math.pi, 0.5), twist_rad=1.0,
+    assert decay.damped_sine_rejection(good, twist_rad=1.0, spectral_peak_hz=2.0, record_s=2.0) is None
+    assert "R^2" in decay.damped_sine_rejection(fitting_damped(1.0, 0.5, 4 * math.pi, 0.5), twist_rad=1.0,
                                                  spectral_peak_hz=2.0, record_s=2.0)
-    assert "amplitude" in comparison.damped_sine_rejection(fitting_damped(4073.0, 0.5, 4 * math.pi, 0.95), twist_rad=18.8,
+    assert "amplitude" in decay.damped_sine_rejection(fitting_damped(4073.0, 0.5, 4 * math.pi, 0.95), twist_rad=18.8,
                                                        spectral_peak_hz=2.0, record_s=2.0)
-    assert "frequency" in comparison.damped_sine_rejection(fitting_damped(1.0, 0.5, 0.005, 0.95), twist_rad=1.0,
+    assert "frequency" in decay.damped_sine_rejection(fitting_damped(1.0, 0.5, 0.005, 0.95), twist_rad=1.0,
                                                        spectral_peak_hz=2.2, record_s=2.0)
 
 
@@ -617,15 +617,15 @@ def test_a_growing_or_scattered_envelope_is_no_fit():
 
     t = np.linspace(0.0, 1.0, 6)
     growing = fitting.EnvelopeFit(kind="linear", initial_amplitude=1.0, rate=-0.5, stderr=np.zeros(2), r_squared=0.99)
-    assert "does not decay" in comparison.envelope_rejection(growing, t, 1.0 + 0.5 * t)
+    assert "does not decay" in decay.envelope_rejection(growing, t, 1.0 + 0.5 * t)
     line = fitting.EnvelopeFit(kind="linear", initial_amplitude=1.0, rate=0.5, stderr=np.zeros(2), r_squared=0.9)
-    assert comparison.envelope_rejection(line, t, 1.0 - 0.5 * t) is None
+    assert decay.envelope_rejection(line, t, 1.0 - 0.5 * t) is None
     scattered = 1.0 - 0.5 * t + 0.4 * np.array([1, -1, 1, -1, 1, -1])
-    assert "residual" in comparison.envelope_rejection(line, t, scattered)
+    assert "residual" in decay.envelope_rejection(line, t, scattered)
 
 
 def test_a_record_with_too_few_extrema_has_no_envelope():
-    fits = comparison.decay_fits(FIT_T, np.cos(0.5 * FIT_T), twist_rad=1.0)
+    fits = decay.decay_fits(FIT_T, np.cos(0.5 * FIT_T), twist_rad=1.0)
     assert fits["exponential"] is None and fits["linear"] is None and fits["better"] is None
     assert any("extrema" in n for n in fits["notes"])
 

@@ -1,0 +1,75 @@
+"""The README's gallery, regenerated from the demo: stills of the dance, the kymograph beside the models,
+and the top angle.
+
+    python scripts/gallery.py                      # runs `slinky-mj demo --out renders/demo` first if needed
+    python scripts/gallery.py --demo renders/demo  # from an existing demo folder
+
+Writes a few compressed PNGs into renders/gallery/ (kept in git, unlike the rest of renders/):
+
+* dance_side.png: the side camera at six moments of the first second after release, in one strip;
+* kymograph.png: theta(x, t) of the simulation and of each continuum model (compare's figure);
+* top_angle.png: the top's angle, simulation against every model (compare's figure).
+"""
+
+import argparse
+import io
+import os
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+from PIL import Image
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+STILL_TIMES_S = (0.0, 0.1, 0.2, 0.35, 0.6, 1.0)
+"""Moments after release: the front leaving the top, reaching the base, the first swing, and later."""
+STILL_SIZE = (480, 360)
+"""Pixels of each still: small enough that six fit a README column."""
+MAX_WIDTH = 1400
+"""Figures wider than this are scaled down (README columns are about 900 px; this keeps labels legible)."""
+PALETTE_COLOURS = 128
+"""PNGs are quantised to this many colours: a figure or a rendered still keeps its look at a third the size."""
+
+
+def compressed_png(image: Image.Image, path: pathlib.Path) -> None:
+    if image.width > MAX_WIDTH:
+        image = image.resize((MAX_WIDTH, round(image.height * MAX_WIDTH / image.width)), Image.LANCZOS)
+    image = image.convert("RGB").quantize(colors=PALETTE_COLOURS, method=Image.Quantize.MEDIANCUT)
+    buffer = io.BytesIO()
+    image.save(buffer, format="PNG", optimize=True)
+    tmp = path.with_suffix(".png.partial")
+    tmp.write_bytes(buffer.getvalue())
+    os.replace(tmp, path)
+    print(f"{path.relative_to(ROOT) if path.is_relative_to(ROOT) else path}: {len(buffer.getvalue()) / 1024:.0f} KiB")
+
+
+def side_strip(run_dir: pathlib.Path) -> Image.Image:
+    from slinky_mj.sim import recording
+    from slinky_mj.viz import render
+
+    run = recording.Run(run_dir)
+    end = float(run["time_s"][-1])
+    times = [t for t in STILL_TIMES_S if t <= end]
+    frames = render.render_frames(run, views="side", width=STILL_SIZE[0], height=STILL_SIZE[1], times_s=times)
+    return Image.fromarray(np.concatenate(list(frames), axis=1))
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--demo", type=pathlib.Path, default=ROOT / "renders" / "demo",
+                        help="a `slinky-mj demo --out` folder (made if missing)")
+    parser.add_argument("--out", type=pathlib.Path, default=ROOT / "renders" / "gallery")
+    args = parser.parse_args(argv)
+    demo = args.demo
+    if not (demo / "report" / "kymograph.png").exists():
+        subprocess.run([sys.executable, "-m", "slinky_mj.cli", "demo", "--out", str(demo)], check=True)
+    args.out.mkdir(parents=True, exist_ok=True)
+    compressed_png(side_strip(demo / "run"), args.out / "dance_side.png")
+    for name in ("kymograph", "top_angle"):
+        compressed_png(Image.open(demo / "report" / f"{name}.png"), args.out / f"{name}.png")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

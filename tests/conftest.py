@@ -1,0 +1,42 @@
+"""Runs shared by several test modules, simulated once per test session.
+
+Each is small (3 free turns of the mini slinky at 12 segments per turn, in free space, at a fixed step so
+that the numbers the tests check do not move with the automatic step choice) and is read back from its
+recording, as users read theirs.
+"""
+
+import dataclasses
+
+import pytest
+
+from slinky_mj.model import presets
+from slinky_mj.model.params import ModelOptions
+from slinky_mj.sim import simulate
+
+SHARED_TURNS = 3
+FREE_OPTIONS = ModelOptions(segments_per_turn=12, gravity=False, contact=False, backend="subtree",
+                            integrator="discrete", timestep_s=2e-4)
+LINEAR_TWIST = simulate.TwistRelease(twist_turns=0.05, duration_s=0.5, fps=500)
+"""n / N0 = 1.7 %: the linear regime. 0.5 s is four linear periods of the 3-turn spring."""
+VISIBLE_TWIST = simulate.TwistRelease(twist_turns=0.5, duration_s=0.3, fps=60)
+"""Half a turn: a motion a renderer and a mesh can see, at a video's frame rate."""
+
+
+def shared_slinky():
+    return dataclasses.replace(presets.preset("mini"), turns=SHARED_TURNS)
+
+
+@pytest.fixture(scope="session")
+def linear_run_dir(tmp_path_factory):
+    """A small twist released in free space (`LINEAR_TWIST`): the continuum models' home ground."""
+    out = tmp_path_factory.mktemp("shared_linear_run")
+    simulate.run_to_dir(shared_slinky(), FREE_OPTIONS, LINEAR_TWIST, out)
+    return out
+
+
+@pytest.fixture(scope="session")
+def visible_run_dir(tmp_path_factory):
+    """Half a turn released in free space (`VISIBLE_TWIST`), recorded at 60 fps: for meshes and videos."""
+    out = tmp_path_factory.mktemp("shared_visible_run")
+    simulate.run_to_dir(shared_slinky(), FREE_OPTIONS, VISIBLE_TWIST, out)
+    return out
