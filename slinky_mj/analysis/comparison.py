@@ -143,7 +143,7 @@ def _check_record(run, geometry: extract.RunGeometry, top: extract.TopAngle) -> 
         )
     if geometry.twist_rad == 0.0:
         raise SlinkyInputError(f"run {where!r} was released from zero twist; rerun it with --twist-turns other than 0")
-    period = 4.0 * geometry.wire_length_m / geometry.wire_wave_speed_m_s
+    period = geometry.linear_period_s
     duration = float(top.time_s[-1])
     if duration < MIN_PERIODS_RECORDED * period * (1.0 - 1e-6):
         raise SlinkyInputError(
@@ -171,7 +171,7 @@ def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top
     front = tracked_front(t, profile.theta_rad, profile.axial_coordinate_m, twist_rad=geometry.twist_rad)
     decay = decay_fits(t, top.angle_rad, twist_rad=geometry.twist_rad)
     release_rate = abs(geometry.twist_rad) * geometry.wire_wave_speed_m_s / geometry.wire_length_m
-    period = 4.0 * geometry.wire_length_m / geometry.wire_wave_speed_m_s
+    period = geometry.linear_period_s
     stop = stopping(t, top.angle_rad, speed_scale_rad_s=release_rate, period_s=period, linear_envelope=decay["linear"])
     scale = geometry.wire_length_m / geometry.axial_length_m
     ratio, ratio_note = checked_wavelength_ratio(profile.theta_rad, profile.axial_coordinate_m)
@@ -215,7 +215,7 @@ def _model_entry(
         "notes": list(prediction.notes),
         "extra": dict(prediction.extra),
     }
-    period = 4.0 * geometry.wire_length_m / geometry.wire_wave_speed_m_s
+    period = geometry.linear_period_s
     if prediction.available:
         t = prediction.time_s
         interval = float(np.median(np.diff(t)))
@@ -407,7 +407,7 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
     )
     simulation["eq20_fit"] = _eq20_entry(eq20, material)
     silhouettes = silhouette_frames(
-        run, geometry, side_view_frames(top.time_s, 4.0 * geometry.wire_length_m / geometry.wire_wave_speed_m_s))
+        run, geometry, side_view_frames(top.time_s, geometry.linear_period_s))
     simulation["silhouette"] = silhouette_entry(silhouettes, geometry, predictions["nonlinear"])
     entries = {name: _model_entry(p, simulation, geometry, profile, top) for name, p in predictions.items()}
     entries["seed"]["decay"]["gamma_source"] = seed_source
@@ -494,7 +494,7 @@ def _run_entry(run, geometry, top, integrator_damping, tau_integrator) -> dict:
         "integrator_kelvin_voigt_time_s": tau_integrator,
         "frames_after_release": int(top.time_s.size),
         "duration_after_release_s": float(top.time_s[-1]),
-        "linear_period_s": 4.0 * geometry.wire_length_m / geometry.wire_wave_speed_m_s,
+        "linear_period_s": geometry.linear_period_s,
         "truncated": bool(run.attrs.get("truncated", False)),
     }
 

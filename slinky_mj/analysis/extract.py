@@ -35,7 +35,7 @@ from typing import Optional
 import numpy as np
 import scipy.interpolate
 
-from slinky_mj.model import helix as helix_lib
+from slinky_mj.model import derived, helix as helix_lib
 from slinky_mj.analysis.continuum import fe3d, fitting, linear, nonlinear, seed
 from slinky_mj.analysis.continuum import section as section_lib
 from slinky_mj.analysis.continuum._modal import released_mode_response
@@ -175,6 +175,12 @@ class RunGeometry:
     def wire_wave_speed_m_s(self) -> float:
         """c_wire = sqrt(E I_inplane / (rho A)) / R0 (m/s), the untwisted linear speed (PHYSICS.md §3)."""
         return self.slinky.wire_wave_speed_m_s
+
+    @property
+    def linear_period_s(self) -> float:
+        """4 S / c_wire (s): the period of the linear model's fundamental (`derived.rotational_frequency_hz`)."""
+        return 1.0 / derived.rotational_frequency_hz(wire_wave_speed_m_s=self.wire_wave_speed_m_s,
+                                                    wire_length_m=self.wire_length_m)
 
     def wire_coordinate_m(self, vertex_index) -> np.ndarray:
         """s (m) of vertices, same shape; 0 at ``base_vertex``."""

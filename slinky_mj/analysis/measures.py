@@ -21,6 +21,7 @@ from typing import Optional
 import numpy as np
 
 from slinky_mj.analysis.continuum import fitting
+from slinky_mj.model import derived
 
 FRONT_THRESHOLD_FRACTION = 0.05
 """A point's rotation counts as reached by the front when it departs by 5 % of the twist, as in
@@ -318,7 +319,7 @@ def stopping_time_for_s(time_s, top_angle_rad, *, twist_rad: float, wave_speed_w
     threshold = STOP_SPEED_FRACTION * abs(twist_rad) * wave_speed_wire_m_s / wire_length_m
     if not threshold > 0 or len(time_s) < 2:
         return None
-    period = 4.0 * wire_length_m / wave_speed_wire_m_s
+    period = 1.0 / derived.rotational_frequency_hz(wire_wave_speed_m_s=wave_speed_wire_m_s, wire_length_m=wire_length_m)
     return stopping_time_s(time_s, top_angle_rad, threshold_rad_s=threshold, min_still_s=STOP_MIN_STILL_PERIODS * period)
 
 

@@ -1,0 +1,119 @@
+"""Issue 12: the cost of the seed's default dance, where it goes, and what each lever buys at what accuracy.
+
+    python scripts/speed_levers.py [--after-s 0.45] [--out renders/speed_levers.json]
+
+The seed's default experiment (mini slinky, gravity and coil contact, 3 turns, released) is prepared once
+per segment count and released under each variant for `--after-s` simulated seconds, one after the other
+in this one process (so the ratios share the machine's load). For each variant: us per step (the mean over the
+record after release, as summary.json gives it), sim s per wall s, the
+first swing's extremum and time, the worst penetration, and MuJoCo's own timers (share of the step in
+each stage, Newton iterations, constraint rows) at the end of the record, mid-dance. The reference is the default
+model at half the step.
+
+Solver variants (tolerance, iteration cap) set `mjModel.opt` after the model is built; they are not
+ModelOptions because none of them passed the accuracy budget (see BENCHMARKS.md).
+"""
+
+import argparse
+import dataclasses
+import json
+import pathlib
+import platform
+import sys
+import time
+
+import mujoco
+import numpy as np
+
+from slinky_mj import __version__
+from slinky_mj.analysis import measures
+from slinky_mj.model import presets
+from slinky_mj.model.params import ModelOptions
+from slinky_mj.sim import simulate
+
+TIMERS = ("mjTIMER_POS_KINEMATICS", "mjTIMER_POS_INERTIA", "mjTIMER_POS_COLLISION", "mjTIMER_POS_MAKE",
+          "mjTIMER_POS_PROJECT", "mjTIMER_VELOCITY", "mjTIMER_ACTUATION", "mjTIMER_CONSTRAINT",
+          "mjTIMER_ADVANCE")
+
+
+def _stage_profile(m, d, steps: int = 50) -> dict:
+    """MuJoCo's timers over `steps` steps from the current state (restored afterwards)."""
+    spec = mujoco.mjtState.mjSTATE_INTEGRATION
+    state = np.zeros(mujoco.mj_stateSize(m, spec))
+    mujoco.mj_getState(m, d, state, spec)
+    # MuJoCo's timers accumulate: read differences.
+    before = {t: (d.timer[getattr(mujoco.mjtTimer, t)].duration, d.timer[getattr(mujoco.mjtTimer, t)].number)
+              for t in TIMERS + ("mjTIMER_STEP",)}
+    iters, nefc, ncon = [], [], []
+    for _ in range(steps):
+        mujoco.mj_step(m, d)
+        iters.append(int(d.solver_niter[0]))
+        nefc.append(int(d.nefc))
+        ncon.append(int(d.ncon))
+    after = {t: (d.timer[getattr(mujoco.mjtTimer, t)].duration, d.timer[getattr(mujoco.mjtTimer, t)].number)
+             for t in TIMERS + ("mjTIMER_STEP",)}
+    mujoco.mj_setState(m, d, state, spec)
+    mujoco.mj_forward(m, d)
+    step = after["mjTIMER_STEP"][0] - before["mjTIMER_STEP"][0]
+    return {"us_per_step_timer": 1e3 * step / steps if step else None,
+            "share": {t.removeprefix("mjTIMER_").lower(): (after[t][0] - before[t][0]) / step if step else None
+                      for t in TIMERS},
+            "newton_iterations_median": float(np.median(iters)), "nefc_median": float(np.median(nefc)),
+            "contacts_median": float(np.median(ncon)), "weld_rows": int(6 * (m.eq_type == mujoco.mjtEq.mjEQ_WELD).sum())}
+
+
+def run_variant(prepared, options, *, after_s: float, opt: dict) -> dict:
+    session = simulate._Session(prepared.slinky, options, dataclasses.replace(prepared.protocol, duration_s=after_s))
+    session.restore(prepared)
+    for key, value in opt.items():
+        setattr(session.m.opt, key, value)
+    wall0 = time.perf_counter()
+    result = session.execute()
+    wall = time.perf_counter() - wall0
+    profile = _stage_profile(session.m, session.d)  # at the end of the record: the dancing state
+    values = measures.dance(result.frames, result.summary)
+    return {"timestep_s": float(session.m.opt.timestep), "us_per_step": result.summary["us_per_step"],
+            "sim_s_per_wall_s": result.summary["sim_seconds_per_wall_second"], "wall_s": wall,
+            "first_swing_turns": values["first_swing_extremum_turns"], "first_swing_time_s": values["first_swing_time_s"],
+            "penetration_fraction": result.summary["penetration_fraction"], "dofs": int(session.m.nv),
+            "bodies": int(session.m.nbody - 1), "profile": profile}
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--after-s", type=float, default=0.45)
+    parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("renders/speed_levers.json"))
+    parser.add_argument("--segments", default="24,16,12", help="segments per turn to prepare")
+    args = parser.parse_args(argv)
+    slinky = presets.preset("mini")
+    protocol = simulate.TwistRelease(twist_turns=3.0)
+    rows = []
+    for spt in [int(s) for s in args.segments.split(",")]:
+        options = ModelOptions(segments_per_turn=spt)
+        t0 = time.perf_counter()
+        prepared = simulate.prepare(slinky, options, protocol)
+        prep_wall = time.perf_counter() - t0
+        dt = prepared.options.timestep_s or simulate.build_for(slinky, options, protocol)[0].step.timestep_s
+        variants = [("default", options, {})]
+        if spt == 24:
+            variants += [("reference: dt / 2", dataclasses.replace(options, timestep_s=dt / 2), {}),
+                         ("tolerance 1e-6", options, {"tolerance": 1e-6}),
+                         ("tolerance 1e-4", options, {"tolerance": 1e-4}),
+                         ("at most 2 Newton iterations", options, {"iterations": 2}),
+                         ("at most 1 Newton iteration", options, {"iterations": 1})]
+        for name, opts, opt in variants:
+            row = {"segments_per_turn": spt, "variant": name, "prepare_wall_s": prep_wall,
+                   **run_variant(prepared, opts, after_s=args.after_s, opt=opt)}
+            rows.append(row)
+            print(json.dumps({k: row[k] for k in ("segments_per_turn", "variant", "timestep_s", "us_per_step",
+                                                   "sim_s_per_wall_s", "first_swing_turns", "first_swing_time_s",
+                                                   "penetration_fraction")}), flush=True)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps({"slinky_mj_version": __version__, "mujoco_version": mujoco.__version__,
+                                    "machine": platform.platform(), "date": time.strftime("%Y-%m-%d %H:%M"),
+                                    "after_s": args.after_s, "rows": rows}, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
