@@ -31,6 +31,15 @@ from slinky_mj.model import presets
 from slinky_mj.model.params import ModelOptions
 from slinky_mj.sim import simulate
 
+WINDOW_S = 0.22
+"""s after release: the first swing's extremum (about 0.19 s at 3 turns) lies inside, the 3-turn predictability
+horizon (0.24 s, VALIDATION.md) outside. The lowest top angle in it is the accuracy check, and the top
+angle's RMS difference from the reference over it: the turning-point rule of `measures.dance` can pick a
+later extremum when the top dwells near the first (it reverses by less than its hysteresis)."""
+
+FPS = 480.0
+"""Frames per second of the records: the first swing's extremum resolved to 2 ms."""
+
 TIMERS = ("mjTIMER_POS_KINEMATICS", "mjTIMER_POS_INERTIA", "mjTIMER_POS_COLLISION", "mjTIMER_POS_MAKE",
           "mjTIMER_POS_PROJECT", "mjTIMER_VELOCITY", "mjTIMER_ACTUATION", "mjTIMER_CONSTRAINT",
           "mjTIMER_ADVANCE")
@@ -72,7 +81,12 @@ def run_variant(prepared, options, *, after_s: float, opt: dict) -> dict:
     wall = time.perf_counter() - wall0
     profile = _stage_profile(session.m, session.d)  # at the end of the record: the dancing state
     values = measures.dance(result.frames, result.summary)
-    return {"timestep_s": float(session.m.opt.timestep), "us_per_step": result.summary["us_per_step"],
+    t, top = measures.after_release(result.frames)
+    window = t <= WINDOW_S
+    lowest = int(np.argmin(top[window]))
+    return {"top_series": {"t_s": t.tolist(), "top_turns": (top / (2.0 * np.pi)).tolist()},
+            "lowest_in_window_turns": float(top[window][lowest] / (2.0 * np.pi)),
+            "lowest_in_window_time_s": float(t[window][lowest]),"timestep_s": float(session.m.opt.timestep), "us_per_step": result.summary["us_per_step"],
             "sim_s_per_wall_s": result.summary["sim_seconds_per_wall_second"], "wall_s": wall,
             "first_swing_turns": values["first_swing_extremum_turns"], "first_swing_time_s": values["first_swing_time_s"],
             "penetration_fraction": result.summary["penetration_fraction"], "dofs": int(session.m.nv),
@@ -83,10 +97,11 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--after-s", type=float, default=0.45)
     parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("renders/speed_levers.json"))
-    parser.add_argument("--segments", default="24,16,12", help="segments per turn to prepare")
+    parser.add_argument("--segments", default="24,16,12,8", help="segments per turn to prepare")
+    parser.add_argument("--solver", action="store_true", help="also the solver variants (tolerance, iteration cap)")
     args = parser.parse_args(argv)
     slinky = presets.preset("mini")
-    protocol = simulate.TwistRelease(twist_turns=3.0)
+    protocol = simulate.TwistRelease(twist_turns=3.0, fps=FPS)
     rows = []
     for spt in [int(s) for s in args.segments.split(",")]:
         options = ModelOptions(segments_per_turn=spt)
@@ -96,8 +111,9 @@ def main(argv=None) -> int:
         dt = prepared.options.timestep_s or simulate.build_for(slinky, options, protocol)[0].step.timestep_s
         variants = [("default", options, {})]
         if spt == 24:
-            variants += [("reference: dt / 2", dataclasses.replace(options, timestep_s=dt / 2), {}),
-                         ("tolerance 1e-6", options, {"tolerance": 1e-6}),
+            variants += [("reference: dt / 2", dataclasses.replace(options, timestep_s=dt / 2), {})]
+        if spt == 24 and args.solver:
+            variants += [("tolerance 1e-6", options, {"tolerance": 1e-6}),
                          ("tolerance 1e-4", options, {"tolerance": 1e-4}),
                          ("at most 2 Newton iterations", options, {"iterations": 2}),
                          ("at most 1 Newton iteration", options, {"iterations": 1})]
@@ -107,7 +123,17 @@ def main(argv=None) -> int:
             rows.append(row)
             print(json.dumps({k: row[k] for k in ("segments_per_turn", "variant", "timestep_s", "us_per_step",
                                                    "sim_s_per_wall_s", "first_swing_turns", "first_swing_time_s",
+                                                   "lowest_in_window_turns", "lowest_in_window_time_s",
                                                    "penetration_fraction")}), flush=True)
+    reference = next(r for r in rows if r["variant"].startswith("reference"))["top_series"]
+    for row in rows:
+        mine = row["top_series"]
+        grid = np.array(reference["t_s"])
+        grid = grid[grid <= WINDOW_S]
+        diff = np.interp(grid, mine["t_s"], mine["top_turns"]) - np.interp(grid, reference["t_s"], reference["top_turns"])
+        row["rms_vs_reference_in_window_turns"] = float(np.sqrt(np.mean(diff**2)))
+        print(row["segments_per_turn"], row["variant"], "RMS vs reference in window (turns):",
+              round(row["rms_vs_reference_in_window_turns"], 4))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps({"slinky_mj_version": __version__, "mujoco_version": mujoco.__version__,
                                     "machine": platform.platform(), "date": time.strftime("%Y-%m-%d %H:%M"),

@@ -208,7 +208,7 @@ def _cmd_bench(args) -> int:
         raise SlinkyInputError(f"output folder {str(out)!r} does not exist; create it or pass another --out")
     turns = tuple(int(t) for t in args.scaling_turns.split(","))
     report = bench.run(backends=tuple(args.backends.split(",")), quick=args.quick, steps=args.steps,
-                       repeats=args.repeats, scaling_turns=turns,
+                       repeats=args.repeats, scaling_turns=turns, dance=args.dance,
                        progress=lambda label, be: print(f"timing {be}: {label}", file=sys.stderr, flush=True))
     bench.write(report, out / "bench.json", out / "bench.md")
     print(bench.markdown(report))
@@ -478,6 +478,9 @@ def build_parser() -> argparse.ArgumentParser:
     ben.add_argument("--steps", type=int, help="steps per timing sample")
     ben.add_argument("--repeats", type=int, default=5, help="samples per case; the median is reported")
     ben.add_argument("--scaling-turns", default=",".join(str(t) for t in (10, 20, 40, 80)))
+    ben.add_argument("--dance", action=argparse.BooleanOptionalAction, default=None,
+                     help="time the seed's default dance after release at the default and at 24 segments a turn "
+                          "(default: on, off with --quick; about two minutes)")
     ben.set_defaults(func=_cmd_bench)
     return parser
 

@@ -14,10 +14,12 @@ from slinky_mj.sim import simulate
 from slinky_mj.model.params import ModelOptions
 
 # Free space: no coil friction, so the record is a smooth function of damping and E (with friction the
-# stick-slip dance is not; see the calibrate module docstring). Measured recovery error ~1e-6 (the
-# record is written with 4 decimals in degrees); 1 % leaves room for the optimizer's stopping rule.
+# stick-slip dance is not; see the calibrate module docstring). The residual at the true values is 4e-6
+# (the record is written with 4 decimals in degrees), but the swings' turning points make it stepwise and
+# the optimizer stops short: measured 0.46 % off in damping and 0.04 % in E at 12 segments a turn (at 8 a
+# turn, since the segments carry the arc's inertia, 1.7 % off in damping). 1 % leaves room for that.
 RECOVERY_REL = 1e-2
-FREE = dict(gravity=False, contact=False, segments_per_turn=8)
+FREE = dict(gravity=False, contact=False, segments_per_turn=12)
 TRUE_DAMPING_PER_S = 3.0
 TWIST_TURNS = 0.1
 

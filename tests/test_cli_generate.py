@@ -7,6 +7,7 @@ import mujoco
 import pytest
 
 from slinky_mj import cli
+from slinky_mj.model.params import ModelOptions
 
 
 def _run(*args):
@@ -65,5 +66,5 @@ def test_a_model_beyond_the_size_guard_stops_at_once_with_the_estimate_and_the_o
 
     assert cli.main(["generate", "--turns", "100000", "-o", str(tmp_path / "big.xml")]) == 2
     err = capsys.readouterr().err
-    assert "2,400,000 segments" in err and "GB" in err and "--allow-large" in err and err.count("\n") == 1
+    assert f"{100000 * ModelOptions().segments_per_turn:,} segments" in err and "GB" in err and "--allow-large" in err and err.count("\n") == 1
     assert not list(tmp_path.iterdir())

@@ -15,9 +15,11 @@ from slinky_mj.model.params import ModelOptions
 # The order recovered from q = q* + C h^p at h, h/2, h/4 is exact up to round-off.
 ORDER_EXACT = 1e-9
 # MuJoCo's discrete integrator is first order in h; with contact the observed order of the first swing
-# was 1.1 (friction 0) and 2.1 (friction 0.3) on this case. Accept any order from 0.5 to 3.5.
+# was 1.1 (friction 0) and 2.1 (friction 0.3) on this case with chord-inertia segments. With the arc's
+# inertia (issue 12) the steps 4e-4, 2e-4, 1e-4 s are not yet asymptotic (order 0.38, measured) and
+# 2e-4, 1e-4, 5e-5 s give 0.77, so the finer three are used. Accept any order from 0.5 to 3.5.
 FIRST_SWING_ORDER = (0.5, 3.5)
-# ... and the three values within 3 % of each other (measured 1.6 %).
+# ... and the three values within 3 % of each other (measured 1.6 %; 0.9 % with the arc inertia).
 FIRST_SWING_SPREAD = 0.03
 
 
@@ -54,7 +56,7 @@ def test_the_first_swing_with_contact_converges_with_the_step_at_an_observed_ord
     options = ModelOptions(segments_per_turn=12, contact_timeconst_s=tau, timestep_s=dt0)
     prepared = simulate.prepare(slinky, options, simulate.TwistRelease(twist_turns=1.0, duration_s=0.25, fps=480))
     values = []
-    for k in (1, 2, 4):
+    for k in (2, 4, 8):
         r = simulate.run_from(prepared, ModelOptions(segments_per_turn=12, contact_timeconst_s=tau, timestep_s=dt0 / k))
         assert r.built.model.opt.timestep == pytest.approx(dt0 / k)
         values.append(measures.dance(r.frames, r.summary)["first_swing_extremum_turns"])

@@ -265,9 +265,16 @@ class ModelOptions:
         step is capped to resolve it. The damping ratio's default 1 is critical: an impact leaves the coils
         touching instead of bouncing (a slinky's coils do not rebound visibly); restitution is not modelled.
       allow_large: build a model above the `MAX_SEGMENTS` size guard.
+
+    Segments per turn: 12 by default (issue 12). Each segment carries the mass distribution of the arc it
+    stands for (`backends.common.SegmentProperties.inertial`), so the rotational waves converge fast: the
+    10-turn free-space f1 is within 0.07 % of `continuum.fe3d` at 12 a turn (0.04 % at 8, 0.17 % at 24), and
+    the seed setup's first swing at 3 turns is -2.201 turns at 8, 12, 16 and 24 a turn alike (within
+    0.3 %; the step moves it by 2.3 %). The axial rate G J / (S R^2) converges at second order: 2.0 % low at
+    12 a turn, 0.55 % at 24. Measured with scripts/speed_levers.py; see BENCHMARKS.md.
     """
 
-    segments_per_turn: int = 24
+    segments_per_turn: int = 12
     gravity: bool = True
     contact: bool = True
     friction: float = 0.3

@@ -1,8 +1,14 @@
-"""`slinky-mj bench`: cost per step of each backend, and its scaling with the number of turns.
+"""`slinky-mj bench`: cost per step of each backend, its scaling with the number of turns, and the dance.
 
 Each case builds the model, steps it from a small twisted state (so contacts and springs are active),
 and reports the median of `repeats` timings of `steps` steps. The machine is shared and noisy: compare
 the ratios within one run (each backend against the chain reference), not absolute times across runs.
+
+The dance (`dance_timings`, not in `--quick`): the seed's default experiment (mini slinky, gravity and
+coil contact, 3 turns) is prepared once per segment count and released for `DANCE_AFTER_S`, at the model
+defaults and at `DANCE_REFERENCE_SEGMENTS` a turn, one after the other in this run: sim s per wall s over
+the released record and the first swing, so the default's speed-up is a same-run ratio at a checked
+accuracy.
 """
 
 import dataclasses
@@ -21,6 +27,13 @@ from slinky_mj.sim import simulate
 from slinky_mj.model.params import MAX_CHAIN_SEGMENTS, ModelOptions, Slinky
 
 SCALING_TURNS = (10, 20, 40, 80)
+DANCE_TWIST_TURNS = 3.0
+DANCE_AFTER_S = 0.5
+"""s timed after release: past the first swing (0.19 s at 3 turns) and two fundamental periods."""
+DANCE_REFERENCE_SEGMENTS = 24
+"""Segments per turn of the reference dance (the default before issue 12)."""
+DANCE_FPS = 480.0
+"""Frames per second of the timed record: resolves the first swing's extremum to 2 ms."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -107,7 +120,7 @@ def fit_exponent(turns, us_per_step) -> float:
 
 
 def run(*, backends=("subtree", "chain"), quick: bool = False, steps: Optional[int] = None,
-        repeats: int = 5, scaling_turns=SCALING_TURNS, progress=None) -> dict:
+        repeats: int = 5, scaling_turns=SCALING_TURNS, progress=None, dance: Optional[bool] = None) -> dict:
     steps = steps or (20 if quick else 100)
     results = []
     all_cases = cases(backends=backends, quick=quick)
@@ -126,9 +139,35 @@ def run(*, backends=("subtree", "chain"), quick: bool = False, steps: Optional[i
         if len(rows) >= 2:
             scaling[be] = {"turns": [r.turns for r in rows], "us_per_step": [r.us_per_step for r in rows],
                            "exponent": fit_exponent([r.turns for r in rows], [r.us_per_step for r in rows])}
+    dance_rows = []
+    if (not quick) if dance is None else dance:
+        if progress:
+            progress(f"the seed's dance, {DANCE_TWIST_TURNS:g} turns, {DANCE_AFTER_S:g} s after release", "subtree")
+        dance_rows = dance_timings()
     return {"slinky_mj_version": __version__, "mujoco_version": mujoco.__version__,
             "machine": platform.platform(), "processor": platform.processor(), "steps": steps, "repeats": repeats,
-            "cases": [r.as_dict() for r in results], "scaling": scaling, "ratios_vs_chain": _ratios(results)}
+            "cases": [r.as_dict() for r in results], "scaling": scaling, "ratios_vs_chain": _ratios(results),
+            "dance": dance_rows}
+
+
+def dance_timings(*, segments=(None, DANCE_REFERENCE_SEGMENTS), after_s: float = DANCE_AFTER_S) -> list:
+    """The seed's default dance after release at each segment count (None: the model default)."""
+    from slinky_mj.analysis import measures
+
+    protocol = simulate.TwistRelease(twist_turns=DANCE_TWIST_TURNS, duration_s=after_s, fps=DANCE_FPS)
+    rows = []
+    for spt in segments:
+        options = ModelOptions() if spt is None else ModelOptions(segments_per_turn=spt)
+        result = simulate.run(presets.preset("mini"), options, protocol)
+        values = measures.dance(result.frames, result.summary)
+        s = result.summary
+        rows.append({"segments_per_turn": options.segments_per_turn, "default": spt is None, "dofs": s["dofs"],
+                     "timestep_s": s["timestep_s"], "us_per_step": s["us_per_step"],
+                     "sim_seconds_per_wall_second": s["sim_seconds_per_wall_second"],
+                     "first_swing_turns": values["first_swing_extremum_turns"],
+                     "first_swing_time_s": values["first_swing_time_s"],
+                     "penetration_fraction": s["penetration_fraction"]})
+    return rows
 
 
 def _ratios(results: list[Timing]) -> dict:
@@ -151,6 +190,20 @@ def markdown(report: dict) -> str:
     if report["ratios_vs_chain"]:
         lines += ["", "| speed-up against the chain, same run | x |", "| --- | --- |"]
         lines += [f"| {k} | {v:.1f} |" for k, v in report["ratios_vs_chain"].items()]
+    dance = report.get("dance") or []
+    if dance:
+        reference = next((r for r in dance if r["segments_per_turn"] == DANCE_REFERENCE_SEGMENTS), dance[-1])
+        lines += ["", f"| the seed's dance, {DANCE_TWIST_TURNS:g} turns: segments per turn | dofs | dt (s) | us/step "
+                  "| sim s / wall s | x against the reference, same run | first swing (turns) at (s) | penetration |",
+                  "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+        for r in dance:
+            label = f"{r['segments_per_turn']}" + (" (default)" if r["default"] else "")
+            ratio = r["sim_seconds_per_wall_second"] / reference["sim_seconds_per_wall_second"]
+            swing = ("-" if r["first_swing_turns"] is None
+                     else f"{r['first_swing_turns']:.3f} at {r['first_swing_time_s']:.3f}")
+            lines.append(f"| {label} | {r['dofs']} | {r['timestep_s']:.3g} | {r['us_per_step']:.0f} | "
+                         f"{r['sim_seconds_per_wall_second']:.3g} | {ratio:.2f} | {swing} | "
+                         f"{100 * r['penetration_fraction']:.1f} % |")
     return "\n".join(lines) + "\n"
 
 

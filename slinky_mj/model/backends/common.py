@@ -33,8 +33,10 @@ class SegmentProperties:
         E I_inplane / l, about the segment axes x, y, z.
       damping_n_m_s_per_rad: (3,) Kelvin-Voigt damping, stiffness times the retardation time.
       armature_kg_m2: (3,) joint armature per family (see `slinky_mj.model.timestep`).
-      rod_inertia_factors_m2: (3,) inertia about x, y, z through the centre divided by the mass, without
-        the l^2 / 12 term (added per segment since chords differ at the ends by round-off only).
+      rod_inertia_factors_m2: (3,) the wire section's own inertia about x, y, z divided by the mass (the
+        polar and the two second moments over the area).
+      arc_half_angle_rad, coil_radius_m: the segment stands for an arc of the coil, azimuth 2 x at radius R;
+        its mass is distributed as that arc's (`inertial`), not as the straight chord's.
     """
 
     slinky: Slinky
@@ -45,6 +47,8 @@ class SegmentProperties:
     contact: bool
     friction: float
     armature_kg_m2: tuple = (0.0, 0.0, 0.0)
+    arc_half_angle_rad: float = 0.0
+    coil_radius_m: float = 0.0
 
     @classmethod
     def of(cls, slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) -> "SegmentProperties":
@@ -57,12 +61,35 @@ class SegmentProperties:
                    damping_n_m_s_per_rad=stiffness * options.material_damping_s,
                    rod_inertia_factors_m2=np.array([(i_in + i_out) / area, i_out / area, i_in / area]),
                    contact=options.contact, friction=options.friction,
-                   armature_kg_m2=timestep.choose(slinky, options, helix).armature_kg_m2)
+                   armature_kg_m2=timestep.choose(slinky, options, helix).armature_kg_m2,
+                   arc_half_angle_rad=math.pi * slinky.turns / helix.num_segments,
+                   coil_radius_m=slinky.mean_radius_m)
+
+    def inertial(self, chord_m: float) -> tuple[np.ndarray, np.ndarray]:
+        """(centre of mass in the segment frame, (3,) principal moments about it, axes x, y, z).
+
+        The wire between two vertices is an arc of half-angle x at radius R, not a straight chord: its
+        centre of mass lies R (sin x / x - cos x) outward of the chord's midpoint (-y), and about it the arc
+        has second moments m R^2 (1/2 - sin 2x / 4x) along the chord and m R^2 (1/2 + sin 2x / 4x -
+        sin^2 x / x^2) across it. So every segment has the arc's m R^2 about the coil axis, where a chord
+        has m R^2 (1 - 2/3 sin^2 x): 4.5 % short at 12 segments a turn, which raised the rotational f1 by
+        half that (2.5 % against `continuum.fe3d`, measured; 0.8 % at 24). The helix angle's effect on these
+        moments is of its square (1e-4) and left out.
+        """
+        x, r = self.arc_half_angle_rad, self.coil_radius_m
+        if x > 1e-6:
+            sinc, half_sin = math.sin(x) / x, math.sin(2.0 * x) / (4.0 * x)
+            along = r * r * (0.5 - half_sin)
+            across = r * r * (0.5 + half_sin - sinc * sinc)
+            outward = r * (sinc - math.cos(x))
+        else:  # a straight segment (no coil radius given): the chord's own distribution
+            along, across, outward = chord_m**2 / 12.0, 0.0, 0.0
+        moments = self.mass_kg * (self.rod_inertia_factors_m2 + np.array([across, along, along + across]))
+        return np.array([chord_m / 2.0, -outward, 0.0]), moments
 
     def inertia_kg_m2(self, chord_m: float) -> np.ndarray:
-        """(3,) principal moments about the segment's centre, axes x, y, z."""
-        bending = chord_m**2 / 12.0
-        return self.mass_kg * (self.rod_inertia_factors_m2 + np.array([0.0, bending, bending]))
+        """(3,) principal moments about the segment's centre of mass, axes x, y, z (`inertial`)."""
+        return self.inertial(chord_m)[1]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -103,9 +130,10 @@ def add_chained_segment(parent, parent_pos: np.ndarray, parent_rot: np.ndarray, 
 def set_segment_inertial(body, seg: SegmentProperties, chord_m: float) -> None:
     body.explicitinertial = True
     body.mass = seg.mass_kg
-    body.ipos = [chord_m / 2.0, 0.0, 0.0]
+    ipos, inertia = seg.inertial(chord_m)
+    body.ipos = list(ipos)
     body.iquat = [1.0, 0.0, 0.0, 0.0]
-    body.inertia = seg.inertia_kg_m2(chord_m)
+    body.inertia = list(inertia)
 
 
 def add_segment_joints(body, seg: SegmentProperties, i: int) -> None:
