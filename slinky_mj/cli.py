@@ -479,7 +479,7 @@ def build_parser() -> argparse.ArgumentParser:
     ben.add_argument("--repeats", type=int, default=5, help="samples per case; the median is reported")
     ben.add_argument("--scaling-turns", default=",".join(str(t) for t in (10, 20, 40, 80)))
     ben.add_argument("--dance", action=argparse.BooleanOptionalAction, default=None,
-                     help="time the seed's default dance after release at the default and at 24 segments a turn "
+                     help="time the seed's default dance after release at the default and at 12 segments a turn "
                           "(default: on, off with --quick; about two minutes)")
     ben.set_defaults(func=_cmd_bench)
     return parser

@@ -266,15 +266,17 @@ class ModelOptions:
         touching instead of bouncing (a slinky's coils do not rebound visibly); restitution is not modelled.
       allow_large: build a model above the `MAX_SEGMENTS` size guard.
 
-    Segments per turn: 12 by default (issue 12). Each segment carries the mass distribution of the arc it
-    stands for (`backends.common.SegmentProperties.inertial`), so the rotational waves converge fast: the
-    10-turn free-space f1 is within 0.07 % of `continuum.fe3d` at 12 a turn (0.04 % at 8, 0.17 % at 24), and
-    the seed setup's first swing at 3 turns is -2.201 turns at 8, 12, 16 and 24 a turn alike (within
-    0.3 %; the step moves it by 2.3 %). The axial rate G J / (S R^2) converges at second order: 2.0 % low at
-    12 a turn, 0.55 % at 24. Measured with scripts/speed_levers.py; see BENCHMARKS.md.
+    Segments per turn: 24 by default. Each segment carries the mass distribution of the arc it stands for
+    (`backends.common.SegmentProperties.inertial`), so the rotational waves converge fast: the 10-turn
+    free-space f1 is within 0.17 % of `continuum.fe3d` at 24 a turn and 0.07 % at 12 (0.77 % and 2.5 % with
+    chord inertia), and the seed setup's first swing at 3 turns is -2.20 turns at 8, 12, 16 and 24 a turn
+    alike. 12 a turn is not the default although the seed's demo then runs 1.35x faster: its 12-gon coils
+    touch 1.65x as often after release (63 against 38 contacts on average) and that run stopped at 0.73 s
+    against 1.61 s (BENCHMARKS.md, issue 12). The axial rate G J / (S R^2) is 2.0 % low at 12 a turn,
+    0.55 % at 24.
     """
 
-    segments_per_turn: int = 12
+    segments_per_turn: int = 24
     gravity: bool = True
     contact: bool = True
     friction: float = 0.3

@@ -6,9 +6,9 @@ the ratios within one run (each backend against the chain reference), not absolu
 
 The dance (`dance_timings`, not in `--quick`): the seed's default experiment (mini slinky, gravity and
 coil contact, 3 turns) is prepared once per segment count and released for `DANCE_AFTER_S`, at the model
-defaults and at `DANCE_REFERENCE_SEGMENTS` a turn, one after the other in this run: sim s per wall s over
-the released record and the first swing, so the default's speed-up is a same-run ratio at a checked
-accuracy.
+defaults and at `DANCE_COARSE_SEGMENTS` a turn, one after the other in this run: sim s per wall s over
+the released record, the contacts and the first swing, so a coarser model's speed-up is a same-run ratio
+at a checked accuracy.
 """
 
 import dataclasses
@@ -30,8 +30,8 @@ SCALING_TURNS = (10, 20, 40, 80)
 DANCE_TWIST_TURNS = 3.0
 DANCE_AFTER_S = 0.5
 """s timed after release: past the first swing (0.19 s at 3 turns) and two fundamental periods."""
-DANCE_REFERENCE_SEGMENTS = 24
-"""Segments per turn of the reference dance (the default before issue 12)."""
+DANCE_COARSE_SEGMENTS = 12
+"""Segments per turn of the coarser dance timed against the default (see `ModelOptions`)."""
 DANCE_FPS = 480.0
 """Frames per second of the timed record: resolves the first swing's extremum to 2 ms."""
 
@@ -150,7 +150,7 @@ def run(*, backends=("subtree", "chain"), quick: bool = False, steps: Optional[i
             "dance": dance_rows}
 
 
-def dance_timings(*, segments=(None, DANCE_REFERENCE_SEGMENTS), after_s: float = DANCE_AFTER_S) -> list:
+def dance_timings(*, segments=(None, DANCE_COARSE_SEGMENTS), after_s: float = DANCE_AFTER_S) -> list:
     """The seed's default dance after release at each segment count (None: the model default)."""
     from slinky_mj.analysis import measures
 
@@ -164,6 +164,8 @@ def dance_timings(*, segments=(None, DANCE_REFERENCE_SEGMENTS), after_s: float =
         rows.append({"segments_per_turn": options.segments_per_turn, "default": spt is None, "dofs": s["dofs"],
                      "timestep_s": s["timestep_s"], "us_per_step": s["us_per_step"],
                      "sim_seconds_per_wall_second": s["sim_seconds_per_wall_second"],
+                     "mean_contacts_after_release": float(np.mean(result.frames["contact_count"][
+                         result.frames["released"].astype(bool)])),
                      "first_swing_turns": values["first_swing_extremum_turns"],
                      "first_swing_time_s": values["first_swing_time_s"],
                      "penetration_fraction": s["penetration_fraction"]})
@@ -192,17 +194,19 @@ def markdown(report: dict) -> str:
         lines += [f"| {k} | {v:.1f} |" for k, v in report["ratios_vs_chain"].items()]
     dance = report.get("dance") or []
     if dance:
-        reference = next((r for r in dance if r["segments_per_turn"] == DANCE_REFERENCE_SEGMENTS), dance[-1])
+        reference = next((r for r in dance if r["default"]), dance[0])
         lines += ["", f"| the seed's dance, {DANCE_TWIST_TURNS:g} turns: segments per turn | dofs | dt (s) | us/step "
-                  "| sim s / wall s | x against the reference, same run | first swing (turns) at (s) | penetration |",
-                  "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+                  "| sim s / wall s | x against the default, same run | contacts | first swing (turns) at (s) "
+                  "| penetration |",
+                  "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
         for r in dance:
             label = f"{r['segments_per_turn']}" + (" (default)" if r["default"] else "")
             ratio = r["sim_seconds_per_wall_second"] / reference["sim_seconds_per_wall_second"]
             swing = ("-" if r["first_swing_turns"] is None
                      else f"{r['first_swing_turns']:.3f} at {r['first_swing_time_s']:.3f}")
             lines.append(f"| {label} | {r['dofs']} | {r['timestep_s']:.3g} | {r['us_per_step']:.0f} | "
-                         f"{r['sim_seconds_per_wall_second']:.3g} | {ratio:.2f} | {swing} | "
+                         f"{r['sim_seconds_per_wall_second']:.3g} | {ratio:.2f} | "
+                         f"{r['mean_contacts_after_release']:.0f} | {swing} | "
                          f"{100 * r['penetration_fraction']:.1f} % |")
     return "\n".join(lines) + "\n"
 
