@@ -1,0 +1,365 @@
+"""The seed's coupled axial-torsional model (Appendix B, eqs. 24-31), a consistent one from the helix's
+elastic energy, and the Galerkin finite elements of Appendix C (eqs. 32-45) that solve both.
+
+Fields along the spring's axis x in [0, L] (L the untwisted, stacked or open length): the axial
+displacement u(x, t) (m) and the rotation about the axis v(x, t) (rad). Strains: epsilon = u_x (axial) and
+beta = v_x (twist per length, rad/m). Base fixed (u = v = 0 at x = 0), top free (no axial force F and no
+torque T at x = L).
+
+**The seed's model as printed** (`printed_coefficients`): a u_xx + b v_xx = e u_tt and b u_xx + c v_xx =
+e v_tt, with a, b, c functions of u_x (eqs. 26-30) and e = M r / (E I h) (eq. 31). The printed text is
+garbled in places; the readings taken here:
+
+* eq. 26 reads "nu_X sin alpha + cos alpha" where every other coefficient has u_x: read as u_x.
+* eq. 27 is cut off (no left-hand side): read as the second factor of eq. 26's product, so
+  a = (u_x sin a + cos a) sin a {-nu / (1 + nu) (u_x sin a + cos a) + cos^2 a / [1 - (1 + u_x)^2 sin^2 a]^(3/2)}.
+* eq. 28 ends in "=" and eq. 29 gives the value: b = sin^2 a {(1 + u_x) cos^2 a / [1 - (1 + u_x)^2 sin^2 a]^(1/2)
+  - cos a / (1 + nu) * 2 nu / (1 + nu) (1 + u_x) (u_x sin a + cos a)}, the two printed factors multiplied.
+* the equations share one e, so u must be in units of the coil radius (U = u / r); with x in metres the
+  dimensions then balance only for e = M r^2 / (E I h), and a, b, c as printed are dimensionless. The
+  printed e = M r / (E I h) is kept by `printed_coefficients` (as printed) and `seed_model` uses
+  M r^2 / (E I h), the consistent reading; the docstring of each says which.
+* a, b and c depend on u_x only, though the text says "functions of epsilon and beta": as printed.
+* eqs. 40 and 42 put Delta t into a spatial balance and their "a_{i+1}/3" shorthands are not defined
+  consistently: the element matrices here are the Galerkin integrals of eqs. 35-38 done exactly for linear
+  roof functions (eq. 32): the consistent mass (Delta x / 6, 2 Delta x / 3, Delta x / 6) of eqs. 41 and 43,
+  and +-1/2 for the derivative coupling.
+
+At small strain the printed a is sin a (1 - nu cos^2 a / (1 + nu)): it vanishes with the helix angle,
+where a close-coiled spring's axial rate G J / (S R^2) does not (`tests/test_continuum_coupled.py`
+shows the mismatch); the seed's model is kept as printed so that the simulation can judge it.
+
+**The consistent model** (`HelixEnergy`): the wire is an inextensible Kirchhoff rod wound as a helix of
+radius R and helix angle a; its curvature and twist are kappa = cos^2 a / R and tau = sin a cos a / R
+(Love, A Treatise on the Mathematical Theory of Elasticity, 4th ed., 1927, §270; Wahl, Mechanical
+Springs, 2nd ed., 1963, ch. 23). Per unit axial length, with sigma = S / L wire per axial length, the
+strains set the local geometry: sin a = (1 + epsilon) / sigma, and the azimuth per axial length
+2 pi N0 / L + beta = sigma cos a / R. The elastic energy per unit axial length is
+W = sigma [E I (kappa - kappa0)^2 + G J (tau - tau0)^2] / 2; F = dW / d epsilon, T = dW / d beta. Its
+Hessian at rest is exactly the inverse of the open-coiled spring's flexibility (Timoshenko; Wahl ch. 23):
+
+  K11 = (E I sin^2 a + G J cos^2 a) / (sigma R^2), K22 = (E I cos^2 a + G J sin^2 a) / sigma,
+  K12 = sin a cos a (G J - E I) / (sigma R),
+
+so the axial rate K11 / L is G J / (S R^2) and the torsional rate K22 / L is E I / S at a = 0, and K12 is
+the extension-twist coupling. At large twist R follows from the azimuth per length with the wire length
+fixed: R = S cos a / (2 pi N0 + beta L), seed eq. 3 at epsilon = 0. Inertia: m = M / L axially and
+j = M R0^2 / L about the axis (the change of R in the kinetic energy is left out).
+
+**The stack.** An axial model of a spring standing on its coils needs the solid length as a one-sided
+limit: a stacked slinky cannot shorten (epsilon >= epsilon_solid). `GalerkinSolver` takes
+`min_axial_strain`; where a node's epsilon would pass it, it is held there and its compressive force is
+taken by the contact (a projection after each step, as a contact solver would do). With the default None
+the spring is free to pass through itself, which only open springs and small motions allow.
+
+**Galerkin elements** (`GalerkinSolver`): n equal elements, linear roof functions, four unknowns per node
+(u_t, u_x, v_t, v_x) as in Appendix C; the time scheme is the weighted one of eqs. 44-45 with parameter
+eta (0.5: Crank-Nicolson, second order and energy conserving; 1: backward Euler, first order and
+dissipative); it is stable for eta >= 1/2. The nonlinear force is linearised about the previous time layer
+(its tangent stiffness), so the scheme is first order in time for the nonlinear model.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Callable, Optional
+
+import numpy as np
+import scipy.sparse
+import scipy.sparse.linalg
+
+from slinky_mj.errors import SlinkyInputError
+
+
+# ----------------------------------------------------------------------------------------------------
+# The seed's coefficients as printed
+
+
+def printed_coefficients(u_x, *, helix_angle_rad: float, poisson: float) -> tuple:
+    """(a, b, c) of seed eqs. 26-30 at axial strain u_x, with the readings in the module docstring."""
+    u_x = np.asarray(u_x, dtype=float)
+    s, c_ = math.sin(helix_angle_rad), math.cos(helix_angle_rad)
+    nu = poisson
+    lever = u_x * s + c_
+    root = 1.0 - (1.0 + u_x) ** 2 * s * s
+    a = lever * s * (-nu / (1.0 + nu) * lever + c_ * c_ / root**1.5)
+    b = s * s * ((1.0 + u_x) * c_ * c_ / np.sqrt(root) - c_ / (1.0 + nu) * 2.0 * nu / (1.0 + nu) * (1.0 + u_x) * lever)
+    c = s * (1.0 - nu / (1.0 + nu) * (1.0 + u_x) ** 2 * s * s)
+    return a, b, c
+
+
+def printed_e(*, mass_kg: float, radius_m: float, youngs_modulus_pa: float, second_moment_m4: float,
+              length_m: float) -> float:
+    """e = M r / (E I h), seed eq. 31 as printed (see the module docstring for its dimensions)."""
+    return mass_kg * radius_m / (youngs_modulus_pa * second_moment_m4 * length_m)
+
+
+# ----------------------------------------------------------------------------------------------------
+# The consistent model: the helix's elastic energy
+
+
+@dataclasses.dataclass(frozen=True)
+class HelixEnergy:
+    """Elastic energy per unit axial length of a helical spring, as a function of (epsilon, beta).
+
+    Attributes:
+      radius_m: R0, the untwisted coil radius.
+      turns: N0 over the length `length_m`.
+      length_m: L, the untwisted axial length.
+      bending_n_m2: E I (in-plane second moment for a ribbon).
+      torsion_n_m2: G J.
+    """
+
+    radius_m: float
+    turns: float
+    length_m: float
+    bending_n_m2: float
+    torsion_n_m2: float
+
+    @property
+    def wire_length_m(self) -> float:
+        return math.hypot(2.0 * math.pi * self.radius_m * self.turns, self.length_m)
+
+    @property
+    def sigma(self) -> float:
+        """S / L: wire per axial length."""
+        return self.wire_length_m / self.length_m
+
+    @property
+    def omega0_per_m(self) -> float:
+        """Azimuth per axial length at rest, 2 pi N0 / L."""
+        return 2.0 * math.pi * self.turns / self.length_m
+
+    @property
+    def helix_angle_rad(self) -> float:
+        return math.asin(1.0 / self.sigma)
+
+    def geometry(self, epsilon, beta) -> tuple:
+        """(sin a, cos a, R) at the strains (seed eq. 3 at epsilon = 0 for R)."""
+        s = (1.0 + np.asarray(epsilon, dtype=float)) / self.sigma
+        if np.any(np.abs(s) >= 1.0):
+            raise SlinkyInputError("the axial strain stretches the wire straight (sin a >= 1); "
+                                   "the helix model holds below that")
+        c = np.sqrt(1.0 - s * s)
+        omega = self.omega0_per_m + np.asarray(beta, dtype=float)
+        return s, c, self.sigma * c / omega
+
+    def _curvatures(self, epsilon, beta):
+        s, c, _ = self.geometry(epsilon, beta)
+        omega = self.omega0_per_m + np.asarray(beta, dtype=float)
+        return s, c, omega, c * omega / self.sigma, s * omega / self.sigma
+
+    def energy_j_per_m(self, epsilon, beta):
+        _, _, _, kappa, tau = self._curvatures(epsilon, beta)
+        _, _, _, k0, t0 = self._curvatures(0.0, 0.0)
+        return 0.5 * self.sigma * (self.bending_n_m2 * (kappa - k0) ** 2 + self.torsion_n_m2 * (tau - t0) ** 2)
+
+    def force_torque(self, epsilon, beta) -> tuple:
+        """(F, T) = (dW / d epsilon, dW / d beta): axial force (N) and torque about the axis (N m)."""
+        s, c, omega, kappa, tau = self._curvatures(epsilon, beta)
+        _, _, _, k0, t0 = self._curvatures(0.0, 0.0)
+        sg, ei, gj = self.sigma, self.bending_n_m2, self.torsion_n_m2
+        dk_de, dt_de = -(s / c) * omega / sg**2, omega / sg**2
+        dk_db, dt_db = c / sg, s / sg
+        f = sg * (ei * (kappa - k0) * dk_de + gj * (tau - t0) * dt_de)
+        t = sg * (ei * (kappa - k0) * dk_db + gj * (tau - t0) * dt_db)
+        return f, t
+
+    def stiffness(self, epsilon=0.0, beta=0.0) -> np.ndarray:
+        """The tangent stiffness [[dF/de, dF/db], [dT/de, dT/db]] (..., 2, 2), by central differences of
+        the analytic (F, T), step 1e-4 of the strain scale (6.5e-9 from the closed form at rest; 1e-7
+        loses 4e-6 to round-off in the small coupling term)."""
+        h_e, h_b = 1e-4, 1e-4 * self.omega0_per_m
+        e, b = np.asarray(epsilon, dtype=float), np.asarray(beta, dtype=float)
+        fe = [self.force_torque(e + h_e, b), self.force_torque(e - h_e, b)]
+        fb = [self.force_torque(e, b + h_b), self.force_torque(e, b - h_b)]
+        k = np.empty(np.broadcast(e, b).shape + (2, 2))
+        for i in range(2):
+            k[..., i, 0] = (fe[0][i] - fe[1][i]) / (2.0 * h_e)
+            k[..., i, 1] = (fb[0][i] - fb[1][i]) / (2.0 * h_b)
+        return k
+
+    def small_strain_stiffness(self) -> np.ndarray:
+        """The closed form of the Hessian at rest (module docstring), for checking `stiffness`."""
+        a, sg, r = self.helix_angle_rad, self.sigma, self.radius_m
+        s, c, ei, gj = math.sin(a), math.cos(a), self.bending_n_m2, self.torsion_n_m2
+        k12 = s * c * (gj - ei) / (sg * r)
+        return np.array([[(ei * s * s + gj * c * c) / (sg * r * r), k12], [k12, (ei * c * c + gj * s * s) / sg]])
+
+
+# ----------------------------------------------------------------------------------------------------
+# Galerkin finite elements (Appendix C)
+
+
+@dataclasses.dataclass
+class Solution:
+    """Nodal fields over time. Arrays (nt, n + 1); `top_angle_rad` and `axial_length_m` (nt,)."""
+
+    x_m: np.ndarray
+    time_s: np.ndarray
+    u_t: np.ndarray
+    u_x: np.ndarray
+    v_t: np.ndarray
+    v_x: np.ndarray
+
+    def rotation_rad(self) -> np.ndarray:
+        """v(x, t): the twist integrated from the fixed base (trapezoids)."""
+        dx = np.diff(self.x_m)
+        return np.concatenate([np.zeros((self.v_x.shape[0], 1)),
+                               np.cumsum(0.5 * (self.v_x[:, 1:] + self.v_x[:, :-1]) * dx, axis=1)], axis=1)
+
+    @property
+    def top_angle_rad(self) -> np.ndarray:
+        return self.rotation_rad()[:, -1]
+
+    @property
+    def axial_length_m(self) -> np.ndarray:
+        dx = np.diff(self.x_m)
+        return self.x_m[-1] + np.sum(0.5 * (self.u_x[:, 1:] + self.u_x[:, :-1]) * dx, axis=1)
+
+
+class GalerkinSolver:
+    """Linear elements, four unknowns per node, the eta-weighted time scheme (module docstring).
+
+    Args:
+      length_m: L.
+      elements: n.
+      mass_per_m: m = M / L.
+      inertia_per_m: j = M R0^2 / L.
+      force_torque: (epsilon, beta) -> (F, T), arrays over nodes.
+      stiffness: (epsilon, beta) -> (..., 2, 2) tangent stiffness, for the linearisation.
+      eta: the time weight, >= 1/2 for stability.
+      min_axial_strain: the stack's one-sided limit on epsilon (module docstring); None for none.
+    """
+
+    def __init__(self, *, length_m: float, elements: int, mass_per_m: float, inertia_per_m: float,
+                 force_torque: Callable, stiffness: Callable, eta: float = 0.5,
+                 min_axial_strain: Optional[float] = None):
+        if elements < 2:
+            raise SlinkyInputError(f"the Galerkin model needs at least 2 elements (got {elements})")
+        if not 0.0 <= eta <= 1.0:
+            raise SlinkyInputError(f"eta must lie in [0, 1] (got {eta})")
+        self.length_m, self.n, self.eta = length_m, elements, eta
+        self.m, self.j = mass_per_m, inertia_per_m
+        self.force_torque, self.stiffness = force_torque, stiffness
+        self.min_axial_strain = min_axial_strain
+        self.x_m = np.linspace(0.0, length_m, elements + 1)
+        dx = length_m / elements
+        nn = elements + 1
+        main = np.full(nn, 2.0 * dx / 3.0)
+        main[[0, -1]] = dx / 3.0
+        self.mass = scipy.sparse.diags([np.full(nn - 1, dx / 6.0), main, np.full(nn - 1, dx / 6.0)], [-1, 0, 1],
+                                       format="csr")
+        # int N_i dN_j/dx dx for linear roofs: +-1/2 off the diagonal, -1/2 and +1/2 at the two ends.
+        g_main = np.zeros(nn)
+        g_main[0], g_main[-1] = -0.5, 0.5
+        self.grad = scipy.sparse.diags([np.full(nn - 1, -0.5), g_main, np.full(nn - 1, 0.5)], [-1, 0, 1],
+                                       format="csr")
+
+    # State q = [u_t, u_x, v_t, v_x], each (n + 1,).
+    def _operators(self, q: np.ndarray):
+        """B and A of B dq/dt = A q + r, linearised about q (r: the force's offset)."""
+        nn = self.n + 1
+        ut, ux, vt, vx = q.reshape(4, nn)
+        k = self.stiffness(ux, vx)
+        f, t = self.force_torque(ux, vx)
+        # F ~ F(q) + K (strain - strain(q)): the offset r = G (F(q) - K strain(q)).
+        f0 = f - k[:, 0, 0] * ux - k[:, 0, 1] * vx
+        t0 = t - k[:, 1, 0] * ux - k[:, 1, 1] * vx
+        g, z = self.grad, None
+        diag = scipy.sparse.diags
+        a = scipy.sparse.bmat([[z, g @ diag(k[:, 0, 0]), z, g @ diag(k[:, 0, 1])],
+                               [g, z, z, z],
+                               [z, g @ diag(k[:, 1, 0]), z, g @ diag(k[:, 1, 1])],
+                               [z, z, g, z]], format="lil")
+        b = scipy.sparse.block_diag([self.m * self.mass, self.mass, self.j * self.mass, self.mass], format="lil")
+        r = np.concatenate([g @ f0, np.zeros(nn), g @ t0, np.zeros(nn)])
+        # Dirichlet rows: u_t = v_t = 0 at the base, u_x = v_x = 0 (no force, no torque) at the top.
+        for row in (0, 2 * nn, 2 * nn - 1, 4 * nn - 1):
+            a.rows[row], a.data[row] = [], []
+            b.rows[row], b.data[row] = [row], [1.0]
+            r[row] = 0.0
+        return b.tocsr(), a.tocsr(), r
+
+    def run(self, *, u_x0, v_x0, t_end_s: float, dt_s: float, u_t0=None, v_t0=None, every: int = 1) -> Solution:
+        """Integrates from the initial nodal strains (and velocities, default 0) to `t_end_s`."""
+        nn = self.n + 1
+        q = np.concatenate([np.zeros(nn) if u_t0 is None else np.asarray(u_t0, float),
+                            np.broadcast_to(np.asarray(u_x0, float), (nn,)).copy(),
+                            np.zeros(nn) if v_t0 is None else np.asarray(v_t0, float),
+                            np.broadcast_to(np.asarray(v_x0, float), (nn,)).copy()])
+        # The released state: the fixed base does not move, the free top carries no force.
+        q[[0, 2 * nn, 2 * nn - 1, 4 * nn - 1]] = 0.0
+        steps = int(round(t_end_s / dt_s))
+        times, states = [0.0], [q.copy()]
+        linear = None
+        for k in range(1, steps + 1):
+            if linear is None or not getattr(self, "_constant", False):
+                b, a, r = self._operators(q)
+                lhs = scipy.sparse.linalg.splu((b - self.eta * dt_s * a).tocsc())
+                rhs_op = b + (1.0 - self.eta) * dt_s * a
+                linear = (lhs, rhs_op, r)
+            lhs, rhs_op, r = linear
+            q = lhs.solve(rhs_op @ q + dt_s * r)
+            if self.min_axial_strain is not None:
+                ux = q[nn:2 * nn]
+                stacked = ux < self.min_axial_strain
+                if stacked.any():  # the coils touch: no further shortening (the strain is projected back)
+                    ux[stacked] = self.min_axial_strain
+            if k % every == 0 or k == steps:
+                times.append(k * dt_s)
+                states.append(q.copy())
+        s = np.array(states).reshape(len(states), 4, nn)
+        return Solution(x_m=self.x_m, time_s=np.array(times), u_t=s[:, 0], u_x=s[:, 1], v_t=s[:, 2], v_x=s[:, 3])
+
+
+def linear_solver(stiffness: np.ndarray, **kwargs) -> GalerkinSolver:
+    """A solver with constant stiffness `stiffness` (2, 2): the linear coupled model (one factorisation)."""
+    k = np.asarray(stiffness, dtype=float)
+
+    def force_torque(ux, vx):
+        return k[0, 0] * ux + k[0, 1] * vx, k[1, 0] * ux + k[1, 1] * vx
+
+    def tangent(ux, vx):
+        return np.broadcast_to(k, np.shape(ux) + (2, 2))
+
+    solver = GalerkinSolver(force_torque=force_torque, stiffness=tangent, **kwargs)
+    solver._constant = True
+    return solver
+
+
+def wave_speeds_m_s(stiffness: np.ndarray, *, mass_per_m: float, inertia_per_m: float) -> tuple:
+    """The two speeds along the axis of the linear coupled model, and their mode shapes (columns of
+    (u_x, v_x) ratios): K phi = c^2 diag(m, j) phi."""
+    import scipy.linalg
+
+    c2, shapes = scipy.linalg.eigh(np.asarray(stiffness, float), np.diag([mass_per_m, inertia_per_m]))
+    return np.sqrt(c2), shapes
+
+
+def released_strains(energy: HelixEnergy, twist_rad: float, *, tolerance: float = 1e-12) -> tuple:
+    """(epsilon0, beta0): the spring twisted by `twist_rad` at its top with no axial force (the clamp
+    slides freely, seed §5.2), uniform along it: F(epsilon0, beta0) = 0 by Newton's method."""
+    beta = twist_rad / energy.length_m
+    eps = 0.0
+    for _ in range(50):
+        f, _ = energy.force_torque(eps, beta)
+        k = energy.stiffness(eps, beta)
+        step = float(f) / float(k[0, 0])
+        eps -= step
+        if abs(step) < tolerance:
+            return eps, beta
+    raise SlinkyInputError(f"no axially free equilibrium found for a twist of {twist_rad:g} rad")
+
+
+def release(energy: HelixEnergy, *, twist_rad: float, mass_per_m: float, inertia_per_m: float, t_end_s: float,
+            dt_s: float, elements: int = 100, eta: float = 0.5, linear: bool = False, every: int = 1) -> Solution:
+    """The dancing slinky in the coupled model: twisted with the top free to slide, held, released at t = 0
+    (base fixed, top free). `linear` uses the stiffness at rest (the linear coupled model)."""
+    eps0, beta0 = released_strains(energy, twist_rad)
+    kwargs = dict(length_m=energy.length_m, elements=elements, mass_per_m=mass_per_m, inertia_per_m=inertia_per_m,
+                  eta=eta)
+    solver = (linear_solver(energy.small_strain_stiffness(), **kwargs) if linear else
+              GalerkinSolver(force_torque=energy.force_torque, stiffness=energy.stiffness, **kwargs))
+    return solver.run(u_x0=eps0, v_x0=beta0, t_end_s=t_end_s, dt_s=dt_s, every=every)
