@@ -212,3 +212,35 @@ def test_the_twisted_spring_is_free_of_axial_force_and_a_small_release_is_linear
                                 t_end_s=period, dt_s=period / 400, elements=50, linear=lin) for lin in (True, False)]
         differences.append(np.abs(runs[0].top_angle_rad - runs[1].top_angle_rad).max())
     assert LINEARITY_RATIO[0] < differences[1] / differences[0] < LINEARITY_RATIO[1], differences
+
+
+EQ4_RTOL = 2e-3
+"""The stacked spring twisted without gravity against seed eq. 4, L0 (N0 + n) / N0: the contact's penalty
+lets it close by the elastic coupling's pull over K_c (measured 1.5e-4 of L)."""
+
+
+def test_a_stacked_spring_twisted_n_turns_lengthens_as_seed_eq4_and_sags_under_its_weight():
+    sl, energy, m, jr = _mini()
+    stacked = coupled.StackedHelix(energy, sl.section.axial_thickness_m)
+    x = np.linspace(0.0, energy.length_m, 101)
+    for n in (1.0, 3.0):
+        eps, beta = coupled.equilibrium_strains(stacked, 2 * math.pi * n, x_m=x)
+        length = energy.length_m + np.sum(0.5 * (eps[1:] + eps[:-1]) * np.diff(x))
+        assert length == pytest.approx(seed.axial_length_eq4_m(length0_m=energy.length_m, turns0=sl.turns,
+                                                               extra_turns=n), rel=EQ4_RTOL)
+        assert np.sum(0.5 * (beta[1:] + beta[:-1]) * np.diff(x)) == pytest.approx(2 * math.pi * n, rel=1e-9)
+    eps_g, beta_g = coupled.equilibrium_strains(stacked, 2 * math.pi * 3.0, x_m=x, mass_per_m=m, gravity_m_s2=9.81)
+    f, _ = stacked.force_torque(eps_g, beta_g)
+    assert f == pytest.approx(-m * 9.81 * (energy.length_m - x), rel=1e-6, abs=1e-12)  # the weight above
+    assert eps_g[0] < eps_g[-1]  # the base carries the most weight, and the contact gives a little
+
+
+def test_the_stacked_release_unwinds_without_passing_through_the_stack():
+    sl, energy, m, jr = _mini()
+    stacked = coupled.StackedHelix(energy, sl.section.axial_thickness_m)
+    sol = coupled.release(stacked, twist_rad=2 * math.pi * 3, mass_per_m=m, inertia_per_m=jr, t_end_s=0.25,
+                          dt_s=2e-3, elements=40, gravity_m_s2=9.81, eta=1.0)
+    overlap = sol.u_x - stacked.solid_strain(sol.v_x)
+    thickness_strain = sl.section.axial_thickness_m / (energy.length_m / sl.turns)
+    assert overlap.min() > -0.01 * thickness_strain  # within 1 % of a coil's thickness at worst
+    assert sol.top_angle_rad[-1] < 0  # the top has swung through

@@ -47,10 +47,11 @@ fixed: R = S cos a / (2 pi N0 + beta L), seed eq. 3 at epsilon = 0. Inertia: m =
 j = M R0^2 / L about the axis (the change of R in the kinetic energy is left out).
 
 **The stack.** An axial model of a spring standing on its coils needs the solid length as a one-sided
-limit: a stacked slinky cannot shorten (epsilon >= epsilon_solid). `GalerkinSolver` takes
-`min_axial_strain`; where a node's epsilon would pass it, it is held there and its compressive force is
-taken by the contact (a projection after each step, as a contact solver would do). With the default None
-the spring is free to pass through itself, which only open springs and small motions allow.
+limit: a stacked slinky cannot shorten (epsilon >= epsilon_solid, which grows with the twist: seed eq. 4).
+`StackedHelix` adds it to the energy as a stiff one-sided penalty, so the force, the torque and the
+tangent stiffness stay derivatives of one energy, and the implicit scheme takes the contact's stiffness.
+Gravity (`gravity_m_s2`) acts on the axial motion; `equilibrium_strains` finds the settled twisted state
+under it.
 
 **Galerkin elements** (`GalerkinSolver`): n equal elements, linear roof functions, four unknowns per node
 (u_t, u_x, v_t, v_x) as in Appendix C; the time scheme is the weighted one of eqs. 44-45 with parameter
@@ -63,7 +64,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Callable, Optional
+from typing import Callable
 
 import numpy as np
 import scipy.sparse
@@ -188,6 +189,71 @@ class HelixEnergy:
         return np.array([[(ei * s * s + gj * c * c) / (sg * r * r), k12], [k12, (ei * c * c + gj * s * s) / sg]])
 
 
+NEWTON_MAX_ITERATIONS = 30
+NEWTON_TOLERANCE = 1e-10
+"""Newton's method of the implicit step stops when the largest change is this fraction of the state's scale."""
+
+STACK_STIFFNESS_FACTOR = 1e3
+"""The stack's contact stiffness, per unit axial length, in units of the spring's axial stiffness K11: the
+weight of the mini slinky then closes the stack by 1e-3 of its own static sag, and the contact's frequency
+stays within the implicit scheme's reach (it is unconditionally stable)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class StackedHelix:
+    """`HelixEnergy` with its coils' contact: a one-sided penalty on the gap to the solid length.
+
+    A spring of rest pitch p0 = L / N0 and wire thickness h is solid when its local pitch is h. Twisting by
+    beta adds beta / (2 pi) turns per length, so the solid axial strain is
+    epsilon_solid = (h / p0) (1 + beta / omega0) - 1 (for a stacked slinky, h = p0: beta / omega0, which is
+    seed eq. 4: a stacked slinky lengthens by n / N0 when twisted n turns). The contact energy per unit
+    length is K_c min(0, epsilon - epsilon_solid)^2 / 2 with K_c = `STACK_STIFFNESS_FACTOR` K11: its force
+    pushes the coils apart and its torque resists the added turns. Elastic: a coil's impact on the stack
+    loses nothing here (the simulation's coils dissipate by friction and contact damping).
+    """
+
+    helix: HelixEnergy
+    thickness_m: float
+
+    @property
+    def length_m(self) -> float:
+        return self.helix.length_m
+
+    @property
+    def contact_stiffness_n(self) -> float:
+        return STACK_STIFFNESS_FACTOR * float(self.helix.small_strain_stiffness()[0, 0])
+
+    def solid_strain(self, beta):
+        pitch0 = self.helix.length_m / self.helix.turns
+        return (self.thickness_m / pitch0) * (1.0 + np.asarray(beta, dtype=float) / self.helix.omega0_per_m) - 1.0
+
+    def _overlap(self, epsilon, beta):
+        return np.minimum(0.0, np.asarray(epsilon, dtype=float) - self.solid_strain(beta))
+
+    def energy_j_per_m(self, epsilon, beta):
+        return self.helix.energy_j_per_m(epsilon, beta) + 0.5 * self.contact_stiffness_n * self._overlap(epsilon, beta) ** 2
+
+    def force_torque(self, epsilon, beta) -> tuple:
+        f, t = self.helix.force_torque(epsilon, beta)
+        push = self.contact_stiffness_n * self._overlap(epsilon, beta)
+        ds_db = (self.thickness_m * self.helix.turns / self.helix.length_m) / self.helix.omega0_per_m
+        return f + push, t - push * ds_db
+
+    def stiffness(self, epsilon=0.0, beta=0.0) -> np.ndarray:
+        k = self.helix.stiffness(epsilon, beta).copy()
+        touching = (np.asarray(epsilon, dtype=float) - self.solid_strain(beta)) < 0.0
+        ds_db = (self.thickness_m * self.helix.turns / self.helix.length_m) / self.helix.omega0_per_m
+        kc = self.contact_stiffness_n * touching
+        k[..., 0, 0] += kc
+        k[..., 0, 1] -= kc * ds_db
+        k[..., 1, 0] -= kc * ds_db
+        k[..., 1, 1] += kc * ds_db**2
+        return k
+
+    def small_strain_stiffness(self) -> np.ndarray:
+        return self.helix.small_strain_stiffness()
+
+
 # ----------------------------------------------------------------------------------------------------
 # Galerkin finite elements (Appendix C)
 
@@ -230,12 +296,11 @@ class GalerkinSolver:
       force_torque: (epsilon, beta) -> (F, T), arrays over nodes.
       stiffness: (epsilon, beta) -> (..., 2, 2) tangent stiffness, for the linearisation.
       eta: the time weight, >= 1/2 for stability.
-      min_axial_strain: the stack's one-sided limit on epsilon (module docstring); None for none.
+      gravity_m_s2: g along -x (the spring standing on its base); 0 for none.
     """
 
     def __init__(self, *, length_m: float, elements: int, mass_per_m: float, inertia_per_m: float,
-                 force_torque: Callable, stiffness: Callable, eta: float = 0.5,
-                 min_axial_strain: Optional[float] = None):
+                 force_torque: Callable, stiffness: Callable, eta: float = 0.5, gravity_m_s2: float = 0.0):
         if elements < 2:
             raise SlinkyInputError(f"the Galerkin model needs at least 2 elements (got {elements})")
         if not 0.0 <= eta <= 1.0:
@@ -243,7 +308,7 @@ class GalerkinSolver:
         self.length_m, self.n, self.eta = length_m, elements, eta
         self.m, self.j = mass_per_m, inertia_per_m
         self.force_torque, self.stiffness = force_torque, stiffness
-        self.min_axial_strain = min_axial_strain
+        self.gravity_m_s2 = gravity_m_s2
         self.x_m = np.linspace(0.0, length_m, elements + 1)
         dx = length_m / elements
         nn = elements + 1
@@ -274,7 +339,8 @@ class GalerkinSolver:
                                [z, g @ diag(k[:, 1, 0]), z, g @ diag(k[:, 1, 1])],
                                [z, z, g, z]], format="lil")
         b = scipy.sparse.block_diag([self.m * self.mass, self.mass, self.j * self.mass, self.mass], format="lil")
-        r = np.concatenate([g @ f0, np.zeros(nn), g @ t0, np.zeros(nn)])
+        weight = self.m * self.gravity_m_s2 * (self.mass @ np.ones(nn))  # int N_i m g dx
+        r = np.concatenate([g @ f0 - weight, np.zeros(nn), g @ t0, np.zeros(nn)])
         # Dirichlet rows: u_t = v_t = 0 at the base, u_x = v_x = 0 (no force, no torque) at the top.
         for row in (0, 2 * nn, 2 * nn - 1, 4 * nn - 1):
             a.rows[row], a.data[row] = [], []
@@ -282,8 +348,29 @@ class GalerkinSolver:
             r[row] = 0.0
         return b.tocsr(), a.tocsr(), r
 
+    def _implicit_step(self, q_prev: np.ndarray, rate_prev: np.ndarray, dt_s: float) -> tuple:
+        """One step of the eta-scheme, B (q - q_prev) = dt (eta N(q) + (1 - eta) N(q_prev)), solved by
+        Newton's method with the tangent operator (the stack's contact makes one linearisation per step
+        unstable: a gap that opens would keep its penalty)."""
+        q = q_prev.copy()
+        scale = max(float(np.abs(q_prev).max()), 1e-30)
+        for _ in range(NEWTON_MAX_ITERATIONS):
+            b, a, r = self._operators(q)
+            rate = a @ q + r
+            residual = b @ (q - q_prev) - dt_s * (self.eta * rate + (1.0 - self.eta) * rate_prev)
+            dq = scipy.sparse.linalg.spsolve((b - self.eta * dt_s * a).tocsc(), -residual)
+            q = q + dq
+            if float(np.abs(dq).max()) <= NEWTON_TOLERANCE * scale:
+                break
+        else:
+            raise SlinkyInputError(f"the coupled model's implicit step did not converge at dt {dt_s:g} s; "
+                                   "use a smaller step")
+        b, a, r = self._operators(q)
+        return q, a @ q + r
+
     def run(self, *, u_x0, v_x0, t_end_s: float, dt_s: float, u_t0=None, v_t0=None, every: int = 1) -> Solution:
-        """Integrates from the initial nodal strains (and velocities, default 0) to `t_end_s`."""
+        """Integrates from the initial nodal strains (and velocities, default 0) to `t_end_s`. The top's
+        strains are set to 0 at t = 0+ (it is released); the base's velocities to 0 (it is fixed)."""
         nn = self.n + 1
         q = np.concatenate([np.zeros(nn) if u_t0 is None else np.asarray(u_t0, float),
                             np.broadcast_to(np.asarray(u_x0, float), (nn,)).copy(),
@@ -293,20 +380,16 @@ class GalerkinSolver:
         q[[0, 2 * nn, 2 * nn - 1, 4 * nn - 1]] = 0.0
         steps = int(round(t_end_s / dt_s))
         times, states = [0.0], [q.copy()]
-        linear = None
+        constant = getattr(self, "_constant", False)
+        b, a, r = self._operators(q)
+        lhs = scipy.sparse.linalg.splu((b - self.eta * dt_s * a).tocsc())
+        rate = a @ q + r  # B dq/dt at the previous layer
         for k in range(1, steps + 1):
-            if linear is None or not getattr(self, "_constant", False):
-                b, a, r = self._operators(q)
-                lhs = scipy.sparse.linalg.splu((b - self.eta * dt_s * a).tocsc())
-                rhs_op = b + (1.0 - self.eta) * dt_s * a
-                linear = (lhs, rhs_op, r)
-            lhs, rhs_op, r = linear
-            q = lhs.solve(rhs_op @ q + dt_s * r)
-            if self.min_axial_strain is not None:
-                ux = q[nn:2 * nn]
-                stacked = ux < self.min_axial_strain
-                if stacked.any():  # the coils touch: no further shortening (the strain is projected back)
-                    ux[stacked] = self.min_axial_strain
+            if constant:
+                q = q + lhs.solve(dt_s * rate)
+                rate = a @ q + r
+            else:
+                q, rate = self._implicit_step(q, rate, dt_s)
             if k % every == 0 or k == steps:
                 times.append(k * dt_s)
                 states.append(q.copy())
@@ -338,6 +421,52 @@ def wave_speeds_m_s(stiffness: np.ndarray, *, mass_per_m: float, inertia_per_m: 
     return np.sqrt(c2), shapes
 
 
+def equilibrium_strains(model, twist_rad: float, *, x_m, mass_per_m: float = 0.0, gravity_m_s2: float = 0.0,
+                        tolerance: float = 1e-11) -> tuple:
+    """(epsilon(x), beta(x)) of the spring twisted by `twist_rad` and held, its top free to slide (seed
+    §5.2), settled under its weight: the axial force is the weight above, F = -m g (L - x), the torque T0
+    is the same all along, and T0 is the one whose twist integrates to `twist_rad`. `model`: a
+    `HelixEnergy` or `StackedHelix`. Newton's method at each node, a secant on T0."""
+    x = np.asarray(x_m, dtype=float)
+    length = float(x[-1])
+    f_target = -mass_per_m * gravity_m_s2 * (length - x)
+
+    def strains_at(t0):
+        k0 = model.small_strain_stiffness()
+        beta = np.full(x.shape, t0 / k0[1, 1])
+        eps = np.zeros_like(x)
+        for _ in range(100):
+            f, t = model.force_torque(eps, beta)
+            k = model.stiffness(eps, beta)
+            r = np.stack([f - f_target, t - t0], axis=-1)
+            step = np.linalg.solve(k, r[..., None])[..., 0]
+            eps, beta = eps - step[..., 0], beta - step[..., 1]
+            if np.all(np.abs(step[..., 1]) <= tolerance * (abs(twist_rad) / length + 1e-300)) and \
+                    np.all(np.abs(step[..., 0]) <= tolerance):
+                break
+        return eps, beta
+
+    def twist_of(t0):
+        eps, beta = strains_at(t0)
+        return float(np.sum(0.5 * (beta[1:] + beta[:-1]) * np.diff(x))), eps, beta
+
+    k0 = model.small_strain_stiffness()
+    t_a = k0[1, 1] * twist_rad / length
+    if twist_rad == 0.0:
+        return strains_at(0.0)
+    t_b = 1.01 * t_a
+    g_a, g_b = twist_of(t_a)[0] - twist_rad, twist_of(t_b)[0] - twist_rad
+    for _ in range(50):
+        if g_b == g_a:
+            break
+        t_a, t_b, g_a = t_b, t_b - g_b * (t_b - t_a) / (g_b - g_a), g_b
+        total, eps, beta = twist_of(t_b)
+        g_b = total - twist_rad
+        if abs(g_b) <= tolerance * abs(twist_rad):
+            return eps, beta
+    raise SlinkyInputError(f"no settled equilibrium found for a twist of {twist_rad:g} rad")
+
+
 def released_strains(energy: HelixEnergy, twist_rad: float, *, tolerance: float = 1e-12) -> tuple:
     """(epsilon0, beta0): the spring twisted by `twist_rad` at its top with no axial force (the clamp
     slides freely, seed §5.2), uniform along it: F(epsilon0, beta0) = 0 by Newton's method."""
@@ -353,13 +482,37 @@ def released_strains(energy: HelixEnergy, twist_rad: float, *, tolerance: float 
     raise SlinkyInputError(f"no axially free equilibrium found for a twist of {twist_rad:g} rad")
 
 
-def release(energy: HelixEnergy, *, twist_rad: float, mass_per_m: float, inertia_per_m: float, t_end_s: float,
-            dt_s: float, elements: int = 100, eta: float = 0.5, linear: bool = False, every: int = 1) -> Solution:
-    """The dancing slinky in the coupled model: twisted with the top free to slide, held, released at t = 0
-    (base fixed, top free). `linear` uses the stiffness at rest (the linear coupled model)."""
-    eps0, beta0 = released_strains(energy, twist_rad)
-    kwargs = dict(length_m=energy.length_m, elements=elements, mass_per_m=mass_per_m, inertia_per_m=inertia_per_m,
-                  eta=eta)
-    solver = (linear_solver(energy.small_strain_stiffness(), **kwargs) if linear else
-              GalerkinSolver(force_torque=energy.force_torque, stiffness=energy.stiffness, **kwargs))
+def release(model, *, twist_rad: float, mass_per_m: float, inertia_per_m: float, t_end_s: float,
+            dt_s: float, elements: int = 100, eta: float = 0.5, linear: bool = False, gravity_m_s2: float = 0.0,
+            every: int = 1) -> Solution:
+    """The dancing slinky in the coupled model: twisted with the top free to slide, settled under gravity
+    (`equilibrium_strains`), released at t = 0 (base fixed, top free). `model`: a `HelixEnergy`, or a
+    `StackedHelix` for a spring standing on its coils. `linear` uses the stiffness at rest (the linear
+    coupled model, no stack)."""
+    kwargs = dict(length_m=model.length_m, elements=elements, mass_per_m=mass_per_m, inertia_per_m=inertia_per_m,
+                  eta=eta, gravity_m_s2=gravity_m_s2)
+    if linear:
+        solver = linear_solver(model.small_strain_stiffness(), **kwargs)
+        eps0, beta0 = equilibrium_strains(_Linear(model.small_strain_stiffness()), twist_rad, x_m=solver.x_m,
+                                          mass_per_m=mass_per_m, gravity_m_s2=gravity_m_s2)
+    else:
+        solver = GalerkinSolver(force_torque=model.force_torque, stiffness=model.stiffness, **kwargs)
+        eps0, beta0 = equilibrium_strains(model, twist_rad, x_m=solver.x_m, mass_per_m=mass_per_m,
+                                          gravity_m_s2=gravity_m_s2)
     return solver.run(u_x0=eps0, v_x0=beta0, t_end_s=t_end_s, dt_s=dt_s, every=every)
+
+
+@dataclasses.dataclass(frozen=True)
+class _Linear:
+    """Constant stiffness as a model (for `equilibrium_strains` of the linear coupled model)."""
+
+    k: np.ndarray
+
+    def small_strain_stiffness(self) -> np.ndarray:
+        return self.k
+
+    def force_torque(self, eps, beta):
+        return self.k[0, 0] * eps + self.k[0, 1] * beta, self.k[1, 0] * eps + self.k[1, 1] * beta
+
+    def stiffness(self, eps, beta):
+        return np.broadcast_to(self.k, np.shape(eps) + (2, 2)).copy()
