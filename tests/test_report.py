@@ -661,3 +661,33 @@ def test_summary_and_metrics_give_the_same_front_speed_f1_and_stopping_time(smal
     assert summary["front_speed_axial_m_s"] == sim["front_speed_axial_m_s"]
     assert summary["f1_hz"] == sim["f1_hz"]
     assert summary["stopping_time_s"] == sim["stopping_time_s"]
+
+
+COUPLED_RMS_GAIN = 1.5
+"""In free space at a small twist the consistent coupled model's top angle is the linear model's with the
+axial coupling added: at most 1.5x the linear model's RMS error (the coupling of a close-coiled spring is
+weak, K12^2 / (K11 K22) ~ 2e-5)."""
+
+
+def test_the_coupled_models_are_in_the_metrics_the_report_and_the_figures(small_report):
+    out, metrics = small_report
+    for name in ("seed_coupled", "coupled"):
+        entry = metrics[name]
+        assert entry["available"], entry["notes"]
+        for key in ("f1_hz", "front_speed_axial_m_s", "top_angle_rms_rad", "axial_length_rms_error_m",
+                    "axial_length_r_squared"):
+            assert key in entry, (name, key)
+    assert metrics["coupled"]["top_angle_rms_rad"] < COUPLED_RMS_GAIN * metrics["linear"]["top_angle_rms_rad"]
+    report = (out / compare.REPORT_FILE).read_text()
+    assert "## Axial motion (the coupled models)" in report and "(axial_length.png)" in report
+    assert any("The axial length:" in line for line in metrics["verdict"]["text"])
+
+
+def test_the_axial_verdict_follows_the_share_of_the_variance_explained():
+    simulation = {"axial_length_range_m": [0.01, 0.07]}
+    good = {"coupled": {"axial_length_r_squared": 0.9, "axial_length_rms_error_m": 0.002,
+                        "axial_length_range_m": [0.01, 0.07]}}
+    bad = {"coupled": {**good["coupled"], "axial_length_r_squared": 0.2}}
+    assert "explains the vertical motion" in comparison._axial_verdict(good, simulation)[0]
+    assert "does not explain" in comparison._axial_verdict(bad, simulation)[0]
+    assert comparison._axial_verdict({}, simulation) == []

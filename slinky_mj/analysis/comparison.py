@@ -79,6 +79,10 @@ SIDE_VIEW_FRAMES = 6
 TOP_ANGLE_EXPLAINED_MAX = 0.25
 """The verdict names a model closest on the top angle only if its RMS error is at most a quarter of the
 twist; above that it says no model explains the top angle (the demo's best was 46 %)."""
+AXIAL_EXPLAINED_MIN_R2 = 0.75
+"""A coupled model explains the vertical motion if its axial length accounts for at least 75 % of the
+variance of the simulated one (R^2 = 1 - MSE / variance). Not an RMS against the range: on the demo the
+consistent model's RMS is 17 % of the simulation's 13-70 mm range while it never leaves 21-38 mm."""
 # ----------------------------------------------------------------------------------------------------
 # Measurements (pure functions of arrays)
 
@@ -197,6 +201,11 @@ def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top
     return entry
 
 
+def simulated_axial_length_m(profile: extract.RotationProfile) -> np.ndarray:
+    """The free part's axial length over time: the top vertex's height above the base vertex (m)."""
+    return profile.height_m[:, -1]
+
+
 def _rms(a, b) -> float:
     return float(np.sqrt(np.mean((np.asarray(a) - np.asarray(b)) ** 2)))
 
@@ -238,6 +247,14 @@ def _model_entry(
                                                                            profile.axial_coordinate_m)[0]
         model_decay = decay_fits(t, prediction.top_angle_rad, twist_rad=geometry.twist_rad)
         entry["decay"].update({k: model_decay[k] for k in ("damped_sine", "exponential", "linear", "better")})
+        if prediction.axial_length_m is not None:
+            recorded = simulated_axial_length_m(profile)
+            entry["axial_length_rms_error_m"] = _rms(prediction.axial_length_m, recorded)
+            variance = float(np.var(recorded))
+            entry["axial_length_r_squared"] = (1.0 - entry["axial_length_rms_error_m"] ** 2 / variance
+                                               if variance > 0 else None)
+            entry["axial_length_range_m"] = [float(prediction.axial_length_m.min()),
+                                             float(prediction.axial_length_m.max())]
     else:
         for key in ("top_angle_rms_rad", "top_angle_rms_first_period_rad", "top_angle_rms_over_twist",
                     "theta_field_rms_rad", "f1_spectral_hz", "front_speed_axial_tracked_m_s", "front_direction",
@@ -356,7 +373,27 @@ def _verdict(entries: dict, simulation: dict) -> dict:
     else:
         lines.append("No amplitude envelope could be fitted (see the notes).")
     lines.append(simulation["stopping"]["text"])
+    lines.extend(_axial_verdict(entries, simulation))
     return {"closest": closest, "text": lines}
+
+
+def _axial_verdict(entries: dict, simulation: dict) -> list:
+    """Whether the axial coupling explains the dance's vertical motion (`AXIAL_EXPLAINED_MIN_R2`)."""
+    span = simulation.get("axial_length_range_m")
+    out = []
+    for name, label in (("coupled", "the consistent coupled model"), ("seed_coupled", "the seed's coupled model")):
+        entry = entries.get(name, {})
+        r2 = entry.get("axial_length_r_squared")
+        if r2 is None or not span:
+            continue
+        model_span = entry.get("axial_length_range_m") or [float("nan")] * 2
+        explains = r2 >= AXIAL_EXPLAINED_MIN_R2
+        out.append(
+            f"The axial length: {label} {'explains' if explains else 'does not explain'} the vertical motion "
+            f"(R^2 {r2:.2f} against the threshold {AXIAL_EXPLAINED_MIN_R2:.2f}; RMS "
+            f"{1e3 * entry['axial_length_rms_error_m']:.2f} mm; the simulation spans {1e3 * span[0]:.1f}-"
+            f"{1e3 * span[1]:.1f} mm, the model {1e3 * model_span[0]:.1f}-{1e3 * model_span[1]:.1f} mm).")
+    return out
 
 
 def analyse(run, *, integrator_damping: bool = True) -> Comparison:
@@ -396,6 +433,8 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
         "linear": extract.predict_linear(geometry, **damping, **points),
         "nonlinear": extract.predict_nonlinear(geometry, **damping, **points),
         "fe3d": extract.predict_fe3d(geometry, **damping, **points),
+        "seed_coupled": extract.predict_seed_coupled(geometry, **points),
+        "coupled": extract.predict_coupled(geometry, **points),
     }
 
     material = _material_prediction(geometry, damping)
@@ -406,6 +445,8 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
         damping_guess_per_s=seed_gamma,
     )
     simulation["eq20_fit"] = _eq20_entry(eq20, material)
+    recorded_length = simulated_axial_length_m(profile)
+    simulation["axial_length_range_m"] = [float(recorded_length.min()), float(recorded_length.max())]
     silhouettes = silhouette_frames(
         run, geometry, side_view_frames(top.time_s, geometry.linear_period_s))
     simulation["silhouette"] = silhouette_entry(silhouettes, geometry, predictions["nonlinear"])

@@ -36,7 +36,7 @@ import numpy as np
 import scipy.interpolate
 
 from slinky_mj.model import derived, helix as helix_lib
-from slinky_mj.analysis.continuum import fe3d, fitting, linear, nonlinear, seed
+from slinky_mj.analysis.continuum import coupled, fe3d, fitting, linear, nonlinear, seed
 from slinky_mj.analysis.continuum import section as section_lib
 from slinky_mj.analysis.continuum._modal import released_mode_response
 from slinky_mj.errors import SlinkyInputError
@@ -67,9 +67,11 @@ __all__ = [
     "predict_linear",
     "predict_nonlinear",
     "predict_fe3d",
+    "predict_coupled",
+    "predict_seed_coupled",
 ]
 
-MODEL_NAMES = ("seed", "linear", "nonlinear", "fe3d")
+MODEL_NAMES = ("seed", "linear", "nonlinear", "fe3d", "seed_coupled", "coupled")
 """The continuum models, in the order reports list them."""
 
 SEED_MODES = 200
@@ -384,6 +386,8 @@ class ModelPrediction:
         damping: the damping the model was run with (name -> value, SI).
         notes: plain-language caveats, e.g. why a model was not evaluated.
         extra: further model numbers (name -> float), for the report.
+        axial_length_m: the free part's axial length over time (m), shape (nt,), for the models with an
+            axial motion (the coupled ones); None for the others.
     """
 
     name: str
@@ -397,6 +401,7 @@ class ModelPrediction:
     damping: dict
     notes: tuple
     extra: dict
+    axial_length_m: Optional[np.ndarray] = None
 
     @property
     def available(self) -> bool:
@@ -691,3 +696,106 @@ def predict_fe3d(
                 section=section),
         },
     )
+
+
+COUPLED_ELEMENTS = 60
+"""Elements of the coupled models along the free part: the smooth waves' error is 2e-4 at 32 and falls as
+1 / n^2 (tests/test_continuum_coupled.py), below the simulation's own discretisation here."""
+COUPLED_MAX_STEP_S = 1e-3
+"""Largest time step of the coupled models: 300 steps a fundamental period of the mini slinky."""
+
+
+def _coupled_grid(t: np.ndarray) -> tuple:
+    """(dt, steps between records) so that the records fall on the run's (uniform) frame times."""
+    interval = float(np.median(np.diff(t))) if t.size > 1 else COUPLED_MAX_STEP_S
+    every = max(1, int(math.ceil(interval / COUPLED_MAX_STEP_S)))
+    return interval / every, every
+
+
+def _on_points(sol: coupled.Solution, t: np.ndarray, x_of_s: np.ndarray, *, scale_u: float = 1.0) -> tuple:
+    """(theta at the run's points (nt, n), top angle (nt,), axial length (nt,)) on the run's times."""
+    v = sol.rotation_rad()
+    rows = np.array([np.interp(x_of_s, sol.x_m, row) for row in v])
+    grid = sol.time_s
+    theta = np.stack([np.interp(t, grid, rows[:, k]) for k in range(rows.shape[1])], axis=1)
+    top = np.interp(t, grid, v[:, -1])
+    length = sol.x_m[-1] + scale_u * (sol.axial_length_m - sol.x_m[-1])
+    return theta, top, np.interp(t, grid, length)
+
+
+def _torsional_mode(stiffness: np.ndarray, mass: float, inertia: float) -> tuple:
+    """(speed, shape) of the coupled mode that is mostly rotation (the larger share of j v_x^2)."""
+    speeds, shapes = coupled.wave_speeds_m_s(stiffness, mass_per_m=mass, inertia_per_m=inertia)
+    share = [inertia * shapes[1, k] ** 2 / (mass * shapes[0, k] ** 2 + inertia * shapes[1, k] ** 2) for k in range(2)]
+    k = int(np.argmax(share))
+    return float(speeds[k]), shapes[:, k], float(share[k])
+
+
+def predict_coupled(geometry: RunGeometry, *, time_s, wire_coordinate_m, **_damping) -> ModelPrediction:
+    """The consistent coupled axial-torsional model (:mod:`slinky_mj.analysis.continuum.coupled`): the
+    helix's elastic energy, with the stack's contact and gravity where the run has them, settled twisted
+    with the top free to slide, released. Undamped. theta at a run's point of wire coordinate s is v at
+    its material height X = s L0 / S on the untwisted free part; the axial length is L0 + int u_x."""
+    t, s = _check_points(time_s, wire_coordinate_m, geometry)
+    slinky = geometry.free_slinky
+    i_in, _, j = slinky.section.second_moments_m4
+    length0 = slinky.axial_length_m
+    energy = coupled.HelixEnergy(radius_m=slinky.mean_radius_m, turns=slinky.turns, length_m=length0,
+                                 bending_n_m2=slinky.material.young_pa * i_in,
+                                 torsion_n_m2=slinky.material.shear_pa * j)
+    stacked = geometry.options.contact
+    model = coupled.StackedHelix(energy, slinky.section.axial_thickness_m) if stacked else energy
+    mass = slinky.mass_kg / length0
+    inertia = slinky.mass_kg * slinky.mean_radius_m**2 / length0
+    gravity = 9.81 if geometry.options.gravity else 0.0
+    dt, every = _coupled_grid(t)
+    notes = ["undamped: no friction, no contact damping"]
+    if stacked:
+        notes.append("the coils' stack as an elastic one-sided contact; backward Euler (eta = 1), as "
+                     "Crank-Nicolson does not converge at the contact")
+    try:
+        sol = coupled.release(model, twist_rad=geometry.twist_rad, mass_per_m=mass, inertia_per_m=inertia,
+                              t_end_s=float(t[-1]), dt_s=dt, elements=COUPLED_ELEMENTS, every=every,
+                              gravity_m_s2=gravity, eta=1.0 if stacked else 0.5)
+    except SlinkyInputError as exc:
+        return _unavailable("coupled", t, notes + [f"not evaluated: {exc}"])
+    theta, top, length = _on_points(sol, t, s * length0 / geometry.wire_length_m)
+    speed, _, share = _torsional_mode(energy.small_strain_stiffness(), mass, inertia)
+    return ModelPrediction(
+        name="coupled", time_s=t, top_angle_rad=top, theta_rad=theta, radius_m=None,
+        c_wire_m_s=speed * geometry.wire_length_m / length0, front_speed_axial_m_s=speed,
+        f1_hz=speed / (4.0 * length0), damping={}, notes=tuple(notes),
+        extra={"torsional_share_of_mode": share, "elements": float(COUPLED_ELEMENTS), "dt_s": dt,
+               "gravity_m_s2": gravity, "stacked": float(stacked)},
+        axial_length_m=length)
+
+
+def predict_seed_coupled(geometry: RunGeometry, *, time_s, wire_coordinate_m, **_damping) -> ModelPrediction:
+    """The seed's coupled model (Appendix B) as printed, in its linear case (a, b, c at u_x = 0, seed:
+    "in the linear case a_i = a ..."), with e = M r^2 / (E I h) (the reading that balances its dimensions;
+    module docstring of `continuum.coupled`) and u in units of r. No gravity, no stack: the seed's
+    equations have neither. Released from the twist with no axial force (a U_x + b V_x = 0)."""
+    t, s = _check_points(time_s, wire_coordinate_m, geometry)
+    slinky = geometry.free_slinky
+    mat = slinky.material
+    i_in, _, _ = slinky.section.second_moments_m4
+    length0, r = slinky.axial_length_m, slinky.mean_radius_m
+    alpha = math.asin(min(1.0, length0 / slinky.wire_length_m))
+    nu = mat.young_pa / (2.0 * mat.shear_pa) - 1.0
+    a, b, c = (float(v) for v in coupled.printed_coefficients(0.0, helix_angle_rad=alpha, poisson=nu))
+    e = slinky.mass_kg * r * r / (mat.young_pa * i_in * length0)
+    k = np.array([[a, b], [b, c]])
+    notes = ["as printed, linear case; undamped; no gravity and no stack (the seed's equations have neither)"]
+    dt, every = _coupled_grid(t)
+    solver = coupled.linear_solver(k, length_m=length0, elements=COUPLED_ELEMENTS, mass_per_m=e, inertia_per_m=e)
+    v_x = geometry.twist_rad / length0
+    sol = solver.run(u_x0=-b / a * v_x, v_x0=v_x, t_end_s=float(t[-1]), dt_s=dt, every=every)
+    theta, top, length = _on_points(sol, t, s * length0 / geometry.wire_length_m, scale_u=r)
+    speed, _, share = _torsional_mode(k, e, e)
+    return ModelPrediction(
+        name="seed_coupled", time_s=t, top_angle_rad=top, theta_rad=theta, radius_m=None,
+        c_wire_m_s=speed * geometry.wire_length_m / length0, front_speed_axial_m_s=speed,
+        f1_hz=speed / (4.0 * length0), damping={}, notes=tuple(notes),
+        extra={"a": a, "b": b, "c": c, "e_s2_per_m2": e, "helix_angle_rad": alpha, "poisson": nu,
+               "torsional_share_of_mode": share},
+        axial_length_m=length)

@@ -5,13 +5,14 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from slinky_mj.analysis.comparison import Comparison, side_view_frames
+from slinky_mj.analysis.comparison import Comparison, side_view_frames, simulated_axial_length_m
 from slinky_mj.formats import num
 from slinky_mj.model import helix
 from slinky_mj.viz.figures import new_figure
 
 #: One colour per continuum model, in every figure.
-MODEL_COLOURS = {"seed": "tab:red", "linear": "tab:blue", "nonlinear": "tab:orange", "fe3d": "tab:green"}
+MODEL_COLOURS = {"seed": "tab:red", "linear": "tab:blue", "nonlinear": "tab:orange", "fe3d": "tab:green",
+                 "seed_coupled": "tab:pink", "coupled": "tab:purple"}
 
 
 def figure_kymographs(comparison: Comparison) -> Figure:
@@ -154,6 +155,24 @@ def figure_envelope(comparison: Comparison) -> Figure:
     return figure
 
 
+def figure_axial_length(comparison: Comparison) -> Figure:
+    """The free part's axial length L(t): simulation (top vertex above the base vertex) and the coupled models."""
+    figure = new_figure(8.0, 3.8)
+    ax = figure.subplots()
+    ax.plot(comparison.profile.time_s, 1e3 * simulated_axial_length_m(comparison.profile), color="black", lw=2.2,
+            label="simulation")
+    for name, p in comparison.predictions.items():
+        if p.available and p.axial_length_m is not None:
+            rms = comparison.metrics[name].get("axial_length_rms_error_m")
+            ax.plot(p.time_s, 1e3 * p.axial_length_m, color=MODEL_COLOURS[name],
+                    label=f"{name} (RMS {1e3 * rms:.3g} mm)" if rms is not None else name)
+    ax.set_xlabel("time after release (s)")
+    ax.set_ylabel("axial length (mm)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return figure
+
+
 #: Figure name -> the function that draws it from a `Comparison`, in the report's order.
 FIGURES = {
     "kymograph": figure_kymographs,
@@ -161,4 +180,5 @@ FIGURES = {
     "side_view": figure_side_view,
     "envelope": figure_envelope,
     "silhouette": figure_silhouette,
+    "axial_length": figure_axial_length,
 }

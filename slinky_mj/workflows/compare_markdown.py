@@ -106,6 +106,7 @@ def render_markdown(metrics: dict, figures: dict) -> str:
             f"- R^2 = {eq20['r_squared']:.3f}, residual RMS {1e3 * eq20['residual_rms_m']:.3g} mm.",
         ]
     lines += [f"- {note}" for note in eq20["notes"]]
+    lines += _axial_markdown(metrics)
     lines += _silhouette_markdown(sim["silhouette"])
     lines += _contact_energy_markdown(metrics)
     if metrics.get("predictability") is not None:
@@ -121,6 +122,7 @@ def render_markdown(metrics: dict, figures: dict) -> str:
         "envelope": "Amplitude envelope and its two fits",
         "silhouette": "Side-view silhouette of the coil mesh (grey), its edges (blue), the markers (dots) and "
                       "eq. 3's outer radius at release (dashed)",
+        "axial_length": "Axial length of the free part: simulation and the coupled axial-torsional models",
     }
     for key, file_name in figures.items():
         lines += [f"![{captions[key]}]({file_name})", "", f"*{captions[key]}.*", ""]
@@ -184,4 +186,21 @@ def _silhouette_markdown(entry: dict) -> list:
               ("radius_m", "nonlinear_radius_m", "axial_length_m", "axial_length_recorded_m")}
         lines.append(f"| {row['time_s']:.3g} | {num(mm['radius_m'])} | {num(mm['nonlinear_radius_m'])} "
                      f"| {num(mm['axial_length_m'])} | {num(mm['axial_length_recorded_m'])} |")
+    return lines
+
+
+def _axial_markdown(metrics: dict) -> list:
+    """The coupled models' axial length against the simulation's."""
+    span = metrics["simulation"].get("axial_length_range_m")
+    rows = [(name, metrics[name]) for name in ("seed_coupled", "coupled")
+            if name in metrics and metrics[name].get("axial_length_rms_error_m") is not None]
+    if not span or not rows:
+        return []
+    lines = ["", "## Axial motion (the coupled models)", "",
+             f"The simulation's free part spans {1e3 * span[0]:.1f}-{1e3 * span[1]:.1f} mm after release.", "",
+             "| model | axial length range (mm) | RMS error (mm) | R^2 |", "| --- | --- | --- | --- |"]
+    for name, m in rows:
+        lo, hi = m["axial_length_range_m"]
+        lines.append(f"| {name} | {1e3 * lo:.1f}-{1e3 * hi:.1f} | {1e3 * m['axial_length_rms_error_m']:.2f} "
+                     f"| {num(m.get('axial_length_r_squared'), '.2f')} |")
     return lines
