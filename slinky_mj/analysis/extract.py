@@ -703,6 +703,10 @@ COUPLED_ELEMENTS = 60
 1 / n^2 (tests/test_continuum_coupled.py), below the simulation's own discretisation here."""
 COUPLED_MAX_STEP_S = 1e-3
 """Largest time step of the coupled models: 300 steps a fundamental period of the mini slinky."""
+COUPLED_STACK_ETA = 0.6
+"""The time weight with the stack's contact. Crank-Nicolson (0.5) diverged at the contact in a trial (mini
+slinky, 3 turns, dt 1e-4 s, 100 elements); 0.6 runs and damps least of those that do: first swing -2.85
+turns at 0.6, -2.76 at 0.75, -2.67 at 1 (backward Euler), from 2.97 at release (dt 1e-3 s, 60 elements)."""
 
 
 def _coupled_grid(t: np.ndarray) -> tuple:
@@ -751,12 +755,13 @@ def predict_coupled(geometry: RunGeometry, *, time_s, wire_coordinate_m, **_damp
     dt, every = _coupled_grid(t)
     notes = ["undamped: no friction, no contact damping"]
     if stacked:
-        notes.append("the coils' stack as an elastic one-sided contact; backward Euler (eta = 1), as "
-                     "Crank-Nicolson does not converge at the contact")
+        notes.append(f"the coils' stack as an elastic one-sided contact; time weight eta = {COUPLED_STACK_ETA:g} "
+                     "(Crank-Nicolson diverges at the contact), whose numerical damping takes about 4 % of the "
+                     "first swing")
     try:
         sol = coupled.release(model, twist_rad=geometry.twist_rad, mass_per_m=mass, inertia_per_m=inertia,
                               t_end_s=float(t[-1]), dt_s=dt, elements=COUPLED_ELEMENTS, every=every,
-                              gravity_m_s2=gravity, eta=1.0 if stacked else 0.5)
+                              gravity_m_s2=gravity, eta=COUPLED_STACK_ETA if stacked else 0.5)
     except SlinkyInputError as exc:
         return _unavailable("coupled", t, notes + [f"not evaluated: {exc}"])
     theta, top, length = _on_points(sol, t, s * length0 / geometry.wire_length_m)
