@@ -30,10 +30,10 @@ CREST_SPEED_REL = 1e-9
 SIDE_AMPLITUDE_MAX_RADII = 2.0
 TABLE1_KEYS = {"twist_turns", "seed_theoretical_m_s", "seed_experimental_m_s", "simulated_m_s", "linear_m_s",
                "nonlinear_m_s"}
-PARTS = ("table1", "experiment1", "experiment2", "experiment3", "long_run", "friction", "damping", "limits",
-         "visibility")
-HEADINGS = ("Table 1", "Experiment 1", "Experiment 2", "Experiment 3", "1080 degree run", "Lubrication", "Damping",
-            "Limits", "Smallest visible twist")
+PARTS = ("table1", "coupled", "experiment1", "experiment2", "experiment3", "long_run", "friction", "damping",
+         "limits", "visibility")
+HEADINGS = ("Table 1", "coupled axial-torsional models", "Experiment 1", "Experiment 2", "Experiment 3",
+            "1080 degree run", "Lubrication", "Damping", "Limits", "Smallest visible twist")
 
 
 @pytest.fixture(scope="module")
@@ -61,6 +61,9 @@ def test_quick_reproduction_writes_table1_and_experiment3(quick):
 def test_every_part_is_in_the_json_and_the_report(quick):
     out, numbers = quick
     assert numbers["run_errors"] == {}
+    for row in numbers["coupled"]:  # the coupled models on every Table 1 run, from its comparison
+        for name in ("seed_coupled", "coupled"):
+            assert row[name]["axial_length_rms_error_m"] is not None and row[name]["top_angle_rms_over_twist"] > 0
     assert all(part in numbers for part in PARTS)
     text = (out / "reproduce.md").read_text()
     assert all(heading in text for heading in HEADINGS)

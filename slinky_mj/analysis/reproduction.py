@@ -29,6 +29,24 @@ SEED_LIMIT = (5.0, 0.12)
 ENSEMBLE_DIR = "ensemble_long"
 
 
+COUPLED_MODELS = ("seed_coupled", "coupled")
+
+
+def coupled_row(n, res) -> dict:
+    """The coupled axial-torsional models (issue 16) on one Table 1 run: the top angle's and the axial
+    length's errors against the simulation's, from that run's comparison."""
+    row = {"twist_turns": n}
+    if res["error"]:
+        return {**row, "error": res["error"]}
+    metrics = res["metrics"]
+    row["simulated_axial_length_range_m"] = metrics["simulation"].get("axial_length_range_m")
+    for name in COUPLED_MODELS:
+        m = metrics.get(name) or {}
+        row[name] = {key: m.get(key) for key in ("top_angle_rms_over_twist", "axial_length_rms_error_m",
+                                                 "axial_length_r_squared", "axial_length_range_m", "f1_hz")}
+    return row
+
+
 def _table1_row(n, res) -> dict:
     theory, experiment = SEED_TABLE1.get(n, (None, None))
     row = {"twist_turns": n, "seed_theoretical_m_s": theory, "seed_experimental_m_s": experiment}
@@ -87,6 +105,7 @@ def assemble(plan, keys: dict, results: dict, slinky) -> dict:
     ok = {k: r for k, r in results.items() if not r["error"]}
     table1 = [_table1_row(k.twist_turns if k.twist_turns != int(k.twist_turns) else int(k.twist_turns), results[k])
               for k in keys["table"]]
+    coupled_rows = [coupled_row(k.twist_turns, results[k]) for k in keys["table"]]
     experiment3 = []
     for k in keys["table"]:
         if k not in ok:
@@ -176,7 +195,7 @@ def assemble(plan, keys: dict, results: dict, slinky) -> dict:
     passing = [r["twist_turns"] for r in visible_rows if r.get("visible")]
     return {
         "plan": dataclasses.asdict(plan), "runs": sorted(set(names.values())), "run_errors": errors,
-        "table1": table1, "experiment1": experiment1,
+        "table1": table1, "coupled": coupled_rows, "experiment1": experiment1,
         "experiment2": {"seed_ratio": seed_ratio, "rows": experiment2}, "experiment3": experiment3,
         "long_run": long_run, "friction": friction,
         "damping": {"seed_exponential_r_squared": SEED_EXPONENTIAL_R2, "rows": damping},

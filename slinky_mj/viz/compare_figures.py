@@ -160,7 +160,11 @@ def figure_axial_length(comparison: Comparison) -> Figure:
     figure = new_figure(8.0, 3.8)
     ax = figure.subplots()
     ax.plot(comparison.profile.time_s, 1e3 * simulated_axial_length_m(comparison.profile), color="black", lw=2.2,
-            label="simulation")
+            label="simulation (top vertex above the base vertex)")
+    rows = comparison.metrics["simulation"]["silhouette"].get("frames") or []
+    if rows:
+        ax.plot([r["time_s"] for r in rows], [1e3 * r["axial_length_m"] for r in rows], "s", color="0.4", ms=6,
+                label="simulation (side-view silhouette, less one thickness)")
     for name, p in comparison.predictions.items():
         if p.available and p.axial_length_m is not None:
             rms = comparison.metrics[name].get("axial_length_rms_error_m")

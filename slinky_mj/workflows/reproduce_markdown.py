@@ -93,6 +93,7 @@ def markdown(numbers: dict) -> str:
             f"| {_pct(r.get('simulated_vs_seed_experimental'))} | {_num(r['linear_m_s'])} "
             f"| {_num(r['nonlinear_m_s'], missing='n/a')} "
             f"| {_pct(r.get('linear_vs_simulated'))} | {_pct(r.get('nonlinear_vs_simulated'))} |")
+    lines += _coupled_markdown(numbers.get("coupled"))
     lines += ["", "## Experiment 1: amplitude against time", "",
               f"![experiment 1]({FIGURE_FILES['experiment1']})", "",
               "Left: the top angle's extrema, one per half cycle (`report.decay_fits`). Right: the side-view "
@@ -241,3 +242,33 @@ def markdown(numbers: dict) -> str:
     lines += ["", "Smallest visible twist on this grid: " + (f"**{smallest:g} turns**." if smallest is not None
                                                               else "none of the grid meets the criterion."), ""]
     return "\n".join(lines)
+
+
+def _coupled_markdown(rows: Optional[list]) -> list:
+    """The coupled models on the Table 1 runs: top angle and axial length against the simulation's."""
+    if not rows:
+        return []
+    lines = ["", "## The coupled axial-torsional models (seed Appendix B) on the Table 1 runs", "",
+             "Top-angle RMS error over the twist, and the axial length of the free part: the simulation's range, "
+             "each model's range, RMS error and R^2 (`compare`'s `seed_coupled`: the seed's model as printed, "
+             "linear case, no gravity or stack; `coupled`: the consistent model from the helix's energy, with "
+             "the stack and gravity).", "",
+             "| twist (turns) | simulated L (mm) | seed_coupled: top RMS / twist | L (mm) | L RMS (mm) | R^2 "
+             "| coupled: top RMS / twist | L (mm) | L RMS (mm) | R^2 |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+
+    def span(values):
+        return "-" if not values else f"{1e3 * values[0]:.1f}-{1e3 * values[1]:.1f}"
+
+    for r in rows:
+        if r.get("error"):
+            lines.append(f"| {r['twist_turns']:g} | failed: {r['error']} | | | | | | | | |")
+            continue
+        cells = [f"{r['twist_turns']:g}", span(r.get("simulated_axial_length_range_m"))]
+        for name in ("seed_coupled", "coupled"):
+            m = r.get(name) or {}
+            rms = m.get("axial_length_rms_error_m")
+            cells += [_num(m.get("top_angle_rms_over_twist"), ".2f", "-"), span(m.get("axial_length_range_m")),
+                      "-" if rms is None else f"{1e3 * rms:.2f}", _num(m.get("axial_length_r_squared"), ".2f", "-")]
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines
