@@ -323,8 +323,36 @@ class GalerkinSolver:
                                        format="csr")
 
     # State q = [u_t, u_x, v_t, v_x], each (n + 1,).
+    def _pattern(self):
+        """The fixed sparsity of A (COO rows, columns, the derivative coefficient, which stiffness entry
+        scales it, and its column's node) and the constant B, built once."""
+        if getattr(self, "_cached_pattern", None) is None:
+            nn = self.n + 1
+            g = self.grad.tocoo()
+            gi, gj, gv = g.row, g.col, g.data
+            # (row block, column block, stiffness entry or None): A = [[0, G K00, 0, G K01], [G, 0, 0, 0],
+            # [0, G K10, 0, G K11], [0, 0, G, 0]] with K as diagonal matrices of the nodal tangent.
+            blocks = ((0, 1, (0, 0)), (0, 3, (0, 1)), (1, 0, None), (2, 1, (1, 0)), (2, 3, (1, 1)), (3, 2, None))
+            rows, cols, coef, which = [], [], [], []
+            for rb, cb, entry in blocks:
+                rows.append(rb * nn + gi)
+                cols.append(cb * nn + gj)
+                coef.append(gv)
+                which.append(np.full(gi.size, -1 if entry is None else 2 * entry[0] + entry[1]))
+            rows, cols, coef, which = (np.concatenate(v) for v in (rows, cols, coef, which))
+            node = cols % nn
+            dirichlet = np.array([0, 2 * nn, 2 * nn - 1, 4 * nn - 1])
+            keep = ~np.isin(rows, dirichlet)
+            b = scipy.sparse.block_diag([self.m * self.mass, self.mass, self.j * self.mass, self.mass], format="lil")
+            for row in dirichlet:
+                b.rows[row], b.data[row] = [row], [1.0]
+            self._cached_pattern = (rows[keep], cols[keep], coef[keep], which[keep], node[keep], dirichlet,
+                                    b.tocsr())
+        return self._cached_pattern
+
     def _operators(self, q: np.ndarray):
-        """B and A of B dq/dt = A q + r, linearised about q (r: the force's offset)."""
+        """B and A of B dq/dt = A q + r, linearised about q (r: the force's offset). Dirichlet rows: u_t =
+        v_t = 0 at the base, u_x = v_x = 0 (no force, no torque) at the top."""
         nn = self.n + 1
         ut, ux, vt, vx = q.reshape(4, nn)
         k = self.stiffness(ux, vx)
@@ -332,21 +360,14 @@ class GalerkinSolver:
         # F ~ F(q) + K (strain - strain(q)): the offset r = G (F(q) - K strain(q)).
         f0 = f - k[:, 0, 0] * ux - k[:, 0, 1] * vx
         t0 = t - k[:, 1, 0] * ux - k[:, 1, 1] * vx
-        g, z = self.grad, None
-        diag = scipy.sparse.diags
-        a = scipy.sparse.bmat([[z, g @ diag(k[:, 0, 0]), z, g @ diag(k[:, 0, 1])],
-                               [g, z, z, z],
-                               [z, g @ diag(k[:, 1, 0]), z, g @ diag(k[:, 1, 1])],
-                               [z, z, g, z]], format="lil")
-        b = scipy.sparse.block_diag([self.m * self.mass, self.mass, self.j * self.mass, self.mass], format="lil")
+        rows, cols, coef, which, node, dirichlet, b = self._pattern()
+        flat = k.reshape(nn, 4)
+        scale = np.where(which < 0, 1.0, flat[node, np.maximum(which, 0)])
+        a = scipy.sparse.csr_matrix((coef * scale, (rows, cols)), shape=(4 * nn, 4 * nn))
         weight = self.m * self.gravity_m_s2 * (self.mass @ np.ones(nn))  # int N_i m g dx
-        r = np.concatenate([g @ f0 - weight, np.zeros(nn), g @ t0, np.zeros(nn)])
-        # Dirichlet rows: u_t = v_t = 0 at the base, u_x = v_x = 0 (no force, no torque) at the top.
-        for row in (0, 2 * nn, 2 * nn - 1, 4 * nn - 1):
-            a.rows[row], a.data[row] = [], []
-            b.rows[row], b.data[row] = [row], [1.0]
-            r[row] = 0.0
-        return b.tocsr(), a.tocsr(), r
+        r = np.concatenate([self.grad @ f0 - weight, np.zeros(nn), self.grad @ t0, np.zeros(nn)])
+        r[dirichlet] = 0.0
+        return b, a, r
 
     def _implicit_step(self, q_prev: np.ndarray, rate_prev: np.ndarray, dt_s: float) -> tuple:
         """One step of the eta-scheme, B (q - q_prev) = dt (eta N(q) + (1 - eta) N(q_prev)), solved by
