@@ -42,7 +42,11 @@ Hessian at rest is exactly the inverse of the open-coiled spring's flexibility (
   K12 = sin a cos a (G J - E I) / (sigma R),
 
 so the axial rate K11 / L is G J / (S R^2) and the torsional rate K22 / L is E I / S at a = 0, and K12 is
-the extension-twist coupling. At large twist R follows from the azimuth per length with the wire length
+the extension-twist coupling. The same coupled rates by Castigliano's theorem: C. L. Dym, "Consistent
+derivations of spring rates for helical springs", ASME 2009 (scholarship.claremont.edu/hmc_fac_pub/1016),
+which shows the coupling of axial force and torque cannot always be neglected. The energy of a helical
+spring as a function of both end displacements, with its nonlinear corrections to Hooke's law: "The
+nonlinearity of helical springs: an energy-based approach" (arXiv, 2025; summary at arxivlens.com). At large twist R follows from the azimuth per length with the wire length
 fixed: R = S cos a / (2 pi N0 + beta L), seed eq. 3 at epsilon = 0. Inertia: m = M / L axially and
 j = M R0^2 / L about the axis (the change of R in the kinetic energy is left out).
 
