@@ -1,0 +1,39 @@
+"""Free-space f1 and front against the 3D frame model at several segment counts (issue 12).
+
+    python scripts/f1_against_fe3d.py 8,12,16,24
+
+A 10-turn mini slinky in free space (no gravity, no contact, dt 2e-4 s), twisted 0.1 turn and released
+for 1 s at 250 fps, once per segment count; `compare` gives the simulation's spectral f1 and tracked front
+and fe3d's (24 elements a turn). Prints one JSON line per segment count.
+"""
+
+import dataclasses
+import json
+import pathlib
+import sys
+import tempfile
+
+from slinky_mj.model import presets
+from slinky_mj.model.params import ModelOptions
+from slinky_mj.sim import simulate
+from slinky_mj.workflows import compare
+
+
+def main(segments: str) -> None:
+    slinky = dataclasses.replace(presets.preset("mini"), turns=10)
+    protocol = simulate.TwistRelease(twist_turns=0.1, duration_s=1.0, fps=250)
+    for spt in (int(s) for s in segments.split(",")):
+        options = ModelOptions(segments_per_turn=spt, gravity=False, contact=False, timestep_s=2e-4)
+        out = pathlib.Path(tempfile.mkdtemp())
+        result = simulate.run_to_dir(slinky, options, protocol, out / "run")
+        metrics = compare.compare(out / "run", out / "report")
+        fe3d = metrics["fe3d"]["relative_error"]  # fe3d / simulation - 1
+        print(json.dumps({"segments_per_turn": spt, "f1_sim_hz": metrics["simulation"]["f1_hz"],
+                          "f1_fe3d_hz": metrics["fe3d"]["f1_hz"],
+                          "f1_sim_vs_fe3d": 1.0 / (1.0 + fe3d["f1_hz"]) - 1.0,
+                          "front_sim_vs_fe3d": 1.0 / (1.0 + fe3d["front_speed_axial_m_s"]) - 1.0,
+                          "us_per_step": result.summary["us_per_step"]}), flush=True)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "8,12,16,24")
