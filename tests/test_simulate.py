@@ -205,3 +205,23 @@ def test_sigterm_on_the_command_line_leaves_a_valid_truncated_recording(tmp_path
     run = recording.Run(out)
     assert run.attrs["truncated"] and len(run["time_s"]) > 0
     assert not (out / "run.h5.partial").exists()
+
+
+RETWIST_ANGLE_RTOL = 2e-3
+"""The clamp servo holds the commanded twist to 1e-3 of it (protocols.CLAMP_STIFFNESS_FACTOR); twice that."""
+
+
+def test_a_retwisted_preparation_holds_the_new_twist_settled_and_releases():
+    slinky = presets.preset("mini")
+    options = ModelOptions(segments_per_turn=12, contact_timeconst_s=8e-4, timestep_s=4e-4)
+    prepared = simulate.prepare(slinky, options, simulate.TwistRelease(twist_turns=1.0, duration_s=0.05, fps=240))
+    again = simulate.retwist(prepared, 1.01)
+    assert again.protocol.twist_turns == 1.01 and again.observables["settled"]
+    assert again.observables["top_angle_after_twist_rad"] == pytest.approx(2 * math.pi * 1.01, rel=RETWIST_ANGLE_RTOL)
+    assert len(again.frames) > len(prepared.frames) and again.wall_s > prepared.wall_s
+    # The extra turn lengthens the stacked spring as seed eq. 4 says (0.01 / 10 of its length, within the
+    # settling's creep).
+    assert again.observables["length_after_twist_m"] > prepared.observables["length_after_twist_m"]
+    result = simulate.run_from(again)
+    assert result.summary["top_angle_after_twist_rad"] == again.observables["top_angle_after_twist_rad"]
+    assert not result.truncated and result.frames["released"].any()

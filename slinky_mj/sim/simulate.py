@@ -131,6 +131,29 @@ def prepare(slinky: Slinky, options: ModelOptions, protocol: Protocol, *, progre
     return session.snapshot()
 
 
+def retwist(prepared: Prepared, twist_turns: float) -> Prepared:
+    """A prepared spring turned on to another twist by its own servo, and settled again (the settling
+    test of `prepare`, at least a fundamental period): for ensemble members whose twist differs from the
+    shared preparation's by a small perturbation, at a fraction of a preparation's cost. The recording
+    keeps the first preparation's frames, then the new ones."""
+    try:
+        protocol = dataclasses.replace(prepared.protocol, twist_turns=twist_turns)
+    except TypeError:
+        raise SlinkyInputError(f"a {prepared.protocol.name} preparation has no twist to change") from None
+    session = _Session(prepared.slinky, prepared.options, protocol)
+    session.restore(prepared)
+    for frame in session.restored_frames:
+        session._append(frame)
+    session.restored_frames = None
+    bar = _progress(False, 0.0)
+    try:
+        session.prepare(bar)
+    finally:
+        bar.close()
+    session.prep_wall_s += prepared.wall_s
+    return session.snapshot()
+
+
 def run_from(prepared: Prepared, options: Optional[ModelOptions] = None, *,
              writer_factory: Optional[Callable[[BuiltModel, dict], recording.RunWriter]] = None,
              progress: bool = False, duration_s: Optional[float] = None) -> RunResult:

@@ -6,11 +6,12 @@ i draws a factor 1 + sigma * N(0, 1) for each key from `numpy.random.default_rng
 is reproducible on its own and the table records what it drew. Keys: `twist` (the twist angle),
 `friction`, `air_damping`, `material_damping` (the `ModelOptions` of the same names).
 
-Preparation is shared where the perturbation allows: when the twist is not perturbed, one preparation
-(twisted and settled at the nominal options, `simulate.prepare`) is released by every member with its own
-friction and damping (`simulate.run_from`). The settled state then carries the nominal friction's
-stick, which the member's friction takes over from the release on. A perturbed twist needs each
-member's own preparation.
+Preparation is shared: one preparation (twisted and settled at the nominal options, `simulate.prepare`)
+is released by every member with its own friction and damping (`simulate.run_from`). The settled state
+then carries the nominal friction's stick, which the member's friction takes over from the release on.
+A member with a perturbed twist first turns the shared preparation on to its own twist with the clamp's
+servo and settles again (`simulate.retwist`, at least a fundamental period), which costs a fraction of
+a preparation: the twist of 1.5 s at 2 turns/s is not repeated.
 
 Statistics per quantity (`measures.dance`): members with a value (n), mean, standard deviation (ddof 1),
 and the 5 and 95 % quantiles (numpy's linear interpolation). Quantities: the first three swing extrema
@@ -97,11 +98,9 @@ def statistics(values) -> dict:
     return out
 
 
-def _run_member(slinky, options, protocol, out_dir) -> dict:
-    return measures.dance_series(simulate.run_to_dir(slinky, options, protocol, out_dir))
-
-
-def _release_member(prepared, options, out_dir) -> dict:
+def _release_member(prepared, options, out_dir, twist_turns=None) -> dict:
+    if twist_turns is not None and twist_turns != prepared.protocol.twist_turns:
+        prepared = simulate.retwist(prepared, twist_turns)
     return measures.dance_series(simulate.run_from_to_dir(prepared, options, out_dir))
 
 
@@ -123,32 +122,27 @@ def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
     factors = draws(perturb, members, seed)
     out = pathlib.Path(out_dir)
     (out / "members").mkdir(parents=True, exist_ok=True)
-    shared = perturb.get("twist", 0.0) == 0.0
     setups = [member_setup(slinky, options, protocol, f) for f in factors]
     results = [None] * members
     from tqdm import tqdm
 
-    bar = tqdm(total=members + int(shared), unit="run", disable=not progress, leave=False)
+    bar = tqdm(total=members + 1, unit="run", disable=not progress, leave=False)
     with batch.executor(workers, scheduler=scheduler) as pool:
-        pending = {}
-        if shared:
-            pending[pool.submit(simulate.prepare, slinky, options, protocol)] = "prepare"
-        else:
-            for i, (o, p) in enumerate(setups):
-                pending[pool.submit(_run_member, slinky, o, p, str(out / "members" / f"{i:03d}"))] = i
+        # One preparation for all (module docstring); the members follow it.
+        pending = {pool.submit(simulate.prepare, slinky, options, protocol): "prepare"}
         while pending:
             done, _ = concurrent.futures.wait(pending, return_when=concurrent.futures.FIRST_COMPLETED)
             for future in done:
                 key = pending.pop(future)
                 bar.update(1)
                 if key == "prepare":
-                    for i, (o, _) in enumerate(setups):
+                    for i, (o, p) in enumerate(setups):
                         pending[pool.submit(_release_member, future.result(), o,
-                                            str(out / "members" / f"{i:03d}"))] = i
+                                            str(out / "members" / f"{i:03d}"), p.twist_turns)] = i
                 else:
                     results[key] = future.result()
     bar.close()
-    summary = summarise(slinky, options, protocol, perturb, seed, factors, results, shared)
+    summary = summarise(slinky, options, protocol, perturb, seed, factors, results, shared=True)
     atomic.write_text(out / ENSEMBLE_FILE, json.dumps(summary, indent=1) + "\n")
     atomic.write_text(out / MEMBERS_FILE, members_csv(summary["members"]))
     atomic.write_text(out / "ensemble.md", markdown(summary))
