@@ -735,7 +735,7 @@ def _torsional_mode(stiffness: np.ndarray, mass: float, inertia: float) -> tuple
     return float(speeds[k]), shapes[:, k], float(share[k])
 
 
-def predict_coupled(geometry: RunGeometry, *, time_s, wire_coordinate_m, **_damping) -> ModelPrediction:
+def predict_coupled(geometry: RunGeometry, *, time_s, wire_coordinate_m) -> ModelPrediction:
     """The consistent coupled axial-torsional model (:mod:`slinky_mj.analysis.continuum.coupled`): the
     helix's elastic energy, with the stack's contact and gravity where the run has them, settled twisted
     with the top free to slide, released. Undamped. theta at a run's point of wire coordinate s is v at
@@ -775,7 +775,7 @@ def predict_coupled(geometry: RunGeometry, *, time_s, wire_coordinate_m, **_damp
         axial_length_m=length)
 
 
-def predict_seed_coupled(geometry: RunGeometry, *, time_s, wire_coordinate_m, **_damping) -> ModelPrediction:
+def predict_seed_coupled(geometry: RunGeometry, *, time_s, wire_coordinate_m) -> ModelPrediction:
     """The seed's coupled model (Appendix B) as printed, in its linear case (a, b, c at u_x = 0, seed:
     "in the linear case a_i = a ..."), with e = M r^2 / (E I h) (the reading that balances its dimensions;
     module docstring of `continuum.coupled`) and u in units of r. No gravity, no stack: the seed's

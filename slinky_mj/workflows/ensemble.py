@@ -142,14 +142,14 @@ def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
                 else:
                     results[key] = future.result()
     bar.close()
-    summary = summarise(slinky, options, protocol, perturb, seed, factors, results, shared=True)
+    summary = summarise(slinky, options, protocol, perturb, seed, factors, results)
     atomic.write_text(out / ENSEMBLE_FILE, json.dumps(summary, indent=1) + "\n")
     atomic.write_text(out / MEMBERS_FILE, members_csv(summary["members"]))
     atomic.write_text(out / "ensemble.md", markdown(summary))
     return summary
 
 
-def summarise(slinky, options, protocol, perturb, seed, factors, results, shared) -> dict:
+def summarise(slinky, options, protocol, perturb, seed, factors, results) -> dict:
     rows = []
     for i, (f, r) in enumerate(zip(factors, results)):
         rows.append({"member": i, **{f"factor_{k}": v for k, v in f.items()}, **r["measures"]})
@@ -161,7 +161,7 @@ def summarise(slinky, options, protocol, perturb, seed, factors, results, shared
         "format": "slinky_mj.ensemble/1", "slinky_mj_version": __version__, "mujoco_version": mujoco.__version__,
         "slinky": simulate.slinky_dict(slinky), "options": dataclasses.asdict(options),
         "protocol": {"name": protocol.name, **dataclasses.asdict(protocol)},
-        "members_n": len(rows), "seed": seed, "perturb_relative_sigma": perturb, "shared_preparation": shared,
+        "members_n": len(rows), "seed": seed, "perturb_relative_sigma": perturb, "shared_preparation": True,
         "statistics": {q: statistics(row[q] for row in rows) for q in STAT_QUANTITIES},
         "horizon_against_member_0": {"threshold_turns": measures.HORIZON_TURNS, "values_s": horizons,
                                      "earliest_s": min(finite) if finite else None,

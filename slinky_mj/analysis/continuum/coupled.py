@@ -227,9 +227,14 @@ class StackedHelix:
     def contact_stiffness_n(self) -> float:
         return STACK_STIFFNESS_FACTOR * float(self.helix.small_strain_stiffness()[0, 0])
 
+    @property
+    def solid_slope_m(self) -> float:
+        """d epsilon_solid / d beta = (h / p0) / omega0."""
+        return (self.thickness_m * self.helix.turns / self.helix.length_m) / self.helix.omega0_per_m
+
     def solid_strain(self, beta):
         pitch0 = self.helix.length_m / self.helix.turns
-        return (self.thickness_m / pitch0) * (1.0 + np.asarray(beta, dtype=float) / self.helix.omega0_per_m) - 1.0
+        return self.thickness_m / pitch0 + self.solid_slope_m * np.asarray(beta, dtype=float) - 1.0
 
     def _overlap(self, epsilon, beta):
         return np.minimum(0.0, np.asarray(epsilon, dtype=float) - self.solid_strain(beta))
@@ -240,13 +245,12 @@ class StackedHelix:
     def force_torque(self, epsilon, beta) -> tuple:
         f, t = self.helix.force_torque(epsilon, beta)
         push = self.contact_stiffness_n * self._overlap(epsilon, beta)
-        ds_db = (self.thickness_m * self.helix.turns / self.helix.length_m) / self.helix.omega0_per_m
-        return f + push, t - push * ds_db
+        return f + push, t - push * self.solid_slope_m
 
     def stiffness(self, epsilon=0.0, beta=0.0) -> np.ndarray:
         k = self.helix.stiffness(epsilon, beta).copy()
         touching = (np.asarray(epsilon, dtype=float) - self.solid_strain(beta)) < 0.0
-        ds_db = (self.thickness_m * self.helix.turns / self.helix.length_m) / self.helix.omega0_per_m
+        ds_db = self.solid_slope_m
         kc = self.contact_stiffness_n * touching
         k[..., 0, 0] += kc
         k[..., 0, 1] -= kc * ds_db
@@ -301,10 +305,13 @@ class GalerkinSolver:
       stiffness: (epsilon, beta) -> (..., 2, 2) tangent stiffness, for the linearisation.
       eta: the time weight, >= 1/2 for stability.
       gravity_m_s2: g along -x (the spring standing on its base); 0 for none.
+      constant: the stiffness does not depend on the strains (the linear model): one factorisation, no
+        Newton iterations.
     """
 
     def __init__(self, *, length_m: float, elements: int, mass_per_m: float, inertia_per_m: float,
-                 force_torque: Callable, stiffness: Callable, eta: float = 0.5, gravity_m_s2: float = 0.0):
+                 force_torque: Callable, stiffness: Callable, eta: float = 0.5, gravity_m_s2: float = 0.0,
+                 constant: bool = False):
         if elements < 2:
             raise SlinkyInputError(f"the Galerkin model needs at least 2 elements (got {elements})")
         if not 0.0 <= eta <= 1.0:
@@ -312,7 +319,8 @@ class GalerkinSolver:
         self.length_m, self.n, self.eta = length_m, elements, eta
         self.m, self.j = mass_per_m, inertia_per_m
         self.force_torque, self.stiffness = force_torque, stiffness
-        self.gravity_m_s2 = gravity_m_s2
+        self.gravity_m_s2, self.constant = gravity_m_s2, constant
+        self._cached_pattern = None
         self.x_m = np.linspace(0.0, length_m, elements + 1)
         dx = length_m / elements
         nn = elements + 1
@@ -330,7 +338,7 @@ class GalerkinSolver:
     def _pattern(self):
         """The fixed sparsity of A (COO rows, columns, the derivative coefficient, which stiffness entry
         scales it, and its column's node) and the constant B, built once."""
-        if getattr(self, "_cached_pattern", None) is None:
+        if self._cached_pattern is None:
             nn = self.n + 1
             g = self.grad.tocoo()
             gi, gj, gv = g.row, g.col, g.data
@@ -405,12 +413,11 @@ class GalerkinSolver:
         q[[0, 2 * nn, 2 * nn - 1, 4 * nn - 1]] = 0.0
         steps = int(round(t_end_s / dt_s))
         times, states = [0.0], [q.copy()]
-        constant = getattr(self, "_constant", False)
         b, a, r = self._operators(q)
-        lhs = scipy.sparse.linalg.splu((b - self.eta * dt_s * a).tocsc())
+        lhs = scipy.sparse.linalg.splu((b - self.eta * dt_s * a).tocsc()) if self.constant else None
         rate = a @ q + r  # B dq/dt at the previous layer
         for k in range(1, steps + 1):
-            if constant:
+            if self.constant:
                 q = q + lhs.solve(dt_s * rate)
                 rate = a @ q + r
             else:
@@ -422,19 +429,27 @@ class GalerkinSolver:
         return Solution(x_m=self.x_m, time_s=np.array(times), u_t=s[:, 0], u_x=s[:, 1], v_t=s[:, 2], v_x=s[:, 3])
 
 
+@dataclasses.dataclass(frozen=True)
+class LinearStiffness:
+    """Constant stiffness as a model: the linear coupled model, for `linear_solver` and
+    `equilibrium_strains`."""
+
+    k: np.ndarray
+
+    def small_strain_stiffness(self) -> np.ndarray:
+        return self.k
+
+    def force_torque(self, eps, beta):
+        return self.k[0, 0] * eps + self.k[0, 1] * beta, self.k[1, 0] * eps + self.k[1, 1] * beta
+
+    def stiffness(self, eps, beta):
+        return np.broadcast_to(self.k, np.shape(eps) + (2, 2))
+
+
 def linear_solver(stiffness: np.ndarray, **kwargs) -> GalerkinSolver:
     """A solver with constant stiffness `stiffness` (2, 2): the linear coupled model (one factorisation)."""
-    k = np.asarray(stiffness, dtype=float)
-
-    def force_torque(ux, vx):
-        return k[0, 0] * ux + k[0, 1] * vx, k[1, 0] * ux + k[1, 1] * vx
-
-    def tangent(ux, vx):
-        return np.broadcast_to(k, np.shape(ux) + (2, 2))
-
-    solver = GalerkinSolver(force_torque=force_torque, stiffness=tangent, **kwargs)
-    solver._constant = True
-    return solver
+    model = LinearStiffness(np.asarray(stiffness, dtype=float))
+    return GalerkinSolver(force_torque=model.force_torque, stiffness=model.stiffness, constant=True, **kwargs)
 
 
 def wave_speeds_m_s(stiffness: np.ndarray, *, mass_per_m: float, inertia_per_m: float) -> tuple:
@@ -492,19 +507,11 @@ def equilibrium_strains(model, twist_rad: float, *, x_m, mass_per_m: float = 0.0
     raise SlinkyInputError(f"no settled equilibrium found for a twist of {twist_rad:g} rad")
 
 
-def released_strains(energy: HelixEnergy, twist_rad: float, *, tolerance: float = 1e-12) -> tuple:
+def released_strains(energy: HelixEnergy, twist_rad: float) -> tuple:
     """(epsilon0, beta0): the spring twisted by `twist_rad` at its top with no axial force (the clamp
-    slides freely, seed §5.2), uniform along it: F(epsilon0, beta0) = 0 by Newton's method."""
-    beta = twist_rad / energy.length_m
-    eps = 0.0
-    for _ in range(50):
-        f, _ = energy.force_torque(eps, beta)
-        k = energy.stiffness(eps, beta)
-        step = float(f) / float(k[0, 0])
-        eps -= step
-        if abs(step) < tolerance:
-            return eps, beta
-    raise SlinkyInputError(f"no axially free equilibrium found for a twist of {twist_rad:g} rad")
+    slides freely, seed §5.2), without gravity, so uniform along it (`equilibrium_strains`)."""
+    eps, beta = equilibrium_strains(energy, twist_rad, x_m=np.array([0.0, energy.length_m]))
+    return float(eps[0]), float(beta[0])
 
 
 def release(model, *, twist_rad: float, mass_per_m: float, inertia_per_m: float, t_end_s: float,
@@ -518,26 +525,10 @@ def release(model, *, twist_rad: float, mass_per_m: float, inertia_per_m: float,
                   eta=eta, gravity_m_s2=gravity_m_s2)
     if linear:
         solver = linear_solver(model.small_strain_stiffness(), **kwargs)
-        eps0, beta0 = equilibrium_strains(_Linear(model.small_strain_stiffness()), twist_rad, x_m=solver.x_m,
+        eps0, beta0 = equilibrium_strains(LinearStiffness(model.small_strain_stiffness()), twist_rad, x_m=solver.x_m,
                                           mass_per_m=mass_per_m, gravity_m_s2=gravity_m_s2)
     else:
         solver = GalerkinSolver(force_torque=model.force_torque, stiffness=model.stiffness, **kwargs)
         eps0, beta0 = equilibrium_strains(model, twist_rad, x_m=solver.x_m, mass_per_m=mass_per_m,
                                           gravity_m_s2=gravity_m_s2)
     return solver.run(u_x0=eps0, v_x0=beta0, t_end_s=t_end_s, dt_s=dt_s, every=every)
-
-
-@dataclasses.dataclass(frozen=True)
-class _Linear:
-    """Constant stiffness as a model (for `equilibrium_strains` of the linear coupled model)."""
-
-    k: np.ndarray
-
-    def small_strain_stiffness(self) -> np.ndarray:
-        return self.k
-
-    def force_torque(self, eps, beta):
-        return self.k[0, 0] * eps + self.k[0, 1] * beta, self.k[1, 0] * eps + self.k[1, 1] * beta
-
-    def stiffness(self, eps, beta):
-        return np.broadcast_to(self.k, np.shape(eps) + (2, 2)).copy()
