@@ -257,6 +257,32 @@ def test_stopping_time_at_the_ends_of_the_record():
     assert measures.linear_envelope_zero_s({"initial_amplitude_rad": 1.0, "rate": -0.5}) is None
 
 
+F1_SYNTHETIC_RTOL = 0.02
+"""A windowed, zero-padded spectral peak of a sampled decaying cosine is within a fraction of a percent of
+its frequency once the record holds several periods; 2 % leaves room for the decay's broadening."""
+
+
+def test_f1_is_read_over_the_motion_before_the_stop():
+    """f1 of a decaying dance is its frequency; one of a top that stops off zero, or swings once and stops,
+    is not given (the spectrum of the step put it at 0.03-0.63 Hz on the full reproduce plan)."""
+    t = np.arange(0.0, 2.0, 1.0 / 120.0)
+    twist = -2 * math.pi * 2.0
+    dance = twist * np.exp(-t) * np.cos(2 * math.pi * 2.5 * t)
+    assert measures.fundamental_hz(t, dance, twist_rad=twist, stopping_time_s=None) == pytest.approx(
+        2.5, rel=F1_SYNTHETIC_RTOL)
+    # Dances for 1.2 s (three periods) about a rest half a twist off zero, and stops there.
+    stops = np.where(t < 1.2, twist * (0.5 + 0.5 * np.exp(-2 * t) * np.cos(2 * math.pi * 2.5 * t)), twist * 0.5)
+    stop = measures.stopping_time_for_s(t, stops, twist_rad=twist, wave_speed_wire_m_s=1.0, wire_length_m=0.1)
+    assert stop == pytest.approx(1.2, abs=0.02)
+    assert measures.fundamental_hz(t, stops, twist_rad=twist, stopping_time_s=stop) == pytest.approx(
+        2.5, rel=F1_SYNTHETIC_RTOL)
+    # One swing and a stop at 0.3 s: too few periods for any f1.
+    once = np.where(t < 0.2, twist * np.cos(2 * math.pi * 2.5 * t), twist * np.cos(2 * math.pi * 2.5 * 0.2))
+    assert measures.fundamental_hz(t, once, twist_rad=twist, stopping_time_s=0.2) is None
+    # A top that creeps one way without turning back: no f1 however long the record.
+    assert measures.fundamental_hz(t, twist * np.exp(-t), twist_rad=twist, stopping_time_s=None) is None
+
+
 def _helix_silhouette_radius(surface, slinky):
     r = slinky.section.radial_width_m / 2
     bottom, top = surface.bounds[0, 2] + r, surface.bounds[1, 2] - r

@@ -14,8 +14,9 @@ models of :mod:`slinky_mj.analysis.extract` on the run's points and times, and w
 
 Measurements of the simulation (:func:`measure`), all with :mod:`slinky_mj.analysis.continuum.fitting`:
 
-* f1: the dominant peak of the top angle's spectrum (PHYSICS.md §3: the 1D mode is not the whole story
-  for short springs, so "f1 of a run" is this peak);
+* f1: the dominant peak of the top angle's spectrum over the motion before the stop (PHYSICS.md §3: the
+  1D mode is not the whole story for short springs, so "f1 of a run" is this peak), not given where the
+  top swings through fewer than two periods (`measures.fundamental_hz`);
 * front speed: arrival times of the first departure of each point's rotation by
   :data:`FRONT_THRESHOLD_FRACTION` of the twist, regressed on distance from the top
   (:func:`tracked_front`); the wave speed along the wire is that times S / L;
@@ -57,7 +58,8 @@ from slinky_mj.analysis.decay import decay_fits, fit_eq20, stopping
 from slinky_mj.analysis.silhouette import silhouette_entry, silhouette_frames
 from slinky_mj.analysis.continuum import fitting
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.analysis.measures import FRONT_THRESHOLD_FRACTION, checked_wavelength_ratio, relative_error, tracked_front
+from slinky_mj.analysis.measures import (F1_MIN_PERIODS, FRONT_THRESHOLD_FRACTION, checked_wavelength_ratio,
+                                         fundamental_hz, relative_error, tracked_front)
 
 
 FORMAT = "slinky_mj.compare/1"
@@ -170,13 +172,12 @@ def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top
     models' speeds as starting points).
     """
     t = top.time_s
-    interval = fitting.sample_interval_s(t)
-    f1 = fitting.dominant_frequency_hz(top.angle_rad - top.angle_rad.mean(), sample_interval_s=interval)
     front = tracked_front(t, profile.theta_rad, profile.axial_coordinate_m, twist_rad=geometry.twist_rad)
     decay = decay_fits(t, top.angle_rad, twist_rad=geometry.twist_rad)
     release_rate = abs(geometry.twist_rad) * geometry.wire_wave_speed_m_s / geometry.wire_length_m
     period = geometry.linear_period_s
     stop = stopping(t, top.angle_rad, speed_scale_rad_s=release_rate, period_s=period, linear_envelope=decay["linear"])
+    f1 = fundamental_hz(t, top.angle_rad, twist_rad=geometry.twist_rad, stopping_time_s=stop["stopping_time_s"])
     scale = geometry.wire_length_m / geometry.axial_length_m
     ratio, ratio_note = checked_wavelength_ratio(profile.theta_rad, profile.axial_coordinate_m)
     entry = {
@@ -186,7 +187,7 @@ def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top
         "front_regression_r_squared": None if front is None else front.r_squared,
         "front_direction": None if front is None else ("down" if front.direction_sign > 0 else "up"),
         "f1_hz": f1,
-        "c_wire_from_f1_m_s": 4.0 * geometry.wire_length_m * f1,
+        "c_wire_from_f1_m_s": None if f1 is None else 4.0 * geometry.wire_length_m * f1,
         "decay": decay,
         "stopping_time_s": stop.pop("stopping_time_s"),
         "linear_envelope_zero_s": stop.pop("linear_envelope_zero_s"),
@@ -194,6 +195,8 @@ def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top
         "wavelength_ratio_top_to_bottom": ratio,
         "wavelength_ratio_note": ratio_note,
         "notes": list(decay["notes"]) + ([] if ratio_note is None else [f"wavelength ratio not given: {ratio_note}"])
+        + ([] if f1 is not None else [
+            f"f1 not given: the top swings through fewer than {F1_MIN_PERIODS:g} periods before it stops"])
         + ([] if front is not None else [
             "the front could not be tracked (fewer than 3 points departed by "
             f"{FRONT_THRESHOLD_FRACTION:.0%} of the twist); raise --fps"]),

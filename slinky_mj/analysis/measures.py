@@ -7,6 +7,8 @@ Definitions (turns are 2 pi rad; time 0 is the release):
   swing extremum k is the k-th turning point after the release. The *first-swing extremum* is the first
   turning point with the finer hysteresis `FIRST_SWING_HYSTERESIS_TURNS`, in turns, and its time. Extrema
   are refined between frames (`refine_extremum`).
+* **f1**: `fundamental_hz`, the top angle's spectral peak over the motion before the stop, given only
+  where the top swings through `F1_MIN_PERIODS` periods.
 * **Stopping time**: `stopping_time_for_s` (summary.json's, the same as the comparison report's).
 * **Decay law**: `swing_envelope`, the better of the exponential and linear envelope of the
   half swings, with its R^2.
@@ -63,8 +65,10 @@ FIRST_SWING_HYSTERESIS_TURNS = 0.05
 jitter, and small enough that a dwell followed by a short reversal is not merged into a later, deeper
 extremum (the quarter-turn hysteresis of `swings_turns` did that at 3 turns)."""
 F1_MIN_PERIODS = 2.0
-"""f1 of a run (the top angle's spectral peak) is reported only if the record holds two of its periods: the
-spectrum's resolution is 1 / record, and a dancing top that drifts puts its peak in the lowest bin."""
+"""f1 of a run (the top angle's spectral peak, `fundamental_hz`) is reported only if the top swings through
+two of its periods before it stops: the spectrum's resolution is 1 / record, and a top that stops off zero
+(coil friction holds the twist; 3 and 4 turns on the mini) is a step whose peak falls in the lowest bins
+(0.63 and 0.03 Hz against 2.5 Hz on the full reproduce plan of session 6)."""
 SWING_COUNT = 3
 """Swing extrema reported: the seed quotes three swings of its 1080 degree record."""
 
@@ -139,7 +143,7 @@ def dance(frames: dict, summary: dict) -> dict:
         "first_swing_extremum_turns": None if first_v is None else first_v / (2.0 * math.pi),
         "first_swing_time_s": first_t,
         "front_speed_axial_m_s": summary.get("front_speed_axial_m_s"),
-        "f1_hz": f1 if f1 is not None and t.size and f1 * t[-1] >= F1_MIN_PERIODS else None,
+        "f1_hz": f1,
         "radius_after_twist_m": summary.get("radius_after_twist_m"),
         "energy_lost_fraction": energy_lost_fraction(frames),
         "stopping_time_s": summary.get("stopping_time_s"),
@@ -377,6 +381,30 @@ def turning_points(time_s, angle_rad, *, hysteresis_rad: float):
 def swing_hysteresis_rad(twist_rad: float) -> float:
     """The turning-point hysteresis for counting swings: a tenth of the twist, at most a quarter turn."""
     return min(SWING_HYSTERESIS_OF_TWIST * abs(twist_rad), 2.0 * math.pi * SWING_HYSTERESIS_TURNS)
+
+
+def fundamental_hz(time_s, top_angle_rad, *, twist_rad: float, stopping_time_s: Optional[float]) -> Optional[float]:
+    """f1 of a run: the dominant peak of the top angle's spectrum (`fitting.dominant_frequency_hz`) over the
+    record up to the stop (all of it if the top never stops), or None where the top does not swing through
+    `F1_MIN_PERIODS` periods there: fewer than 2 `F1_MIN_PERIODS` turning points (hysteresis
+    `swing_hysteresis_rad`), or a peak with fewer than `F1_MIN_PERIODS` periods in the window.
+
+    Args:
+        time_s, top_angle_rad: shape (nt,), release-relative times (s) and the unwrapped top angle (rad).
+        twist_rad: the twist at release (rad), for the turning points' hysteresis.
+        stopping_time_s: when the top stops (`stopping_time_for_s`), or None.
+    """
+    t = np.asarray(time_s, dtype=float)
+    y = np.asarray(top_angle_rad, dtype=float)
+    keep = t <= stopping_time_s if stopping_time_s is not None else np.ones(t.shape, bool)
+    t, y = t[keep], y[keep]
+    if t.size < 4 or not twist_rad:
+        return None
+    turns, _ = turning_points(t, y, hysteresis_rad=swing_hysteresis_rad(twist_rad))
+    if len(turns) - 1 < 2 * F1_MIN_PERIODS:
+        return None
+    f1 = fitting.dominant_frequency_hz(y - y.mean(), sample_interval_s=fitting.sample_interval_s(t))
+    return float(f1) if f1 * (t[-1] - t[0]) >= F1_MIN_PERIODS else None
 
 
 def swings_turns(time_s, angle_rad, *, hysteresis_turns: float = SWING_HYSTERESIS_TURNS) -> dict:

@@ -179,21 +179,20 @@ class TwistRelease:
         """f1, front speed and stopping time, measured exactly as `compare` measures the recorded run
         (the same reading of the frames, `extract`, and the same definitions, `measures`)."""
         from slinky_mj.analysis import extract, measures
-        from slinky_mj.analysis.continuum import fitting
 
         geometry = extract.run_geometry(run)
         profile = extract.rotation_profile(run, points="wire", geometry=geometry)
         top = extract.top_angle(run)
         front = measures.tracked_front(profile.time_s, profile.theta_rad, profile.axial_coordinate_m,
                                        twist_rad=geometry.twist_rad)
-        interval = fitting.sample_interval_s(top.time_s)
+        stop = measures.stopping_time_for_s(
+            top.time_s, top.angle_rad, twist_rad=geometry.twist_rad,
+            wave_speed_wire_m_s=geometry.wire_wave_speed_m_s, wire_length_m=geometry.wire_length_m)
         return {
-            "f1_hz": fitting.dominant_frequency_hz(top.angle_rad - top.angle_rad.mean(),
-                                                   sample_interval_s=interval),
+            "f1_hz": measures.fundamental_hz(top.time_s, top.angle_rad, twist_rad=geometry.twist_rad,
+                                             stopping_time_s=stop),
             "front_speed_axial_m_s": None if front is None else float(front.speed_m_s),
-            "stopping_time_s": measures.stopping_time_for_s(
-                top.time_s, top.angle_rad, twist_rad=geometry.twist_rad,
-                wave_speed_wire_m_s=geometry.wire_wave_speed_m_s, wire_length_m=geometry.wire_length_m),
+            "stopping_time_s": stop,
         }
 
 
