@@ -310,7 +310,7 @@ def _cmd_reproduce(args) -> int:
 
     plan = reproduce.Plan.quick(args.material) if args.quick else reproduce.Plan(material=args.material)
     plan = dataclasses.replace(plan, workers=args.workers)
-    reproduce.run(plan, args.out, progress=True)
+    reproduce.run(plan, args.out, progress=True, resume=args.resume)
     print(f"{args.out}/reproduce.md")
     return 0
 
@@ -449,7 +449,7 @@ def _cmd_ensemble(args) -> int:
     perturb = ensemble.parse_perturb(args.perturb)
     summary = ensemble.ensemble(slinky_from_args(args), options_from_args(args), _twist_protocol(args), args.out,
                                 members=args.members, perturb=perturb, seed=args.seed, workers=args.workers,
-                                scheduler=args.scheduler, progress=True)
+                                scheduler=args.scheduler, progress=True, resume=args.resume)
     for q in ("swing_1_turns", "swing_2_turns", "swing_3_turns"):
         st = summary["statistics"][q]
         if st["n"]:
@@ -502,6 +502,9 @@ def build_parser() -> argparse.ArgumentParser:
     ens.add_argument("--out", required=True, help="output folder")
     ens.add_argument("--workers", type=int, help="local processes (default: every core)")
     ens.add_argument("--scheduler", help="Dask scheduler ADDRESS (tcp://host:port), or 'local' for a loopback cluster")
+    ens.add_argument("--resume", action="store_true",
+                     help="reuse the members already recorded in --out that are this ensemble's (same parameters, "
+                          "complete); simulate only the rest")
     ens.set_defaults(func=_cmd_ensemble)
     ren = sub.add_parser("render", help="headless video of a recorded run (MP4 or GIF)")
     ren.add_argument("run_dir")
@@ -544,6 +547,9 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("--material", default="pp", help="pp (PP copolymer) or steel (65Mn)")
     rep.add_argument("--quick", action="store_true", help="a reduced version small enough for CI")
     rep.add_argument("--workers", type=int, help="processes for the runs (default: every core)")
+    rep.add_argument("--resume", action="store_true",
+                     help="reuse the finished recordings in --out that are this plan's runs (same parameters, "
+                          "complete, same MuJoCo) and simulate only the rest; every measure and report is made again")
     rep.set_defaults(func=_cmd_reproduce)
     cal = sub.add_parser("calibrate", help="fit damping and friction (and optionally E) to a measured top-angle record")
     cal.add_argument("data", nargs="?", help="CSV with a time (s) column and an angle column (Appendix E style)")

@@ -89,6 +89,22 @@ def test_the_joint_region_is_the_cells_within_the_one_sigma_step_of_the_best():
     assert (best["young_pa"], best["friction"]) == (2e9, 0.3)
     assert best["young_pa_range"] == [2e9, 2e9] and best["friction_range"] == [0.3, 0.6]
     assert best["chi2_per_dof"] == pytest.approx(0.8) and best["explains_both"]
+    assert best["young_pa_bracket"] == [1e9, 4e9] and best["friction_bracket"] == [0.3, 0.6]
+
+
+def test_the_joint_cells_are_compared_on_the_twists_all_of_them_measured():
+    """A cell that failed to measure a twist must not score lower for it (session 6's bias)."""
+    from slinky_mj.workflows import calibrate_joint
+
+    target = {"table1_m_s": [0.39, 0.52], "table1_twist_turns": [1, 2], "swings_1080_turns": [5.0, 3.75, 2.5]}
+    swings = [[5.0, 0.1], [3.75, 0.2], [2.5, 0.3]]
+    measured_both = {"young_pa": 1e9, "friction": 0.3, "speeds_m_s": [0.39, 0.52 * 0.8], "swings_turns": swings}
+    missed_one = {"young_pa": 2e9, "friction": 0.3, "speeds_m_s": [0.39 * 1.05, math.nan], "swings_turns": swings}
+    judged = calibrate_joint.judge([measured_both, missed_one], target)
+    assert judged["table1_twists_scored"] == [1]
+    assert measured_both["n"] == missed_one["n"] == 4
+    assert (judged["best"]["young_pa"], measured_both["chi2"]) == (1e9, pytest.approx(0.0, abs=EXACT_REL))
+    assert measured_both["chi2_own_twists"] == pytest.approx(16.0) and missed_one["n_own_twists"] == 4
 
 
 def test_a_run_that_did_not_release_the_stacked_spring_is_not_a_table1_measurement():

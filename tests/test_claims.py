@@ -4,7 +4,7 @@ import copy
 
 import pytest
 
-from slinky_mj.analysis import claims
+from slinky_mj.analysis import claims, reproduction
 
 
 def _damping(exp_r2, lin_r2, stopped=None):
@@ -49,6 +49,30 @@ def test_friction_needs_a_longer_dance_at_lower_friction():
     assert claims.friction(rows((None, 1.5)))["verdict"] == claims.HOLDS
     assert claims.friction(rows((1.0, 1.5)))["verdict"] == claims.FAILS
     assert claims.friction(rows((None, None)))["verdict"] == claims.CANNOT_TELL
+
+
+def test_friction_is_judged_on_the_ensembles_where_the_sweep_has_them():
+    """Single runs that rank the wrong way do not decide it once each friction has an ensemble; the
+    ensembles' trend does, and overlapping ensembles cannot tell."""
+    def sweep(durations_by_mu, record=4.0):
+        rows = []
+        for mu, lasted in durations_by_mu.items():
+            stops = [None if d >= record else d for d in lasted]
+            rows.append({"friction": mu, "stopping_time_s": 1.0 if mu < 0.3 else 1.5, "duration_s": record,
+                         "ensemble": {"members_n": len(stops), "stopped_n": sum(s is not None for s in stops),
+                                      "duration_s": record, "stopping_times_s": stops,
+                                      "dance_durations_s": reproduction.dance_durations(stops, record)}})
+        return {"friction": rows}
+    longer_when_slippery = {0.05: [4.0, 4.0, 3.1, 3.5], 0.15: [2.2, 2.9, 1.9, 2.5], 0.3: [1.4, 1.9, 1.1, 1.6],
+                            0.6: [0.9, 1.2, 0.8, 1.3]}
+    row = claims.friction(sweep(longer_when_slippery))
+    assert row["verdict"] == claims.HOLDS and "2 still dancing" in row["simulation"]
+    shorter_when_slippery = {mu: list(reversed(v)) for mu, v in zip(longer_when_slippery, reversed(
+        list(longer_when_slippery.values())))}
+    assert claims.friction(sweep(shorter_when_slippery))["verdict"] == claims.FAILS
+    overlapping = {0.05: [1.0, 1.9, 1.4, 1.2], 0.3: [1.5, 1.1, 1.8, 0.9]}
+    assert claims.friction(sweep(overlapping))["verdict"] == claims.CANNOT_TELL
+    assert claims.friction(sweep({0.05: [4.0, 4.0], 0.3: [4.0, 4.0]}))["verdict"] == claims.CANNOT_TELL
 
 
 def test_the_linear_limit_needs_a_twist_of_five_turns():

@@ -3,6 +3,8 @@
 import dataclasses
 import json
 import math
+import pathlib
+import shutil
 
 import numpy as np
 import pytest
@@ -10,6 +12,7 @@ import pytest
 from slinky_mj import cli
 from slinky_mj.model import derived, presets
 from slinky_mj.analysis import programme
+from slinky_mj.sim import resume
 from slinky_mj.workflows import reproduce
 from slinky_mj.errors import SlinkyInputError
 
@@ -153,6 +156,29 @@ def test_friction_damping_and_visibility_tables(quick):
     assert [r["visible_until_s"] for r in rows] == sorted(r["visible_until_s"] for r in rows)
     visible = [r["twist_turns"] for r in rows if r["visible"]]
     assert vis["smallest_visible_turns"] == (min(visible) if visible else None)
+
+
+def test_resume_reuses_the_plans_recordings_and_simulates_the_rest(quick, tmp_path):
+    """A resumed plan reuses what it recorded and simulates what is missing or not this plan's run, and
+    measures every run again: its numbers are a fresh run's."""
+    out, numbers = quick
+    again = tmp_path / "again"
+    shutil.copytree(out, again)
+    (again / "twist_0.25" / "run" / "run.h5").unlink()  # lost: simulated again
+    slinky = reproduce._slinky(reproduce.Plan.quick())
+    keys, tasks = reproduce.plan_tasks(reproduce.Plan.quick(), again)
+    job = tasks[0][0]
+    recorded_dir = pathlib.Path(tasks[0][1]) / "run"
+    assert resume.recorded(recorded_dir, slinky, job.options, job.protocol) is not None
+    other = dataclasses.replace(job.options, friction=job.options.friction * 1.01)
+    assert resume.recorded(recorded_dir, slinky, other, job.protocol) is None  # not this run: not reused
+    assert cli.main(["reproduce", "--quick", "--out", str(again), "--resume"]) == 0
+    resumed = json.loads((again / "reproduce.json").read_text())
+    assert resumed["runs_reused"] == [name for name in numbers["runs"] if name != "twist_0.25"]
+    assert numbers["runs_reused"] == []
+    assert resumed["table1"] == numbers["table1"]
+    assert resumed["claims"] == numbers["claims"]
+    assert resumed["friction"] == numbers["friction"]
 
 
 def test_limits_table_finds_the_crossing_and_tolerates_missing_models():

@@ -37,6 +37,10 @@ SEED_MAX_DENOMINATOR = 50
 LINEAR_LIMIT_TURNS = 5.0
 # §5.7.1: the long record is 1080 degrees of twist.
 SEED_1080_TWIST_TURNS = 3.0
+# §5.6: the friction sweep's trend counts when Spearman's rank correlation of friction with the dance's
+# duration is significant at 5 % (two-sided), the conventional level: with 4 members at each of 4
+# frictions (16 draws) that needs |rho| above about 0.5.
+FRICTION_TREND_P = 0.05
 # §9.1: the damping claim: an exponential envelope with R^2 of 0.97.
 SEED_EXPONENTIAL_R2 = 0.97
 
@@ -249,12 +253,20 @@ def linear_limit(numbers: dict) -> dict:
 
 
 def friction(numbers: dict) -> dict:
-    """§5.6: less friction between the coils, a longer dance."""
+    """§5.6: less friction between the coils, a longer dance.
+
+    Past the horizon one run's stopping time is a draw, so where the sweep has an ensemble at two or more
+    frictions the claim is judged on them (`_friction_from_ensembles`); a sweep of single runs is judged
+    run against run.
+    """
     rows = sorted((r for r in numbers.get("friction", []) if "error" not in r), key=lambda r: r["friction"])
     seed = "lubrication makes the dance more pronounced"
     if len(rows) < 2:
         return _row("friction", "5.6", "less friction, longer dance", seed, "-", "-", CANNOT_TELL,
                     "the plan swept fewer than two frictions")
+    with_ensembles = [r for r in rows if r.get("ensemble")]
+    if len(with_ensembles) >= 2:
+        return _friction_from_ensembles(with_ensembles, seed)
     sim = ", ".join(f"mu {r['friction']:g}: " + (f"stopped at {r['stopping_time_s']:.2f} s" if r.get("stopping_time_s")
                                                  is not None else f"still dancing at {_fmt(r.get('duration_s'), '.2f')} s")
                     for r in rows)
@@ -271,6 +283,46 @@ def friction(numbers: dict) -> dict:
     else:
         verdict, why = CANNOT_TELL, "runs that outlasted their records cannot be ranked; run longer to tell"
     return _row("friction", "5.6", "less friction, longer dance", seed, sim, "-", verdict, why)
+
+
+def _friction_from_ensembles(rows: list, seed: str) -> dict:
+    """Spearman's rank correlation of the friction with how long each member danced (its stopping time, or
+    its whole record where it never stopped: ranked with the longest), pooled over the frictions'
+    ensembles: holds if negative and significant at `FRICTION_TREND_P`, fails if positive and significant,
+    cannot tell otherwise."""
+    from scipy import stats
+
+    mu, lasted = [], []
+    for r in rows:
+        durations = r["ensemble"]["dance_durations_s"]
+        mu += [r["friction"]] * len(durations)
+        lasted += durations
+    parts = []
+    for r in rows:
+        e = r["ensemble"]
+        d = sorted(e["dance_durations_s"])
+        still = e["members_n"] - e["stopped_n"]
+        parts.append(f"mu {r['friction']:g}: median {_median(d):.2f} s, {d[0]:.2f}-{d[-1]:.2f} s over {e['members_n']}"
+                     + (f", {still} still dancing at {e['duration_s']:g} s" if still else ""))
+    sim = "; ".join(parts)
+    if len(set(lasted)) < 2:
+        return _row("friction", "5.6", "less friction, longer dance", seed, sim, "-", CANNOT_TELL,
+                    "every member danced equally long (all still dancing at the end?); run longer to tell")
+    rho, p = stats.spearmanr(mu, lasted)
+    test = f"Spearman rho {rho:+.2f} (p {p:.2g}) between friction and dance duration over {len(mu)} members"
+    if p < FRICTION_TREND_P and rho < 0:
+        verdict, why = HOLDS, f"{test}: the dance lasts longer at lower friction"
+    elif p < FRICTION_TREND_P and rho > 0:
+        verdict, why = FAILS, f"{test}: the dance lasts longer at higher friction"
+    else:
+        verdict, why = CANNOT_TELL, (f"{test}: not significant at p < {FRICTION_TREND_P:g}; the ensembles overlap, "
+                                     "more members would tell")
+    return _row("friction", "5.6", "less friction, longer dance", seed, sim, "-", verdict, why)
+
+
+def _median(values) -> float:
+    v = sorted(values)
+    return 0.5 * (v[(len(v) - 1) // 2] + v[len(v) // 2])
 
 
 def peak_speeds(numbers: dict) -> dict:

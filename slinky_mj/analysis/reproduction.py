@@ -27,6 +27,7 @@ SEED_LIMIT = (5.0, 0.12)
 
 #: The 1080 degree run's ensemble, in its own folder of the reproduce output.
 ENSEMBLE_DIR = "ensemble_long"
+FRICTION_ENSEMBLE_PREFIX = "ensemble_friction_mu"
 
 
 COUPLED_MODELS = ("seed_coupled", "coupled")
@@ -203,6 +204,7 @@ def assemble(plan, keys: dict, results: dict, slinky) -> dict:
     passing = [r["twist_turns"] for r in visible_rows if r.get("visible")]
     return {
         "plan": dataclasses.asdict(plan), "runs": sorted(set(names.values())), "run_errors": errors,
+        "runs_reused": sorted(names[k] for k, r in results.items() if r.get("reused")),
         "table1": table1, "coupled": coupled_rows, "experiment1": experiment1,
         "experiment2": {"seed_ratio": seed_ratio, "rows": experiment2}, "experiment3": experiment3,
         "long_run": long_run, "friction": friction,
@@ -235,8 +237,41 @@ def ensemble_judgement(ensemble: Optional[dict]) -> Optional[dict]:
                                                   "front_speed_axial_m_s", "energy_lost_fraction")}}
 
 
-def penetration_table(results: dict, plan, ensemble: Optional[dict]) -> dict:
-    """Every run's worst penetration against the 10 % limit (`slinky_mj.model.contact`); the over-limit ones listed."""
+def add_friction_ensembles(rows: list, ensembles: dict) -> None:
+    """Puts each friction's ensemble (friction -> `ensemble.ensemble`'s summary, or None) on its row of the
+    lubrication sweep, as `ensemble`: its folder, members and how long each member danced
+    (`dance_durations`)."""
+    for row in rows:
+        found = ensembles.get(row["friction"])
+        if found is None:
+            row["ensemble"] = None
+            continue
+        duration = found["protocol"]["duration_s"]
+        stops = [m.get("stopping_time_s") for m in found["members"]]
+        row["ensemble"] = {
+            "dir": ensemble_dir_of(row["friction"]), "members_n": found["members_n"],
+            "perturb": found["perturb_relative_sigma"], "duration_s": duration,
+            "stopping_times_s": stops, "dance_durations_s": dance_durations(stops, duration),
+            "stopped_n": sum(s is not None for s in stops)}
+
+
+def ensemble_dir_of(friction: float) -> str:
+    """The folder of the lubrication sweep's ensemble at this friction; the default friction's is the 1080
+    degree run's."""
+    from slinky_mj.model.params import ModelOptions
+
+    return ENSEMBLE_DIR if friction == ModelOptions().friction else f"{FRICTION_ENSEMBLE_PREFIX}{friction:g}"
+
+
+def dance_durations(stopping_times_s, record_s: float) -> list:
+    """How long each member danced: its stopping time, or the whole record where it never stopped (a lower
+    bound, which ranks it with the longest)."""
+    return [record_s if s is None else float(s) for s in stopping_times_s]
+
+
+def penetration_table(results: dict, plan, ensembles) -> dict:
+    """Every run's worst penetration against the 10 % limit (`slinky_mj.model.contact`); the over-limit ones
+    listed. `ensembles`: folder -> ensemble summary (or one ensemble, the 1080 degree run's; or None)."""
     from slinky_mj.model import contact
 
     rows = []
@@ -246,11 +281,14 @@ def penetration_table(results: dict, plan, ensemble: Optional[dict]) -> dict:
         s = r["summary"]
         rows.append({"run": k.name(plan), "max_penetration_m": s.get("max_penetration_m"),
                      "penetration_fraction": s.get("penetration_fraction"), "penetration_ok": s.get("penetration_ok")})
-    for m in (ensemble or {}).get("members", []):
-        frac = m.get("penetration_fraction")
-        rows.append({"run": f"{ENSEMBLE_DIR}/members/{m['member']:03d}", "max_penetration_m": m.get("max_penetration_m"),
-                     "penetration_fraction": frac,
-                     "penetration_ok": None if frac is None else bool(frac <= contact.PENETRATION_LIMIT_FRACTION)})
+    if ensembles is None or "members" in ensembles:
+        ensembles = {ENSEMBLE_DIR: ensembles}
+    for folder, ensemble in ensembles.items():
+        for m in (ensemble or {}).get("members", []):
+            frac = m.get("penetration_fraction")
+            rows.append({"run": f"{folder}/members/{m['member']:03d}", "max_penetration_m": m.get("max_penetration_m"),
+                         "penetration_fraction": frac,
+                         "penetration_ok": None if frac is None else bool(frac <= contact.PENETRATION_LIMIT_FRACTION)})
     fractions = [r["penetration_fraction"] for r in rows if r["penetration_fraction"] is not None]
     return {"limit_fraction": contact.PENETRATION_LIMIT_FRACTION, "rows": rows,
             "over_limit": [r["run"] for r in rows if r["penetration_ok"] is False],

@@ -14,7 +14,8 @@ against the members' spread. The misfit of a cell is a chi-square,
            + sum_later ((mean_k - seed_k) / sigma_k)^2,
 
 with the seed's own stated accuracy (5 %, §9.1) as the measurement error of its numbers, and sigma_k the
-members' standard deviation of swing k combined with that 5 % of the seed's value. The best cell is the
+members' standard deviation of swing k combined with that 5 % of the seed's value. The cells are compared
+on the Table 1 twists that all of them measured (`common_twists`). The best cell is the
 least chi2; the cells within `DELTA_CHI2_1SIGMA` of it are the joint one-sigma region, reported as ranges
 of E and mu (a grid's honest uncertainty, not a curvature). One pair explains both records when the least
 chi2 per degree of freedom (n - 2) is at most `EXPLAINS_CHI2_PER_DOF`.
@@ -57,16 +58,18 @@ EXPLAINS_CHI2_PER_DOF = 2.0
 stated accuracy (about one sigma per number, with room for a grid cell's step)."""
 
 
-def cell_misfit(speeds, swings_stats, target_speeds, target_swings) -> dict:
+def cell_misfit(speeds, swings_stats, target_speeds, target_swings, scored=None) -> dict:
     """The chi2 terms of one cell (module docstring). Pure.
 
     Args:
         speeds: (k,) the cell's front speeds at the Table 1 twists (m/s, NaN where none).
         swings_stats: [(mean, std) of swing 1, 2, 3 over the members (turns; None where none)].
         target_speeds, target_swings: the seed's Table 1 column and swings.
+        scored: (k,) which Table 1 twists count (`common_twists`); None: every one with a speed.
     """
     acc = claims_lib.SEED_ACCURACY
-    table = [((v / t - 1.0) / acc) ** 2 for v, t in zip(speeds, target_speeds) if np.isfinite(v)]
+    scored = np.ones(len(target_speeds), bool) if scored is None else np.asarray(scored, bool)
+    table = [((v / t - 1.0) / acc) ** 2 for v, t, use in zip(speeds, target_speeds, scored) if use and np.isfinite(v)]
     first = later = None
     terms = list(table)
     mean1 = swings_stats[0][0] if swings_stats else None
@@ -86,6 +89,27 @@ def cell_misfit(speeds, swings_stats, target_speeds, target_swings) -> dict:
             "later_swing_terms": later}
 
 
+def common_twists(cells: list) -> np.ndarray:
+    """Which Table 1 twists every cell measured: the cells are compared on these only. A cell whose run at
+    some twist gave no seed-state front (`calibrate_speeds.not_the_seed_state`) would otherwise score on
+    fewer numbers, and a smaller chi2, for failing to measure one (session 6: 4 turns at E >= 1.8 GPa)."""
+    return np.all([np.isfinite(np.asarray(c["speeds_m_s"], float)) for c in cells], axis=0)
+
+
+def score(cells: list, target_speeds, target_swings) -> np.ndarray:
+    """Scores every cell on the twists all of them measured (`common_twists`), in place: `chi2`, `n` and the
+    terms on that set, and `chi2_own_twists`, `n_own_twists` on the twists the cell itself measured.
+    Returns the mask of the twists scored."""
+    common = common_twists(cells)
+    for c in cells:
+        stats = [tuple(m) for m in c["swings_turns"]]
+        own = cell_misfit(np.asarray(c["speeds_m_s"], float), stats, target_speeds, target_swings)
+        c.update(cell_misfit(np.asarray(c["speeds_m_s"], float), stats, target_speeds, target_swings, scored=common))
+        c["chi2_own_twists"], c["n_own_twists"] = own["chi2"], own["n"]
+        c["chi2_per_number"] = c["chi2"] / c["n"] if c["n"] else None
+    return common
+
+
 def best_region(cells: list) -> dict:
     """The least-chi2 cell and the grid's one-sigma region (cells within DELTA_CHI2_1SIGMA). Pure."""
     ok = [c for c in cells if math.isfinite(c["chi2"])]
@@ -100,7 +124,17 @@ def best_region(cells: list) -> dict:
             "young_pa_range": [min(c["young_pa"] for c in region), max(c["young_pa"] for c in region)],
             "friction_range": [min(c["friction"] for c in region), max(c["friction"] for c in region)],
             "region_cells": len(region),
+            # A region of one cell is narrower than the grid: the truth lies within the neighbouring values.
+            "young_pa_bracket": _bracket([c["young_pa"] for c in ok], best["young_pa"]),
+            "friction_bracket": _bracket([c["friction"] for c in ok], best["friction"]),
             "explains_both": per_dof is not None and per_dof <= EXPLAINS_CHI2_PER_DOF}
+
+
+def _bracket(values, best) -> list:
+    """[the grid value below `best`, the one above] (best itself at an edge of the grid)."""
+    grid = sorted(set(values))
+    i = grid.index(best)
+    return [grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]]
 
 
 def calibrate(slinky: Slinky, options: ModelOptions, out_dir, *, workers: Optional[int] = None,
@@ -124,13 +158,20 @@ def calibrate(slinky: Slinky, options: ModelOptions, out_dir, *, workers: Option
                                         members=MEMBERS, workers=workers, progress=progress)
             stats = [(ens["statistics"][f"swing_{k}_turns"].get("mean"), ens["statistics"][f"swing_{k}_turns"].get("std"))
                      for k in (1, 2, 3)]
-            misfit = cell_misfit(speeds, stats, table.speeds_m_s, swings_seed)
             cells.append({"young_pa": stiffer.material.young_pa, "friction": mu, "speeds_m_s": speeds.tolist(),
-                          "swings_turns": stats, **misfit})
-    return {"target": {"table1_m_s": list(table.speeds_m_s), "table1_twist_turns": list(table.twist_turns),
-                       "swings_1080_turns": list(swings_seed)},
-            "start_young_pa": start, "members": MEMBERS, "cells": cells, "best": best_region(cells),
-            "wall_s": time.perf_counter() - t0}
+                          "swings_turns": stats})
+    target = {"table1_m_s": list(table.speeds_m_s), "table1_twist_turns": list(table.twist_turns),
+              "swings_1080_turns": list(swings_seed)}
+    return {**judge(cells, target), "start_young_pa": start, "members": MEMBERS, "wall_s": time.perf_counter() - t0}
+
+
+def judge(cells: list, target: dict) -> dict:
+    """{target, cells (scored), table1_twists_scored, best} from the cells' speeds and swings. Pure but for
+    scoring `cells` in place; also re-judges the cells of a written joint.json."""
+    common = score(cells, target["table1_m_s"], target["swings_1080_turns"])
+    return {"target": target, "cells": cells,
+            "table1_twists_scored": [n for n, use in zip(target["table1_twist_turns"], common) if use],
+            "best": best_region(cells)}
 
 
 def write(result: dict, slinky: Slinky, options: ModelOptions, out_dir) -> pathlib.Path:
@@ -157,15 +198,23 @@ def markdown(r: dict) -> str:
              f"Best cell E = **{b['young_pa'] / 1e9:.3g} GPa**, mu = **{b['friction']:g}**: chi2 {b['chi2']:.1f} on "
              f"{b['dof']} degrees of freedom ({_f(b['chi2_per_dof'])} per degree). One-sigma region of the grid "
              f"({b['region_cells']} cells): E {b['young_pa_range'][0] / 1e9:.3g}-{b['young_pa_range'][1] / 1e9:.3g} GPa, "
-             f"mu {b['friction_range'][0]:g}-{b['friction_range'][1]:g}. "
+             f"mu {b['friction_range'][0]:g}-{b['friction_range'][1]:g}"
+             + (f" (one cell: narrower than the grid, so the best pair is known only to lie between the neighbouring "
+                f"values, E {b['young_pa_bracket'][0] / 1e9:.3g}-{b['young_pa_bracket'][1] / 1e9:.3g} GPa and mu "
+                f"{b['friction_bracket'][0]:g}-{b['friction_bracket'][1]:g}). " if b["region_cells"] == 1 else ". ")
              + ("One pair explains both records within the seed's 5 %." if b["explains_both"] else
                 "No pair on the grid explains both records within the seed's 5 %."), "",
-             "| E (GPa) | mu | speeds 1-4 turns (m/s) | swings (turns, mean +- std) | chi2 |",
-             "| --- | --- | --- | --- | --- |"]
+             f"Every cell is scored on the Table 1 twists all cells measured "
+             f"({', '.join(f'{n:g}' for n in r['table1_twists_scored'])} turns) and on the three swings, so that no "
+             "cell gains by failing to measure a twist; chi2 on the twists the cell itself measured is beside it.", "",
+             "| E (GPa) | mu | speeds 1-4 turns (m/s) | swings (turns, mean +- std) | chi2 (n) | per number "
+             "| chi2 on its own twists (n) |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
     for c in r["cells"]:
         sw = ", ".join(f"{_f(abs(m) if m is not None else None)} +- {_f(s)}" for m, s in c["swings_turns"])
         lines.append(f"| {c['young_pa'] / 1e9:.3g} | {c['friction']:g} | {', '.join(_f(v) for v in c['speeds_m_s'])} "
-                     f"| {sw} | {c['chi2']:.1f} |")
+                     f"| {sw} | {c['chi2']:.1f} ({c['n']}) | {_f(c['chi2_per_number'], '.1f')} "
+                     f"| {c['chi2_own_twists']:.1f} ({c['n_own_twists']}) |")
     t = r["target"]
     lines += ["", f"Seed: Table 1 {', '.join(f'{v:.2f}' for v in t['table1_m_s'])} m/s; swings "
               f"{', '.join(f'{v:g}' for v in t['swings_1080_turns'])} turns. {r['members']} members a cell; "

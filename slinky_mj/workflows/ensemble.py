@@ -32,7 +32,7 @@ import mujoco
 import numpy as np
 
 from slinky_mj import __version__, atomic
-from slinky_mj.sim import batch, simulate
+from slinky_mj.sim import batch, resume as resume_lib, simulate
 from slinky_mj.analysis import measures
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions, Slinky
@@ -106,11 +106,13 @@ def _release_member(prepared, options, out_dir, twist_turns=None) -> dict:
 
 def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRelease, out_dir, *, members: int,
              perturb: Optional[dict] = None, seed: int = 0, workers: Optional[int] = None,
-             scheduler: Optional[str] = None, progress: bool = False) -> dict:
+             scheduler: Optional[str] = None, progress: bool = False, resume: bool = False) -> dict:
     """Runs the ensemble (module docstring) into `out_dir`; returns what `ensemble.json` holds.
 
     Members run on `batch.executor`: `workers` local processes, or Dask when `scheduler` is given (an
-    address, or "local"); the member folders must then be on storage the Dask workers share.
+    address, or "local"); the member folders must then be on storage the Dask workers share. `resume`
+    reuses a member folder's recording where it is that member's run (`slinky_mj.sim.resume`), and the
+    shared preparation runs only if a member is left to simulate.
     """
     if not isinstance(protocol, simulate.TwistRelease):
         raise SlinkyInputError("ensemble runs the twist-and-release protocol; use --protocol twist")
@@ -123,22 +125,29 @@ def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
     out = pathlib.Path(out_dir)
     (out / "members").mkdir(parents=True, exist_ok=True)
     setups = [member_setup(slinky, options, protocol, f) for f in factors]
+    member_dir = lambda i: out / "members" / f"{i:03d}"  # noqa: E731
     results = [None] * members
+    if resume:
+        for i, (o, p) in enumerate(setups):
+            reused = resume_lib.reuse(member_dir(i), slinky, o, p)
+            results[i] = None if reused is None else measures.dance_series(reused)
+    left = [i for i in range(members) if results[i] is None]
     from tqdm import tqdm
 
-    bar = tqdm(total=members + 1, unit="run", disable=not progress, leave=False)
+    bar = tqdm(total=len(left) + 1 if left else 0, unit="run", disable=not progress or not left, leave=False)
     with batch.executor(workers, scheduler=scheduler) as pool:
         # One preparation for all (module docstring); the members follow it.
-        pending = {pool.submit(simulate.prepare, slinky, options, protocol): "prepare"}
+        pending = {pool.submit(simulate.prepare, slinky, options, protocol): "prepare"} if left else {}
         while pending:
             done, _ = concurrent.futures.wait(pending, return_when=concurrent.futures.FIRST_COMPLETED)
             for future in done:
                 key = pending.pop(future)
                 bar.update(1)
                 if key == "prepare":
-                    for i, (o, p) in enumerate(setups):
-                        pending[pool.submit(_release_member, future.result(), o,
-                                            str(out / "members" / f"{i:03d}"), p.twist_turns)] = i
+                    for i in left:
+                        o, p = setups[i]
+                        pending[pool.submit(_release_member, future.result(), o, str(member_dir(i)),
+                                            p.twist_turns)] = i
                 else:
                     results[key] = future.result()
     bar.close()

@@ -38,12 +38,13 @@ from typing import Optional
 
 
 from slinky_mj import atomic
-from slinky_mj.sim import batch, simulate
+from slinky_mj.sim import batch, resume, simulate
 from slinky_mj.workflows import compare, ensemble as ensemble_lib
 from slinky_mj.analysis import claims as claims_lib, programme
 from slinky_mj.analysis.continuum import seed as seed_data
 from slinky_mj.analysis.reproduction import (  # noqa: F401  (limits_table, penetration_table: the old names)
-    ENSEMBLE_DIR, assemble, ensemble_judgement, limits_table, penetration_table)
+    ENSEMBLE_DIR, add_friction_ensembles, assemble, ensemble_dir_of, ensemble_judgement, limits_table,
+    penetration_table)
 from slinky_mj.viz.figures import png
 from slinky_mj.viz.reproduce_figures import FIGURE_FILES, FIGURES
 from slinky_mj.workflows.reproduce_markdown import markdown
@@ -73,6 +74,9 @@ class Plan:
         ensemble_members: members of the 1080 degree run's ensemble (`slinky_mj.workflows.ensemble`), whose
             distribution judges the seed's single record past the predictability horizon.
         ensemble_perturb: its perturbations, ((key, relative sigma), ...).
+        friction_members: members of each friction's ensemble in the lubrication sweep (the same
+            perturbations; the default friction's is the 1080 degree run's ensemble): the stopping time past the
+            horizon is a distribution, and §5.6 is judged on it.
         workers: processes for the runs (None: every core).
     """
 
@@ -90,6 +94,7 @@ class Plan:
     visible_min_s: float = programme.VISIBLE_MIN_S
     ensemble_members: int = 8
     ensemble_perturb: tuple = (("twist", 1e-3), ("friction", 0.02))
+    friction_members: int = 4
     workers: Optional[int] = None
 
     @classmethod
@@ -98,7 +103,8 @@ class Plan:
         # at 2 turns share the 2-turn run at mu = 0.3 and add mu = 0.05; the visibility grid shares 1 turn.
         return cls(material=material, twists=(1, 2), segments_per_turn=8, duration_s=1.0,
                    limit_twists=(), long_twist_turns=2.0, long_duration_s=1.0, frictions=(0.05, 0.3),
-                   visible_twists=(0.25, 1.0), visible_duration_s=1.0, visible_min_s=0.5, ensemble_members=2)
+                   visible_twists=(0.25, 1.0), visible_duration_s=1.0, visible_min_s=0.5, ensemble_members=2,
+                   friction_members=2)
 
 
 def check_plan(plan: Plan) -> None:
@@ -122,8 +128,10 @@ def check_plan(plan: Plan) -> None:
     if not 0 < plan.visible_min_s < plan.visible_duration_s:
         raise SlinkyInputError(f"visible_min_s must be > 0 and below visible_duration_s "
                                f"(got {plan.visible_min_s!r} and {plan.visible_duration_s!r})")
-    if not isinstance(plan.ensemble_members, int) or plan.ensemble_members < 2:
-        raise SlinkyInputError(f"plan ensemble_members must be an integer >= 2 (got {plan.ensemble_members!r})")
+    for name in ("ensemble_members", "friction_members"):
+        members = getattr(plan, name)
+        if not isinstance(members, int) or members < 2:
+            raise SlinkyInputError(f"plan {name} must be an integer >= 2 (got {members!r})")
     if plan.workers is not None and plan.workers < 1:
         raise SlinkyInputError(f"workers must be >= 1 (got {plan.workers!r})")
 
@@ -163,19 +171,21 @@ def _run_one(args) -> dict:
 
     A failed run comes back as {"error": reason}, never raised, so one bad run does not lose the others.
     """
-    job, run_dir, with_models = args
+    job, run_dir, with_models, reuse = args
     run_dir = pathlib.Path(run_dir)
     try:
-        result = simulate.run_to_dir(job.slinky, job.options, job.protocol, run_dir / "run")
+        reused = resume.reuse(run_dir / "run", job.slinky, job.options, job.protocol) if reuse else None
+        result = reused or simulate.run_to_dir(job.slinky, job.options, job.protocol, run_dir / "run")
         metrics = compare.compare(run_dir / "run", run_dir / "report")
         measured = programme.measure_run(run_dir / "run", metrics, models=with_models)
-        return {"error": None, "summary": result.summary, "metrics": metrics, "measured": measured}
+        return {"error": None, "summary": result.summary, "metrics": metrics, "measured": measured,
+                "reused": reused is not None}
     except Exception as exc:  # a failed run is a result, recorded with its reason
         return {"error": f"{type(exc).__name__}: {exc}"}
 
 
 def run_jobs(tasks: list, workers: Optional[int], *, progress: bool = False) -> list:
-    """Runs (batch.Job, run folder, with_models) tasks on `workers` processes, in order.
+    """Runs (batch.Job, run folder, with_models, reuse) tasks on `workers` processes, in order.
 
     `batch.run_many` returns summaries only; the parts here need each run's recording and comparison,
     so the same pool (`batch.executor`) runs a worker that writes the run folder.
@@ -191,10 +201,12 @@ def run_jobs(tasks: list, workers: Optional[int], *, progress: bool = False) -> 
         return [f.result() for f in futures]
 
 
-def run(plan: Plan, out_dir, *, progress: bool = False) -> dict:
+def run(plan: Plan, out_dir, *, progress: bool = False, resume: bool = False) -> dict:
     """Runs the plan into `out_dir` (one folder per run, with its comparison report), writes
     `table1.json`, `experiment3.json`, `reproduce.json`, `reproduce.md` and the figures. Returns the
-    numbers. `progress` shows a bar over the finished runs (and the ensemble's members)."""
+    numbers. `progress` shows a bar over the finished runs (and the ensembles' members). `resume` reuses
+    the recordings already in `out_dir` that are the runs this plan makes (`slinky_mj.sim.resume`) and
+    simulates only the rest; every measure and report is made again."""
     check_plan(plan)
     out = pathlib.Path(out_dir)
     try:
@@ -203,19 +215,42 @@ def run(plan: Plan, out_dir, *, progress: bool = False) -> dict:
         raise SlinkyInputError(f"cannot create output folder {str(out)!r}: {exc.strerror}; choose another --out") \
             from exc
     keys, tasks = plan_tasks(plan, out)
-    results = dict(zip([t[3] for t in tasks], run_jobs([t[:3] for t in tasks], plan.workers, progress=progress)))
-    return write_outputs(plan, out, keys, results, run_ensemble(plan, out, progress=progress))
+    jobs = [(*t[:3], resume) for t in tasks]
+    results = dict(zip([t[3] for t in tasks], run_jobs(jobs, plan.workers, progress=progress)))
+    long_ensemble = run_ensemble(plan, out, progress=progress, resume=resume)
+    frictions = run_friction_ensembles(plan, out, long_ensemble, progress=progress, resume=resume)
+    return write_outputs(plan, out, keys, results, long_ensemble, frictions)
 
 
+def _long_protocol(plan: Plan) -> simulate.TwistRelease:
+    return simulate.TwistRelease(twist_turns=float(plan.long_twist_turns), duration_s=plan.long_duration_s,
+                                 fps=plan.fps)
 
 
-def run_ensemble(plan: Plan, out: pathlib.Path, *, progress: bool = False) -> dict:
+def run_ensemble(plan: Plan, out: pathlib.Path, *, progress: bool = False, resume: bool = False) -> dict:
     """The 1080 degree run's ensemble (`Plan.ensemble_members`), into `out/ensemble_long/`."""
-    protocol = simulate.TwistRelease(twist_turns=float(plan.long_twist_turns), duration_s=plan.long_duration_s,
-                                     fps=plan.fps)
-    return ensemble_lib.ensemble(_slinky(plan), ModelOptions(segments_per_turn=plan.segments_per_turn), protocol,
-                                 out / ENSEMBLE_DIR, members=plan.ensemble_members,
-                                 perturb=dict(plan.ensemble_perturb), workers=plan.workers, progress=progress)
+    return ensemble_lib.ensemble(_slinky(plan), ModelOptions(segments_per_turn=plan.segments_per_turn),
+                                 _long_protocol(plan), out / ENSEMBLE_DIR, members=plan.ensemble_members,
+                                 perturb=dict(plan.ensemble_perturb), workers=plan.workers, progress=progress,
+                                 resume=resume)
+
+
+def run_friction_ensembles(plan: Plan, out: pathlib.Path, long_ensemble: Optional[dict], *, progress: bool = False,
+                           resume: bool = False) -> dict:
+    """friction -> ensemble (`Plan.friction_members` members, `Plan.ensemble_perturb`) of the lubrication
+    sweep's run at that friction, into `out/ensemble_friction_muF/`. The sweep's run at the default friction
+    is the 1080 degree run, so its ensemble is `long_ensemble` (None: that one failed)."""
+    mu0 = ModelOptions().friction
+    out_ensembles = {}
+    for friction in plan.frictions:
+        if friction == mu0:
+            out_ensembles[friction] = long_ensemble
+            continue
+        out_ensembles[friction] = ensemble_lib.ensemble(
+            _slinky(plan), ModelOptions(segments_per_turn=plan.segments_per_turn, friction=float(friction)),
+            _long_protocol(plan), out / ensemble_dir_of(friction), members=plan.friction_members,
+            perturb=dict(plan.ensemble_perturb), workers=plan.workers, progress=progress, resume=resume)
+    return out_ensembles
 
 
 def _slinky(plan: Plan):
@@ -238,12 +273,17 @@ def plan_tasks(plan: Plan, out: pathlib.Path) -> tuple:
     return keys, tasks
 
 
-def write_outputs(plan: Plan, out: pathlib.Path, keys: dict, results: dict, ensemble: Optional[dict] = None) -> dict:
-    """Tables, figures and files from the per-run results (RunKey -> `_run_one`'s dict) and the 1080 degree
-    run's ensemble (`run_ensemble`). Returns the numbers."""
+def write_outputs(plan: Plan, out: pathlib.Path, keys: dict, results: dict, ensemble: Optional[dict] = None,
+                  friction_ensembles: Optional[dict] = None) -> dict:
+    """Tables, figures and files from the per-run results (RunKey -> `_run_one`'s dict), the 1080 degree
+    run's ensemble (`run_ensemble`) and the friction sweep's (`run_friction_ensembles`). Returns the numbers."""
     numbers = assemble(plan, keys, results, _slinky(plan))
     numbers["long_run"]["ensemble"] = ensemble_judgement(ensemble)
-    numbers["penetration"] = penetration_table(results, plan, ensemble)
+    friction_ensembles = friction_ensembles or {}
+    add_friction_ensembles(numbers["friction"], friction_ensembles)
+    folders = {ENSEMBLE_DIR: ensemble, **{ensemble_dir_of(f): e for f, e in friction_ensembles.items()
+                                          if e is not None and e is not ensemble}}
+    numbers["penetration"] = penetration_table(results, plan, folders)
     numbers["claims"] = claims_lib.claims(numbers)
     figures = {key: png(draw(numbers)) for key, draw in FIGURES.items()}
     for key, data in figures.items():

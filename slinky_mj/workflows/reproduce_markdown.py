@@ -65,6 +65,15 @@ def _penetration_markdown(pen: Optional[dict]) -> list:
     return lines + [""]
 
 
+def _friction_ensemble(e) -> str:
+    if not e:
+        return "n/a"
+    d = sorted(e["dance_durations_s"])
+    still = e["members_n"] - e["stopped_n"]
+    return (", ".join(f"{v:.2f}" for v in d) + f" ({e['members_n']} members"
+            + (f"; {still} still dancing at {e['duration_s']:g} s" if still else "") + f"; `{e['dir']}/`)")
+
+
 def markdown(numbers: dict) -> str:
     plan = numbers["plan"]
     lines = [
@@ -173,23 +182,27 @@ def markdown(numbers: dict) -> str:
         lines += _ensemble_markdown(lr.get("ensemble"))
     horizon = (lr.get("ensemble") or {}).get("horizon_s")
     lines += ["## Lubrication (§5.6): coil-to-coil friction", "", f"![friction]({FIGURE_FILES['friction']})", "",
-              "Each row is one run. "
-              + (f"Past the predictability horizon ({horizon:.2f} s at mu = 0.3, from the ensemble) its later swings "
-                 "and stopping time are single draws, not predictions; only the first swing compares across rows."
+              "Each row is one run, and the ensemble at its friction (the same perturbations as the 1080 degree "
+              "run's; at mu = 0.3 it is that ensemble). "
+              + (f"Past the predictability horizon ({horizon:.2f} s at mu = 0.3, from the ensemble) a run's later "
+                 "swings and stopping time are single draws, not predictions: the ensemble's dance durations (a "
+                 "member that never stopped counts its whole record) are what compare across rows, and what the "
+                 "claims table judges."
                  if horizon is not None else "Without an ensemble per friction, only the first swing compares across "
                  "rows."), "",
               "Stopping time: `measures.stopping_time_for_s`, as in each run's report (the top below "
               f"{100 * measures.STOP_SPEED_FRACTION:g} % of its release rate for {measures.STOP_MIN_STILL_PERIODS:g} "
               "linear period). The seed reports only that less friction makes "
               "the dance more pronounced.", "",
-              "| friction | swings 1-3 (turns) | stopping time (s) | swing R^2 exponential | swing R^2 linear "
-              "| extrema R^2 exponential | extrema R^2 linear |",
-              "| --- | --- | --- | --- | --- | --- | --- |"]
+              "| friction | swings 1-3 (turns) | stopping time (s) | ensemble: dance durations (s) "
+              "| swing R^2 exponential | swing R^2 linear | extrema R^2 exponential | extrema R^2 linear |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in numbers["friction"]:
         if "error" in r:
-            lines.append(f"| {r['friction']:g} | failed: {r['error']} | | | | | |")
+            lines.append(f"| {r['friction']:g} | failed: {r['error']} | | | | | | |")
             continue
         lines.append(f"| {r['friction']:g} | {_list(r['swings_turns'])} | {_stop(r['stopping_time_s'], r['duration_s'])} "
+                     f"| {_friction_ensemble(r.get('ensemble'))} "
                      f"| {_num(r['swing_r_squared_exponential'])} | {_num(r['swing_r_squared_linear'])} "
                      f"| {_num(r['r_squared_exponential'])} | {_num(r['r_squared_linear'])} |")
     d = numbers["damping"]
