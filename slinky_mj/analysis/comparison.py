@@ -31,7 +31,8 @@ Measurements of the simulation (:func:`measure`), all with :mod:`slinky_mj.analy
   (:func:`silhouette_entry`);
 * seed eq. 20: least squares of gamma and c of the damped wave (eq. 19) against the side view
   y = R theta(x_i, t_j) (eq. 10), with standard errors, set against the material prediction;
-* the top-to-bottom wavelength ratio (:func:`wavelength_ratio`).
+* the top-to-bottom wavelength ratio (:func:`wavelength_ratio`), over the dance up to the stop
+  (`measures.motion_window`), the models' over the same frames.
 
 Every model gets the same measurements where they apply (front tracking, spectral f1, wavelength ratio),
 so model and simulation are compared with one yardstick; the models' own closed-form numbers are the
@@ -59,7 +60,7 @@ from slinky_mj.analysis.silhouette import silhouette_entry, silhouette_frames
 from slinky_mj.analysis.continuum import fitting
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.analysis.measures import (F1_MIN_PERIODS, FRONT_THRESHOLD_FRACTION, checked_wavelength_ratio,
-                                         fundamental_hz, relative_error, tracked_front)
+                                         fundamental_hz, motion_window, relative_error, tracked_front)
 
 
 FORMAT = "slinky_mj.compare/1"
@@ -179,7 +180,8 @@ def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top
     stop = stopping(t, top.angle_rad, speed_scale_rad_s=release_rate, period_s=period, linear_envelope=decay["linear"])
     f1 = fundamental_hz(t, top.angle_rad, twist_rad=geometry.twist_rad, stopping_time_s=stop["stopping_time_s"])
     scale = geometry.wire_length_m / geometry.axial_length_m
-    ratio, ratio_note = checked_wavelength_ratio(profile.theta_rad, profile.axial_coordinate_m)
+    moving = motion_window(t, stop["stopping_time_s"])
+    ratio, ratio_note = checked_wavelength_ratio(profile.theta_rad[moving], profile.axial_coordinate_m)
     entry = {
         "c_wire_m_s": None if front is None else front.speed_m_s * scale,
         "front_speed_axial_m_s": None if front is None else front.speed_m_s,
@@ -194,6 +196,7 @@ def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top
         "stopping": stop,
         "wavelength_ratio_top_to_bottom": ratio,
         "wavelength_ratio_note": ratio_note,
+        "motion_window_s": float(t[moving][-1]) if moving.any() else None,
         "notes": list(decay["notes"]) + ([] if ratio_note is None else [f"wavelength ratio not given: {ratio_note}"])
         + ([] if f1 is not None else [
             f"f1 not given: the top swings through fewer than {F1_MIN_PERIODS:g} periods before it stops"])
@@ -246,7 +249,8 @@ def _model_entry(
             entry["front_speed_axial_m_s"] = front.speed_m_s
             entry["c_wire_m_s"] = front.speed_m_s * geometry.wire_length_m / geometry.axial_length_m
             entry["front_speed_source"] = "tracked on the model's theta(x, t)"
-        entry["wavelength_ratio_top_to_bottom"] = checked_wavelength_ratio(prediction.theta_rad,
+        window = motion_window(t, simulation.get("motion_window_s"))
+        entry["wavelength_ratio_top_to_bottom"] = checked_wavelength_ratio(prediction.theta_rad[window],
                                                                            profile.axial_coordinate_m)[0]
         model_decay = decay_fits(t, prediction.top_angle_rad, twist_rad=geometry.twist_rad)
         entry["decay"].update({k: model_decay[k] for k in ("damped_sine", "exponential", "linear", "better")})

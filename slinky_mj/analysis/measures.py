@@ -383,6 +383,15 @@ def swing_hysteresis_rad(twist_rad: float) -> float:
     return min(SWING_HYSTERESIS_OF_TWIST * abs(twist_rad), 2.0 * math.pi * SWING_HYSTERESIS_TURNS)
 
 
+def motion_window(time_s, stopping_time_s: Optional[float]) -> np.ndarray:
+    """The frames of the dance: up to the top's stop (all of them where it never stops). The wavelength
+    ratio is read over these, in the simulation and in each model alike: after the stop the spring rests
+    twisted, and a record that goes on at rest would weigh the ratio with the rest state (the seed read it
+    from the dance)."""
+    t = np.asarray(time_s, dtype=float)
+    return t <= stopping_time_s if stopping_time_s is not None else np.ones(t.shape, bool)
+
+
 def fundamental_hz(time_s, top_angle_rad, *, twist_rad: float, stopping_time_s: Optional[float]) -> Optional[float]:
     """f1 of a run: the dominant peak of the top angle's spectrum (`fitting.dominant_frequency_hz`) over the
     record up to the stop (all of it if the top never stops), or None where the top does not swing through
@@ -396,7 +405,7 @@ def fundamental_hz(time_s, top_angle_rad, *, twist_rad: float, stopping_time_s: 
     """
     t = np.asarray(time_s, dtype=float)
     y = np.asarray(top_angle_rad, dtype=float)
-    keep = t <= stopping_time_s if stopping_time_s is not None else np.ones(t.shape, bool)
+    keep = motion_window(t, stopping_time_s)
     t, y = t[keep], y[keep]
     if t.size < 4 or not twist_rad:
         return None
