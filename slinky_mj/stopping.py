@@ -33,6 +33,19 @@ def install() -> None:
         signal.signal(signal.SIGINT, handle_signal)
 
 
+def _flag_only(signum, frame) -> None:
+    _requested.set()
+
+
+def install_in_worker() -> None:
+    """A pool worker's handlers (`batch.executor`'s initializer): Ctrl-C and SIGTERM only record the request.
+    A run in the worker then stops at its next step batch (`check`), and an idle worker, waiting for work,
+    is not torn out of the pool's own loop with a traceback."""
+    clear()
+    signal.signal(signal.SIGTERM, _flag_only)
+    signal.signal(signal.SIGINT, _flag_only)
+
+
 def clear() -> None:
     """Forgets a request (a new command, or a test that made one)."""
     _requested.clear()

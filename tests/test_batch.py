@@ -51,3 +51,47 @@ def test_a_batch_stopped_by_a_signal_is_an_interrupt_not_a_set_of_short_results(
     finally:
         stopping.clear()
     assert len(batch.run_many(_jobs()[:1], workers=1)) == 1
+
+
+POOL_STOP_LIMIT_S = 60.0
+"""A pooled command asked to stop must be gone well before its runs would end (30 s each, four of them on
+two workers, so about a minute of simulation after the signal): a minute is the simulate test's limit too."""
+
+
+def test_sigterm_stops_a_pooled_command_without_running_its_queued_work(tmp_path):
+    """SIGTERM to the parent of a process pool (a scheduler's cancel, `kill`): the queued runs are dropped and
+    the running ones end as valid truncated recordings, instead of the pool's exit running them all."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    import pytest
+
+    from slinky_mj.sim import recording
+
+    out = tmp_path / "ens"
+    cmd = [sys.executable, "-m", "slinky_mj.cli", "ensemble", "--turns", "2", "--segments-per-turn", "8",
+           "--no-gravity", "--no-contact", "--twist-turns", "0.2", "--duration-s", "30", "--members", "4",
+           "--workers", "2", "--out", str(out)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    first = out / "members" / "000" / "run.h5.partial"
+    deadline = time.monotonic() + 120.0
+    while time.monotonic() < deadline and proc.poll() is None and not first.exists():
+        time.sleep(0.05)
+    time.sleep(1.0)
+    assert proc.poll() is None, "the ensemble ended before it could be stopped"
+    stopped_at = time.monotonic()
+    proc.send_signal(signal.SIGTERM)
+    try:
+        _, err = proc.communicate(timeout=POOL_STOP_LIMIT_S)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        _, err = proc.communicate()
+        pytest.fail(f"the pooled command went on for {POOL_STOP_LIMIT_S:g} s after SIGTERM")
+    assert proc.returncode == 130 and "Traceback" not in err, err[-2000:]
+    assert time.monotonic() - stopped_at < POOL_STOP_LIMIT_S
+    assert not (out / "ensemble.json").exists()  # no statistics from a stopped ensemble
+    run = recording.Run(out / "members" / "000")
+    assert run.attrs["truncated"] and not first.exists()
+    assert not (out / "members" / "003").exists()  # queued: never started

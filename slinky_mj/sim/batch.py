@@ -12,6 +12,7 @@ import dataclasses
 import multiprocessing
 import functools
 import os
+import signal
 from typing import Any, Callable, Optional, Sequence
 
 from slinky_mj import stopping
@@ -109,6 +110,17 @@ def executor(workers: Optional[int] = None, *, scheduler: Optional[str] = None, 
     if workers == 1:
         yield _Inline()
         return
-    with concurrent.futures.ProcessPoolExecutor(max_workers=workers,
-                                                mp_context=multiprocessing.get_context("spawn")) as pool:
+    pool = concurrent.futures.ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
+                                                  initializer=stopping.install_in_worker)
+    try:
         yield pool
+    except BaseException:
+        # Stopped (Ctrl-C, SIGTERM) or failed: the pool's own exit would run every queued call to its end.
+        # The queued ones are cancelled, and the workers are asked to stop as Ctrl-C asks (their runs end
+        # at the next step batch as valid truncated recordings; a worker once asked stops every run it starts).
+        for child in multiprocessing.active_children():
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(child.pid, signal.SIGINT)
+        pool.shutdown(wait=True, cancel_futures=True)
+        raise
+    pool.shutdown(wait=True)
