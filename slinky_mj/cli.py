@@ -320,6 +320,9 @@ def _cmd_calibrate(args) -> int:
 
     if (args.data is None) == (args.example is None):
         raise SlinkyInputError("give a DATA.csv record or --example NAME (one of them)")
+    for flag in ("young_factors", "frictions", "members"):
+        if getattr(args, flag) is not None and args.example != JOINT_EXAMPLE:
+            raise SlinkyInputError(f"--{flag.replace('_', '-')} sets the grid of --example {JOINT_EXAMPLE} only; drop it")
     if args.example in calibrate_speeds.EXAMPLES:
         return _calibrate_speeds(args, calibrate_speeds.EXAMPLES[args.example]())
     if args.example == JOINT_EXAMPLE:
@@ -353,6 +356,13 @@ def _cmd_calibrate(args) -> int:
 JOINT_EXAMPLE = "seed-joint"
 
 
+def _floats(text: str, flag: str, example: str) -> tuple:
+    try:
+        return tuple(float(v) for v in text.split(",") if v.strip())
+    except ValueError:
+        raise SlinkyInputError(f"{flag} takes comma-separated numbers, e.g. {flag} {example} (got {text!r})") from None
+
+
 def _calibration_folder(args):
     import pathlib
 
@@ -369,9 +379,13 @@ def _calibrate_joint(args) -> int:
 
     if args.fit not in (None, "young,friction", "friction,young"):
         raise SlinkyInputError(f"--example {JOINT_EXAMPLE} fits E and friction together; drop --fit")
-    out = _calibration_folder(args)
     slinky, options = slinky_from_args(args), options_from_args(args)
-    result = calibrate_joint.calibrate(slinky, options, out / "cells", workers=args.workers, progress=True)
+    grid = {"young_factors": _floats(args.young_factors, "--young-factors", "1,1.5,2.25") if args.young_factors else calibrate_joint.E_FACTORS,
+            "frictions": _floats(args.frictions, "--frictions", "0.15,0.3,0.6") if args.frictions else calibrate_joint.FRICTIONS,
+            "members": calibrate_joint.MEMBERS if args.members is None else args.members}
+    calibrate_joint.check_grid(**grid)
+    out = _calibration_folder(args)
+    result = calibrate_joint.calibrate(slinky, options, out / "cells", workers=args.workers, progress=True, **grid)
     path = calibrate_joint.write(result, slinky, options, out)
     b = result["best"]
     print(f"young = {b['young_pa']:.4g} Pa ({b['young_pa_range'][0]:.3g}-{b['young_pa_range'][1]:.3g}), "
@@ -566,6 +580,11 @@ def build_parser() -> argparse.ArgumentParser:
     cal.add_argument("--max-iterations", type=int, default=8, help="residual evaluations of the least squares")
     cal.add_argument("--workers", type=int, help="processes for the Jacobian's runs (default 1)")
     cal.add_argument("--out", required=True, help="folder for calibration.json, overlay.png, calibration.md")
+    cal.add_argument("--young-factors", help="--example seed-joint: E of the grid, as factors of the start's "
+                                             "(default 1,1.5,2.25)")
+    cal.add_argument("--frictions", help="--example seed-joint: coil frictions of the grid (default 0.15,0.3,0.6)")
+    cal.add_argument("--members", type=int, help="--example seed-joint: members of each cell's 1080 degree ensemble "
+                                                 "(default 3)")
     add_model_arguments(cal)
     cal.set_defaults(func=_cmd_calibrate)
     ben = sub.add_parser("bench", help="time each backend; writes bench.json and bench.md")

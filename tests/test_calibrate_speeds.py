@@ -8,6 +8,7 @@ import pytest
 from slinky_mj import cli
 from slinky_mj.model import presets
 from slinky_mj.model.params import ModelOptions
+from slinky_mj.errors import SlinkyInputError
 from slinky_mj.workflows import calibrate_speeds
 
 # Speeds that go exactly as sqrt(E) are fitted exactly: rounding only.
@@ -49,6 +50,11 @@ def test_the_table1_example_fits_e_only(capsys):
     assert len(err) == 1 and "E and friction together" in err[0]
     assert cli.main(["calibrate", "--example", "seed-nothing", "--out", "/nonexistent/x"]) == 2
     assert "seed-table1" in capsys.readouterr().err
+    # The joint grid's flags: checked before anything is written, and refused where there is no grid.
+    assert cli.main(["calibrate", "--example", "seed-joint", "--frictions", "0.3,x", "--out", "/nonexistent/x"]) == 2
+    assert "--frictions takes comma-separated numbers" in capsys.readouterr().err
+    assert cli.main(["calibrate", "--example", "seed-table1", "--members", "4", "--out", "/nonexistent/x"]) == 2
+    assert "seed-joint only" in capsys.readouterr().err
 
 
 @pytest.mark.slow
@@ -89,7 +95,10 @@ def test_the_joint_region_is_the_cells_within_the_one_sigma_step_of_the_best():
     assert (best["young_pa"], best["friction"]) == (2e9, 0.3)
     assert best["young_pa_range"] == [2e9, 2e9] and best["friction_range"] == [0.3, 0.6]
     assert best["chi2_per_dof"] == pytest.approx(0.8) and best["explains_both"]
-    assert best["young_pa_bracket"] == [1e9, 4e9] and best["friction_bracket"] == [0.3, 0.6]
+    assert best["young_pa_bracket"] == [1e9, 4e9] and best["friction_bracket"] == [None, 0.6]  # 0.3: the edge
+    for bad in (dict(young_factors=()), dict(frictions=(-0.1,)), dict(members=1), dict(young_factors=(1.0,), frictions=(0.3,))):
+        with pytest.raises(SlinkyInputError):
+            calibrate_joint.check_grid(**{"young_factors": (1.0, 2.0), "frictions": (0.3,), "members": 3, **bad})
 
 
 def test_the_joint_cells_are_compared_on_the_twists_all_of_them_measured():

@@ -131,38 +131,58 @@ def best_region(cells: list) -> dict:
 
 
 def _bracket(values, best) -> list:
-    """[the grid value below `best`, the one above] (best itself at an edge of the grid)."""
+    """[the grid value below `best`, the one above]; None on a side where `best` is the grid's edge (the truth
+    may lie beyond it)."""
     grid = sorted(set(values))
     i = grid.index(best)
-    return [grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]]
+    return [grid[i - 1] if i > 0 else None, grid[i + 1] if i + 1 < len(grid) else None]
+
+
+def _between(bracket, scale=1.0, spec="g") -> str:
+    lo, hi = (None if v is None else format(v / scale, spec) for v in bracket)
+    return f"{lo or 'beyond the grid'}-{hi or 'beyond the grid'}"
+
+
+def check_grid(young_factors, frictions, members) -> None:
+    """Raises SlinkyInputError (one line) for a grid that cannot be run or judged."""
+    if not young_factors or not all(math.isfinite(f) and f > 0 for f in young_factors):
+        raise SlinkyInputError(f"--young-factors must be positive numbers, e.g. 1,1.5,2.25 (got {young_factors!r})")
+    if not frictions or not all(math.isfinite(m) and m >= 0 for m in frictions):
+        raise SlinkyInputError(f"--frictions must be numbers >= 0, e.g. 0.15,0.3,0.6 (got {frictions!r})")
+    if len(young_factors) * len(frictions) < 2:
+        raise SlinkyInputError("the joint grid needs at least two cells; give more --young-factors or --frictions")
+    if not isinstance(members, int) or members < 2:
+        raise SlinkyInputError(f"--members must be an integer >= 2 for a spread of the swings (got {members!r})")
 
 
 def calibrate(slinky: Slinky, options: ModelOptions, out_dir, *, workers: Optional[int] = None,
-              progress: bool = False) -> dict:
-    """The grid (module docstring) into `out_dir` (one ensemble folder per cell); returns the result."""
+              progress: bool = False, young_factors=E_FACTORS, frictions=FRICTIONS, members: int = MEMBERS) -> dict:
+    """The grid (module docstring; `young_factors` x the start's E, by `frictions`, `members` a cell's
+    ensemble) into `out_dir` (one ensemble folder per cell); returns the result."""
+    check_grid(young_factors, frictions, members)
     out = pathlib.Path(out_dir)
     table = calibrate_speeds.seed_table1()
     swings_seed = tuple(seed_data.SWINGS_1080_TURNS)
     start = slinky.material.young_pa
     t0 = time.perf_counter()
     cells = []
-    for factor in E_FACTORS:
+    for factor in young_factors:
         stiffer = calibrate_speeds.with_young(slinky, start * factor)
-        for mu in FRICTIONS:
+        for mu in frictions:
             cell_options = dataclasses.replace(options, friction=mu)
             speeds = calibrate_speeds.front_speeds(stiffer, cell_options, table.twist_turns, [stiffer.material.young_pa],
                                                    workers=workers, progress=progress)[0]
             protocol = simulate.TwistRelease(twist_turns=claims_lib.SEED_1080_TWIST_TURNS, duration_s=DURATION_S,
                                              fps=seed_data.SEED_CAMERA_FPS)
             ens = ensemble_lib.ensemble(stiffer, cell_options, protocol, out / f"E{factor:g}_mu{mu:g}",
-                                        members=MEMBERS, workers=workers, progress=progress)
+                                        members=members, workers=workers, progress=progress)
             stats = [(ens["statistics"][f"swing_{k}_turns"].get("mean"), ens["statistics"][f"swing_{k}_turns"].get("std"))
                      for k in (1, 2, 3)]
             cells.append({"young_pa": stiffer.material.young_pa, "friction": mu, "speeds_m_s": speeds.tolist(),
                           "swings_turns": stats})
     target = {"table1_m_s": list(table.speeds_m_s), "table1_twist_turns": list(table.twist_turns),
               "swings_1080_turns": list(swings_seed)}
-    return {**judge(cells, target), "start_young_pa": start, "members": MEMBERS, "wall_s": time.perf_counter() - t0}
+    return {**judge(cells, target), "start_young_pa": start, "members": members, "wall_s": time.perf_counter() - t0}
 
 
 def judge(cells: list, target: dict) -> dict:
@@ -200,8 +220,8 @@ def markdown(r: dict) -> str:
              f"({b['region_cells']} cells): E {b['young_pa_range'][0] / 1e9:.3g}-{b['young_pa_range'][1] / 1e9:.3g} GPa, "
              f"mu {b['friction_range'][0]:g}-{b['friction_range'][1]:g}"
              + (f" (one cell: narrower than the grid, so the best pair is known only to lie between the neighbouring "
-                f"values, E {b['young_pa_bracket'][0] / 1e9:.3g}-{b['young_pa_bracket'][1] / 1e9:.3g} GPa and mu "
-                f"{b['friction_bracket'][0]:g}-{b['friction_bracket'][1]:g}). " if b["region_cells"] == 1 else ". ")
+                f"values, E {_between(b['young_pa_bracket'], 1e9, '.3g')} GPa and mu "
+                f"{_between(b['friction_bracket'])}). " if b["region_cells"] == 1 else ". ")
              + ("One pair explains both records within the seed's 5 %." if b["explains_both"] else
                 "No pair on the grid explains both records within the seed's 5 %."), "",
              f"Every cell is scored on the Table 1 twists all cells measured "
