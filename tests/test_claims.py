@@ -67,6 +67,12 @@ def test_friction_is_judged_on_the_ensembles_where_the_sweep_has_them():
                             0.6: [0.9, 1.2, 0.8, 1.3]}
     row = claims.friction(sweep(longer_when_slippery))
     assert row["verdict"] == claims.HOLDS and "2 still dancing" in row["simulation"]
+    assert "lowest friction's alone" not in row["why"]
+    # Only the most slippery run outlasts the others: it holds, and says the trend is that end's alone.
+    only_the_end = {0.05: [4.0, 4.0, 3.6, 4.0], 0.15: [1.6, 1.2, 0.9, 1.5], 0.3: [1.7, 1.9, 0.9, 1.1],
+                    0.6: [1.4, 1.2, 1.5, 1.3]}
+    row = claims.friction(sweep(only_the_end))
+    assert row["verdict"] == claims.HOLDS and "lowest friction's alone" in row["why"]
     shorter_when_slippery = {mu: list(reversed(v)) for mu, v in zip(longer_when_slippery, reversed(
         list(longer_when_slippery.values())))}
     assert claims.friction(sweep(shorter_when_slippery))["verdict"] == claims.FAILS

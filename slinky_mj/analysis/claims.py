@@ -310,10 +310,16 @@ def _friction_from_ensembles(rows: list, seed: str) -> dict:
                     "every member danced equally long (all still dancing at the end?); run longer to tell")
     rho, p = stats.spearmanr(mu, lasted)
     test = f"Spearman rho {rho:+.2f} (p {p:.2g}) between friction and dance duration over {len(mu)} members"
+    # Whether the trend is the whole sweep's or only its most slippery end's: the same test without it.
+    rest = [(m, d) for m, d in zip(mu, lasted) if m != rows[0]["friction"]]
+    if len(rows) >= 3 and len({d for _, d in rest}) > 1:
+        rho_rest, p_rest = stats.spearmanr(*zip(*rest))
+        test += (f"; without mu {rows[0]['friction']:g}, rho {rho_rest:+.2f} (p {p_rest:.2g})"
+                 + ("" if p_rest < FRICTION_TREND_P and rho_rest < 0 else ": the trend is the lowest friction's alone"))
     if p < FRICTION_TREND_P and rho < 0:
-        verdict, why = HOLDS, f"{test}: the dance lasts longer at lower friction"
+        verdict, why = HOLDS, f"the dance lasts longer at lower friction: {test}"
     elif p < FRICTION_TREND_P and rho > 0:
-        verdict, why = FAILS, f"{test}: the dance lasts longer at higher friction"
+        verdict, why = FAILS, f"the dance lasts longer at higher friction: {test}"
     else:
         verdict, why = CANNOT_TELL, (f"{test}: not significant at p < {FRICTION_TREND_P:g}; the ensembles overlap, "
                                      "more members would tell")
