@@ -79,10 +79,12 @@ def test_sweep_writes_one_row_per_run_and_records_failures(tmp_path):
     assert len(rows) == len(returned) == 4
     assert [float(r["twist_turns"]) for r in rows] == [0.1, -0.2, 0.3, 0.1]
     for row in rows[:3]:
-        assert row["status"] == "ok" and row["error"] == "" and float(row["f1_hz"]) > 0
+        # 0.05 s holds under one period, so f1 is not given (measures.fundamental_hz); the front is measured.
+        assert row["status"] == "ok" and row["error"] == "" and float(row["front_speed_axial_m_s"]) > 0
+        assert row["f1_hz"] == ""
         assert row["bodies"] and row["timestep_s"] and row["settled"] == "True"
     bad = rows[3]
-    assert bad["status"] == "error" and "fixed-base-turns" in bad["error"] and bad["f1_hz"] == ""
+    assert bad["status"] == "error" and "fixed-base-turns" in bad["error"] and bad["front_speed_axial_m_s"] == ""
     assert bad["fixed_base_turns"] == "5.0" and rows[0]["fixed_base_turns"] == ""
     assert len(list(sweep.runs_dir(out).glob("*.json"))) == 4
 
@@ -123,7 +125,7 @@ def test_parquet_table_matches_csv(tmp_path):
     # Same points and base: the parquet sweep finds nothing cached under its own runs folder, so it runs too.
     sweep.run_sweep(points, out_path=tmp_path / "s.parquet", workers=1, **BASE)
     table = pd.read_parquet(tmp_path / "s.parquet")
-    assert list(table["status"]) == ["ok", "error"] and table["f1_hz"].iloc[0] > 0
+    assert list(table["status"]) == ["ok", "error"] and table["front_speed_axial_m_s"].iloc[0] > 0
 
 
 def test_bad_output_path_fails_before_running(tmp_path):
