@@ -10,7 +10,7 @@ import pytest
 from slinky_mj import cli
 from slinky_mj.workflows import ensemble
 from slinky_mj.model import presets
-from slinky_mj.sim import simulate
+from slinky_mj.sim import resume, simulate
 from slinky_mj.model.params import ModelOptions
 
 # Statistics are recomputed from members.csv, which holds Python's repr of each float: exact.
@@ -52,6 +52,19 @@ def test_statistics_equal_a_direct_computation_from_the_members(tmp_path):
         s = json.loads((tmp_path / "members" / f"{member['member']:03d}" / "summary.json").read_text())
         assert s["contact"] is not None
         assert float(row["factor_friction"]) == pytest.approx(member["factor_friction"])
+    # Resumed: every member is this ensemble's, so nothing is simulated (no preparation either) and the
+    # statistics are the same; a member recorded with other options would not be reused.
+    recordings = sorted((tmp_path / "members").glob("*/run.h5"))
+    stamps = [p.stat().st_mtime_ns for p in recordings]
+    again = ensemble.ensemble(presets.preset("mini"), ModelOptions(**SMALL), PROTOCOL, tmp_path, members=3,
+                              perturb={"friction": 0.05}, seed=1, workers=1, resume=True)
+    assert [p.stat().st_mtime_ns for p in recordings] == stamps
+    assert again["statistics"] == summary["statistics"] and again["members"] == summary["members"]
+    options = simulate.options_for(PROTOCOL, ModelOptions(**SMALL), presets.preset("mini"))
+    member_options, member_protocol = ensemble.member_setup(presets.preset("mini"), options, PROTOCOL,
+                                                            {"friction": on_disk["members"][0]["factor_friction"]})
+    assert resume.recorded(recordings[0].parent, presets.preset("mini"), member_options, member_protocol) is not None
+    assert resume.recorded(recordings[0].parent, presets.preset("mini"), options, member_protocol) is None
 
 
 def test_identical_members_have_no_finite_horizon(tmp_path):

@@ -158,6 +158,7 @@ def test_friction_damping_and_visibility_tables(quick):
     assert vis["smallest_visible_turns"] == (min(visible) if visible else None)
 
 
+@pytest.mark.slow  # 75 s: the quick plan's runs are all measured again (test_ensemble checks reuse cheaply)
 def test_resume_reuses_the_plans_recordings_and_simulates_the_rest(quick, tmp_path):
     """A resumed plan reuses what it recorded and simulates what is missing or not this plan's run, and
     measures every run again: its numbers are a fresh run's."""
