@@ -15,7 +15,8 @@ simulation and the linear and nonlinear models side by side where they apply:
 - Experiment 3 (§5.5.3): radius against twist, against seed eq. 3.
 - The 1080 degree run (§5.7.1): `long_twist_turns` for `long_duration_s`: the swings of the top (seed: 5,
   3.75, 2.5 turns) and the speeds of the first three side-view crests (seed: 0.43, 0.67, 0.76 m/s).
-- Lubrication (§5.6): the coil-to-coil friction swept at `long_twist_turns`: first swings and stopping time.
+- Lubrication (§5.6): the coil-to-coil friction swept at `long_twist_turns`: first swings and stopping time,
+  and an ensemble at each friction (`friction_members`), whose dance durations judge the claim.
 - Damping (§9.1): R^2 of the exponential and linear amplitude envelopes of every run (fitted to the half
   swings, and to the extrema about 0 where there are enough), and the stopping time, which tells Coulomb
   friction (a linear envelope, which stops) from viscous damping (an exponential one, which never does).
@@ -26,7 +27,9 @@ simulation and the linear and nonlinear models side by side where they apply:
   wire thickness for `programme.VISIBLE_MIN_S` after release.
 
 The measurements are defined in :mod:`slinky_mj.analysis.programme`. Outputs: `table1.json`, `experiment3.json`,
-`reproduce.json` (every number), `reproduce.md` and its PNG figures, and one `run_NAME/` folder per run.
+`reproduce.json` (every number), `reproduce.md` and its PNG figures, one `run_NAME/` folder per run, and the
+ensembles' folders (`ensemble_long/`, `ensemble_friction_muF/`). `--resume` reuses the recordings already
+there that are this plan's runs (`slinky_mj.sim.resume`).
 """
 
 import dataclasses
