@@ -501,10 +501,11 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
 
 
 def _contact_entry(run, geometry) -> dict:
-    """The run's contact parameters and its worst penetration against the 10 % limit (every frame)."""
+    """The run's contact parameters and its worst penetration against the 10 % limit (from the release on,
+    `contact.worst_penetrations_m`)."""
     from slinky_mj.model import contact
 
-    pen = float(np.max(run["max_penetration_m"])) if geometry.options.contact else None
+    pen = contact.worst_penetrations_m(run["max_penetration_m"], run["released"])[0] if geometry.options.contact else None
     return {"parameters": run.summary.get("contact"), "max_penetration_m": pen,
             **contact.penetration_check(pen, geometry.slinky)}
 

@@ -25,6 +25,8 @@ would not resolve it).
 import dataclasses
 import math
 
+import numpy as np
+
 import mujoco
 
 from slinky_mj.errors import SlinkyInputError
@@ -126,6 +128,20 @@ def check_step(choice: ContactChoice, timestep_s: float, integrator: str) -> Non
             f"--timestep-s {timestep_s:.3g} does not resolve the contact time constant "
             f"{choice.timeconst_s:.3g} s (at most {limit:.3g} s with --integrator {integrator}); lower "
             f"--timestep-s, raise --contact-timeconst-s, or use --no-contact")
+
+
+def worst_penetrations_m(per_frame_m, released) -> tuple:
+    """(worst after release, worst while preparing) of a run's per-frame penetrations (m; each frame holds
+    the largest of every step since the frame before), None where a phase has no frame.
+
+    The limit is judged on the free motion, from the release frame on (its contacts are the settled state's):
+    that is what the experiment measures. The preparation is driven (the clamp's servo, the stairs' hand,
+    a mocap body with no force limit, which pushed coils 33 % of a thickness into a step), so its worst is
+    reported beside it, not judged."""
+    pen = np.asarray(per_frame_m, dtype=float)
+    after = np.asarray(released, dtype=bool)
+    worst = lambda x: float(x.max()) if x.size else None  # noqa: E731
+    return (worst(pen[after]) if after.any() else worst(pen)), worst(pen[~after])
 
 
 def penetration_check(max_penetration_m, slinky: Slinky) -> dict:

@@ -50,7 +50,7 @@ FRAME_FIELDS = {
     "energy_gravity_j": ("J", "gravitational potential energy, zero at z = 0"),
     "energy_dissipated_j": ("J", "energy lost since the first frame (damping, friction, integrator)"),
     "contact_count": ("1", "number of active contacts"),
-    "max_penetration_m": ("m", "largest contact penetration"),
+    "max_penetration_m": ("m", "largest contact penetration of any step since the previous frame"),
     "com_m": ("m", "(3,) centre of mass of the spring"),
     **{name: ("J", text) for name, text in energy.FIELDS.items()},
 }

@@ -219,6 +219,7 @@ class _Session:
         self.prep_wall_s = 0.0
         self.restored_frames = None  # the preparation's frames, when restored from a `Prepared`
         self._qvel_before = np.zeros(m.nv)
+        self.penetration_since_frame = 0.0  # the largest penetration of any step since the last frame (m)
 
     # -- the record ------------------------------------------------------------------------------------
     def record(self) -> None:
@@ -230,6 +231,7 @@ class _Session:
             self.energy0 = e_el + e_k + e_g
         lost = self.energy0 - (e_el + e_k + e_g)
         ncon, pen = obs.contact_stats(d)
+        pen, self.penetration_since_frame = max(pen, self.penetration_since_frame), 0.0
         frame = {
             "time_s": d.time,
             "released": self.released, "qpos": d.qpos.copy(), "body_pos_m": d.xpos.copy(),
@@ -250,6 +252,13 @@ class _Session:
         if self.writer is not None:
             self.writer.append(frame)
 
+    def _see_contacts(self) -> None:
+        """Keeps the largest penetration of the step just taken (its contacts are those of the state it
+        started from) until the next frame records it."""
+        d = self.d
+        if d.ncon:
+            self.penetration_since_frame = max(self.penetration_since_frame, -float(d.contact.dist[:d.ncon].min()))
+
     def _step(self, n: int, *, budget: bool = False) -> None:
         m, d = self.m, self.d
         if budget:
@@ -258,8 +267,14 @@ class _Session:
                 before[:] = d.qvel
                 mujoco.mj_step(m, d)
                 self.budget.step(d, before)
+                self._see_contacts()
         else:
-            mujoco.mj_step(m, d, nstep=n)
+            # One step at a time, to see every step's contacts: a frame samples the penetration only at its
+            # own instant, and an impact lasts a few contact time constants, far less than a frame (the
+            # 4-turn seed run read 7.4 % of the thickness at 120 fps and 12.7 % at 2000 fps).
+            for _ in range(n):
+                mujoco.mj_step(m, d)
+                self._see_contacts()
         # mj_step leaves positions derived at the start of its last step; bring them to the new qpos.
         mujoco.mj_kinematics(m, d)
         _check_stable(m, d)
@@ -478,9 +493,11 @@ def _summary(built, protocol, frames, prepared, steps_after, wall_after, truncat
         "frames": int(len(frames["time_s"])),
     })
     summary["contact"] = built.step.contact.as_dict() if built.step.contact is not None else None
+    summary["max_penetration_preparation_m"] = None
     if len(frames["time_s"]):
-        # Every frame, preparation included: a coil sunk while stacking is as wrong as one sunk dancing.
-        summary["max_penetration_m"] = float(frames["max_penetration_m"].max())
+        # Every step is seen (`_Session._see_contacts`); the limit is judged from the release frame on.
+        summary["max_penetration_m"], summary["max_penetration_preparation_m"] = contact_lib.worst_penetrations_m(
+            frames["max_penetration_m"], frames["released"])
     summary.update(contact_lib.penetration_check(summary["max_penetration_m"], built.slinky))
     summary["energy_budget"] = energy_lib.summary(frames, after) or None
     if after.sum() >= MIN_RELEASED_FRAMES:
