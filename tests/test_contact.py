@@ -69,7 +69,7 @@ def test_round_wire_in_the_seed_setup_sinks_by_at_most_a_tenth_of_its_diameter()
 
 @pytest.mark.xfail(strict=True, reason=(
     "session 7: with the penetration read at every step instead of at frames, this 1-turn ribbon release sinks "
-    "10.6 % of its thickness after release (was 4-5 % at 500 fps frames); the twist's design closing speed "
+    "10.6 % of its thickness after release (6.4 % when read at its 500 fps frames); the twist's design closing speed "
     "(contact.twist_impact_speed_m_s) is too low for it. Strict: it passes again once the contact is fixed."))
 def test_ribbon_sinks_by_at_most_a_tenth_of_its_thickness():
     ribbon = Slinky(name="ribbon", mean_radius_m=35e-3, turns=6,
