@@ -1,0 +1,33 @@
+"""The worst penetration of one run recorded at two frame rates (VALIDATION.md, Contact, session 7).
+
+Each frame holds the largest penetration of every step since the frame before, so the two must agree; before
+session 7 a frame held only its own instant's, and the mini at 4 turns read 7.4 % of the thickness at 120 fps
+against 12.7 % at 2000 fps.
+
+Run from the repository root: python scripts/penetration_sampling.py [TWIST_TURNS SEGMENTS_PER_TURN DURATION_S]
+(default 4 12 0.6; about a minute a run on this machine).
+"""
+
+import sys
+import time
+
+from slinky_mj.model import presets
+from slinky_mj.model.params import ModelOptions
+from slinky_mj.sim import simulate
+
+
+def main(turns: float = 4.0, segments_per_turn: int = 12, duration_s: float = 0.6) -> None:
+    slinky = presets.preset("mini")
+    for fps in (120.0, 2000.0):
+        t0 = time.perf_counter()
+        s = simulate.run(slinky, ModelOptions(segments_per_turn=segments_per_turn),
+                         simulate.TwistRelease(twist_turns=turns, duration_s=duration_s, fps=fps)).summary
+        prep = s["max_penetration_preparation_m"]
+        print(f"fps {fps:g}: after release {1e3 * s['max_penetration_m']:.4f} mm "
+              f"({100 * s['penetration_fraction']:.1f} % of the thickness), preparation "
+              f"{1e3 * prep:.4f} mm, dt {s['timestep_s']:.3g} s, {time.perf_counter() - t0:.0f} s wall", flush=True)
+
+
+if __name__ == "__main__":
+    args = sys.argv[1:]
+    main(*(f(a) for f, a in zip((float, int, float), args)))
