@@ -271,7 +271,7 @@ def dance_durations(stopping_times_s, record_s: float) -> list:
 
 def penetration_table(results: dict, plan, ensembles) -> dict:
     """Every run's worst penetration against the 10 % limit (`slinky_mj.model.contact`); the over-limit ones
-    listed. `ensembles`: folder -> ensemble summary (or one ensemble, the 1080 degree run's; or None)."""
+    listed. `ensembles`: folder -> ensemble summary (None: no ensembles)."""
     from slinky_mj.model import contact
 
     rows = []
@@ -281,9 +281,7 @@ def penetration_table(results: dict, plan, ensembles) -> dict:
         s = r["summary"]
         rows.append({"run": k.name(plan), "max_penetration_m": s.get("max_penetration_m"),
                      "penetration_fraction": s.get("penetration_fraction"), "penetration_ok": s.get("penetration_ok")})
-    if ensembles is None or "members" in ensembles:
-        ensembles = {ENSEMBLE_DIR: ensembles}
-    for folder, ensemble in ensembles.items():
+    for folder, ensemble in (ensembles or {}).items():
         for m in (ensemble or {}).get("members", []):
             frac = m.get("penetration_fraction")
             rows.append({"run": f"{folder}/members/{m['member']:03d}", "max_penetration_m": m.get("max_penetration_m"),

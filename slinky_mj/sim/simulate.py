@@ -255,9 +255,8 @@ class _Session:
     def _see_contacts(self) -> None:
         """Keeps the largest penetration of the step just taken (its contacts are those of the state it
         started from) until the next frame records it."""
-        d = self.d
-        if d.ncon:
-            self.penetration_since_frame = max(self.penetration_since_frame, -float(d.contact.dist[:d.ncon].min()))
+        if self.d.ncon:
+            self.penetration_since_frame = max(self.penetration_since_frame, self.obs.contact_stats(self.d)[1])
 
     def _step(self, n: int, *, budget: bool = False) -> None:
         m, d = self.m, self.d
