@@ -139,8 +139,18 @@ def options_from_args(args) -> ModelOptions:
 
 
 def _cmd_generate(args) -> int:
-    from slinky_mj.model import generator
+    from slinky_mj.model import attachment, generator
 
+    if args.attach_to is not None:
+        result = attachment.write_attached(args.attach_to, slinky_from_args(args), options_from_args(args),
+                                           args.output, frame=args.attach_frame, prefix=args.attach_prefix,
+                                           set_options=not args.keep_scene_options)
+        for line in result.describe():
+            print(line)
+        print(args.output)
+        return 0
+    if args.attach_frame is not None or args.keep_scene_options:
+        raise SlinkyInputError("--attach-frame and --keep-scene-options need --attach-to SCENE.xml")
     written = generator.write_mjcf(slinky_from_args(args), options_from_args(args), args.output)
     for path in written:
         print(path)
@@ -479,6 +489,14 @@ def build_parser() -> argparse.ArgumentParser:
     gen = sub.add_parser("generate", help="write the MJCF of a spring (and scene.xml beside it)")
     add_model_arguments(gen)
     gen.add_argument("-o", "--output", required=True, help="PATH.xml to write; scene.xml goes beside it")
+    att = gen.add_argument_group("attach to your own scene (slinky_mj/model/attachment.py)")
+    att.add_argument("--attach-to", metavar="SCENE.xml",
+                     help="write SCENE.xml with the spring attached to -o instead (no scene.xml is written); "
+                          "write it beside SCENE.xml so its meshes and textures are found")
+    att.add_argument("--attach-frame", help="frame, body or site of the scene to attach to (default: its origin)")
+    att.add_argument("--attach-prefix", default="slinky_", help="prefix of the spring's names (default: slinky_)")
+    att.add_argument("--keep-scene-options", action="store_true",
+                     help="never change the scene's timestep and integrator; refuse a scene the spring cannot run under")
     gen.set_defaults(func=_cmd_generate)
     sim = sub.add_parser("simulate", help="run an experiment and record it (run.h5, summary.json)")
     add_model_arguments(sim)

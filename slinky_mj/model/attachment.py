@@ -187,7 +187,7 @@ def attach(parent: mujoco.MjSpec, slinky: Slinky, options: ModelOptions, *, fram
                 "the spring cannot run under the scene's options: "
                 + "; ".join(f"{c.setting}: {c.reason}" for c in refused)
                 + f"; set <option timestep='{choices[0].value}' integrator='{choices[1].value}'/> in the scene, "
-                  "or attach with set_options=True")
+                  "or let the spring set them (set_options=True; in the CLI, drop --keep-scene-options)")
     # The whole attachment on a copy first: whatever MuJoCo rejects leaves `parent` as it was.
     trial = parent.copy()
     _apply(trial, child, target_name, kind, prefix, choices, step, set_contact, options.friction)
@@ -320,7 +320,8 @@ def _apply(spec: mujoco.MjSpec, child: mujoco.MjSpec, name: str, kind: str, pref
            step: StepChoice, set_contact: bool, friction: float) -> tuple:
     """Makes the attachment on `spec`; returns `_set_contact`'s (set, left alone, rougher) geom names."""
     timestep, integrator = choices
-    spec.option.timestep = float(timestep.value)
+    if timestep.action == "set":
+        spec.option.timestep = step.timestep_s
     spec.option.integrator = step.integrator if integrator.action == "set" else spec.option.integrator
     # No conflict for MuJoCo to warn about: the child says what the scene now has.
     child.option.timestep = spec.option.timestep
