@@ -17,6 +17,7 @@ frames show it (slow motion), and one GL context serves every frame of a video.
 Files are written whole or not at all: to a temporary file beside the target, renamed at the end.
 """
 
+import copy
 import dataclasses
 import functools
 import importlib
@@ -544,6 +545,29 @@ def write_still(run: recording.Run, *, time_s: float, path: os.PathLike, view: s
     with atomic.replacing(path) as tmp:
         Image.fromarray(image).save(tmp, format="PNG")
     return path
+
+
+def model_frames(model: mujoco.MjModel, states: np.ndarray, *, camera: str, width: int = 640, height: int = 360,
+                 backends: Optional[Sequence[str]] = None, quality: Quality = Quality()) -> Iterator[np.ndarray]:
+    """(height, width, 3) uint8 images of any model (a scene with an attached spring, not a recorded run).
+
+    Args:
+      model: the compiled model; a copy is drawn, so `quality` does not change it.
+      states: (nframes, nstate) rows of `mujoco.mj_getState(..., mjSTATE_FULLPHYSICS)` (mocap poses included).
+      camera: the name of one of the model's cameras.
+    """
+    camera_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera)
+    if camera_id < 0:
+        raise SlinkyInputError(f"the model has no camera named {camera!r}; pass one of its cameras")
+    _check_size(model, width, height)
+    backend = select_backend(candidates=backends)
+    model = copy.copy(model)
+    data = mujoco.MjData(model)
+    with _Offscreen(model, width=width, height=height, backend=backend, quality=quality, extra_geoms=0) as view:
+        for state in np.atleast_2d(states):
+            mujoco.mj_setState(model, data, state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+            mujoco.mj_forward(model, data)
+            yield view.render(data, camera_id=camera_id)
 
 
 @dataclasses.dataclass(frozen=True)
