@@ -243,3 +243,21 @@ def test_mini_side_video_meets_the_frame_rate_goal(tmp_path, backend):
     simulate.run_to_dir(presets.preset("mini"), options, protocol, tmp_path)
     report = render.measure_fps(recording.Run(tmp_path), width=1280, height=720, frames=300)
     assert report.overall_fps >= GOAL_FPS, report
+
+
+def test_model_frames_draws_any_models_states_and_names_a_missing_camera(backend):
+    import mujoco
+
+    model = mujoco.MjModel.from_xml_string(
+        '<mujoco><worldbody><light pos="0 0 1"/><camera name="c" pos="0 -0.3 0" xyaxes="1 0 0 0 0 1"/>'
+        '<body name="b"><freejoint/><geom type="sphere" size="0.05" rgba="1 0 0 1"/></body></worldbody></mujoco>')
+    data = mujoco.MjData(model)
+    state = np.empty(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_FULLPHYSICS))
+    mujoco.mj_getState(model, data, state, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    away = state.copy()
+    away[1:4] = [10.0, 0.0, 0.0]  # the body's position in the state (after the time) leaves the view
+    images = list(render.model_frames(model, np.stack([state, away]), camera="c", width=64, height=48,
+                                      backends=[backend]))
+    assert images[0].shape == (48, 64, 3) and images[0][24, 32, 0] > 2 * images[1][24, 32, 0]
+    with pytest.raises(SlinkyInputError, match="no camera named 'nope'"):
+        next(render.model_frames(model, state, camera="nope"))
