@@ -45,12 +45,12 @@ def scene() -> mujoco.MjSpec:
                             rgba=[0.3, 0.35, 0.4, 1])
     spec.worldbody.add_light(name="sun", pos=[0.2, -0.3, 0.6], dir=[-0.3, 0.45, -0.85])
     hand = spec.worldbody.add_body(name="hand", mocap=True)
-    grey = [0.85, 0.55, 0.2, 1]
-    hand.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.006, 0.012, 0.004], pos=[0, 0, 0.012], rgba=grey,
+    orange = [0.85, 0.55, 0.2, 1]
+    hand.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.006, 0.012, 0.004], pos=[0, 0, 0.012], rgba=orange,
                   contype=0, conaffinity=0)
     for side in (-1, 1):
         hand.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.004, 0.002, 0.008], pos=[0, side * 0.009, 0.002],
-                      rgba=grey, contype=0, conaffinity=0)
+                      rgba=orange, contype=0, conaffinity=0)
     spec.worldbody.add_frame(name="spring_spot", pos=[0, 0, SLINKY.section.axial_thickness_m / 2])
     return spec
 
@@ -70,7 +70,8 @@ def hand_pose(time_s: float, start_pos: np.ndarray, start_quat: np.ndarray, axis
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--still", action="store_true", help=f"also write {STILL}: at rest, twisted in the hand, released")
+    parser.add_argument("--still", action="store_true",
+                        help=f"also write {STILL}: at rest, twisted in the hand, released")
     args = parser.parse_args()
 
     started = time.perf_counter()

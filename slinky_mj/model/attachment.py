@@ -27,7 +27,7 @@ import dataclasses
 import logging
 import os
 import pathlib
-from typing import Optional, Union
+from typing import Union
 
 import mujoco
 import numpy as np
@@ -142,7 +142,8 @@ def choose_options(scene_timestep_s: float, scene_integrator: int, step: StepCho
                                   "the one the spring was built for")
     else:
         integrator = OptionChoice("integrator", scene_kind, spring_kind, spring_kind, "set",
-                                  f"the spring's step, armature and welds are chosen for {spring_kind}, not the scene's {scene_kind}")
+                                  f"the spring's step, armature and welds are chosen for {spring_kind}, "
+                                  f"not the scene's {scene_kind}")
     return timestep, integrator
 
 
@@ -292,8 +293,9 @@ def _check_names(parent: mujoco.MjSpec, child: mujoco.MjSpec, prefix: str) -> No
         new = [prefix + e.name for e in getattr(child, kind) if e.name] + ([mount] if kind == "frames" else [])
         clash = next((n for n in new if n in taken), None)
         if clash is not None:
-            raise SlinkyInputError(f"prefix {prefix!r} is already used in the scene ({kind[:-1] if kind != 'bodies' else 'body'} "
-                                   f"{clash!r} exists); pass another prefix")
+            element = "body" if kind == "bodies" else kind[:-1]
+            raise SlinkyInputError(f"prefix {prefix!r} is already used in the scene ({element} {clash!r} exists); "
+                                   "pass another prefix")
 
 
 def _body_of(parent: mujoco.MjSpec, name: str, kind: str):
