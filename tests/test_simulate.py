@@ -261,3 +261,24 @@ def test_a_retwisted_preparation_holds_the_new_twist_settled_and_releases():
     result = simulate.run_from(again)
     assert result.summary["top_angle_after_twist_rad"] == again.observables["top_angle_after_twist_rad"]
     assert not result.truncated and result.frames["released"].any()
+
+
+FRAME_RATE_TOP_ANGLE_RAD = 1e-9
+"""The same steps in the same order at any frame rate: only the unwrapping, a sum of per-reading increments
+read at each tracking chunk (which follows --fps), rounds differently (measured 1e-14 rad)."""
+
+
+def test_the_frame_rate_does_not_change_the_run():
+    # 2 turns with contact: at 60 and 240 fps the tracking chunks are 193 and 102 steps, and every step's
+    # contacts are read; the settling test (`SETTLE_TEST_INTERVAL_S`) and the drive do not follow them.
+    slinky = dataclasses.replace(presets.preset("mini"), turns=2)
+    options = ModelOptions(segments_per_turn=8)
+    runs = [_twist(slinky, options, twist_turns=0.1, duration_s=0.1, fps=fps) for fps in (60, 240)]
+    assert runs[0].summary["settle_s"] == runs[1].summary["settle_s"]  # released at the same moment
+    slow, fast = (r.frames for r in runs)
+    a = {k: v[slow["released"]] for k, v in slow.items()}
+    b = {k: v[fast["released"]][::4][:len(a["time_s"])] for k, v in fast.items()}
+    assert len(a["time_s"]) == len(b["time_s"]) >= 6
+    np.testing.assert_array_equal(a["time_s"], b["time_s"])
+    np.testing.assert_array_equal(a["qpos"], b["qpos"])
+    np.testing.assert_allclose(a["top_angle_rad"], b["top_angle_rad"], rtol=0, atol=FRAME_RATE_TOP_ANGLE_RAD)

@@ -41,6 +41,12 @@ from slinky_mj.sim.protocols import (  # noqa: F401  (the documented names simul
 MIN_RELEASED_FRAMES = 8
 # Coils at each end left out of the radius after preparation (see `_coil_radius_m`).
 RADIUS_END_COILS = 1
+# The settling test runs every this many seconds of simulated time, whatever the frame rate (run at each
+# tracking chunk, which follows --fps, the same run at 60 and 240 fps was released at different moments).
+# 2 ms is 1/200 of the shortest preset's fundamental period (the mini slinky's, 0.40 s) and 1/40 of a
+# 2-turn test spring's, so the release is late by a negligible part of the test's own window; its two
+# energy readings cost little against the 10 to 50 steps between tests at the presets' steps.
+SETTLE_TEST_INTERVAL_S = 2e-3
 
 @dataclasses.dataclass
 class RunResult:
@@ -258,9 +264,15 @@ class _Session:
         if self.d.ncon:
             self.penetration_since_frame = max(self.penetration_since_frame, self.obs.contact_stats(self.d)[1])
 
-    def _step(self, n: int, *, budget: bool = False) -> None:
+    def _step(self, n: int, *, budget: bool = False, drive: Optional[Callable[[], None]] = None) -> None:
+        """Takes n steps; `drive()`, if given, is called before each (the preparation's commands)."""
         m, d = self.m, self.d
-        if budget:
+        if drive is not None:
+            for _ in range(n):
+                drive()
+                mujoco.mj_step(m, d)
+                self._see_contacts()
+        elif budget:
             before = self._qvel_before
             for _ in range(n):
                 before[:] = d.qvel
@@ -295,17 +307,26 @@ class _Session:
             period_s = 2.0 * math.pi / self.built.step.fundamental_rad_s
             history = collections.deque()
             past = (0.0, math.inf)
+            # The commands follow the drive at every step and the test runs every `SETTLE_TEST_INTERVAL_S`
+            # of simulated time, counted from the start of preparation: neither depends on the tracking
+            # chunk (--fps), so neither does the moment of release.
+            settle_steps = max(1, int(round(SETTLE_TEST_INTERVAL_S / self.dt)))
+
+            def drive() -> None:
+                nonlocal settle_start
+                if not protocol.drive(d, self.fixture, d.time) and settle_start is None:
+                    settle_start = d.time
+
             while True:
-                driving = protocol.drive(d, self.fixture, d.time)
-                self._step(self.track_steps)
-                steps += self.track_steps
+                n = min(self.track_steps - steps % self.track_steps, settle_steps - steps % settle_steps)
+                driving = settle_start is None
+                self._step(n, drive=drive)
+                steps += n
                 if steps % self.frame_steps == 0:
                     self.record()
                     bar.update(min(self.frame_steps * self.dt, max(0.0, protocol.drive_s - bar.n)) if driving else 0.0)
-                if driving:
+                if settle_start is None or steps % settle_steps:
                     continue
-                if settle_start is None:
-                    settle_start = d.time
                 stored = self.obs.elastic_energy_j(d)
                 history.append((d.time, stored))
                 while history and history[0][0] < d.time - period_s:
