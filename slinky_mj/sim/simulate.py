@@ -15,6 +15,7 @@ than pi/4 between two readings, even at the top's fastest spin (c_wire Theta / S
 
 import collections
 import dataclasses
+import hashlib
 import json
 import math
 import pathlib
@@ -25,8 +26,8 @@ import mujoco
 import numpy as np
 
 from slinky_mj.model import contact as contact_lib, generator
-from slinky_mj.sim import energy as energy_lib, recording
-from slinky_mj import stopping
+from slinky_mj.sim import cache, energy as energy_lib, recording
+from slinky_mj import __version__, stopping
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.generator import BuiltModel
 from slinky_mj.model.helix import marker_vertex_indices
@@ -96,6 +97,7 @@ class Prepared:
     Plain data (picklable for process pools): the MuJoCo integration state (`mj_getState`), the angle
     unwrapper's state, the frames recorded while preparing, and the observables of the prepared state.
     `run_from` releases it under the same or slightly different options (step, friction, damping).
+    `wall_s` is what getting it cost here: the preparation, or reading it from the cache (`from_cache`).
     """
 
     slinky: Slinky
@@ -108,6 +110,8 @@ class Prepared:
     observables: dict
     energy0_j: float
     wall_s: float
+    penetration_since_frame_m: float = 0.0
+    from_cache: bool = False
 
 
 # ModelOptions that may differ between a preparation and its release (they leave the model's structure
@@ -117,22 +121,27 @@ RELEASE_OPTIONS = ("timestep_s", "friction", "material_damping_s", "air_damping_
 
 def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
         writer_factory: Optional[Callable[[BuiltModel, dict], recording.RunWriter]] = None,
-        progress: bool = False) -> RunResult:
+        progress: bool = False, use_cache: bool = True) -> RunResult:
     """Runs the protocol. Frames go to memory and, if given, to the writer that `writer_factory` makes.
+
+    The preparation is read from the cache of prepared springs when it holds this one, and stored there
+    when not (`cache`; `use_cache=False` or `cache.NO_CACHE_ENV` skip it): the run is the same either way.
 
     Ctrl-C (KeyboardInterrupt) ends the run early: the frames so far are kept, the result says
     `truncated`, and the writer is closed as a valid, truncated recording.
     """
     session = _Session(slinky, options, protocol)
-    return session.execute(writer_factory=writer_factory, progress=progress)
+    return session.execute(writer_factory=writer_factory, progress=progress, use_cache=use_cache)
 
 
-def prepare(slinky: Slinky, options: ModelOptions, protocol: Protocol, *, progress: bool = False) -> Prepared:
-    """Twists (or hangs) and settles the spring, and returns the state at the moment of release."""
+def prepare(slinky: Slinky, options: ModelOptions, protocol: Protocol, *, progress: bool = False,
+            use_cache: bool = True) -> Prepared:
+    """Twists (or hangs) and settles the spring, and returns the state at the moment of release (from the
+    cache of prepared springs when it holds it, as `run`)."""
     session = _Session(slinky, options, protocol)
     bar = _progress(progress, protocol.drive_s)
     try:
-        session.prepare(bar)
+        session.prepare_or_load(bar, use_cache=use_cache)
     finally:
         bar.close()
     return session.snapshot()
@@ -223,6 +232,7 @@ class _Session:
         self.released, self.t_release = False, 0.0
         self.observables = {}
         self.prep_wall_s = 0.0
+        self.from_cache = False  # the preparation was read from the cache
         self.restored_frames = None  # the preparation's frames, when restored from a `Prepared`
         self._qvel_before = np.zeros(m.nv)
         self.penetration_since_frame = 0.0  # the largest penetration of any step since the last frame (m)
@@ -340,6 +350,9 @@ class _Session:
         finally:
             m.dof_damping[:] = self.base_damping
             self.prep_wall_s = time.perf_counter() - t0
+        # Everything derived at the prepared state itself (the last step left it at the state before): what
+        # a restored preparation has (`restore`), so that the release reads the same in both.
+        mujoco.mj_forward(m, d)
         settled_s = d.time - settle_start
         obs, unwrap = self.obs, self.unwrap
         pts = obs.wire_points_m(d)
@@ -353,6 +366,44 @@ class _Session:
         }
         self.observables.update(protocol.prepared_observables(m, d, self.fixture))
 
+    def prepare_or_load(self, bar, *, use_cache: bool) -> None:
+        """`prepare`, or the same preparation read from the cache (then its frames are appended as recorded);
+        a preparation made here is stored there. `prep_wall_s` is the time either took."""
+        t0 = time.perf_counter()
+        key = self.cache_key() if use_cache and cache.enabled() else None
+        stored = cache.load(key) if key is not None else None
+        if stored is not None:
+            stored.pop("prepared_wall_s")
+            try:
+                self.restore(Prepared(slinky=self.slinky, options=self.built.options, protocol=self.protocol,
+                                      wall_s=0.0, from_cache=True, **stored))
+            except SlinkyInputError as exc:
+                cache.warn(f"ignoring the cache entry {cache.entry_path(key)} ({exc}); preparing again")
+                stored = None
+        if stored is not None:
+            for frame in self.restored_frames:
+                self._append(frame)
+            self.restored_frames = None
+            self.from_cache = True
+            bar.update(min(self.protocol.drive_s, bar.total or 0.0))
+        else:
+            self.prepare(bar)
+            if key is not None:
+                cache.store(key, self.snapshot())
+        self.prep_wall_s = time.perf_counter() - t0
+
+    def cache_key(self) -> dict:
+        """What the prepared state depends on (`cache`): the spring, the model options and the step chosen
+        from them, the protocol but its duration (its frame rate sets the preparation's record), the compiled
+        model as prepared (with what `initial_state` set), and the versions."""
+        mjb = np.zeros(mujoco.mj_sizeModel(self.m), dtype=np.uint8)
+        mujoco.mj_saveModel(self.m, None, mjb)
+        protocol = {k: v for k, v in dataclasses.asdict(self.protocol).items() if k != "duration_s"}
+        return {"format": cache.FORMAT, "slinky_mj_version": __version__, "mujoco_version": mujoco.__version__,
+                "slinky": slinky_dict(self.slinky), "options": dataclasses.asdict(self.built.options),
+                "step": self.built.step.as_dict(), "protocol": {"name": self.protocol.name, **protocol},
+                "model_sha256": hashlib.sha256(mjb.tobytes()).hexdigest()}
+
     def snapshot(self) -> Prepared:
         spec = mujoco.mjtState.mjSTATE_INTEGRATION
         state = np.zeros(mujoco.mj_stateSize(self.m, spec))
@@ -361,7 +412,8 @@ class _Session:
         return Prepared(slinky=self.slinky, options=self.built.options, protocol=self.protocol, state=state,
                         unwrap_last=self.unwrap._last.copy(), unwrap_value=self.unwrap.value.copy(),
                         frames=frames, observables=dict(self.observables), energy0_j=self.energy0,
-                        wall_s=self.prep_wall_s)
+                        wall_s=self.prep_wall_s, penetration_since_frame_m=self.penetration_since_frame,
+                        from_cache=self.from_cache)
 
     def restore(self, prepared: Prepared) -> None:
         spec = mujoco.mjtState.mjSTATE_INTEGRATION
@@ -374,6 +426,8 @@ class _Session:
         self.observables = dict(prepared.observables)
         self.energy0 = prepared.energy0_j
         self.prep_wall_s = prepared.wall_s
+        self.from_cache = prepared.from_cache
+        self.penetration_since_frame = prepared.penetration_since_frame_m
         self.restored_frames = prepared.frames
 
     def release(self) -> None:
@@ -385,8 +439,9 @@ class _Session:
         self.budget.reset()
         self.record()
 
-    def execute(self, *, writer_factory=None, progress: bool = False) -> RunResult:
-        """Prepares (unless restored), releases, runs the protocol's duration; returns the result."""
+    def execute(self, *, writer_factory=None, progress: bool = False, use_cache: bool = True) -> RunResult:
+        """Prepares (unless restored; `prepare_or_load`), releases, runs the protocol's duration; returns the
+        result."""
         protocol, dt = self.protocol, self.dt
         prepared = self.restored_frames is not None
         truncated, steps_after, wall_after = False, 0, 0.0
@@ -399,7 +454,7 @@ class _Session:
                 for frame in self.restored_frames:
                     self._append(frame)
             else:
-                self.prepare(bar)
+                self.prepare_or_load(bar, use_cache=use_cache)
             self.release()
             n_after = int(round(protocol.duration_s / dt))
             t0 = time.perf_counter()
@@ -428,6 +483,7 @@ class _Session:
         t_release = self.t_release if self.released else self.d.time
         arrays["time_s"] = arrays["time_s"] - t_release
         summary = _summary(self.built, protocol, arrays, self.observables, steps_after, wall_after, truncated)
+        summary.update(prepare_wall_s=self.prep_wall_s, prepared_from_cache=self.from_cache)
         if self.writer is not None:
             self.writer.close(truncated=truncated, time_offset_s=t_release)
         return RunResult(summary=summary, frames=arrays, built=self.built, truncated=truncated)
@@ -535,7 +591,7 @@ def _progress(enabled: bool, total_s: float):
 
 
 def run_to_dir(slinky: Slinky, options: ModelOptions, protocol: Protocol, out_dir, *,
-               progress: bool = False) -> RunResult:
+               progress: bool = False, use_cache: bool = True) -> RunResult:
     """`run`, writing `out_dir/run.h5` and `out_dir/summary.json` (the folder is created if needed).
 
     Nothing is half-written: the recording is `run.h5.partial` until it closes, and an interrupted run
@@ -549,7 +605,7 @@ def run_to_dir(slinky: Slinky, options: ModelOptions, protocol: Protocol, out_di
         raise SlinkyInputError(f"cannot create output folder {str(out)!r}: {exc.strerror}; choose another --out") \
             from exc
 
-    result = run(slinky, options, protocol, writer_factory=writer_to(out), progress=progress)
+    result = run(slinky, options, protocol, writer_factory=writer_to(out), progress=progress, use_cache=use_cache)
     recording.write_summary(out, result.summary)
     return result
 
