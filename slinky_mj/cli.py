@@ -2,6 +2,7 @@
 
 import argparse
 import dataclasses
+import os
 import sys
 from typing import Optional, Sequence
 
@@ -216,7 +217,7 @@ def _print_summary(summary: dict) -> None:
     keys = ("radius_after_twist_m", "length_after_twist_m", "top_angle_after_twist_rad", "f1_hz",
             "front_speed_axial_m_s", "bottom_onset_s", "collapse_time_s", "hanging_length_m", "steps_descended",
             "walking", "failure", "step_period_s", "step_period_std_s", "max_penetration_m",
-            "penetration_fraction", "us_per_step",
+            "penetration_fraction", "prepare_wall_s", "prepared_from_cache", "us_per_step",
             "sim_seconds_per_wall_second", "bodies", "timestep_s")
     for key in keys:
         value = summary.get(key)
@@ -245,6 +246,25 @@ def _run(path):
     from slinky_mj.sim import recording
 
     return recording.Run(path)
+
+
+def _cmd_cache(args) -> int:
+    from slinky_mj.sim import cache
+
+    if args.action == "clear":
+        print(f"removed {cache.clear()} prepared springs from {cache.cache_dir()}")
+        return 0
+    found = cache.entries()
+    for path, size in found:
+        print(f"{size / 1e6:10.2f} MB  {path.name}")
+    total = sum(size for _, size in found)
+    print(f"{len(found)} prepared springs, {total / 1e6:.2f} MB in {cache.cache_dir()}")
+    return 0
+
+
+def _add_cache_flag(parser: argparse.ArgumentParser, default) -> None:
+    parser.add_argument("--no-cache", dest="no_cache", action="store_true", default=default,
+                        help="prepare every spring afresh: neither read nor write the cache of prepared springs")
 
 
 def _cmd_render(args) -> int:
@@ -473,8 +493,15 @@ def _cmd_ensemble(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="slinky-mj", description=__doc__)
+    from slinky_mj.sim import cache
+
+    parser = _Parser(prog="slinky-mj", description=__doc__, epilog=(
+        "A spring's preparation (twisted or hung, and settled) is kept in the cache of prepared springs, "
+        f"{cache.cache_dir()} ($XDG_CACHE_HOME/slinky_mj, else ~/.cache/slinky_mj), and a later run of the "
+        "same spring, model and protocol starts at its release. --no-cache skips it; `slinky-mj cache` "
+        "lists or clears it."))
     parser.add_argument("--version", action="version", version=f"slinky-mj {__version__}")
+    _add_cache_flag(parser, False)
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     gen = sub.add_parser("generate", help="write the MJCF of a spring (and scene.xml beside it)")
     add_model_arguments(gen)
@@ -601,6 +628,14 @@ def build_parser() -> argparse.ArgumentParser:
                      help="also time the plastic preset's 3-step walk down the default stairs at 6 and 8 segments "
                           "a turn (about ten minutes)")
     ben.set_defaults(func=_cmd_bench)
+    cac = sub.add_parser("cache", help=f"list or clear the cache of prepared springs ({cache.cache_dir()})")
+    cac.add_argument("action", choices=("list", "clear"), help="list: entries, sizes, total and location; "
+                     "clear: remove every entry")
+    cac.set_defaults(func=_cmd_cache)
+    # Every command that prepares springs takes --no-cache after its name too (SUPPRESS: the global one
+    # holds unless given here).
+    for name in ("simulate", "sweep", "converge", "ensemble", "demo", "reproduce", "calibrate", "bench"):
+        _add_cache_flag(sub.choices[name], argparse.SUPPRESS)
     return parser
 
 
@@ -609,6 +644,11 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     # Schedulers (and Dask, and `kill`) stop work with SIGTERM: it is handled exactly as Ctrl-C, so a run
     # keeps a valid truncated recording and a sweep its finished rows.
     stopping.install()
+    from slinky_mj.sim import cache
+
+    before = os.environ.get(cache.NO_CACHE_ENV)
+    if args.no_cache:  # through the environment, so that pool workers skip the cache too
+        os.environ[cache.NO_CACHE_ENV] = "1"
     try:
         return args.func(args)
     except SlinkyInputError as exc:
@@ -617,6 +657,11 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     except KeyboardInterrupt:
         print(f"slinky-mj {args.command}: interrupted", file=sys.stderr)
         return 130
+    finally:
+        if before is None:
+            os.environ.pop(cache.NO_CACHE_ENV, None)
+        else:
+            os.environ[cache.NO_CACHE_ENV] = before
 
 
 if __name__ == "__main__":

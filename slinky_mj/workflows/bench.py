@@ -189,7 +189,9 @@ def stairs_timings(*, segments=STAIRS_SEGMENTS) -> list:
     rows = []
     for spt in segments:
         t0 = time.perf_counter()
-        result = simulate.run(presets.preset("plastic"), ModelOptions(segments_per_turn=spt), simulate.StairsWalk())
+        # Timed whole, preparation included: never from the cache of prepared springs.
+        result = simulate.run(presets.preset("plastic"), ModelOptions(segments_per_turn=spt), simulate.StairsWalk(),
+                              use_cache=False)
         wall = time.perf_counter() - t0
         s = result.summary
         rows.append({"segments_per_turn": spt, "dofs": s["dofs"], "timestep_s": s["timestep_s"],
