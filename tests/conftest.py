@@ -1,5 +1,9 @@
 """Runs shared by several test modules, simulated once per test session.
 
+The cache of prepared springs (`slinky_mj.sim.cache`) lives in a temporary folder: one for the session's
+shared runs, and a fresh one for each test, so that no test reads a preparation another test made (or the
+user's own cache) and none writes to ~/.cache. Subprocesses inherit it through the environment.
+
 Each is small (3 free turns of the mini slinky at 12 segments per turn, in free space, at a fixed step so
 that the numbers the tests check do not move with the automatic step choice) and is read back from its
 recording, as users read theirs.
@@ -24,6 +28,19 @@ VISIBLE_TWIST = simulate.TwistRelease(twist_turns=0.5, duration_s=0.3, fps=60)
 
 def shared_slinky():
     return dataclasses.replace(presets.preset("mini"), turns=SHARED_TURNS)
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _session_cache_dir(tmp_path_factory):
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("XDG_CACHE_HOME", str(tmp_path_factory.mktemp("xdg_cache")))
+        mp.delenv("SLINKY_MJ_NO_CACHE", raising=False)
+        yield
+
+
+@pytest.fixture(autouse=True)
+def _test_cache_dir(tmp_path_factory, monkeypatch):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path_factory.mktemp("xdg_cache")))
 
 
 @pytest.fixture(scope="session")

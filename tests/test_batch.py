@@ -6,8 +6,9 @@ from slinky_mj.sim import batch, simulate
 from slinky_mj.model import presets
 from slinky_mj.model.params import ModelOptions
 
-# Wall-clock keys differ between runs; everything else must be identical (runs are deterministic).
-TIMING_KEYS = {"us_per_step", "sim_seconds_per_wall_second"}
+# Wall-clock keys differ between runs, and so does whether the preparation came from the cache; everything
+# else must be identical (runs are deterministic, and a cached preparation restarts bit for bit).
+TIMING_KEYS = {"us_per_step", "sim_seconds_per_wall_second", "prepare_wall_s", "prepared_from_cache"}
 
 
 def _jobs():

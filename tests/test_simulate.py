@@ -101,7 +101,8 @@ def _fe3d_dominant_hz(slinky, *, elements_per_turn):
 def test_same_run_twice_gives_identical_outputs():
     slinky = dataclasses.replace(presets.preset("mini"), turns=2)
     options = ModelOptions(segments_per_turn=8, **FREE)
-    a, b = (_twist(slinky, options, twist_turns=0.3, duration_s=0.05, fps=200) for _ in range(2))
+    protocol = simulate.TwistRelease(twist_turns=0.3, duration_s=0.05, fps=200)
+    a, b = (simulate.run(slinky, options, protocol, use_cache=False) for _ in range(2))  # both prepared here
     for name in ("qpos", "top_angle_rad", "energy_kinetic_j"):
         np.testing.assert_array_equal(a.frames[name], b.frames[name])
 

@@ -13,8 +13,9 @@ from slinky_mj.workflows import sweep
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions
 
-# Wall-clock columns differ between runs; everything else must be identical (runs are deterministic).
-TIMING_KEYS = {"us_per_step", "sim_seconds_per_wall_second", "wall_s"}
+# Wall-clock columns differ between runs, and so does whether the preparation came from the cache; everything
+# else must be identical (runs are deterministic, and a cached preparation restarts bit for bit).
+TIMING_KEYS = {"us_per_step", "sim_seconds_per_wall_second", "prepare_wall_s", "prepared_from_cache", "wall_s"}
 # An unreachable scheduler must fail within its connect timeout plus Dask's start-up; 1 s timeout here.
 UNREACHABLE_MAX_S = 10.0
 
