@@ -2,9 +2,10 @@
 
 Each frame holds the largest penetration of every step since the frame before. Before session 7 a frame held
 only its own instant's, and the mini at 4 turns read 7.4 % of the thickness at 120 fps against 12.7 % at
-2000 fps. The two runs are not the same run: the settling test runs once per tracking chunk, which the frame
-rate sets, so they release at instants a chunk apart and then part (the dance is chaotic past its horizon).
-After the fix they read 26.0 % and 15.5 %: two draws, both over the 10 % limit.
+2000 fps. The two runs were not the same run: the settling test ran once per tracking chunk, which the frame
+rate sets, so they released at instants a chunk apart and then parted (the dance is chaotic past its
+horizon); after the fix they read 26.0 % and 15.5 %, two draws. Since issue 23 the settling test runs at
+fixed intervals of simulated time and the two are one run: 17.5 % at both, over the 10 % limit.
 
 Run from the repository root: python scripts/penetration_sampling.py [TWIST_TURNS SEGMENTS_PER_TURN DURATION_S]
 (default 4 12 0.6; about a minute a run on this machine).
