@@ -4,9 +4,10 @@ Run from the repository root: python scripts/batch_speedup.py
 """
 
 import dataclasses
+import os
 import time
 
-from slinky_mj.sim import batch, simulate
+from slinky_mj.sim import batch, cache, simulate
 from slinky_mj.model import presets
 from slinky_mj.model.params import ModelOptions
 
@@ -16,6 +17,8 @@ def main() -> None:
     options = ModelOptions(segments_per_turn=12, gravity=False, contact=False)
     jobs = [batch.Job(slinky, options, simulate.TwistRelease(twist_turns=n, duration_s=4.0, fps=100))
             for n in (0.1, 0.2, 0.3, 0.4)]
+    # The same jobs run four times: the pool's workers inherit this, so every repeat prepares again.
+    os.environ[cache.NO_CACHE_ENV] = "1"
     times = {1: [], 2: []}
     for workers in (1, 2, 1, 2):
         t0 = time.perf_counter()

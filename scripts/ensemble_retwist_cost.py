@@ -31,9 +31,11 @@ def main(argv=None) -> None:
     setups = [ensemble.member_setup(slinky, options, protocol, f)
               for f in ensemble.draws(ensemble.DEFAULT_PERTURB, args.members, 0)]
     t0 = time.perf_counter()
-    fresh = [measures.dance(r.frames, r.summary) for r in (simulate.run(slinky, o, p) for o, p in setups)]
+    # Timed: every preparation is made here, none read from the cache of prepared springs.
+    fresh = [measures.dance(r.frames, r.summary) for r in
+             (simulate.run(slinky, o, p, use_cache=False) for o, p in setups)]
     t1 = time.perf_counter()
-    shared = simulate.prepare(slinky, options, protocol)
+    shared = simulate.prepare(slinky, options, protocol, use_cache=False)
     retwisted = [measures.dance(r.frames, r.summary) for r in
                  (simulate.run_from(simulate.retwist(shared, p.twist_turns), o) for o, p in setups)]
     t2 = time.perf_counter()

@@ -106,7 +106,7 @@ def main(argv=None) -> int:
     for spt in [int(s) for s in args.segments.split(",")]:
         options = ModelOptions(segments_per_turn=spt)
         t0 = time.perf_counter()
-        prepared = simulate.prepare(slinky, options, protocol)
+        prepared = simulate.prepare(slinky, options, protocol, use_cache=False)  # timed: never from the cache
         prep_wall = time.perf_counter() - t0
         dt = prepared.options.timestep_s or simulate.build_for(slinky, options, protocol)[0].step.timestep_s
         variants = [("default", options, {})]

@@ -58,7 +58,7 @@ def main(argv=None) -> None:
     table = json.loads(args.out.read_text())["runs"] if args.out.exists() else {}
     for name, (options, protocol) in runs.items():
         t0 = time.perf_counter()
-        s = simulate.run(slinky, options, protocol).summary
+        s = simulate.run(slinky, options, protocol, use_cache=False).summary  # timed whole: never from the cache
         table[name] = {"wall_s": time.perf_counter() - t0, **{k: s.get(k) for k in KEYS}}
         print(name, json.dumps(table[name]), flush=True)
         args.out.parent.mkdir(parents=True, exist_ok=True)
