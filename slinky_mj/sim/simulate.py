@@ -3,8 +3,12 @@
 The protocols themselves (what is fixed, driven, released and measured) live in `protocols`; this
 module knows none of them by name. Preparation ends when the kinetic energy is below
 `settle_kinetic_ratio` times the stored elastic energy *and* the stored energy changed by less than that
-fraction over the last period of the fundamental. At t = 0 the protocol's fixture lets go and the run
-goes on for `duration_s`.
+fraction over the last period of the fundamental. The drive is commanded at every step and the test runs
+every `SETTLE_TEST_INTERVAL_S` of simulated time, so the frame rate does not change the run. At t = 0 the
+protocol's fixture lets go and the run goes on for `duration_s`.
+
+A preparation is kept in the cache of prepared springs (`cache`) and a later run with the same key starts
+at the release, bit for bit the run it would have been (`_Session.prepare_or_load`).
 
 While preparing, extra Kelvin-Voigt damping (`settle_damping_s`, default: critical for the fundamental)
 shortens the wait; it is removed at release, so the run after t = 0 has only the model's own damping.
