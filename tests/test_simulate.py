@@ -274,7 +274,8 @@ def test_the_frame_rate_does_not_change_the_run():
     # contacts are read; the settling test (`SETTLE_TEST_INTERVAL_S`) and the drive do not follow them.
     slinky = dataclasses.replace(presets.preset("mini"), turns=2)
     options = ModelOptions(segments_per_turn=8)
-    runs = [_twist(slinky, options, twist_turns=0.1, duration_s=0.1, fps=fps) for fps in (60, 240)]
+    runs = [simulate.run(slinky, options, simulate.TwistRelease(twist_turns=0.1, duration_s=0.1, fps=fps),
+                         use_cache=False) for fps in (60, 240)]  # both prepared here
     assert runs[0].summary["settle_s"] == runs[1].summary["settle_s"]  # released at the same moment
     slow, fast = (r.frames for r in runs)
     a = {k: v[slow["released"]] for k, v in slow.items()}
