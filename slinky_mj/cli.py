@@ -275,10 +275,11 @@ def _cmd_compare(args) -> int:
     from slinky_mj.workflows import compare
 
     metrics = compare.compare(args.run_dir, args.out, integrator_damping=args.integrator_damping,
-                             ensemble_dir=args.ensemble)
+                             ensemble_dir=args.ensemble, video=args.video)
     for line in metrics["verdict"]["text"]:
         print(line)
     print(f"{args.out}/report.md")
+    print(f"{args.out}/report.html")
     return 0
 
 
@@ -299,8 +300,9 @@ def _cmd_demo(args) -> int:
     run = recording.Run(out / "run")
     render.render_video(run, path=out / "side.mp4", views="side", progress=True)
     print("3/3 comparing with the continuum models", file=sys.stderr)
-    compare.compare(out / "run", out / "report")
-    for path in (out / "run" / "run.h5", out / "run" / "summary.json", out / "side.mp4", out / "report" / "report.md"):
+    compare.compare(out / "run", out / "report", video=out / "side.mp4")
+    for path in (out / "run" / "run.h5", out / "run" / "summary.json", out / "side.mp4", out / "report" / "report.md",
+                 out / "report" / "report.html"):
         print(path)
     return 0
 
@@ -544,7 +546,8 @@ def build_parser() -> argparse.ArgumentParser:
     mes.set_defaults(func=_cmd_export_mesh)
     com = sub.add_parser("compare", help="the run against the seed, linear, nonlinear and 3D models")
     com.add_argument("run_dir")
-    com.add_argument("--out", required=True, help="folder for metrics.json, figures and report.md")
+    com.add_argument("--out", required=True, help="folder for metrics.json, figures, report.md and report.html")
+    com.add_argument("--video", help="a video of the run (`slinky-mj render`) for report.html to link")
     com.add_argument("--integrator-damping", action=argparse.BooleanOptionalAction, default=True,
                      help="give the models the Kelvin-Voigt damping equivalent to the discrete integrator's")
     com.add_argument("--ensemble", help="the --out of `slinky-mj ensemble` for this experiment: quantities past its "

@@ -1,9 +1,9 @@
-"""`slinky-mj compare`: a twist-and-release run against the continuum models, as metrics.json, figures
-and report.md.
+"""`slinky-mj compare`: a twist-and-release run against the continuum models, as metrics.json, figures,
+report.md and report.html (the same report as one page, with a 3D replay of the run).
 
 The analysis is :mod:`slinky_mj.analysis.comparison` (what is measured, and how each model is judged),
-the figures :mod:`slinky_mj.viz.compare_figures`, the text :mod:`slinky_mj.workflows.compare_markdown`;
-this module runs them and writes the files.
+the figures :mod:`slinky_mj.viz.compare_figures`, the text :mod:`slinky_mj.workflows.compare_markdown`,
+the page :mod:`slinky_mj.workflows.html_report` (from that text) and :mod:`slinky_mj.viz.replay`; this module runs them and writes the files.
 """
 
 from __future__ import annotations
@@ -16,16 +16,19 @@ from slinky_mj.analysis.comparison import analyse, predictability_entry
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.sim import recording
 from slinky_mj.viz.compare_figures import FIGURES
+from slinky_mj.viz import replay
 from slinky_mj.viz.figures import png
+from slinky_mj.workflows import html_report
 from slinky_mj.workflows.compare_markdown import render_markdown
 
 METRICS_FILE = "metrics.json"
 REPORT_FILE = "report.md"
+HTML_FILE = "report.html"
 #: Figure name -> its file in the output folder.
 FIGURE_FILES = {name: f"{name}.png" for name in FIGURES}
 
 
-def compare(run_dir, out_dir, *, integrator_damping: bool = True, ensemble_dir=None) -> dict:
+def compare(run_dir, out_dir, *, integrator_damping: bool = True, ensemble_dir=None, video=None) -> dict:
     """Compare the run in ``run_dir`` with the continuum models; write the report into ``out_dir``.
 
     Everything is computed and every figure rendered before the first file is written; each file is
@@ -34,10 +37,11 @@ def compare(run_dir, out_dir, *, integrator_damping: bool = True, ensemble_dir=N
 
     Args:
         run_dir: the ``--out`` folder of ``slinky-mj simulate --protocol twist``.
-        out_dir: folder for metrics.json, report.md and the PNG figures (created if needed).
+        out_dir: folder for metrics.json, report.md, report.html and the PNG figures (created if needed).
         integrator_damping: see :func:`analyse`.
         ensemble_dir: the --out of `slinky-mj ensemble` for the same experiment: quantities past its
             horizon are reported as its distribution (`slinky_mj.analysis.predict`).
+        video: a video of the run (`slinky-mj render`) for report.html to link by relative path, or None.
 
     Returns:
         the metrics dict, as written to metrics.json.
@@ -54,6 +58,10 @@ def compare(run_dir, out_dir, *, integrator_damping: bool = True, ensemble_dir=N
     comparison.metrics["predictability"] = predictability_entry(run, ensemble_dir)
     figures = {key: png(draw(comparison)) for key, draw in FIGURES.items()}
     markdown = render_markdown(comparison.metrics, FIGURE_FILES)
+    page = html_report.render_html(
+        markdown, figures={FIGURE_FILES[key]: data for key, data in figures.items()},
+        video_src=None if video is None else html_report.relative_link(video, page_dir=out),
+        video_caption="The run from the side camera", replay_html=replay.html(replay.pack(replay.from_run(run))))
     metrics_text = json.dumps(comparison.metrics, indent=2, sort_keys=False) + "\n"
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -64,4 +72,5 @@ def compare(run_dir, out_dir, *, integrator_damping: bool = True, ensemble_dir=N
         atomic.write_bytes(out / FIGURE_FILES[key], data)
     atomic.write_bytes(out / METRICS_FILE, metrics_text.encode())
     atomic.write_bytes(out / REPORT_FILE, markdown.encode())
+    atomic.write_bytes(out / HTML_FILE, page.encode())
     return comparison.metrics
