@@ -1,0 +1,154 @@
+"""report.html: the replay's data against the run file, the page against report.md, and the page in a real
+browser (headless Chromium): no console errors, every figure decodes, the video's length is the run's,
+the 3D replay draws, and its slider and orbit change what it draws.
+
+One short real run (3 turns at 8 segments a turn, gravity and contact as in the demo, half a turn
+released) is simulated, rendered small and compared once for the module.
+"""
+
+import html.parser
+import io
+
+import numpy as np
+import pytest
+
+import conftest
+
+from slinky_mj.model import helix
+from slinky_mj.model.params import ModelOptions
+from slinky_mj.sim import recording, simulate
+from slinky_mj.viz import browser, render, replay
+from slinky_mj.workflows import compare
+
+OPTIONS = ModelOptions(segments_per_turn=8, backend="subtree", integrator="discrete")
+PROTOCOL = simulate.TwistRelease(twist_turns=0.5, duration_s=0.3, fps=120)
+"""36 frames after release (a comparison needs 32); half a turn, so every frame looks different."""
+VIDEO_SIZE = (320, 180)
+READY_TIMEOUT_MS = 30_000
+"""Unpacking three.js and the data and the first WebGL frame take about 1 s under SwiftShader here."""
+CHORD_RTOL = 1e-3
+"""Adjacent vertices are the two ends of one rigid segment: their distance is its chord (28.1 mm here).
+The quantum is 1/65535 of the bounding box (2.1 um on this run), 8e-5 of a chord per end; measured
+9.4e-5 worst over every frame and segment, welds and joint softness included."""
+MIN_DRAWN_FRACTION = 0.005
+"""The wire covers 3.1 % of the canvas at the default camera (measured); a blank canvas 0."""
+MIN_CHANGED_FRACTION = 0.002
+"""From the first frame (twisting) to the last (0.3 s after release) 4.4 % of the canvas's pixels change
+(measured); an orbit changes more. 0.2 % is well above antialiasing noise, which is 0 (same frame, same
+pixels: the renderer is deterministic)."""
+BACKGROUND_RGB = (0xF4, 0xF4, 0xF4)
+COLOUR_ATOL = 40
+"""Shading spreads a tube's colour by lighting; the preparing blue and the released orange stay apart."""
+BEFORE_RGB = (0x3B, 0x6F, 0xB6)
+AFTER_RGB = (0xE0, 0x70, 0x20)
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("html_report")
+    simulate.run_to_dir(conftest.shared_slinky(), OPTIONS, PROTOCOL, out / "run")
+    frames = render.render_video(recording.Run(out / "run"), path=out / "side.mp4", views="side",
+                                 width=VIDEO_SIZE[0], height=VIDEO_SIZE[1])
+    metrics = compare.compare(out / "run", out / "report", video=out / "side.mp4")
+    return {"dir": out, "page": out / "report" / compare.HTML_FILE, "metrics": metrics,
+            "video_s": len(frames.times_s) / frames.fps, "video_fps": frames.fps}
+
+
+def test_replay_vertices_are_the_recorded_wire(report):
+    run = recording.Run(report["dir"] / "run")
+    rep = replay.from_run(run)
+    assert rep.points_m.shape == (run["time_s"].size, helix.num_segments(conftest.shared_slinky(), OPTIONS.segments_per_turn) + 1, 3)
+    np.testing.assert_allclose(np.hypot(rep.points_m[..., 0], rep.points_m[..., 1]), run["wire_radius_m"])
+    np.testing.assert_allclose(rep.points_m[..., 2], run["wire_height_m"])
+    chords = helix.discretise(conftest.shared_slinky(), OPTIONS.segments_per_turn).chord_lengths_m
+    payload = replay.pack(rep)
+    unpacked = replay.unpack_points(payload)
+    np.testing.assert_allclose(unpacked, rep.points_m, rtol=0, atol=0.51 * payload["step_m"])
+    lengths = np.linalg.norm(np.diff(unpacked, axis=1), axis=2)
+    np.testing.assert_allclose(lengths, np.broadcast_to(chords, lengths.shape), rtol=CHORD_RTOL)
+
+
+def test_replay_keeps_at_most_max_frames(report):
+    rep = replay.from_run(recording.Run(report["dir"] / "run"), max_frames=10)
+    assert 5 < rep.time_s.size <= 10
+    assert np.all(np.diff(rep.time_s) > 0)
+
+
+class _Text(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.parts, self.h2 = [], []
+        self._in_h2 = False
+
+    def handle_starttag(self, tag, attrs):
+        self._in_h2 = tag == "h2"
+
+    def handle_data(self, data):
+        self.parts.append(data)
+        if self._in_h2:
+            self.h2.append(data.strip())
+            self._in_h2 = False
+
+
+def test_page_carries_the_markdown_report(report):
+    page = report["page"].read_text()
+    markdown = (report["page"].parent / compare.REPORT_FILE).read_text()
+    text = _Text()
+    text.feed(page)
+    sections = [line[3:].strip() for line in markdown.splitlines() if line.startswith("## ")]
+    assert text.h2 == ["Replay in 3D", "Side view", *sections]
+    flat = " ".join("".join(text.parts).split())
+    for line in report["metrics"]["verdict"]["text"]:
+        assert " ".join(line.replace("`", "").replace("**", "").split()) in flat
+    assert page.count("data:image/png;base64,") == len(compare.FIGURE_FILES)
+    assert 'src="../side.mp4"' in page
+
+
+def _pixels(page) -> np.ndarray:
+    from PIL import Image
+
+    page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+    return np.asarray(Image.open(io.BytesIO(page.locator("#replay-canvas").screenshot())).convert("RGB"), dtype=int)
+
+
+def _fraction_near(image: np.ndarray, rgb) -> float:
+    return float(np.mean(np.all(np.abs(image - np.array(rgb)) <= COLOUR_ATOL, axis=-1)))
+
+
+@pytest.mark.skipif(browser.executable() is None, reason="no Chromium (Debian: apt-get install -y chromium)")
+def test_page_in_a_browser(report):
+    with browser.open_page(report["page"]) as (page, messages):
+        page.wait_for_selector("#replay-canvas[data-state]", timeout=READY_TIMEOUT_MS)
+        assert page.get_attribute("#replay-canvas", "data-state") == "ready", page.text_content("#replay-time")
+        widths = page.evaluate("Array.from(document.images, i => i.complete ? i.naturalWidth : 0)")
+        assert len(widths) == len(compare.FIGURE_FILES) and min(widths) > 0
+        page.wait_for_function("document.getElementById('side-video').readyState >= 1", timeout=READY_TIMEOUT_MS)
+        duration = page.evaluate("document.getElementById('side-video').duration")
+        # The muxer's duration is the frame count over the rate, to within one frame.
+        assert duration == pytest.approx(report["video_s"], abs=1.0 / report["video_fps"])
+
+        first = _pixels(page)
+        drawn = 1.0 - _fraction_near(first, BACKGROUND_RGB)
+        assert drawn > MIN_DRAWN_FRACTION
+        assert _fraction_near(first, BEFORE_RGB) > 0 and _fraction_near(first, AFTER_RGB) == 0
+        last_frame = page.get_attribute("#replay-slider", "max")
+        page.fill("#replay-slider", last_frame)
+        last = _pixels(page)
+        assert np.mean(np.any(last != first, axis=-1)) > MIN_CHANGED_FRACTION
+        assert _fraction_near(last, AFTER_RGB) > 0 and "after release" in page.text_content("#replay-time")
+
+        box = page.locator("#replay-canvas").bounding_box()
+        centre = (box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+        page.mouse.move(*centre)
+        page.mouse.down()
+        page.mouse.move(centre[0] + box["width"] / 4, centre[1], steps=5)
+        page.mouse.up()
+        orbited = _pixels(page)
+        assert np.mean(np.any(orbited != last, axis=-1)) > MIN_CHANGED_FRACTION
+        page.mouse.wheel(0, -400)
+        zoomed = _pixels(page)
+        assert 1.0 - _fraction_near(zoomed, BACKGROUND_RGB) > drawn
+        page.click("#replay-play")
+        assert page.text_content("#replay-play") == "Pause"
+    errors = [text for kind, text in messages if kind in ("error", "pageerror")]
+    assert errors == []
