@@ -34,8 +34,7 @@ MIN_DRAWN_FRACTION = 0.005
 """The wire covers 3.1 % of the canvas at the default camera (measured); a blank canvas 0."""
 MIN_CHANGED_FRACTION = 0.002
 """From the first frame (twisting) to the last (0.3 s after release) 4.4 % of the canvas's pixels change
-(measured); an orbit changes more. 0.2 % is well above antialiasing noise, which is 0 (same frame, same
-pixels: the renderer is deterministic)."""
+(measured); a limit of a twentieth of that still fails a slider that draws nothing new."""
 BACKGROUND_RGB = (0xF4, 0xF4, 0xF4)
 COLOUR_ATOL = 40
 """Shading spreads a tube's colour by lighting; the preparing blue and the released orange stay apart."""
