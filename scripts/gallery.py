@@ -10,6 +10,8 @@ Writes a few compressed PNGs into renders/gallery/ (kept in git, unlike the rest
 * dance_side.png: the side camera at six moments of the first second after release, in one strip;
 * kymograph.png: theta(x, t) of the simulation and of each continuum model (compare's figure);
 * top_angle.png: the top's angle, simulation against every model (compare's figure);
+* replay.png: the 3D replay of report.html at `REPLAY_TIME_S`, a headless Chromium's screenshot of its
+  canvas (skipped, with a note, where no Chromium is installed);
 * stairs_walk.png (with --stairs): the side camera at moments of a walk down the stairs, and
   stairs_<name>.png for every regime map `<name>.png` (from `slinky-mj sweep --regime-map`) in the stairs
   run's parent folder.
@@ -34,6 +36,9 @@ STILL_SIZE = (480, 360)
 """Pixels of each still: small enough that six fit a README column."""
 MAX_WIDTH = 1400
 """Figures wider than this are scaled down (README columns are about 900 px; this keeps labels legible)."""
+REPLAY_TIME_S = 0.2
+"""The replay's still: the first swing, when the front has reached the base and the coils are spread."""
+REPLAY_READY_MS = 60_000
 PALETTE_COLOURS = 128
 """PNGs are quantised to this many colours: a figure or a rendered still keeps its look at a third the size."""
 
@@ -61,6 +66,18 @@ def side_strip(run_dir: pathlib.Path, times_s=STILL_TIMES_S) -> Image.Image:
     return Image.fromarray(np.concatenate(list(frames), axis=1))
 
 
+def replay_still(page_path: pathlib.Path, time_s: float = REPLAY_TIME_S) -> Image.Image:
+    """The replay canvas of a report.html at the recorded frame nearest `time_s` (s after release)."""
+    from slinky_mj.viz import browser
+
+    with browser.open_page(page_path) as (page, _):
+        page.wait_for_selector("#replay-canvas[data-state=ready]", timeout=REPLAY_READY_MS)
+        times = np.array(page.evaluate("JSON.parse(document.getElementById('replay-data').textContent).time_s"))
+        page.fill("#replay-slider", str(int(np.argmin(np.abs(times - time_s)))))
+        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        return Image.open(io.BytesIO(page.locator("#replay-canvas").screenshot()))
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--demo", type=pathlib.Path, default=ROOT / "renders" / "demo",
@@ -76,6 +93,12 @@ def main(argv=None) -> int:
     compressed_png(side_strip(demo / "run"), args.out / "dance_side.png")
     for name in ("kymograph", "top_angle"):
         compressed_png(Image.open(demo / "report" / f"{name}.png"), args.out / f"{name}.png")
+    from slinky_mj.viz import browser
+
+    if browser.executable() is None:
+        print("replay.png: skipped, no Chromium (Debian: apt-get install -y chromium)")
+    else:
+        compressed_png(replay_still(demo / "report" / "report.html"), args.out / "replay.png")
     if args.stairs:
         compressed_png(side_strip(args.stairs, STAIRS_TIMES_S), args.out / "stairs_walk.png")
         for regime_map in sorted(args.stairs.parent.glob("*_map.png")):

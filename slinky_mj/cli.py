@@ -314,6 +314,7 @@ def _cmd_reproduce(args) -> int:
     plan = dataclasses.replace(plan, workers=args.workers)
     reproduce.run(plan, args.out, progress=True, resume=args.resume)
     print(f"{args.out}/reproduce.md")
+    print(f"{args.out}/reproduce.html")
     return 0
 
 

@@ -78,6 +78,9 @@ def test_every_part_is_in_the_json_and_the_report(quick):
     for name in reproduce.FIGURE_FILES.values():
         assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert f"]({name})" in text
+    page = (out / reproduce.HTML_FILE).read_text()
+    assert page.count("data:image/png;base64,") == len(reproduce.FIGURE_FILES)
+    assert page.count("<h2>") == sum(line.startswith("## ") for line in text.splitlines()) > 0
 
 
 def test_the_claims_table_judges_every_claim_from_the_run(quick):

@@ -80,7 +80,7 @@ async function main() {
 
   const segments = data.vertices - 1;
   const wire = new THREE.InstancedMesh(
-    new THREE.CylinderGeometry(1, 1, 1, 10, 1, true),
+    new THREE.CylinderGeometry(1, 1, 1, 10),
     new THREE.MeshStandardMaterial({ color: 0xffffff, metalness: 0.2, roughness: 0.5 }),
     segments);
   scene.add(wire);
@@ -99,7 +99,8 @@ async function main() {
       axis.subVectors(b, a);
       const length = axis.length();
       q.setFromUnitVectors(up, axis.normalize());
-      m.compose(a.add(b).multiplyScalar(0.5), q, s.set(radius, length, radius));
+      // One radius longer than the chord, so that neighbours overlap at the joint instead of leaving a notch.
+      m.compose(a.add(b).multiplyScalar(0.5), q, s.set(radius, length + radius, radius));
       wire.setMatrixAt(k, m);
       wire.setColorAt(k, data.released[frame] ? after : before);
     }

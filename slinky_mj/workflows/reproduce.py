@@ -27,7 +27,8 @@ simulation and the linear and nonlinear models side by side where they apply:
   wire thickness for `programme.VISIBLE_MIN_S` after release.
 
 The measurements are defined in :mod:`slinky_mj.analysis.programme`. Outputs: `table1.json`, `experiment3.json`,
-`reproduce.json` (every number), `reproduce.md` and its PNG figures, one `run_NAME/` folder per run, and the
+`reproduce.json` (every number), `reproduce.md` and its PNG figures, `reproduce.html` (the same
+Markdown as one page, figures embedded), one `run_NAME/` folder per run, and the
 ensembles' folders (`ensemble_long/`, `ensemble_friction_muF/`). `--resume` reuses the recordings already
 there that are this plan's runs (`slinky_mj.sim.resume`).
 """
@@ -42,7 +43,7 @@ from typing import Optional
 
 from slinky_mj import atomic
 from slinky_mj.sim import batch, resume, simulate
-from slinky_mj.workflows import compare, ensemble as ensemble_lib
+from slinky_mj.workflows import compare, ensemble as ensemble_lib, html_report
 from slinky_mj.analysis import claims as claims_lib, programme
 from slinky_mj.analysis.continuum import seed as seed_data
 from slinky_mj.analysis.reproduction import (  # noqa: F401  (limits_table, penetration_table: the old names)
@@ -54,6 +55,8 @@ from slinky_mj.workflows.reproduce_markdown import markdown
 from slinky_mj.model import presets
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions
+
+HTML_FILE = "reproduce.html"
 
 MATERIALS = ("pp", "steel")
 
@@ -294,7 +297,10 @@ def write_outputs(plan: Plan, out: pathlib.Path, keys: dict, results: dict, ense
     atomic.write_text(out / "table1.json", json.dumps(numbers["table1"], indent=2) + "\n")
     atomic.write_text(out / "experiment3.json", json.dumps(numbers["experiment3"], indent=2) + "\n")
     atomic.write_text(out / "reproduce.json", json.dumps(numbers, indent=2) + "\n")
-    atomic.write_text(out / "reproduce.md", markdown(numbers))
+    text = markdown(numbers)
+    atomic.write_text(out / "reproduce.md", text)
+    atomic.write_text(out / HTML_FILE, html_report.render_html(
+        text, figures={FIGURE_FILES[key]: data for key, data in figures.items()}))
     return numbers
 
 
