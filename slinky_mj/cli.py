@@ -56,7 +56,8 @@ def add_model_arguments(parser: argparse.ArgumentParser) -> None:
                    help="turns at the base taped to the world (0: only the base end is clamped)")
     m.add_argument("--backend", choices=BACKENDS, default=ModelOptions.backend)
     m.add_argument("--integrator", choices=INTEGRATORS, default=ModelOptions.integrator,
-                   help="discrete (implicit, large steps) or euler (conservative, small steps)")
+                   help="implicitfast (default: no numerical damping, contacts with a restitution), discrete "
+                        "(implicit, large steps, damps what the step does not resolve) or euler (chain only)")
     m.add_argument("--timestep-s", type=float, help="override the step chosen from the physics")
     m.add_argument("--closing-speed-m-s", type=float,
                    help="largest speed of coils closing on each other; caps the step so contact does not tunnel "
@@ -67,7 +68,12 @@ def add_model_arguments(parser: argparse.ArgumentParser) -> None:
     m.add_argument("--allow-large", action="store_true",
                    help="build a model above the size guard (5,000 segments; memory grows about as bodies^1.8)")
     m.add_argument("--contact-dampratio", type=float, default=ModelOptions.contact_dampratio,
-                   help="damping ratio of every contact (1: critical, no bounce)")
+                   help="damping ratio of every contact (default: from --restitution; 1: critical, no bounce)")
+    m.add_argument("--restitution", type=float, default=ModelOptions.restitution,
+                   help="coefficient of restitution of an impact between coils, in [0, 1] (default: the "
+                        "material's, see slinky_mj/model/presets.py)")
+    m.add_argument("--loss-factor", type=float, default=ModelOptions.loss_factor,
+                   help="the wire's loss factor eta (tan delta), >= 0; 0 turns it off (default: the material's)")
 
 
 def _mutually_exclusive(args, first: str, others: Sequence[str]) -> None:
@@ -97,11 +103,15 @@ def slinky_from_args(args) -> Slinky:
     material = presets.material(args.material) if args.material else base.material
     if args.young_pa is not None:
         density = args.density_kg_m3 if args.density_kg_m3 is not None else base.material.density_kg_m3
+        # A material given by its moduli keeps the losses of the one it replaces (--loss-factor and
+        # --restitution set them for the run).
+        losses = {"loss_factor": material.loss_factor, "restitution": material.restitution}
         if args.shear_pa is not None:
-            material = Material(name="custom", young_pa=args.young_pa, shear_pa=args.shear_pa, density_kg_m3=density)
+            material = Material(name="custom", young_pa=args.young_pa, shear_pa=args.shear_pa, density_kg_m3=density,
+                                **losses)
         elif args.poisson is not None:
             material = Material.from_poisson(name="custom", young_pa=args.young_pa, poisson=args.poisson,
-                                             density_kg_m3=density)
+                                             density_kg_m3=density, **losses)
         else:
             raise SlinkyInputError("--young-pa needs --shear-pa or --poisson as well")
     elif args.shear_pa is not None or args.poisson is not None:
@@ -136,7 +146,8 @@ def options_from_args(args) -> ModelOptions:
                         air_damping_per_s=args.air_damping_per_s, fixed_base_turns=args.fixed_base_turns,
                         backend=args.backend, integrator=args.integrator, timestep_s=args.timestep_s,
                         closing_speed_m_s=args.closing_speed_m_s, contact_timeconst_s=args.contact_timeconst_s,
-                        contact_dampratio=args.contact_dampratio, allow_large=args.allow_large)
+                        contact_dampratio=args.contact_dampratio, restitution=args.restitution,
+                        loss_factor=args.loss_factor, allow_large=args.allow_large)
 
 
 def _cmd_generate(args) -> int:

@@ -9,7 +9,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from slinky_mj.model import contact, generator, presets
+from slinky_mj.model import contact, dissipation, generator, presets
 from slinky_mj.sim import simulate
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import Material, ModelOptions, RibbonSection, Slinky
@@ -19,15 +19,112 @@ def _solrefs(model: mujoco.MjModel) -> np.ndarray:
     return np.unique(model.geom_solref, axis=0)
 
 
-def test_every_geom_the_floor_included_has_the_contacts_time_constant_in_seconds():
+@pytest.mark.parametrize("integrator", ["implicitfast", "discrete"])
+def test_every_geom_the_floor_included_has_the_contacts_time_constant_in_seconds(integrator):
     slinky = presets.preset("mini")
-    built = generator.build(slinky, ModelOptions(segments_per_turn=12))
+    built = generator.build(slinky, ModelOptions(segments_per_turn=12, integrator=integrator))
     choice = built.step.contact
-    assert choice.timeconst_s == pytest.approx(math.e * contact.PENETRATION_DESIGN_FRACTION
-                                               * slinky.section.axial_thickness_m / contact.DEFAULT_IMPACT_SPEED_M_S)
-    np.testing.assert_array_equal(_solrefs(built.model), [[choice.timeconst_s, 1.0]])
+    h, v = slinky.section.axial_thickness_m, contact.DEFAULT_IMPACT_SPEED_M_S
+    if integrator == "discrete":
+        # Critically damped, time-constant form: an impact at v penetrates at most v tau / e.
+        assert choice.timeconst_s == pytest.approx(math.e * contact.PENETRATION_DESIGN_FRACTION * h / v)
+        np.testing.assert_array_equal(_solrefs(built.model), [[choice.timeconst_s, 1.0]])
+    else:
+        # Direct form (-1 / tau^2, -2 zeta / tau) with the material's restitution: at most v tau d_width / d_0.
+        tau = contact.PENETRATION_DESIGN_FRACTION * h / (v * contact.SOLIMP[1] / contact.SOLIMP[0])
+        zeta = dissipation.damping_ratio_for_restitution(slinky.material.restitution)
+        assert choice.timeconst_s == pytest.approx(tau)
+        np.testing.assert_allclose(_solrefs(built.model), [[-1.0 / tau**2, -2.0 * zeta / tau]], rtol=1e-12)
     floor = mujoco.mj_name2id(built.model, mujoco.mjtObj.mjOBJ_GEOM, "floor")
     np.testing.assert_allclose(built.model.geom_solimp[floor], contact.SOLIMP)
+    assert set(built.model.geom_condim) == {3}
+
+
+def test_a_frictionless_contact_has_one_row_and_the_stack_stands():
+    """Friction 0 makes the pyramid's edges coincide; under `implicitfast` the stacked spring diverged within 10
+    steps with them. condim 1 on every geom, and the stack at rest stays at rest."""
+    slinky = dataclasses.replace(presets.preset("mini"), turns=3)
+    built = generator.build(slinky, ModelOptions(segments_per_turn=12, friction=0.0))
+    assert set(built.model.geom_condim) == {1}
+    m, d = built.model, mujoco.MjData(built.model)
+    mujoco.mj_step(m, d, nstep=500)
+    assert not d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number
+    assert d.ncon > 0 and np.abs(d.qvel).max() < STACK_AT_REST_SPEED
+
+
+# A stack built with its coils touching settles under gravity; over these 500 steps its joints reach 1.8 rad/s
+# at friction 0 and 1.75 rad/s at friction 0.3 (the segments' own modes ringing as the contacts take the
+# weight). The pyramid of zero friction sent them to 1e14 before MuJoCo reset.
+STACK_AT_REST_SPEED = 10.0
+
+# Restitution (issue acceptance): a test impact rebounds with e +- 0.05. A direct-form contact is linear in
+# the penetration apart from MuJoCo's impedance, which rises from 0.9 to 0.95 over 1 mm and scales the
+# stiffness and the damping alike (so it leaves zeta, hence e, unchanged); what is left is the step's
+# sampling of the impact (omega h <= 1, `contact.DIRECT_STEP_FRACTION`) and the leak of 5-10 % of the
+# unconstrained motion through the soft contact.
+RESTITUTION_TOL = 0.05
+# The deepest point of an impact is read at the steps, so it can fall between them; the continuous maximum
+# is flat there (the velocity is zero), so a step of tau / 3 reads it to well under 1 %; 2 % is the margin.
+PENETRATION_SAMPLING = 0.02
+# The twist's design closing speed at 3 turns on the mini (`contact.twist_impact_speed_m_s`): the fastest
+# contact of the defaults, so the stiffest.
+DESIGN_TURNS = 3.0
+
+
+def _impact_xml(choice: contact.ContactChoice, slinky, dt: float, speed: float, pair: bool) -> str:
+    """A wire segment (the mini's capsule, one segment's mass) moving at `speed` onto the floor, or (pair) two
+    crossed segments closing on each other at `speed`, no gravity."""
+    r = slinky.section.wire_diameter_m / 2.0
+    half = math.pi * slinky.mean_radius_m / 24.0
+    mass = slinky.material.density_kg_m3 * slinky.section.area_m2 * 2.0 * half
+    sol = (f'solref="{choice.solref[0]:.17g} {choice.solref[1]:.17g}" solimp="{" ".join(map(str, choice.solimp))}" '
+           f'condim="{choice.condim}" friction="0 0 0"')
+    capsule = f'<geom type="capsule" size="{r} {half}" mass="{mass}" {sol}/>'
+    if pair:
+        bodies = (f'<body name="a" pos="0 0 {r + 1e-6}" euler="0 90 0"><freejoint/>{capsule}</body>'
+                  f'<body name="b" pos="0 0 {-r - 1e-6}" euler="90 0 0"><freejoint/>{capsule}</body>')
+        floor = ""
+    else:
+        bodies = f'<body name="a" pos="0 0 {r + 1e-6}" euler="0 90 0"><freejoint/>{capsule}</body>'
+        floor = f'<geom type="plane" size="1 1 .1" {sol}/>'
+    return (f'<mujoco><option timestep="{dt!r}" integrator="implicitfast" gravity="0 0 0"/>'
+            f'<worldbody>{floor}{bodies}</worldbody></mujoco>')
+
+
+@pytest.mark.parametrize("restitution", [0.0, 0.3, 0.6, 1.0])
+@pytest.mark.parametrize("speed", [0.3, 1.0, 3.0])
+@pytest.mark.parametrize("pair", [False, True], ids=["on_floor", "coil_on_coil"])
+@pytest.mark.parametrize("step_fraction", [1.0, 0.5], ids=["dt", "dt_2"])
+def test_an_impact_rebounds_with_the_restitution(restitution, speed, pair, step_fraction):
+    slinky = presets.preset("mini")
+    options = ModelOptions(restitution=restitution, friction=0.0,
+                           closing_speed_m_s=contact.twist_impact_speed_m_s(slinky, DESIGN_TURNS))
+    choice = contact.choose(slinky, options)
+    dt = step_fraction * choice.max_step_s("implicitfast")
+    m = mujoco.MjModel.from_xml_string(_impact_xml(choice, slinky, dt, speed, pair))
+    d = mujoco.MjData(m)
+    # Normal closing speed `speed`: one body moving down onto the floor, or the two moving towards each other.
+    d.qvel[2] = -speed if not pair else -0.5 * speed
+    if pair:
+        d.qvel[8] = 0.5 * speed
+    deepest, touched = 0.0, False
+    for _ in range(int(round(20 * choice.timeconst_s / dt)) + 200):
+        mujoco.mj_step(m, d)
+        if d.ncon:
+            touched = True
+            deepest = max(deepest, -float(d.contact.dist[:d.ncon].min()))
+        elif touched:
+            break
+    rel = d.qvel[2] - (d.qvel[8] if pair else 0.0)
+    assert touched
+    if restitution == 0.0:
+        # Critical damping: the bodies meet and stay (the rebound decays to nothing).
+        assert abs(rel) < RESTITUTION_TOL * speed
+    else:
+        assert rel / speed == pytest.approx(restitution, abs=RESTITUTION_TOL)
+    # An impact at v penetrates at most v tau d_width / d_0 (the design's reach, `contact.choose`).
+    reach = choice.design_penetration_m / (choice.impact_speed_m_s * choice.timeconst_s)
+    assert deepest <= speed * choice.timeconst_s * reach * (1.0 + PENETRATION_SAMPLING)
 
 
 @pytest.mark.parametrize("dt", [1e-4, 5e-5])

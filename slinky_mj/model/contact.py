@@ -1,25 +1,37 @@
 """Contact in physical units: one time constant and damping ratio for every contact, fixed in seconds.
 
-MuJoCo's soft contact replaces a rigid impact by a critically damped spring-damper in the constraint's
-own coordinate (solref = (timeconst, dampratio)). A contact mixes the solref of its two geoms, so every
-geom that can touch another is given the same values here, the floor included (a floor left at MuJoCo's
-default 20 ms let coils sink by two wire diameters, PHYSICS §5b).
+Every geom that can touch another is given the same values here, the floor included (a contact mixes the
+solref of its two geoms, and a floor left at MuJoCo's default 20 ms let coils sink by two wire diameters,
+PHYSICS §5b).
 
 Why a time constant and not a stiffness from contact mechanics: two polymer or steel wires touching
 along a line (Hertz line contact) have contact times of microseconds, far below any step the dance can
-afford. What matters for the experiment is that a coil does not sink noticeably into the one below, so
-the time constant is the longest that keeps the penetration of an impact small against the wire's axial
-thickness h. A critically damped spring-damper hit at speed v penetrates at most v tau / e (the maximum
-of v t exp(-t / tau)), so
+afford. What matters for the experiment is that a coil does not sink noticeably into the one below, and
+that an impact rebounds with the material's coefficient of restitution. So the contact is a linear
+spring-damper in the contact's own coordinate, x'' = -x / tau^2 - 2 zeta x' / tau, whose time constant tau
+is the longest that keeps the penetration of an impact small against the wire's axial thickness h, and
+whose damping ratio zeta gives the restitution e (`dissipation.damping_ratio_for_restitution`). Two forms:
 
-    tau = e * PENETRATION_DESIGN_FRACTION * h / v_impact.
+- under the explicit-in-springs integrators (`implicitfast`, `euler`): MuJoCo's direct form solref =
+  (-1 / tau^2, -2 zeta / tau). It is an acceleration per penetration, the same whatever masses meet, so
+  every impact rebounds with e, at any step that resolves it (`DIRECT_STEP_FRACTION`). An impact at v
+  penetrates at most v tau (undamped; less with damping; times the impedance's d_width / d_0), so
+  tau = PENETRATION_DESIGN_FRACTION h / (v d_width / d_0).
+- under `discrete`: the time-constant form solref = (tau, zeta), critically damped by default. That
+  integrator evaluates each row's spring at the end of the step, and a contact row it cannot resolve is
+  replaced by a zero-restitution one (MuJoCo's refsafe), so every impact is plastic whatever e says. A
+  critically damped spring hit at v penetrates at most v tau / e (Euler's number e, the maximum of
+  v t exp(-t / tau)), so tau = e PENETRATION_DESIGN_FRACTION h / v.
 
-v_impact is the closing speed between coils, `ModelOptions.closing_speed_m_s`: the user's, or the
-protocol's (the drop: the ideal collapse speed; the twist: half the released top's rim speed,
-`twist_impact_speed_m_s`, measured below), or `DEFAULT_IMPACT_SPEED_M_S` for a bare model. `ModelOptions.
-contact_timeconst_s` overrides the rule. The value never depends on the step: it is the step that must
-resolve it (`max_step_s`), and `slinky_mj.model.timestep` caps the step to it (or refuses a user's step that
+v is the closing speed between coils, `ModelOptions.closing_speed_m_s`: the user's, or the protocol's (the
+drop: the ideal collapse speed; the twist: half the released top's rim speed, `twist_impact_speed_m_s`,
+measured below), or `DEFAULT_IMPACT_SPEED_M_S` for a bare model. `ModelOptions.contact_timeconst_s` and
+`contact_dampratio` override the rules. The values never depend on the step: it is the step that must
+resolve them (`max_step_s`), and `slinky_mj.model.timestep` caps the step to it (or refuses a user's step that
 would not resolve it).
+
+A frictionless contact (friction 0) has one row (condim 1): the pyramid of a zero friction coefficient has
+coincident edges, and under `implicitfast` the stacked mini slinky diverged within 10 steps with them.
 """
 
 import dataclasses
@@ -30,6 +42,7 @@ import numpy as np
 import mujoco
 
 from slinky_mj.errors import SlinkyInputError
+from slinky_mj.model import dissipation
 from slinky_mj.model.params import ModelOptions, Slinky
 
 # The penetration an impact at the design speed may reach, as a fraction of the axial thickness: half the
@@ -55,6 +68,18 @@ MIN_RIM_TWIST_TURNS = 1.0
 # fraction (1 - d) of the unconstrained acceleration leaks through; at rest that sinks a coil by
 # g (1 - d) tau^2 (MuJoCo's documentation), 1e-7 m at tau = 0.5 ms: negligible.
 SOLIMP = (0.9, 0.95, 0.001, 0.5, 2.0)
+# The direct form's step: at most this fraction of tau (omega h <= 1/3 for the contact's angular frequency
+# omega = 1 / tau), and the damper resolved too (`DAMPER_STEP`). A capsule of the mini's wire hitting the
+# floor under `implicitfast` rebounds, at 0.3-3 m/s, with e = 0.6 as 0.80-0.85 at omega h = 1, 0.63-0.66 at
+# 0.5, 0.61-0.63 at 1/3 and 0.60 at 0.1 (the push-only model's value, `dissipation`); undamped, 1.04 at 1
+# and 1.00 at 1/3. tests/test_contact.py holds every e to +-0.05 at this step and at half of it.
+DIRECT_STEP_FRACTION = 1.0 / 3.0
+# The damper 2 zeta omega is taken at the step's start velocity: 2 zeta omega h <= DAMPER_STEP. At e = 0.3
+# (zeta 0.5) the rebound came out 0.35 at 2 zeta omega h = 0.33 and 0.31-0.33 at 0.25; at e = 0 (zeta 2) it
+# needs omega h <= 1 / 16 (0.05 at 1/10, 0.4 at 1/3).
+DAMPER_STEP = 0.25
+# Integrators under which the contact is in the direct form (the others: `discrete`, the time-constant form).
+DIRECT_INTEGRATORS = ("implicitfast", "euler")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -68,24 +93,37 @@ class ContactChoice:
     limit_penetration_m: float
     reason: str
     solimp: tuple = SOLIMP
+    direct: bool = False
+    condim: int = 3
 
     @property
     def solref(self) -> list:
+        if self.direct:
+            return [-1.0 / self.timeconst_s**2, -2.0 * self.dampratio / self.timeconst_s]
         return [self.timeconst_s, self.dampratio]
+
+    @property
+    def restitution(self) -> float:
+        """The rebound speed over the approach speed of an impact (0 under `discrete`: refsafe makes it plastic)."""
+        return dissipation.restitution_for_damping_ratio(self.dampratio) if self.direct else 0.0
 
     def max_step_s(self, integrator: str) -> float:
         """The longest step that resolves the contact spring.
 
-        Under `discrete` MuJoCo replaces a contact row whose timeconst * dampratio is below the step by the
-        stiffest row the step allows (a different, step-dependent contact); the explicit integrators clamp
-        timeconst to 2 steps (MuJoCo's `refsafe`). Either way the step must stay below these bounds.
+        Direct form: `DIRECT_STEP_FRACTION` of tau, less where the damper needs it (`DAMPER_STEP`). Under `discrete` MuJoCo replaces a contact row whose
+        timeconst * dampratio is below the step by the stiffest row the step allows (a different,
+        step-dependent contact). Either way the step must stay below these bounds.
         """
-        if integrator == "discrete":
-            return self.timeconst_s * self.dampratio
-        return self.timeconst_s / 2.0
+        if self.direct:
+            fraction = DIRECT_STEP_FRACTION
+            if self.dampratio > 0:
+                fraction = min(fraction, DAMPER_STEP / (2.0 * self.dampratio))
+            return fraction * self.timeconst_s
+        return self.timeconst_s * min(self.dampratio, 1.0)
 
     def as_dict(self) -> dict:
-        return {"timeconst_s": self.timeconst_s, "dampratio": self.dampratio,
+        return {"timeconst_s": self.timeconst_s, "dampratio": self.dampratio, "restitution": self.restitution,
+                "form": "direct" if self.direct else "timeconst", "solref": self.solref, "condim": self.condim,
                 "impact_speed_m_s": self.impact_speed_m_s, "design_penetration_m": self.design_penetration_m,
                 "limit_penetration_m": self.limit_penetration_m, "solimp": list(self.solimp),
                 "reason": self.reason}
@@ -101,23 +139,32 @@ def choose(slinky: Slinky, options: ModelOptions) -> ContactChoice:
     """The contact time constant and damping ratio for this spring (see the module docstring)."""
     h = slinky.section.axial_thickness_m
     v = options.closing_speed_m_s or DEFAULT_IMPACT_SPEED_M_S
-    ratio = options.contact_dampratio
+    direct = options.integrator in DIRECT_INTEGRATORS
+    if options.contact_dampratio is not None:
+        ratio = options.contact_dampratio
+    else:
+        ratio = dissipation.damping_ratio_for_restitution(options.restitution_of(slinky)) if direct else 1.0
+    # Largest penetration per unit of time constant and impact speed: v tau / e critically damped; undamped
+    # (direct) v tau, times SOLIMP's d_width / d_0: MuJoCo scales the direct stiffness by (d / d_width)^2,
+    # and at first touch d = d_0 (the crossed capsules of tests/test_contact.py sank 1.06 v tau).
+    reach = SOLIMP[1] / SOLIMP[0] if direct else 1.0 / math.e
     if options.contact_timeconst_s is not None:
         tau, reason = options.contact_timeconst_s, "set by the user"
     else:
-        tau = math.e * PENETRATION_DESIGN_FRACTION * h / v
+        tau = PENETRATION_DESIGN_FRACTION * h / (v * reach)
         reason = (f"impact at {v:.3g} m/s penetrates at most {PENETRATION_DESIGN_FRACTION:.0%} of the "
                   f"{1e3 * h:.3g} mm axial thickness")
-    return ContactChoice(timeconst_s=tau, dampratio=ratio, impact_speed_m_s=v,
-                         design_penetration_m=v * tau / math.e,
-                         limit_penetration_m=PENETRATION_LIMIT_FRACTION * h, reason=reason, solimp=SOLIMP)
+    return ContactChoice(timeconst_s=tau, dampratio=ratio, impact_speed_m_s=v, design_penetration_m=v * tau * reach,
+                         limit_penetration_m=PENETRATION_LIMIT_FRACTION * h, reason=reason, solimp=SOLIMP,
+                         direct=direct, condim=3 if options.friction > 0 else 1)
 
 
 def apply(spec: mujoco.MjSpec, choice: ContactChoice) -> None:
-    """Every geom of the spec gets the contact's solref and solimp (call after all geoms are added)."""
+    """Every geom of the spec gets the contact's solref, solimp and condim (call after all geoms are added)."""
     for geom in spec.geoms:
         geom.solref = choice.solref
         geom.solimp = list(choice.solimp)
+        geom.condim = choice.condim
 
 
 def check_step(choice: ContactChoice, timestep_s: float, integrator: str) -> None:

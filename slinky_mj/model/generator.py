@@ -137,8 +137,9 @@ def to_xml(slinky: Slinky, options: ModelOptions) -> tuple[str, str]:
 def _scene_xml(slinky: Slinky, model_name: str, include: str, contact, friction: float) -> str:
     """The scene file; its floor gets the spring's contact parameters (a contact mixes both geoms')."""
     extent = _extent_m(slinky)
-    solref = "" if contact is None else (f' solref="{contact.timeconst_s:.6g} {contact.dampratio:.6g}"'
-                                         f' solimp="{" ".join(f"{x:g}" for x in contact.solimp)}"')
+    solref = "" if contact is None else (f' solref="{" ".join(f"{x:.9g}" for x in contact.solref)}"'
+                                         f' solimp="{" ".join(f"{x:g}" for x in contact.solimp)}"'
+                                         f' condim="{contact.condim}"')
     return SCENE_XML.format(model=model_name, include=include, contact=solref, friction=f"{friction:.6g}",
                             floor=f"{4 * extent:.6g}",
                             ky=f"{-2 * extent:.6g}", kz=f"{4 * extent:.6g}", tz=f"{5 * extent:.6g}")

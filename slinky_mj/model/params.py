@@ -10,7 +10,7 @@ import dataclasses
 import math
 from typing import Optional, Union
 
-from slinky_mj.model import derived
+from slinky_mj.model import derived, dissipation
 from slinky_mj.errors import SlinkyInputError
 
 # A segment that spans more than 1/6 of a turn no longer approximates the circle: its chord is 5 %
@@ -84,19 +84,35 @@ class RibbonSection:
 Section = Union[CircularSection, RibbonSection]
 
 
+# A material named by its moduli alone (`--young-pa`) keeps the loss factor and restitution of the material it
+# replaces (the CLI passes them on); these are the values for a `Material` built with neither: a polymer's
+# order of magnitude (`presets.MATERIALS` gives each material's with its source).
+DEFAULT_LOSS_FACTOR = 0.05
+DEFAULT_RESTITUTION = 0.6
+
+
 @dataclasses.dataclass(frozen=True)
 class Material:
-    """Linear elastic, isotropic material."""
+    """Linear elastic, isotropic material, with the two numbers that say how it loses energy.
+
+    loss_factor: eta, the energy dissipated per radian of a cycle over the energy stored (tan delta), taken
+      as independent of frequency (`slinky_mj.model.dissipation`).
+    restitution: e, the rebound speed over the approach speed when two wires of it meet.
+    """
 
     name: str
     young_pa: float
     shear_pa: float
     density_kg_m3: float
+    loss_factor: float = DEFAULT_LOSS_FACTOR
+    restitution: float = DEFAULT_RESTITUTION
 
     def __post_init__(self):
         _positive("Young's modulus", self.young_pa, "--young-pa")
         _positive("shear modulus", self.shear_pa, "--shear-pa")
         _positive("density", self.density_kg_m3, "--density-kg-m3")
+        dissipation.check_loss_factor(self.loss_factor, "--loss-factor")
+        dissipation.check_restitution(self.restitution, "--restitution")
         nu = self.poisson
         if not 0.0 <= nu < 0.5:
             raise SlinkyInputError(
@@ -104,13 +120,14 @@ class Material:
                 "outside [0, 0.5); give G between E/3 and E/2, or pass --poisson instead of --shear-pa")
 
     @classmethod
-    def from_poisson(cls, *, name: str, young_pa: float, poisson: float, density_kg_m3: float) -> "Material":
-        """G = E / (2 (1 + nu))."""
+    def from_poisson(cls, *, name: str, young_pa: float, poisson: float, density_kg_m3: float,
+                     **losses) -> "Material":
+        """G = E / (2 (1 + nu)); `losses`: loss_factor, restitution."""
         if not (isinstance(poisson, (int, float)) and 0.0 <= poisson < 0.5):
             raise SlinkyInputError(f"Poisson's ratio must be in [0, 0.5) (got {poisson!r}); fix --poisson")
         _positive("Young's modulus", young_pa, "--young-pa")
         return cls(name=name, young_pa=young_pa, shear_pa=young_pa / (2.0 * (1.0 + poisson)),
-                   density_kg_m3=density_kg_m3)
+                   density_kg_m3=density_kg_m3, **losses)
 
     @property
     def poisson(self) -> float:
@@ -220,11 +237,12 @@ class Slinky:
 
 
 BACKENDS = ("subtree", "chain")
-# `discrete` (default): implicit in joint stiffness and constraints (large steps, dissipates unresolved modes);
-# `implicitfast`: explicit in the springs (no numerical damping) with armature on the stiff local modes;
-#   experimental: with the twist clamp's weld it went unstable in trials;
+# `implicitfast` (default): explicit in the springs (no numerical damping) with armature on the stiff local
+#   modes, implicit in damping; contacts with a restitution (`slinky_mj.model.timestep`, `contact`);
+# `discrete`: implicit in joint stiffness and constraints (large steps, dissipates unresolved modes, plastic
+#   contacts): the default before the dissipation was made physical, kept as the reference for that;
 # `euler`: MuJoCo's semi-implicit Euler, conservative, needs a step below the explicit stability limit.
-INTEGRATORS = ("discrete", "implicitfast", "euler")
+INTEGRATORS = ("implicitfast", "discrete", "euler")
 # MuJoCo's XML parser (tinyxml2) refuses elements nested deeper than 500, and a serial chain nests one
 # body per segment inside <mujoco><worldbody>; keep a margin for the enclosing elements.
 MAX_CHAIN_SEGMENTS = 480
@@ -265,10 +283,14 @@ class ModelOptions:
         collapse's closed form; None leaves the step to the springs. It also sets the contact's time
         constant (`slinky_mj.model.contact`).
       contact_timeconst_s, contact_dampratio: the contact spring-damper of every contact (coil to coil,
-        coil to floor), in seconds and as a damping ratio (MuJoCo's solref). None: from the wire's
-        thickness and the closing speed (`slinky_mj.model.contact.choose`). Never scaled with the step; the
-        step is capped to resolve it. The damping ratio's default 1 is critical: an impact leaves the coils
-        touching instead of bouncing (a slinky's coils do not rebound visibly); restitution is not modelled.
+        coil to floor), in seconds and as a damping ratio. None: the time constant from the wire's
+        thickness and the closing speed, the damping ratio from the restitution (`slinky_mj.model.contact.
+        choose`). Never scaled with the step; the step is capped to resolve it.
+      restitution: the coefficient of restitution of an impact between coils, in [0, 1]; None: the
+        material's (`Material.restitution`). 1 is elastic, 0 plastic.
+      loss_factor: the wire's loss factor eta (>= 0, 0 turns it off); None: the material's
+        (`Material.loss_factor`). Mapped onto the hinges as Kelvin-Voigt damping that has this loss factor
+        at the rotational fundamental (`slinky_mj.model.dissipation`).
       allow_large: build a model above the `MAX_SEGMENTS` size guard.
 
     Segments per turn: 24 by default. Each segment carries the mass distribution of the arc it stands for
@@ -290,11 +312,13 @@ class ModelOptions:
     fixed_base_turns: float = 0.0
     free_base: bool = False
     backend: str = "subtree"
-    integrator: str = "discrete"
+    integrator: str = "implicitfast"
     timestep_s: Optional[float] = None
     closing_speed_m_s: Optional[float] = None
     contact_timeconst_s: Optional[float] = None
-    contact_dampratio: float = 1.0
+    contact_dampratio: Optional[float] = None
+    restitution: Optional[float] = None
+    loss_factor: Optional[float] = None
     allow_large: bool = False
 
     def __post_init__(self):
@@ -319,7 +343,20 @@ class ModelOptions:
             _positive("closing speed", self.closing_speed_m_s, "--closing-speed-m-s")
         if self.contact_timeconst_s is not None:
             _positive("contact time constant", self.contact_timeconst_s, "--contact-timeconst-s")
-        _positive("contact damping ratio", self.contact_dampratio, "--contact-dampratio")
+        if self.contact_dampratio is not None:
+            _positive("contact damping ratio", self.contact_dampratio, "--contact-dampratio")
+        if self.restitution is not None:
+            dissipation.check_restitution(self.restitution, "--restitution")
+        if self.loss_factor is not None:
+            dissipation.check_loss_factor(self.loss_factor, "--loss-factor")
+
+    def restitution_of(self, slinky: Slinky) -> float:
+        """The restitution this model uses: the option's, else the material's."""
+        return slinky.material.restitution if self.restitution is None else self.restitution
+
+    def loss_factor_of(self, slinky: Slinky) -> float:
+        """The loss factor this model uses: the option's, else the material's."""
+        return slinky.material.loss_factor if self.loss_factor is None else self.loss_factor
 
     def check_against(self, slinky: Slinky) -> None:
         """Validate options that depend on the spring."""

@@ -4,13 +4,29 @@ from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import CircularSection, Material, RibbonSection, Slinky
 
 # Handbook values (PHYSICS §6): mid-range of the quoted spans. Check them against your own wire.
+#
+# Loss factor eta (tan delta) near room temperature and 1-100 Hz, from the loss-coefficient charts of
+# M. F. Ashby, Materials Selection in Mechanical Design (4th ed., 2011, ch. 4): carbon and spring steels
+# 1e-4 to 1e-3 (3e-4 here), polypropylene and other semicrystalline or glassy thermoplastics 1e-2 to 1e-1;
+# dynamic mechanical data for PP copolymer above its glass transition (about 0 degC) give tan delta 0.05-0.1
+# at 1 Hz, 23 degC (0.05 here), and for styrene-butadiene block copolymers (K-Resin) about 0.02-0.05 at room
+# temperature (0.03 here).
+#
+# Coefficient of restitution: normal impacts of spheres at 0.3-3 m/s, W. Goldsmith, Impact (1960, ch. 7):
+# hardened steel on steel 0.8-0.95 (0.8 here: the ribbon's edge meets the next coil, not a sphere); polymer
+# spheres (PP, PS, nylon) on a plate of the same 0.5-0.8 (0.6 here). No source gives e for two wires of a
+# slinky meeting along a line; the seed gives none. `calibrate --example seed-joint --restitutions ...`
+# fits it to the seed's 1080 degree record instead.
 MATERIALS = {
     # Spring steel / 65Mn: E 200-210 GPa, G 79-81 GPa, nu 0.28-0.30, rho 7850 kg/m^3.
-    "steel": Material(name="steel", young_pa=205e9, shear_pa=80e9, density_kg_m3=7850.0),
+    "steel": Material(name="steel", young_pa=205e9, shear_pa=80e9, density_kg_m3=7850.0, loss_factor=3e-4,
+                      restitution=0.8),
     # PP copolymer: E 1.0-1.5 GPa, nu ~0.4, rho ~900 kg/m^3; G from nu = 0.4.
-    "pp": Material.from_poisson(name="pp", young_pa=1.2e9, poisson=0.4, density_kg_m3=900.0),
+    "pp": Material.from_poisson(name="pp", young_pa=1.2e9, poisson=0.4, density_kg_m3=900.0, loss_factor=0.05,
+                                restitution=0.6),
     # Styrene-butadiene copolymer (K-Resin), the plastic Slinky: E ~1.8 GPa, G ~0.65 GPa, rho ~1010 kg/m^3.
-    "sbc": Material(name="sbc", young_pa=1.8e9, shear_pa=0.65e9, density_kg_m3=1010.0),
+    "sbc": Material(name="sbc", young_pa=1.8e9, shear_pa=0.65e9, density_kg_m3=1010.0, loss_factor=0.03,
+                    restitution=0.6),
 }
 MATERIAL_ALIASES = {"65mn": "steel", "spring-steel": "steel", "pp-copolymer": "pp", "k-resin": "sbc",
                     "styrene-butadiene": "sbc"}

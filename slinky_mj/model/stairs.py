@@ -82,7 +82,7 @@ class Stairs:
                                     friction=[friction, 0.0, 0.0])
             if contact is not None:
                 geom = spec.geom(f"step_{k}")
-                geom.solref, geom.solimp = contact.solref, list(contact.solimp)
+                geom.solref, geom.solimp, geom.condim = contact.solref, list(contact.solimp), contact.condim
         spec.geom(floor).pos = [0.0, 0.0, -total]
 
     def aim_cameras(self, spec: mujoco.MjSpec, slinky: Slinky) -> None:

@@ -7,23 +7,26 @@ so an explicit integrator needs dt < 2 / omega_max, about 1e-5 s for the seed's 
 
 Three choices (`ModelOptions.integrator`):
 
-- `discrete` (the default), below.
-- `implicitfast` (experimental): MuJoCo's implicit-in-velocity integrator, explicit in the springs and so
-  free of numerical damping. Joint armature a slows each hinge family's zig-zag mode to
-  2 sqrt(k / (I + a)); it is set so that mode sits at `EXPLICIT_SAFETY` of the stability limit of the
-  chosen step. Armature adds inertia to relative rotation only, which long waves barely have: the step
-  is the largest at which no armature exceeds `ARMATURE_BUDGET` times a segment's share m R^2 of the
-  global rotation inertia (measured on 10 turns: armature of 1.3 m R^2 moved f1 by -0.003 %, 13 m R^2 by
-  -0.026 %), and at most `MAX_STEP_S`. The spring alone is stable so; with the twist clamp's stiff
-  weld it went unstable in trials (10 turns at 5e-4 s), so it is not the default.
+- `implicitfast` (the default): MuJoCo's implicit-in-velocity integrator. It is explicit (symplectic Euler)
+  in the springs, so it has no numerical damping: with friction, restitution, loss factor and air all off,
+  the released spring in free space keeps its energy to 0.2 % over 1 s (tests/test_energy.py). Joint damping
+  (the loss factor) is implicit, so it is stable at any value. Joint armature a slows each hinge family's
+  zig-zag mode to 2 sqrt(k / (I + a)); it is set so that mode sits at `EXPLICIT_SAFETY` of the stability
+  limit of `ARMATURE_STEP_FACTOR` steps, well below the step's own. Armature adds inertia to relative
+  rotation only, which long waves barely have: no armature may exceed `ARMATURE_BUDGET` times a segment's
+  share m R^2 of the global rotation inertia (measured on 10 turns: armature of 1.3 m R^2 moved f1 by
+  -0.003 %, 13 m R^2 by -0.026 %), which bounds the step, and the step is at most `MAX_STEP_S`. With contact
+  the step resolves the contact spring (`contact.DIRECT_STEP_FRACTION`).
+- `discrete`: MuJoCo 4's implicit-in-position integrator. It puts joint stiffness and damping into the
+  solver's metric M + h D + h^2 K and treats constraint rows implicitly, so it is stable far beyond the
+  explicit limit. Its price is numerical damping of a resolved mode of angular frequency w at about
+  w^2 h / 2 per second (backward-Euler like), and the loss of whatever the step cannot resolve: the released
+  front's short waves, which took 15.5 % of the energy in 1 s in free space and two thirds of it in 0.6 s in
+  the seed setup with friction 0 (VALIDATION.md). Its contacts are plastic whatever the restitution
+  (`slinky_mj.model.contact`). The step is chosen so that the rotational fundamental loses at most
+  `NUMERICAL_DECAY_BUDGET` of its amplitude per period, and is never longer than `MAX_STEP_S`.
 - `euler`: semi-implicit Euler with no armature, at `EXPLICIT_SAFETY` of the explicit limit (tiny steps;
-  the reference for energy conservation).
-- `discrete`: MuJoCo 4's implicit-in-position integrator, the default. It puts joint stiffness and damping into the solver's metric
-  M + h D + h^2 K and treats constraint rows implicitly, so it is stable far beyond that limit. Its price
-  is numerical damping of a resolved mode of angular frequency w at about w^2 h / 2 per second
-  (backward-Euler like), and the loss of whatever the step cannot resolve. The step is chosen so that the
-  rotational fundamental loses at most `NUMERICAL_DECAY_BUDGET` of its amplitude per period, and is never
-  longer than `MAX_STEP_S`.
+  the chain backend only).
 """
 
 import dataclasses
@@ -54,6 +57,11 @@ EXPLICIT_SAFETY = 0.7
 CONTACT_TRAVEL_FRACTION = 0.25
 # Largest armature per hinge, in units of the segment's m R^2 (see the module docstring for the measurement).
 ARMATURE_BUDGET = 3.0
+# Armature is set for this many steps (`implicitfast`): the hinges' zig-zag modes then sit at omega h = 0.35,
+# apart from the contact's (omega h <= 1) and the welds' modes. Measured, seed setup at 3 turns with nothing
+# dissipating, 0.3 s after release: 87 % of the energy left with the armature for one step (at h and h / 2
+# alike), 90 % with it for four.
+ARMATURE_STEP_FACTOR = 4.0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -96,6 +104,11 @@ def stiffest_local_mode_rad_s(slinky: Slinky, helix: HelixDiscretisation) -> flo
     return max(2.0 * math.sqrt(k / inertia) for k, inertia in hinge_families(slinky, helix))
 
 
+def fundamental_rad_s(slinky: Slinky) -> float:
+    """The rotational fundamental with a fixed base and a free top, 2 pi c_wire / (4 S) (PHYSICS §3)."""
+    return 2.0 * math.pi * slinky.wire_wave_speed_m_s / (4.0 * slinky.wire_length_m)
+
+
 def armature_for(slinky: Slinky, helix: HelixDiscretisation, timestep_s: float) -> tuple:
     """(3,) armature that puts each family's zig-zag mode at EXPLICIT_SAFETY of the step's limit."""
     omega_target = 2.0 * EXPLICIT_SAFETY / timestep_s
@@ -105,7 +118,7 @@ def armature_for(slinky: Slinky, helix: HelixDiscretisation, timestep_s: float) 
 def choose(slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) -> StepChoice:
     omega_max = stiffest_local_mode_rad_s(slinky, helix)
     explicit = 2.0 / omega_max
-    omega_1 = 2.0 * math.pi * slinky.wire_wave_speed_m_s / (4.0 * slinky.wire_length_m)
+    omega_1 = fundamental_rad_s(slinky)
     # Amplitude lost per period ~ (w^2 h / 2) * (2 pi / w) = pi w h.
     accuracy = NUMERICAL_DECAY_BUDGET / (math.pi * omega_1)
     armature = (0.0, 0.0, 0.0)
@@ -116,8 +129,9 @@ def choose(slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) ->
         integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
         segment_mass = slinky.material.density_kg_m3 * slinky.section.area_m2 * helix.arc_length_m
         budget = ARMATURE_BUDGET * segment_mass * slinky.mean_radius_m**2
-        # a = 4 k / omega_t^2 - I <= budget with omega_t = 2 EXPLICIT_SAFETY / dt.
-        dt = min(EXPLICIT_SAFETY * math.sqrt((budget + inertia) / k) for k, inertia in hinge_families(slinky, helix))
+        # a = 4 k / omega_t^2 - I <= budget with omega_t = 2 EXPLICIT_SAFETY / (ARMATURE_STEP_FACTOR dt).
+        dt = min(EXPLICIT_SAFETY * math.sqrt((budget + inertia) / k)
+                 for k, inertia in hinge_families(slinky, helix)) / ARMATURE_STEP_FACTOR
         reason = "armature budget of the stiffest hinge family"
         if dt > MAX_STEP_S:
             dt, reason = MAX_STEP_S, "contact resolution cap"
@@ -139,7 +153,7 @@ def choose(slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) ->
         if contact is not None:
             contact_lib.check_step(contact, dt, options.integrator)
     if options.integrator == "implicitfast":
-        armature = armature_for(slinky, helix, dt)
+        armature = armature_for(slinky, helix, ARMATURE_STEP_FACTOR * dt)
     return StepChoice(timestep_s=dt, integrator=integrator, integrator_name=options.integrator,
                       stiffest_local_mode_rad_s=omega_max, explicit_stable_step_s=explicit,
                       fundamental_rad_s=omega_1, reason=reason, armature_kg_m2=armature, contact=contact)

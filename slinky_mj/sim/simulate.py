@@ -120,7 +120,21 @@ class Prepared:
 
 # ModelOptions that may differ between a preparation and its release (they leave the model's structure
 # and the prepared state valid); anything else needs its own preparation.
-RELEASE_OPTIONS = ("timestep_s", "friction", "material_damping_s", "air_damping_per_s")
+RELEASE_OPTIONS = ("timestep_s", "friction", "material_damping_s", "air_damping_per_s", "integrator", "restitution",
+                   "contact_dampratio", "loss_factor")
+# The preparation runs under this integrator whatever the run's: it is driven (the clamp's servo and weld,
+# the stairs' hand) and damped to settle, not the experiment, and `discrete` is stable there at its own
+# step with every constraint stiff. Under `implicitfast` the mini slinky's twist on the subtree backend
+# diverged while the servo turned it (the cut welds and the coils' contacts at once). The release then
+# goes on under the run's own integrator, step, armature and contact (`preparation_options`).
+PREPARATION_INTEGRATOR = "discrete"
+
+
+def preparation_options(options: ModelOptions) -> ModelOptions:
+    """The options a run's preparation is made under: the run's, under `PREPARATION_INTEGRATOR` at its own
+    step and contact (the release options that only shape the contact and the step are left to the run)."""
+    return dataclasses.replace(options, integrator=PREPARATION_INTEGRATOR, timestep_s=None, restitution=None,
+                               contact_dampratio=None)
 
 
 def run(slinky: Slinky, options: ModelOptions, protocol: Protocol, *,
@@ -201,10 +215,15 @@ class _Session:
 
     def __init__(self, slinky: Slinky, options: ModelOptions, protocol: Protocol):
         self.slinky, self.protocol = slinky, protocol
+        # Two models of one structure: the run's (`built`, released and recorded) and the preparation's
+        # (`preparation_options`; the same model when the run's integrator is the preparation's).
         self.built, self.fixture = build_for(slinky, options, protocol)
-        m = self.m = self.built.model
+        prep_options = preparation_options(self.built.options)
+        self.prep_built = (self.built if prep_options == self.built.options
+                           else build_for(slinky, prep_options, protocol)[0])
+        m = self.m = self.prep_built.model
         d = self.d = mujoco.MjData(m)
-        protocol.initial_state(self.built, d, self.fixture)
+        protocol.initial_state(self.prep_built, d, self.fixture)
         mujoco.mj_forward(m, d)
         self.obs = SpringObserver(self.built)
         self.base_damping = m.dof_damping.copy()
@@ -215,18 +234,15 @@ class _Session:
         spring_dofs = _spring_dofs(m)
         self.prep_damping = self.base_damping.copy()
         self.prep_damping[spring_dofs] += _spring_stiffness_per_dof(m)[spring_dofs] * settle_tau
-        self.budget = energy_lib.EnergyBudget(m, self.obs.spring_dofs)
+        self.budget = energy_lib.EnergyBudget(self.built.model, self.obs.spring_dofs)
 
-        self.dt = dt = m.opt.timestep
-        frame_dt = 1.0 / protocol.fps
-        spin = slinky.wire_wave_speed_m_s * max(abs(protocol.twist_rad), 1.0) / slinky.wire_length_m * 2.0
-        self.track_steps = max(1, min(int(frame_dt / dt), int((math.pi / 4.0) / (spin * dt))))
-        self.frame_steps = max(self.track_steps, int(round(frame_dt / dt / self.track_steps)) * self.track_steps)
+        self.frame_dt = 1.0 / protocol.fps
+        self.dt = m.opt.timestep
+        self.track_steps, self.frame_steps = self._chunks(self.dt)
         # After release frame k is recorded at the step nearest k / fps, so runs at different steps sample the
         # same instants (to a step) and the rate is the protocol's: a whole number of tracking chunks per frame
         # (`frame_steps`, kept while preparing) missed it by up to half a chunk (55 and 64 fps were recorded
         # for 60). The intervals then differ by a step at most; `measures.sample_interval_s` is their mean.
-        self.frame_dt = frame_dt
 
         self.unwrap = AngleUnwrapper(self.obs.wire_azimuth_rad(d), self.obs.rest_azimuth_rad)
         self.marker_vertices = np.array([int(v) for v in _marker_vertices(self.built)])
@@ -240,6 +256,14 @@ class _Session:
         self.restored_frames = None  # the preparation's frames, when restored from a `Prepared`
         self._qvel_before = np.zeros(m.nv)
         self.penetration_since_frame = 0.0  # the largest penetration of any step since the last frame (m)
+
+    def _chunks(self, dt: float) -> tuple[int, int]:
+        """(steps per tracking chunk, steps per frame while preparing) at step dt: a chunk turns the top by
+        at most pi / 4 at twice the linear theory's rate, so the angle unwrapper never misses a turn."""
+        slinky, frame_dt = self.slinky, self.frame_dt
+        spin = slinky.wire_wave_speed_m_s * max(abs(self.protocol.twist_rad), 1.0) / slinky.wire_length_m * 2.0
+        track = max(1, min(int(frame_dt / dt), int((math.pi / 4.0) / (spin * dt))))
+        return track, max(track, int(round(frame_dt / dt / track)) * track)
 
     # -- the record ------------------------------------------------------------------------------------
     def record(self) -> None:
@@ -397,15 +421,15 @@ class _Session:
         self.prep_wall_s = time.perf_counter() - t0
 
     def cache_key(self) -> dict:
-        """What the prepared state depends on (`cache`): the spring, the model options and the step chosen
-        from them, the protocol but its duration (its frame rate sets the preparation's record), the compiled
+        """What the prepared state depends on (`cache`): the spring, the preparation's model options and the
+        step chosen from them (`preparation_options`: one entry serves runs released under other integrators), the protocol but its duration (its frame rate sets the preparation's record), the compiled
         model as prepared (with what `initial_state` set), and the versions."""
         mjb = np.zeros(mujoco.mj_sizeModel(self.m), dtype=np.uint8)
         mujoco.mj_saveModel(self.m, None, mjb)
         protocol = {k: v for k, v in dataclasses.asdict(self.protocol).items() if k != "duration_s"}
         return {"format": cache.FORMAT, "slinky_mj_version": __version__, "mujoco_version": mujoco.__version__,
-                "slinky": slinky_dict(self.slinky), "options": dataclasses.asdict(self.built.options),
-                "step": self.built.step.as_dict(), "protocol": {"name": self.protocol.name, **protocol},
+                "slinky": slinky_dict(self.slinky), "options": dataclasses.asdict(self.prep_built.options),
+                "step": self.prep_built.step.as_dict(), "protocol": {"name": self.protocol.name, **protocol},
                 "model_sha256": hashlib.sha256(mjb.tobytes()).hexdigest()}
 
     def snapshot(self) -> Prepared:
@@ -435,8 +459,21 @@ class _Session:
         self.restored_frames = prepared.frames
 
     def release(self) -> None:
+        """Lets go: the prepared state passes to the run's model (same structure, its own integrator, step,
+        armature and contact), and the protocol releases the fixture there."""
+        self.m.dof_damping[:] = self.base_damping
+        if self.m is not self.built.model:
+            spec = mujoco.mjtState.mjSTATE_INTEGRATION
+            state = np.zeros(mujoco.mj_stateSize(self.m, spec))
+            mujoco.mj_getState(self.m, self.d, state, spec)
+            self.m = self.built.model
+            self.d = mujoco.MjData(self.m)
+            mujoco.mj_setState(self.m, self.d, state, spec)
+            mujoco.mj_forward(self.m, self.d)
+            self._qvel_before = np.zeros(self.m.nv)
+        self.dt = self.m.opt.timestep
+        self.track_steps = self._chunks(self.dt)[0]
         m, d = self.m, self.d
-        m.dof_damping[:] = self.base_damping
         self.protocol.release(m, d, self.fixture)
         self.released, self.t_release = True, d.time
         self.energy0 = None
@@ -446,7 +483,7 @@ class _Session:
     def execute(self, *, writer_factory=None, progress: bool = False, use_cache: bool = True) -> RunResult:
         """Prepares (unless restored; `prepare_or_load`), releases, runs the protocol's duration; returns the
         result."""
-        protocol, dt = self.protocol, self.dt
+        protocol = self.protocol
         prepared = self.restored_frames is not None
         truncated, steps_after, wall_after = False, 0, 0.0
         bar = _progress(progress, protocol.duration_s + (0.0 if prepared else protocol.drive_s))
@@ -460,6 +497,7 @@ class _Session:
             else:
                 self.prepare_or_load(bar, use_cache=use_cache)
             self.release()
+            dt = self.dt
             n_after = int(round(protocol.duration_s / dt))
             t0 = time.perf_counter()
             frame, recorded = 1, 0

@@ -7,7 +7,7 @@ from typing import Optional
 import mujoco
 import numpy as np
 
-from slinky_mj.model import timestep
+from slinky_mj.model import dissipation, timestep
 from slinky_mj.model.helix import HelixDiscretisation
 from slinky_mj.model.params import CircularSection, ModelOptions, Slinky
 
@@ -31,7 +31,8 @@ class SegmentProperties:
       mass_kg: rho A l.
       stiffness_n_m_per_rad: (3,) twist G J / l, out-of-plane bending E I_out / l, in-plane bending
         E I_inplane / l, about the segment axes x, y, z.
-      damping_n_m_s_per_rad: (3,) Kelvin-Voigt damping, stiffness times the retardation time.
+      damping_n_m_s_per_rad: (3,) Kelvin-Voigt damping, stiffness times the retardation time (the wire's loss
+        factor at the fundamental, `slinky_mj.model.dissipation`, plus `ModelOptions.material_damping_s`).
       armature_kg_m2: (3,) joint armature per family (see `slinky_mj.model.timestep`).
       rod_inertia_factors_m2: (3,) the wire section's own inertia about x, y, z divided by the mass (the
         polar and the two second moments over the area).
@@ -57,8 +58,11 @@ class SegmentProperties:
         l = helix.arc_length_m
         stiffness = np.array([mat.shear_pa * j, mat.young_pa * i_out, mat.young_pa * i_in]) / l
         area = section.area_m2
+        # Kelvin-Voigt: the user's retardation time plus the one with the wire's loss factor at the fundamental.
+        retardation_s = options.material_damping_s + dissipation.retardation_time_s(
+            options.loss_factor_of(slinky), timestep.fundamental_rad_s(slinky))
         return cls(slinky=slinky, mass_kg=mat.density_kg_m3 * area * l, stiffness_n_m_per_rad=stiffness,
-                   damping_n_m_s_per_rad=stiffness * options.material_damping_s,
+                   damping_n_m_s_per_rad=stiffness * retardation_s,
                    rod_inertia_factors_m2=np.array([(i_in + i_out) / area, i_out / area, i_in / area]),
                    contact=options.contact, friction=options.friction,
                    armature_kg_m2=timestep.choose(slinky, options, helix).armature_kg_m2,

@@ -8,8 +8,8 @@ root, cost O(nseg). Each cut must keep the spring at the junction it removes:
   would have, carrying that junction's three hinge springs) == weld == root segment F of piece k+1.
 
 D and F each carry half of the segment's mass and inertia, so the welded pair is one segment. The weld
-is as stiff as the solver allows (time constant `WELD_TIMECONST_S`, impedance 0.9999) and weighs
-rotation errors `WELD_TORQUESCALE` times more than translation; at MuJoCo's default torquescale (1) the
+is as stiff as the solver allows (time constant `WELD_TIMECONST_S`, impedance 0.9999 under `discrete`) and
+weighs rotation errors `WELD_TORQUESCALE` times more than translation; at MuJoCo's default torquescale (1) the
 welds give way in rotation and soften the spring by about 1 % (a 5-40 % softening was seen in earlier
 trials with soft welds). With these settings, on a 2-turn spring at dt = 1 ms under the `discrete`
 integrator, the rotational f1 is within 0.002 % of the single chain, the static end rotation within
@@ -30,6 +30,10 @@ from slinky_mj.model.params import ModelOptions, Slinky
 PIECE_SEGMENTS = 4
 WELD_TIMECONST_S = 1e-6
 WELD_IMPEDANCE = (0.9999, 0.9999, 0.001, 0.5, 2.0)
+# Under the explicit-in-springs integrators MuJoCo raises the time constant to 2 steps (refsafe), and at
+# the impedance above the seed setup gained energy after release until it diverged (x22 in 0.6 s); at
+# MuJoCo's default impedance it kept 0.99 of it over 0.15 s (both frictionless, nothing dissipating).
+WELD_IMPEDANCE_EXPLICIT = (0.9, 0.95, 0.001, 0.5, 2.0)
 WELD_TORQUESCALE = 100.0
 
 
@@ -60,7 +64,7 @@ def add_spring(spec: mujoco.MjSpec, slinky: Slinky, options: ModelOptions,
             body.add_freejoint(name=f"{common.segment_name(i)}_free")
             common.set_segment_inertial(body, half, chord)
             common.add_segment_geom(body, seg, i, helix)
-            _weld(spec, dummy.name, body.name)
+            _weld(spec, dummy.name, body.name, implicit=options.integrator == "discrete")
             spec.add_exclude(bodyname1=bodies[-1].name, bodyname2=body.name)
         else:
             body = common.add_chained_segment(parent, parent_pos, parent_rot, seg, i, helix,
@@ -70,10 +74,10 @@ def add_spring(spec: mujoco.MjSpec, slinky: Slinky, options: ModelOptions,
     return common.SpringLayout(segment_bodies=bodies, num_fixed_segments=nfixed)
 
 
-def _weld(spec: mujoco.MjSpec, body1: str, body2: str) -> None:
+def _weld(spec: mujoco.MjSpec, body1: str, body2: str, *, implicit: bool) -> None:
     eq = spec.add_equality(name=f"cut_{body2}", type=mujoco.mjtEq.mjEQ_WELD, objtype=mujoco.mjtObj.mjOBJ_BODY,
                            name1=body1, name2=body2)
     # anchor 0, relpose from qpos0 (MjSpec's default data starts with a connect anchor, see simulate._weld).
     eq.data = [0.0] * 10 + [WELD_TORQUESCALE, 0.0]
     eq.solref = [WELD_TIMECONST_S, 1.0]
-    eq.solimp = list(WELD_IMPEDANCE)
+    eq.solimp = list(WELD_IMPEDANCE if implicit else WELD_IMPEDANCE_EXPLICIT)
