@@ -4,6 +4,9 @@ A protocol run is Python-driven (the clamp's servo, the settling test, angle unw
 parallel work is a whole run in its own process: a process pool, not `mujoco.rollout`, whose threads
 step open-loop controls. Each worker returns the run's summary (plain data); a failed run comes back
 as its error message, never silently dropped. Results keep the order of the jobs.
+
+The engines every workflow calls live here: the local process pool, the Dask client (`executor`,
+`dask_client`), and beside it the MuJoCo Warp batch (`warp_batch`).
 """
 
 import concurrent.futures
@@ -16,6 +19,7 @@ import signal
 from typing import Any, Callable, Optional, Sequence
 
 from slinky_mj import stopping
+from slinky_mj.errors import SlinkyInputError
 from slinky_mj.sim import simulate
 from slinky_mj.model.params import ModelOptions, Slinky
 
@@ -95,9 +99,7 @@ def executor(workers: Optional[int] = None, *, scheduler: Optional[str] = None, 
     (`Client.get_executor`), so the same code runs on one machine or many.
     """
     if scheduler is not None:
-        from slinky_mj.workflows import sweep
-
-        client, cluster = sweep._dask_client(scheduler, scheduler_timeout_s)
+        client, cluster = dask_client(scheduler, scheduler_timeout_s)
         try:
             with client.get_executor(pure=False) as pool:
                 yield pool
@@ -124,3 +126,23 @@ def executor(workers: Optional[int] = None, *, scheduler: Optional[str] = None, 
         pool.shutdown(wait=True, cancel_futures=True)
         raise
     pool.shutdown(wait=True)
+
+
+def dask_client(scheduler: str, timeout_s: float):
+    """A Dask client: a fresh 2-worker loopback cluster for "local", else a connection to the address."""
+    try:
+        from dask.distributed import Client, LocalCluster
+    except ImportError:
+        raise SlinkyInputError("--scheduler needs Dask: pip install 'dask[distributed]', or omit --scheduler") \
+            from None
+    if scheduler == "local":
+        # Processes, one thread each: MuJoCo runs hold the GIL between steps, so threads would serialise.
+        cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                               dashboard_address=None)
+        return Client(cluster), cluster
+    try:
+        return Client(scheduler, timeout=timeout_s), None
+    except (OSError, TimeoutError, ValueError) as exc:
+        reason = (str(exc).splitlines() or [type(exc).__name__])[0]
+        raise SlinkyInputError(f"cannot reach Dask scheduler {scheduler}: {reason}; start one with `dask scheduler` "
+                               "or omit --scheduler") from None

@@ -221,26 +221,6 @@ def _check_out_path(out_path: pathlib.Path) -> None:
         raise SlinkyInputError(f"folder {str(out_path.parent)!r} does not exist; create it or choose another --out")
 
 
-def _dask_client(scheduler: str, timeout_s: float):
-    """A Dask client: a fresh 2-worker loopback cluster for "local", else a connection to the address."""
-    try:
-        from dask.distributed import Client, LocalCluster
-    except ImportError:
-        raise SlinkyInputError("--scheduler needs Dask: pip install 'dask[distributed]', or omit --scheduler") \
-            from None
-    if scheduler == "local":
-        # Processes, one thread each: MuJoCo runs hold the GIL between steps, so threads would serialise.
-        cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                               dashboard_address=None)
-        return Client(cluster), cluster
-    try:
-        return Client(scheduler, timeout=timeout_s), None
-    except (OSError, TimeoutError, ValueError) as exc:
-        reason = (str(exc).splitlines() or [type(exc).__name__])[0]
-        raise SlinkyInputError(f"cannot reach Dask scheduler {scheduler}: {reason}; start one with `dask scheduler` "
-                               "or omit --scheduler") from None
-
-
 def _results_local(jobs: dict, workers: int):
     """Yields (run_id, outcome) as each job finishes, on `workers` spawned processes (1: here, in order)."""
     if workers == 1:
@@ -317,7 +297,7 @@ def run_sweep(grid_points: Sequence[Point], *, base_slinky: Slinky, base_options
 
     client = cluster = None
     if scheduler is not None and len(records) < len(set(ids)):
-        client, cluster = _dask_client(scheduler, scheduler_timeout_s)
+        client, cluster = batch.dask_client(scheduler, scheduler_timeout_s)
 
     def save(rid: str, point: Point, outcome: dict) -> None:
         rec = _record(rid, point, outcome)
