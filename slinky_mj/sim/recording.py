@@ -8,7 +8,9 @@ npz cannot append and holds no attributes; zarr is a folder of many files.
 Layout of `run.h5` (frames along the first axis; time is 0 at release, negative while preparing):
   attrs: format, slinky_mj_version, mujoco_version, protocol, params_json, step_json, units_json,
          model_xml (the scene that was simulated, as MJCF, for people and other tools),
-         truncated (True if the run was interrupted), complete, release_time_in_model_s.
+         truncated (True if the run was interrupted), complete, release_time_in_model_s,
+         engine_json (the engine that stepped the run after release and its device: C MuJoCo on the CPU, or
+         MuJoCo Warp, `slinky_mj.sim.warp_batch`).
   model_mjb: the compiled model, bytes of MuJoCo's binary format. MJCF keeps 6 significant digits,
          which shifts the middle of a 36-segment chain by 30 um; the binary reloads it exactly.
   datasets: see `FRAME_FIELDS` for names, per-frame shapes and units.

@@ -52,6 +52,8 @@ RADIUS_END_COILS = 1
 # 2-turn test spring's, so the release is late by a negligible part of the test's own window; its two
 # energy readings cost little against the 10 to 50 steps between tests at the presets' steps.
 SETTLE_TEST_INTERVAL_S = 2e-3
+# Which engine stepped a run after release, as recorded in its summary and run file (`warp_batch` sets its own).
+C_ENGINE = {"name": "mujoco", "device": "cpu"}
 
 @dataclasses.dataclass
 class RunResult:
@@ -483,11 +485,18 @@ class _Session:
         finally:
             bar.close()
             self.m.dof_damping[:] = self.base_damping
+        return self.finish(steps_after, wall_after, truncated)
+
+    def finish(self, steps_after: int, wall_after: float, truncated: bool, *, engine: Optional[dict] = None) -> RunResult:
+        """The result of a run whose frames are recorded: the summary (with `engine`, default the C engine on
+        the CPU), and the writer closed."""
+        protocol = self.protocol
         arrays = {k: np.asarray(v) for k, v in self.frames.items()}
         t_release = self.t_release if self.released else self.d.time
         arrays["time_s"] = arrays["time_s"] - t_release
         summary = _summary(self.built, protocol, arrays, self.observables, steps_after, wall_after, truncated)
-        summary.update(prepare_wall_s=self.prep_wall_s, prepared_from_cache=self.from_cache)
+        summary.update(prepare_wall_s=self.prep_wall_s, prepared_from_cache=self.from_cache,
+                       engine=dict(C_ENGINE if engine is None else engine))
         if self.writer is not None:
             self.writer.close(truncated=truncated, time_offset_s=t_release)
         return RunResult(summary=summary, frames=arrays, built=self.built, truncated=truncated)
@@ -534,9 +543,9 @@ def _spring_stiffness_per_dof(m: mujoco.MjModel) -> np.ndarray:
     return k
 
 
-def _run_attrs(built: BuiltModel, protocol: Protocol) -> dict:
+def _run_attrs(built: BuiltModel, protocol: Protocol, engine: Optional[dict] = None) -> dict:
     return {
-        "protocol": protocol.name,
+        "protocol": protocol.name, "engine_json": json.dumps(C_ENGINE if engine is None else engine),
         "params_json": json.dumps(params_dict(built, protocol), default=str),
         "step_json": json.dumps(built.step.as_dict()),
         "model_xml": built.spec.to_xml(),
