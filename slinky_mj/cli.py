@@ -493,7 +493,7 @@ def _cmd_ensemble(args) -> int:
     perturb = ensemble.parse_perturb(args.perturb)
     summary = ensemble.ensemble(slinky_from_args(args), options_from_args(args), _twist_protocol(args), args.out,
                                 members=args.members, perturb=perturb, seed=args.seed, workers=args.workers,
-                                scheduler=args.scheduler, progress=True, resume=args.resume)
+                                scheduler=args.scheduler, progress=True, resume=args.resume, engine=args.engine)
     for q in ("swing_1_turns", "swing_2_turns", "swing_3_turns"):
         st = summary["statistics"][q]
         if st["n"]:
@@ -564,6 +564,10 @@ def build_parser() -> argparse.ArgumentParser:
     ens.add_argument("--resume", action="store_true",
                      help="reuse the members already recorded in --out that are this ensemble's (same parameters, "
                           "complete); simulate only the rest")
+    ens.add_argument("--engine", default="mujoco", choices=("mujoco", "warp"),
+                     help="mujoco: each member on the C engine (default); warp: prepared on the C engine, released "
+                          "together as the worlds of one MuJoCo Warp batch (GPU if present, else Warp's CPU device; "
+                          "needs pip install 'slinky_mj[warp]' and --backend chain)")
     ens.set_defaults(func=_cmd_ensemble)
     ren = sub.add_parser("render", help="headless video of a recorded run (MP4 or GIF)")
     ren.add_argument("run_dir")

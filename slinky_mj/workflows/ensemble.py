@@ -32,7 +32,7 @@ import mujoco
 import numpy as np
 
 from slinky_mj import __version__, atomic
-from slinky_mj.sim import batch, resume as resume_lib, simulate
+from slinky_mj.sim import batch, resume as resume_lib, simulate, warp_batch
 from slinky_mj.analysis import measures
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions, Slinky
@@ -106,14 +106,19 @@ def _release_member(prepared, options, out_dir, twist_turns=None) -> dict:
 
 def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRelease, out_dir, *, members: int,
              perturb: Optional[dict] = None, seed: int = 0, workers: Optional[int] = None,
-             scheduler: Optional[str] = None, progress: bool = False, resume: bool = False) -> dict:
+             scheduler: Optional[str] = None, progress: bool = False, resume: bool = False,
+             engine: str = "mujoco") -> dict:
     """Runs the ensemble (module docstring) into `out_dir`; returns what `ensemble.json` holds.
 
     Members run on `batch.executor`: `workers` local processes, or Dask when `scheduler` is given (an
     address, or "local"); the member folders must then be on storage the Dask workers share. `resume`
     reuses a member folder's recording where it is that member's run (`slinky_mj.sim.resume`), and the
     shared preparation runs only if a member is left to simulate.
+
+    `engine` "warp" releases the members left as the worlds of one MuJoCo Warp batch (`warp_batch`): the
+    preparation and each member's retwist still run on the C engine (on the pool), the release on Warp.
     """
+    warp_batch.check_engine(engine)
     if not isinstance(protocol, simulate.TwistRelease):
         raise SlinkyInputError("ensemble runs the twist-and-release protocol; use --protocol twist")
     if members < 2:
@@ -135,6 +140,9 @@ def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
     from tqdm import tqdm
 
     bar = tqdm(total=len(left) + 1 if left else 0, unit="run", disable=not progress or not left, leave=False)
+    if engine == "warp" and left:
+        _release_on_warp(slinky, options, protocol, setups, left, member_dir, results, workers, scheduler, bar)
+        left = []
     with batch.executor(workers, scheduler=scheduler) as pool:
         # One preparation for all (module docstring); the members follow it.
         pending = {pool.submit(simulate.prepare, slinky, options, protocol): "prepare"} if left else {}
@@ -152,10 +160,29 @@ def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
                     results[key] = future.result()
     bar.close()
     summary = summarise(slinky, options, protocol, perturb, seed, factors, results)
+    summary["engine"] = results[0]["summary"].get("engine", simulate.C_ENGINE)
     atomic.write_text(out / ENSEMBLE_FILE, json.dumps(summary, indent=1) + "\n")
     atomic.write_text(out / MEMBERS_FILE, members_csv(summary["members"]))
     atomic.write_text(out / "ensemble.md", markdown(summary))
     return summary
+
+
+def _retwisted(prepared, twist_turns):
+    if twist_turns == prepared.protocol.twist_turns:
+        return prepared
+    return simulate.retwist(prepared, twist_turns)
+
+
+def _release_on_warp(slinky, options, protocol, setups, left, member_dir, results, workers, scheduler, bar) -> None:
+    """The members `left`, prepared on the C engine (the pool) and released together on MuJoCo Warp."""
+    with batch.executor(workers, scheduler=scheduler) as pool:
+        prepared = pool.submit(simulate.prepare, slinky, options, protocol).result()
+        bar.update(1)
+        preps = list(pool.map(_retwisted, [prepared] * len(left), [setups[i][1].twist_turns for i in left]))
+    runs = warp_batch.release_all(preps, [setups[i][0] for i in left], [str(member_dir(i)) for i in left])
+    for i, run in zip(left, runs):
+        results[i] = measures.dance_series(run)
+        bar.update(1)
 
 
 def summarise(slinky, options, protocol, perturb, seed, factors, results) -> dict:
@@ -193,6 +220,11 @@ def _fmt(v, spec=".4g") -> str:
     return "-" if v is None else format(v, spec)
 
 
+def _engine_text(engine: Optional[dict]) -> str:
+    engine = engine or simulate.C_ENGINE
+    return f"{engine['name']} on {engine['device']}"
+
+
 def markdown(summary: dict) -> str:
     p = summary["protocol"]
     hz = summary["horizon_against_member_0"]
@@ -200,7 +232,7 @@ def markdown(summary: dict) -> str:
              "",
              f"Perturbations (relative sigma): {', '.join(f'{k} {v:g}' for k, v in summary['perturb_relative_sigma'].items()) or 'none'}; "
              f"seed {summary['seed']}; shared preparation: {'yes' if summary['shared_preparation'] else 'no'}. "
-             f"MuJoCo {summary['mujoco_version']}.", "",
+             f"MuJoCo {summary['mujoco_version']}; engine {_engine_text(summary.get('engine'))}.", "",
              "| quantity | n | mean | std | 5 % | 95 % |", "| --- | --- | --- | --- | --- | --- |"]
     for q, s in summary["statistics"].items():
         lines.append(f"| {q} | {s['n']} | {_fmt(s['mean'])} | {_fmt(s['std'])} | {_fmt(s['p05'])} | {_fmt(s['p95'])} |")
