@@ -4,10 +4,12 @@ Python runs a signal handler between two bytecodes of the main thread, wherever 
 a `__del__`, a weakref or garbage-collector callback, or a C extension's callback (h5py has some), the
 `KeyboardInterrupt` it raises is printed as "Exception ignored" and dropped, and the run goes on to its end.
 So the handler also sets a flag, and the simulation loops call `check` at each step batch: a dropped
-interrupt is raised again there, within a frame.
+interrupt is raised again there, within a frame. The dropped one is not printed (`_quiet_dropped_interrupt`):
+its "Exception ignored ... Traceback" on stderr looked like a crash of a run that stopped cleanly.
 """
 
 import signal
+import sys
 import threading
 
 _requested = threading.Event()
@@ -28,9 +30,24 @@ def install() -> None:
     clear()
     if threading.current_thread() is not threading.main_thread():
         return
+    if sys.unraisablehook is not _quiet_dropped_interrupt:
+        global _next_unraisablehook
+        _next_unraisablehook = sys.unraisablehook
+        sys.unraisablehook = _quiet_dropped_interrupt
     signal.signal(signal.SIGTERM, handle_signal)
     if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
         signal.signal(signal.SIGINT, handle_signal)
+
+
+_next_unraisablehook = sys.unraisablehook
+
+
+def _quiet_dropped_interrupt(unraisable) -> None:
+    """`sys.unraisablehook`: a KeyboardInterrupt that Python had to drop (raised in a callback) is left to
+    `check`, which raises it again; anything else is reported as before."""
+    if isinstance(unraisable.exc_value, KeyboardInterrupt) and _requested.is_set():
+        return
+    _next_unraisablehook(unraisable)
 
 
 def _flag_only(signum, frame) -> None:

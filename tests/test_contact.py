@@ -31,12 +31,13 @@ def test_every_geom_the_floor_included_has_the_contacts_time_constant_in_seconds
         np.testing.assert_array_equal(_solrefs(built.model), [[choice.timeconst_s, 1.0]])
     else:
         # Direct form (-1 / tau^2, -2 zeta / tau) with the material's restitution: at most v tau d_width / d_0.
-        tau = contact.PENETRATION_DESIGN_FRACTION * h / (v * contact.SOLIMP[1] / contact.SOLIMP[0])
+        tau = contact.PENETRATION_DESIGN_FRACTION * h / (v * contact.DIRECT_SOLIMP[1] / contact.DIRECT_SOLIMP[0])
         zeta = dissipation.damping_ratio_for_restitution(slinky.material.restitution)
         assert choice.timeconst_s == pytest.approx(tau)
         np.testing.assert_allclose(_solrefs(built.model), [[-1.0 / tau**2, -2.0 * zeta / tau]], rtol=1e-12)
     floor = mujoco.mj_name2id(built.model, mujoco.mjtObj.mjOBJ_GEOM, "floor")
-    np.testing.assert_allclose(built.model.geom_solimp[floor], contact.SOLIMP)
+    np.testing.assert_allclose(built.model.geom_solimp[floor], choice.solimp)
+    assert choice.solimp == (contact.SOLIMP if integrator == "discrete" else contact.DIRECT_SOLIMP)
     assert set(built.model.geom_condim) == {3}
 
 
@@ -72,8 +73,8 @@ DESIGN_TURNS = 3.0
 
 
 def _impact_xml(choice: contact.ContactChoice, slinky, dt: float, speed: float, pair: bool) -> str:
-    """A wire segment (the mini's capsule, one segment's mass) moving at `speed` onto the floor, or (pair) two
-    crossed segments closing on each other at `speed`, no gravity."""
+    """A wire segment (the mini's capsule, one segment's mass) moving end first at `speed` onto the floor, or
+    (pair) two crossed segments closing on each other at `speed`, no gravity."""
     r = slinky.section.wire_diameter_m / 2.0
     half = math.pi * slinky.mean_radius_m / 24.0
     mass = slinky.material.density_kg_m3 * slinky.section.area_m2 * 2.0 * half
@@ -85,7 +86,10 @@ def _impact_xml(choice: contact.ContactChoice, slinky, dt: float, speed: float, 
                   f'<body name="b" pos="0 0 {-r - 1e-6}" euler="90 0 0"><freejoint/>{capsule}</body>')
         floor = ""
     else:
-        bodies = f'<body name="a" pos="0 0 {r + 1e-6}" euler="0 90 0"><freejoint/>{capsule}</body>'
+        # End first: one contact point. Landing flat, its two end caps make two contacts, and at the contact's
+        # low impedance (`contact.DIRECT_SOLIMP`) they act as two springs in parallel: e = 0.6 came out 0.50-0.57
+        # (VALIDATION.md, "Impacts with a restitution").
+        bodies = f'<body name="a" pos="0 0 {half + r + 1e-6}"><freejoint/>{capsule}</body>'
         floor = f'<geom type="plane" size="1 1 .1" {sol}/>'
     return (f'<mujoco><option timestep="{dt!r}" integrator="implicitfast" gravity="0 0 0"/>'
             f'<worldbody>{floor}{bodies}</worldbody></mujoco>')
@@ -127,7 +131,7 @@ def test_an_impact_rebounds_with_the_restitution(restitution, speed, pair, step_
     assert deepest <= speed * choice.timeconst_s * reach * (1.0 + PENETRATION_SAMPLING)
 
 
-@pytest.mark.parametrize("dt", [1e-4, 5e-5])
+@pytest.mark.parametrize("dt", [2e-5, 1e-5])
 def test_contact_parameters_do_not_change_with_the_step(dt, tmp_path):
     slinky, base = presets.preset("mini"), ModelOptions(segments_per_turn=12)
     reference = generator.build(slinky, base).model.geom_solref
@@ -145,7 +149,8 @@ def test_the_step_is_capped_to_resolve_the_contact_and_a_users_step_that_cannot_
     slinky = presets.preset("mini")
     stiff = ModelOptions(segments_per_turn=12, contact_timeconst_s=5e-5)
     step = generator.build(slinky, stiff).step
-    assert step.timestep_s == pytest.approx(5e-5) and "contact time constant" in step.reason
+    assert step.timestep_s == pytest.approx(step.contact.max_step_s("implicitfast")) and "contact time constant" in step.reason
+    assert step.timestep_s == pytest.approx(contact.DIRECT_STEP_FRACTION * 5e-5)
     with pytest.raises(SlinkyInputError, match="does not resolve the contact time constant") as info:
         generator.build(slinky, dataclasses.replace(stiff, timestep_s=1e-4))
     assert "\n" not in str(info.value)

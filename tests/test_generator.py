@@ -93,7 +93,14 @@ def test_stiffness_and_damping_follow_the_material():
     expect = [slinky.material.shear_pa * j / l, slinky.material.young_pa * i_out / l,
               slinky.material.young_pa * i_in / l]
     np.testing.assert_allclose(m.jnt_stiffness[:3], expect, rtol=GEOMETRY_REL)
-    np.testing.assert_allclose(m.dof_damping[:3], np.array(expect) * 2e-3, rtol=GEOMETRY_REL)
+    # Kelvin-Voigt: the user's retardation time plus the loss factor's at the fundamental, eta / omega_1.
+    omega_1 = 2 * math.pi * slinky.wire_wave_speed_m_s / (4 * slinky.wire_length_m)
+    tau = 2e-3 + slinky.material.loss_factor / omega_1
+    np.testing.assert_allclose(m.dof_damping[:3], np.array(expect) * tau, rtol=GEOMETRY_REL)
+    # With the loss factor off, only the user's.
+    m0 = generator.build(slinky, dataclasses.replace(options, loss_factor=0.0), scene=False).model
+    np.testing.assert_allclose(m0.dof_damping[:3], np.array(expect) * 2e-3, rtol=GEOMETRY_REL)
+
 
 
 def test_ribbon_is_boxes_oriented_radial_width_and_axial_thickness():
@@ -113,7 +120,7 @@ def test_scene_has_cameras_floor_and_options():
     assert mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "floor") >= 0
     assert m.opt.gravity[2] == 0
     assert m.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_CONTACT
-    assert m.opt.integrator == mujoco.mjtIntegrator.mjINT_DISCRETE
+    assert m.opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICITFAST
     assert m.opt.timestep == pytest.approx(built.step.timestep_s)
 
 

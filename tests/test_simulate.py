@@ -55,7 +55,7 @@ def test_static_end_torque_after_a_quasi_static_twist_is_e_i_theta_over_s():
 
 def test_energy_is_conserved_after_release_with_the_conservative_integrator():
     slinky = dataclasses.replace(presets.preset("mini"), turns=3)
-    options = ModelOptions(segments_per_turn=12, backend="chain", integrator="euler", **FREE)
+    options = ModelOptions(segments_per_turn=12, backend="chain", integrator="euler", loss_factor=0.0, **FREE)
     r = _twist(slinky, options, twist_turns=0.1, duration_s=0.15, fps=500)
     f, after = r.frames, r.frames["released"]
     total = (f["energy_elastic_j"] + f["energy_kinetic_j"])[after]
@@ -69,8 +69,8 @@ def test_discrete_integrator_dissipation_shrinks_with_the_step():
     slinky = dataclasses.replace(presets.preset("mini"), turns=3)
     losses = []
     for dt in (2e-4, 5e-5):
-        r = _twist(slinky, ModelOptions(segments_per_turn=12, timestep_s=dt, **FREE), twist_turns=0.1,
-                   duration_s=0.15, fps=500)
+        r = _twist(slinky, ModelOptions(segments_per_turn=12, timestep_s=dt, integrator="discrete", loss_factor=0.0,
+                                        **FREE), twist_turns=0.1, duration_s=0.15, fps=500)
         f, after = r.frames, r.frames["released"]
         total = (f["energy_elastic_j"] + f["energy_kinetic_j"])[after]
         losses.append(1 - total[-1] / total[0])
@@ -250,7 +250,7 @@ RETWIST_ANGLE_RTOL = 2e-3
 
 def test_a_retwisted_preparation_holds_the_new_twist_settled_and_releases():
     slinky = presets.preset("mini")
-    options = ModelOptions(segments_per_turn=12, contact_timeconst_s=8e-4, timestep_s=4e-4)
+    options = ModelOptions(segments_per_turn=12, contact_timeconst_s=8e-4, timestep_s=2.5e-4)
     prepared = simulate.prepare(slinky, options, simulate.TwistRelease(twist_turns=1.0, duration_s=0.05, fps=240))
     again = simulate.retwist(prepared, 1.01)
     assert again.protocol.twist_turns == 1.01 and again.observables["settled"]
@@ -284,3 +284,29 @@ def test_the_frame_rate_does_not_change_the_run():
     np.testing.assert_array_equal(a["time_s"], b["time_s"])
     np.testing.assert_array_equal(a["qpos"], b["qpos"])
     np.testing.assert_allclose(a["top_angle_rad"], b["top_angle_rad"], rtol=0, atol=FRAME_RATE_TOP_ANGLE_RAD)
+
+
+def test_a_dropped_interrupt_is_not_printed_and_is_raised_again_at_the_next_check(capsys):
+    """A stop's KeyboardInterrupt raised inside a callback (here a __del__) is dropped by Python; the flag
+    keeps it for `stopping.check`, and it is not printed as an "Exception ignored ... Traceback"."""
+    import sys
+
+    handlers = signal.getsignal(signal.SIGTERM), signal.getsignal(signal.SIGINT)
+    hook = sys.unraisablehook
+    sys.unraisablehook = sys.__unraisablehook__  # Python's own, which prints (pytest's collects instead)
+    try:
+        stopping.install()
+
+        class DroppedInDel:
+            def __del__(self):
+                stopping.handle_signal(signal.SIGTERM, None)
+
+        DroppedInDel()
+        assert "Traceback" not in capsys.readouterr().err
+        with pytest.raises(KeyboardInterrupt):
+            stopping.check()
+    finally:
+        stopping.clear()
+        sys.unraisablehook = hook
+        signal.signal(signal.SIGTERM, handlers[0])
+        signal.signal(signal.SIGINT, handlers[1])

@@ -68,6 +68,15 @@ MIN_RIM_TWIST_TURNS = 1.0
 # fraction (1 - d) of the unconstrained acceleration leaks through; at rest that sinks a coil by
 # g (1 - d) tau^2 (MuJoCo's documentation), 1e-7 m at tau = 0.5 ms: negligible.
 SOLIMP = (0.9, 0.95, 0.001, 0.5, 2.0)
+# Impedance of the direct form: a constant d, small. MuJoCo's soft contact gives r'' = d aref + (1 - d) a0: besides
+# the spring-damper aref (scaled to stay itself at constant d) it cancels the fraction d of the unconstrained
+# acceleration a0 like a rigid constraint, and that part is no potential force: it does work whenever a0
+# changes during a contact, as the spring's own forces do while coils slide over each other. Measured, seed
+# setup at 3 turns with nothing dissipating (friction 0, restitution 1, loss factor 0), energy left 0.6 s after
+# release: d = 0.95 (MuJoCo's default) 1.22 (the contacts made 0.077 J of 0.34), 0.5 1.11, 0.1 0.95, 0.02 0.96
+# (contact work -0.002 J), 0.005 0.95. At rest the contact then carries a load on its spring alone, sinking by
+# a0 (1 - d) / stiffness: 2e-8 m under gravity at the mini's stiffness.
+DIRECT_SOLIMP = (0.1, 0.1, 0.001, 0.5, 2.0)
 # The direct form's step: at most this fraction of tau (omega h <= 1/3 for the contact's angular frequency
 # omega = 1 / tau), and the damper resolved too (`DAMPER_STEP`). A capsule of the mini's wire hitting the
 # floor under `implicitfast` rebounds, at 0.3-3 m/s, with e = 0.6 as 0.80-0.85 at omega h = 1, 0.63-0.66 at
@@ -147,7 +156,8 @@ def choose(slinky: Slinky, options: ModelOptions) -> ContactChoice:
     # Largest penetration per unit of time constant and impact speed: v tau / e critically damped; undamped
     # (direct) v tau, times SOLIMP's d_width / d_0: MuJoCo scales the direct stiffness by (d / d_width)^2,
     # and at first touch d = d_0 (the crossed capsules of tests/test_contact.py sank 1.06 v tau).
-    reach = SOLIMP[1] / SOLIMP[0] if direct else 1.0 / math.e
+    solimp = DIRECT_SOLIMP if direct else SOLIMP
+    reach = solimp[1] / solimp[0] if direct else 1.0 / math.e
     if options.contact_timeconst_s is not None:
         tau, reason = options.contact_timeconst_s, "set by the user"
     else:
@@ -155,7 +165,7 @@ def choose(slinky: Slinky, options: ModelOptions) -> ContactChoice:
         reason = (f"impact at {v:.3g} m/s penetrates at most {PENETRATION_DESIGN_FRACTION:.0%} of the "
                   f"{1e3 * h:.3g} mm axial thickness")
     return ContactChoice(timeconst_s=tau, dampratio=ratio, impact_speed_m_s=v, design_penetration_m=v * tau * reach,
-                         limit_penetration_m=PENETRATION_LIMIT_FRACTION * h, reason=reason, solimp=SOLIMP,
+                         limit_penetration_m=PENETRATION_LIMIT_FRACTION * h, reason=reason, solimp=solimp,
                          direct=direct, condim=3 if options.friction > 0 else 1)
 
 

@@ -77,6 +77,9 @@ class StepChoice:
     reason: str
     armature_kg_m2: tuple = (0.0, 0.0, 0.0)
     contact: Optional[contact_lib.ContactChoice] = None
+    # The step the physics chose, before a user's `timestep_s`: what the numerical stiffeners (armature, the
+    # subtree's welds) are made for, so that a shorter step refines the same model.
+    model_step_s: Optional[float] = None
 
     def as_dict(self) -> dict:
         return {"contact": self.contact.as_dict() if self.contact is not None else None,
@@ -84,7 +87,7 @@ class StepChoice:
                 "stiffest_local_mode_rad_s": self.stiffest_local_mode_rad_s,
                 "explicit_stable_step_s": self.explicit_stable_step_s,
                 "fundamental_rad_s": self.fundamental_rad_s, "reason": self.reason,
-                "armature_kg_m2": list(self.armature_kg_m2)}
+                "armature_kg_m2": list(self.armature_kg_m2), "model_step_s": self.model_step_s}
 
 
 def hinge_families(slinky: Slinky, helix: HelixDiscretisation) -> tuple:
@@ -148,12 +151,17 @@ def choose(slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) ->
     if contact is not None and contact.max_step_s(options.integrator) < dt:
         dt = contact.max_step_s(options.integrator)
         reason = f"resolves the contact time constant {contact.timeconst_s:.3g} s"
+    chosen = dt
     if options.timestep_s is not None:
         dt, reason = options.timestep_s, "set by the user"
         if contact is not None:
             contact_lib.check_step(contact, dt, options.integrator)
     if options.integrator == "implicitfast":
-        armature = armature_for(slinky, helix, ARMATURE_STEP_FACTOR * dt)
+        # The armature of the chosen step, kept at a user's shorter one: dt / 2 then refines the same model
+        # (armature made for dt / 2 put the hinges' modes twice as high, and the seed setup with nothing
+        # dissipating gained a third of its energy in 0.6 s where at dt it kept 0.96 of it).
+        armature = armature_for(slinky, helix, ARMATURE_STEP_FACTOR * max(dt, chosen))
     return StepChoice(timestep_s=dt, integrator=integrator, integrator_name=options.integrator,
                       stiffest_local_mode_rad_s=omega_max, explicit_stable_step_s=explicit,
-                      fundamental_rad_s=omega_1, reason=reason, armature_kg_m2=armature, contact=contact)
+                      fundamental_rad_s=omega_1, reason=reason, armature_kg_m2=armature, contact=contact,
+                      model_step_s=max(dt, chosen))

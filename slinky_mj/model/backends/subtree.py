@@ -23,6 +23,7 @@ along the wire only direct neighbours are excluded, as in the chain.
 import mujoco
 import numpy as np
 
+from slinky_mj.model import timestep
 from slinky_mj.model.backends import common
 from slinky_mj.model.helix import HelixDiscretisation
 from slinky_mj.model.params import ModelOptions, Slinky
@@ -41,6 +42,7 @@ def add_spring(spec: mujoco.MjSpec, slinky: Slinky, options: ModelOptions,
                helix: HelixDiscretisation) -> common.SpringLayout:
     nfixed = common.num_fixed_segments(slinky, options, helix)
     seg = common.SegmentProperties.of(slinky, options, helix)
+    step = timestep.choose(slinky, options, helix)
     half = common.SegmentProperties(**{**seg.__dict__, "mass_kg": seg.mass_kg / 2.0})
     bodies = []
     parent, parent_pos, parent_rot = spec.worldbody, np.zeros(3), np.eye(3)
@@ -64,7 +66,7 @@ def add_spring(spec: mujoco.MjSpec, slinky: Slinky, options: ModelOptions,
             body.add_freejoint(name=f"{common.segment_name(i)}_free")
             common.set_segment_inertial(body, half, chord)
             common.add_segment_geom(body, seg, i, helix)
-            _weld(spec, dummy.name, body.name, implicit=options.integrator == "discrete")
+            _weld(spec, dummy.name, body.name, step=step)
             spec.add_exclude(bodyname1=bodies[-1].name, bodyname2=body.name)
         else:
             body = common.add_chained_segment(parent, parent_pos, parent_rot, seg, i, helix,
@@ -74,10 +76,14 @@ def add_spring(spec: mujoco.MjSpec, slinky: Slinky, options: ModelOptions,
     return common.SpringLayout(segment_bodies=bodies, num_fixed_segments=nfixed)
 
 
-def _weld(spec: mujoco.MjSpec, body1: str, body2: str, *, implicit: bool) -> None:
+def _weld(spec: mujoco.MjSpec, body1: str, body2: str, *, step) -> None:
     eq = spec.add_equality(name=f"cut_{body2}", type=mujoco.mjtEq.mjEQ_WELD, objtype=mujoco.mjtObj.mjOBJ_BODY,
                            name1=body1, name2=body2)
     # anchor 0, relpose from qpos0 (MjSpec's default data starts with a connect anchor, see simulate._weld).
     eq.data = [0.0] * 10 + [WELD_TORQUESCALE, 0.0]
+    # Under the explicit-in-springs integrators MuJoCo raises the time constant to 2 steps (refsafe): the weld is
+    # as stiff as the step allows, and stiffer at a shorter step, towards the rigid junction it stands for. A
+    # weld held at 2 model steps instead dissipated twice as much at half the step (seed setup, nothing else
+    # dissipating: 0.79 of the energy left after 0.6 s against 0.96).
     eq.solref = [WELD_TIMECONST_S, 1.0]
-    eq.solimp = list(WELD_IMPEDANCE if implicit else WELD_IMPEDANCE_EXPLICIT)
+    eq.solimp = list(WELD_IMPEDANCE if step.integrator_name == "discrete" else WELD_IMPEDANCE_EXPLICIT)
