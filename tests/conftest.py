@@ -18,8 +18,10 @@ from slinky_mj.model.params import ModelOptions
 from slinky_mj.sim import simulate
 
 SHARED_TURNS = 3
+# Free space against the undamped continuum models: the wire's loss factor is off (with it on, the damped
+# front of the 3-turn spring at 0.5 turn arrived 9 % slower than the models' undamped one).
 FREE_OPTIONS = ModelOptions(segments_per_turn=12, gravity=False, contact=False, backend="subtree",
-                            integrator="discrete", timestep_s=2e-4)
+                            integrator="discrete", timestep_s=2e-4, loss_factor=0.0)
 LINEAR_TWIST = simulate.TwistRelease(twist_turns=0.05, duration_s=0.5, fps=500)
 """n / N0 = 1.7 %: the linear regime. 0.5 s is four linear periods of the 3-turn spring."""
 VISIBLE_TWIST = simulate.TwistRelease(twist_turns=0.5, duration_s=0.3, fps=60)

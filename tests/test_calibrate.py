@@ -19,7 +19,9 @@ from slinky_mj.model.params import ModelOptions
 # the optimizer stops short: measured 0.46 % off in damping and 0.04 % in E at 12 segments a turn (at 8 a
 # turn, since the segments carry the arc's inertia, 1.7 % off in damping). 1 % leaves room for that.
 RECOVERY_REL = 1e-2
-FREE = dict(gravity=False, contact=False, segments_per_turn=12)
+# Air damping and E are recovered alone: the wire's loss factor, whose Kelvin-Voigt time follows E through the
+# fundamental, is off here (it would be a third damping the fit does not vary).
+FREE = dict(gravity=False, contact=False, segments_per_turn=12, loss_factor=0.0)
 TRUE_DAMPING_PER_S = 3.0
 TWIST_TURNS = 0.1
 

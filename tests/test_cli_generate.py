@@ -45,6 +45,9 @@ def test_every_contract_option_is_accepted(tmp_path):
     (["--preset", "bogus"], "unknown preset"),
     (["--material", "bogus"], "unknown material"),
     (["--turns", "30", "--segments-per-turn", "24", "--backend", "chain"], "chain backend"),
+    (["--restitution", "1.2"], "restitution must be in [0, 1]"),
+    (["--restitution", "-0.1"], "restitution must be in [0, 1]"),
+    (["--loss-factor", "-0.01"], "loss factor must be >= 0"),
 ])
 def test_bad_input_is_one_line_exit_2_and_no_file(tmp_path, args, fragment):
     out = tmp_path / "m.xml"
@@ -68,3 +71,10 @@ def test_a_model_beyond_the_size_guard_stops_at_once_with_the_estimate_and_the_o
     err = capsys.readouterr().err
     assert f"{100000 * ModelOptions().segments_per_turn:,} segments" in err and "GB" in err and "--allow-large" in err and err.count("\n") == 1
     assert not list(tmp_path.iterdir())
+
+
+def test_simulate_refuses_a_restitution_outside_0_1_and_writes_nothing(tmp_path):
+    out = tmp_path / "run"
+    result = _run("simulate", "--restitution", "2", "--duration-s", "0.01", "--out", str(out))
+    assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1
+    assert "restitution" in result.stderr and not out.exists()

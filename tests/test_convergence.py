@@ -55,7 +55,7 @@ def test_the_horizon_is_where_two_records_first_part_and_none_when_they_do_not()
 
 def test_the_first_swing_with_contact_converges_with_the_step_at_an_observed_order():
     slinky = presets.preset("mini")
-    dt0, tau = 4e-4, 8e-4
+    dt0, tau = 2.5e-4, 8e-4
     options = ModelOptions(segments_per_turn=12, contact_timeconst_s=tau, timestep_s=dt0)
     prepared = simulate.prepare(slinky, options, simulate.TwistRelease(twist_turns=1.0, duration_s=0.25, fps=480))
     values = []

@@ -93,8 +93,11 @@ def test_the_claims_table_judges_every_claim_from_the_run(quick):
     # Recomputed from the written numbers, the table is the same: nothing in it is typed in elsewhere.
     assert claims.claims({k: v for k, v in numbers.items() if k != "claims"}) == rows
     by_id = {r["id"]: r for r in rows}
-    # The quick plan's largest twist is 2 turns: the 5-turn claim cannot be judged.
-    assert by_id["linear_limit"]["verdict"] == claims.CANNOT_TELL
+    # The quick plan's largest twist is 2 turns: the 5-turn claim cannot be judged, unless the linear model's
+    # error already passes its threshold there (with the wire's loss factor the simulated first swing falls
+    # below the undamped linear model's).
+    first = numbers["limits"].get("first_twist_over_turns")
+    assert by_id["linear_limit"]["verdict"] == (claims.FAILS if first is not None else claims.CANNOT_TELL)
     # Its long run is 2 turns, not the seed's 3.
     assert by_id["swings_1080"]["verdict"] == claims.CANNOT_TELL
 

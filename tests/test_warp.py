@@ -22,9 +22,9 @@ from slinky_mj.sim import simulate, warp_batch
 # events part the engines as rounding parts two C runs; the first swing (-1.685 turns, at about 0.08 s)
 # agreed to 0.01 % on Warp's CPU device, so 1 % leaves room for other CPUs and the GPU.
 FIRST_SWING_TOLERANCE = 0.01
-# Not the 0.3 s asked for: on Warp this spring diverges (BADQACC) near the first swing's extremum, at 0.092 s
-# (friction 0.3 and 0.31) and at 0.080 s (0.33), cause not yet found; 0.09 s holds the first swing.
-DURATION_S = 0.09
+# 0.3 s, as the issue asks. Before the wire's loss factor was on by default this spring diverged on Warp
+# (BADQACC) near the first swing's extremum, at 0.080-0.092 s (`loss_factor=0` brings that back, below).
+DURATION_S = 0.3
 SPRING = dataclasses.replace(presets.preset("mini"), turns=3)
 # The chain backend: the subtree's cut welds are beyond float32 (`warp_batch.check_model`). `discrete` is the
 # project's default integrator; MJWarp has it.
@@ -56,8 +56,16 @@ def test_subtree_welds_are_refused_with_the_fix():
 
 
 def test_frictionless_pyramid_is_refused():
+    # The generator gives frictionless contact one row (condim 1), which MJWarp steps...
+    frictionless = _model(dataclasses.replace(OPTIONS, friction=0.0))
+    assert set(frictionless.geom_condim) == {1}
+    warp_batch.check_model(frictionless)
+    # ...and a model of someone else's with the degenerate pyramid is refused.
+    pyramid = mujoco.MjModel.from_xml_string(
+        '<mujoco><worldbody><geom type="plane" size="1 1 .1" condim="3" friction="0 0 0"/>'
+        '<body><freejoint/><geom type="sphere" size=".1" condim="3" friction="0 0 0"/></body></worldbody></mujoco>')
     with pytest.raises(SlinkyInputError, match="friction"):
-        warp_batch.check_model(_model(dataclasses.replace(OPTIONS, friction=0.0)))
+        warp_batch.check_model(pyramid)
 
 
 def test_warp_engine_without_mujoco_warp_is_one_line_exit_2(monkeypatch, tmp_path, capsys):
@@ -71,8 +79,6 @@ def test_warp_engine_without_mujoco_warp_is_one_line_exit_2(monkeypatch, tmp_pat
 
 
 @needs_warp
-@pytest.mark.xfail(raises=SlinkyInputError, strict=False,
-                   reason="MuJoCo Warp diverges (BADQACC) near the first swing's extremum (0.080-0.092 s); cause open")
 def test_worlds_match_the_c_engine_over_the_first_swing(tmp_path):
     prepared = simulate.prepare(SPRING, OPTIONS, TWIST, use_cache=False)
     member_options = [prepared.options, dataclasses.replace(prepared.options, friction=0.33)]

@@ -1,0 +1,95 @@
+"""The MuJoCo Warp engine (`slinky_mj.sim.warp_batch`): buffers, refusals, and parity with the C engine.
+
+The parity test runs on Warp's CPU device where no GPU is present; it is skipped only where MuJoCo Warp is
+not installed (it is part of the `test` extra).
+"""
+
+import dataclasses
+import json
+
+import mujoco
+import numpy as np
+import pytest
+
+from slinky_mj import cli
+from slinky_mj.analysis import measures
+from slinky_mj.errors import SlinkyInputError
+from slinky_mj.model import presets
+from slinky_mj.model.params import ModelOptions
+from slinky_mj.sim import simulate, warp_batch
+
+# The first swing of each world against the C engine's run from the same prepared state. float32 contact
+# events part the engines as rounding parts two C runs; the first swing (-1.685 turns, at about 0.08 s)
+# agreed to 0.01 % on Warp's CPU device, so 1 % leaves room for other CPUs and the GPU.
+FIRST_SWING_TOLERANCE = 0.01
+# 0.3 s, as the issue asks. Before the wire's loss factor was on by default this spring diverged on Warp
+# (BADQACC) near the first swing's extremum, at 0.080-0.092 s (`loss_factor=0` brings that back, below).
+DURATION_S = 0.3
+SPRING = dataclasses.replace(presets.preset("mini"), turns=3)
+# The chain backend: the subtree's cut welds are beyond float32 (`warp_batch.check_model`). `discrete` is the
+# project's default integrator; MJWarp has it.
+OPTIONS = ModelOptions(segments_per_turn=8, backend="chain", integrator="discrete", loss_factor=0.0)
+TWIST = simulate.TwistRelease(twist_turns=1.0, duration_s=DURATION_S, fps=200)
+
+needs_warp = pytest.mark.skipif(not warp_batch.available(), reason="MuJoCo Warp is not installed (pip install "
+                                "'slinky_mj[warp]')")
+
+
+def _model(options=OPTIONS):
+    built, _ = simulate.build_for(SPRING, options, TWIST)
+    return built.model
+
+
+def test_buffers_hold_the_stacked_spring():
+    m = _model()
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    nconmax, njmax = warp_batch.buffer_sizes(m)
+    assert d.ncon > 0
+    assert d.ncon <= nconmax / warp_batch.CANDIDATE_SAFETY
+    assert d.nefc <= njmax
+
+
+def test_subtree_welds_are_refused_with_the_fix():
+    with pytest.raises(SlinkyInputError, match="--backend chain"):
+        warp_batch.check_model(_model(dataclasses.replace(OPTIONS, backend="subtree")))
+
+
+def test_frictionless_pyramid_is_refused():
+    # The generator gives frictionless contact one row (condim 1), which MJWarp steps...
+    frictionless = _model(dataclasses.replace(OPTIONS, friction=0.0))
+    assert set(frictionless.geom_condim) == {1}
+    warp_batch.check_model(frictionless)
+    # ...and a model of someone else's with the degenerate pyramid is refused.
+    pyramid = mujoco.MjModel.from_xml_string(
+        '<mujoco><worldbody><geom type="plane" size="1 1 .1" condim="3" friction="0 0 0"/>'
+        '<body><freejoint/><geom type="sphere" size=".1" condim="3" friction="0 0 0"/></body></worldbody></mujoco>')
+    with pytest.raises(SlinkyInputError, match="friction"):
+        warp_batch.check_model(pyramid)
+
+
+def test_warp_engine_without_mujoco_warp_is_one_line_exit_2(monkeypatch, tmp_path, capsys):
+    monkeypatch.setattr(warp_batch, "available", lambda: False)
+    with pytest.raises(SlinkyInputError, match="pip install"):
+        warp_batch.check_engine("warp")
+    code = cli.main(["ensemble", "--preset", "mini", "--turns", "3", "--members", "2", "--engine", "warp",
+                     "--out", str(tmp_path / "e")])
+    assert code == 2
+    assert len(capsys.readouterr().err.strip().splitlines()) == 1
+
+
+@needs_warp
+def test_worlds_match_the_c_engine_over_the_first_swing(tmp_path):
+    prepared = simulate.prepare(SPRING, OPTIONS, TWIST, use_cache=False)
+    member_options = [prepared.options, dataclasses.replace(prepared.options, friction=0.33)]
+    runs = warp_batch.release_all([prepared, prepared], member_options, [tmp_path / "0", tmp_path / "1"])
+    for i, (options, run) in enumerate(zip(member_options, runs)):
+        reference = simulate.run_from(prepared, options)
+        c, w = (measures.dance(r.frames, r.summary) for r in (reference, run))
+        swing_c = c["first_swing_extremum_turns"] - 1.0
+        swing_w = w["first_swing_extremum_turns"] - 1.0
+        assert abs(swing_w - swing_c) < FIRST_SWING_TOLERANCE * abs(swing_c), (i, swing_c, swing_w)
+        assert run.summary["engine"]["name"] == "warp"
+        summary = json.loads((tmp_path / str(i) / "summary.json").read_text())
+        assert summary["engine"]["device"] == run.summary["engine"]["device"]
+        assert np.isfinite(run.frames["top_angle_rad"]).all()
