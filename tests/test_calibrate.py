@@ -20,8 +20,10 @@ from slinky_mj.model.params import ModelOptions
 # turn, since the segments carry the arc's inertia, 1.7 % off in damping). 1 % leaves room for that.
 RECOVERY_REL = 1e-2
 # Air damping and E are recovered alone: the wire's loss factor, whose Kelvin-Voigt time follows E through the
-# fundamental, is off here (it would be a third damping the fit does not vary).
-FREE = dict(gravity=False, contact=False, segments_per_turn=12, loss_factor=0.0)
+# fundamental, is off here (it would be a third damping the fit does not vary). Under `discrete`: with the
+# default implicitfast the armature follows E too (it is made for the step the stiffness sets), and the fit
+# of damping landed 1.3 % off after its 8 iterations.
+FREE = dict(gravity=False, contact=False, segments_per_turn=12, loss_factor=0.0, integrator="discrete")
 TRUE_DAMPING_PER_S = 3.0
 TWIST_TURNS = 0.1
 

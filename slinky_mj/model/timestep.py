@@ -8,8 +8,10 @@ so an explicit integrator needs dt < 2 / omega_max, about 1e-5 s for the seed's 
 Three choices (`ModelOptions.integrator`):
 
 - `implicitfast` (the default): MuJoCo's implicit-in-velocity integrator. It is explicit (symplectic Euler)
-  in the springs, so it has no numerical damping: with friction, restitution, loss factor and air all off,
-  the released spring in free space keeps its energy to 0.2 % over 1 s (tests/test_energy.py). Joint damping
+  in the springs, so it has no numerical damping of them: with friction, restitution, loss factor and air all
+  off, the released mini in free space keeps its energy to 0.2 % over 1 s with rigid cut welds, and to 2.7 %
+  with the subtree's welds at the impedance the seed setup needs (they take the rest, named in the energy
+  budget; tests/test_energy.py). Joint damping
   (the loss factor) is implicit, so it is stable at any value. Joint armature a slows each hinge family's
   zig-zag mode to 2 sqrt(k / (I + a)); it is set so that mode sits at `EXPLICIT_SAFETY` of the stability
   limit of `ARMATURE_STEP_FACTOR` steps, well below the step's own. Armature adds inertia to relative
