@@ -184,12 +184,15 @@ def release_all(prepared: Sequence[simulate.Prepared], options: Sequence[Optiona
         session.writer = simulate.writer_to(out)(session.built, simulate._run_attrs(session.built, protocol, engine))
         session.out_dir = out
         sessions.append(session)
-    m0 = sessions[0].m
+    # The run's model, which the release passes the prepared state to (the preparation's may be another,
+    # `simulate.preparation_options`).
+    m0 = sessions[0].built.model
     check_model(m0)
     for s in sessions[1:]:
-        if (s.m.nq, s.m.nv, s.m.ngeom, s.m.neq) != (m0.nq, m0.nv, m0.ngeom, m0.neq):
+        m = s.built.model
+        if (m.nq, m.nv, m.ngeom, m.neq) != (m0.nq, m0.nv, m0.ngeom, m0.neq):
             raise SlinkyInputError("the warp engine batches members of one model; these differ in structure")
-    varying = _member_differences([s.m for s in sessions])
+    varying = _member_differences([s.built.model for s in sessions])
     nworld = len(sessions)
     try:
         for s in sessions:
