@@ -169,10 +169,6 @@ def test_round_wire_in_the_seed_setup_sinks_by_at_most_a_tenth_of_its_diameter()
     assert s["max_penetration_m"] <= contact.PENETRATION_LIMIT_FRACTION * presets.preset("mini").section.axial_thickness_m
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "session 7: with the penetration read at every step instead of at frames, this 1-turn ribbon release sinks "
-    "10.6 % of its thickness after release (6.4 % when read at its 500 fps frames); the twist's design closing speed "
-    "(contact.twist_impact_speed_m_s) is too low for it. Strict: it passes again once the contact is fixed."))
 def test_ribbon_sinks_by_at_most_a_tenth_of_its_thickness():
     ribbon = Slinky(name="ribbon", mean_radius_m=35e-3, turns=6,
                     section=RibbonSection(radial_width_m=5e-3, axial_thickness_m=1.4e-3),

@@ -137,7 +137,8 @@ def to_xml(slinky: Slinky, options: ModelOptions) -> tuple[str, str]:
 def _scene_xml(slinky: Slinky, model_name: str, include: str, contact, friction: float) -> str:
     """The scene file; its floor gets the spring's contact parameters (a contact mixes both geoms')."""
     extent = _extent_m(slinky)
-    solref = "" if contact is None else (f' solref="{" ".join(f"{x:.9g}" for x in contact.solref)}"'
+    # The same 6 digits MjSpec.to_xml writes for the spring's geoms, so that the floor mixes with them exactly.
+    solref = "" if contact is None else (f' solref="{" ".join(f"{x:.6g}" for x in contact.solref)}"'
                                          f' solimp="{" ".join(f"{x:g}" for x in contact.solimp)}"'
                                          f' condim="{contact.condim}"')
     return SCENE_XML.format(model=model_name, include=include, contact=solref, friction=f"{friction:.6g}",
