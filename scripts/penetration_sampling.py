@@ -1,6 +1,6 @@
-"""The worst penetration of one run recorded at two frame rates (VALIDATION.md, Contact, session 7).
+"""The worst penetration of one run recorded at two frame rates (VALIDATION.md, Contact).
 
-Each frame holds the largest penetration of every step since the frame before. Before session 7 a frame held
+Each frame holds the largest penetration of every step since the frame before. Before the step-resolved reading a frame held
 only its own instant's, and the mini at 4 turns read 7.4 % of the thickness at 120 fps against 12.7 % at
 2000 fps. The two runs were not the same run: the settling test ran once per tracking chunk, which the frame
 rate sets, so they released at instants a chunk apart and then parted (the dance is chaotic past its

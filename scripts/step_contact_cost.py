@@ -1,4 +1,4 @@
-"""What reading every step's contacts costs (session 7): the same model stepped 300 steps with
+"""What reading every step's contacts costs: the same model stepped 300 steps with
 mj_step(nstep=300), one step at a time, and one at a time reading the step's largest penetration, alternated
 in one process; medians of 9. Compare the ratios, not the absolute times (a shared machine).
 

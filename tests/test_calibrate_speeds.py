@@ -102,7 +102,7 @@ def test_the_joint_region_is_the_cells_within_the_one_sigma_step_of_the_best():
 
 
 def test_the_joint_cells_are_compared_on_the_twists_all_of_them_measured():
-    """A cell that failed to measure a twist must not score lower for it (session 6's bias)."""
+    """A cell that failed to measure a twist must not score lower for it (a bias of the first joint fit)."""
     from slinky_mj.workflows import calibrate_joint
 
     target = {"table1_m_s": [0.39, 0.52], "table1_twist_turns": [1, 2], "swings_1080_turns": [5.0, 3.75, 2.5]}

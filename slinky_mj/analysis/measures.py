@@ -68,7 +68,7 @@ F1_MIN_PERIODS = 2.0
 """f1 of a run (the top angle's spectral peak, `fundamental_hz`) is reported only if the top swings through
 two of its periods before it stops: the spectrum's resolution is 1 / record, and a top that stops off zero
 (coil friction holds the twist; 3 and 4 turns on the mini) is a step whose peak falls in the lowest bins
-(0.63 and 0.03 Hz against 2.5 Hz on the full reproduce plan of session 6)."""
+(0.63 and 0.03 Hz against 2.5 Hz on an earlier full reproduce plan)."""
 SWING_COUNT = 3
 """Swing extrema reported: the seed quotes three swings of its 1080 degree record."""
 

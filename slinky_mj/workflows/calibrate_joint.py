@@ -92,7 +92,7 @@ def cell_misfit(speeds, swings_stats, target_speeds, target_swings, scored=None)
 def common_twists(cells: list) -> np.ndarray:
     """Which Table 1 twists every cell measured: the cells are compared on these only. A cell whose run at
     some twist gave no seed-state front (`calibrate_speeds.not_the_seed_state`) would otherwise score on
-    fewer numbers, and a smaller chi2, for failing to measure one (session 6: 4 turns at E >= 1.8 GPa)."""
+    fewer numbers, and a smaller chi2, for failing to measure one (the first joint grid: 4 turns at E >= 1.8 GPa)."""
     return np.all([np.isfinite(np.asarray(c["speeds_m_s"], float)) for c in cells], axis=0)
 
 
