@@ -96,3 +96,30 @@ def test_free_space_release_with_nothing_dissipating_keeps_its_energy():
     assert runs[0].summary["integrator"] == "implicitfast"
     budget = runs[0].summary["energy_budget"]
     assert abs(budget["integrator_share"]) <= REMAINDER_SHARE and budget["welds_share"] > 1 - REMAINDER_SHARE
+
+
+# The loss factor's Kelvin-Voigt time tau = eta / w1 damps a mode w at the rate zeta w = w^2 tau / 2 (damping
+# ratio w tau / 2): the fundamental's envelope decays at (w1' / w1) eta w1' / 2, with w1' the spring's own
+# fundamental (this 3-turn spring sits 6 % below the 1D w1). Measured on the chain backend: 0.959 and
+# 0.989 of that at eta 0.05 and 0.1; the peaks of |theta| read at 1 kHz and the higher modes' remnants after
+# 0.15 s are the rest. 10 % bounds both.
+LOSS_FACTOR_DECAY_REL = 0.1
+
+
+@pytest.mark.parametrize("eta", [0.05, 0.1])
+def test_the_loss_factor_damps_the_fundamental_at_the_kelvin_voigt_rate(eta):
+    from scipy.signal import find_peaks
+
+    from slinky_mj.model import timestep
+
+    slinky = dataclasses.replace(presets.preset("mini"), turns=3)
+    options = ModelOptions(segments_per_turn=12, gravity=False, contact=False, loss_factor=eta, backend="chain")
+    r = simulate.run(slinky, options, simulate.TwistRelease(twist_turns=0.05, duration_s=1.0, fps=1000),
+                     use_cache=False)
+    after = r.frames["released"].astype(bool)
+    t, theta = r.frames["time_s"][after], r.frames["top_angle_rad"][after]
+    peaks, _ = find_peaks(np.abs(theta), distance=20)
+    late = t[peaks] > 0.15  # the higher modes, damped (2k - 1)^2 times faster, are gone
+    rate = -np.polyfit(t[peaks][late], np.log(np.abs(theta[peaks][late])), 1)[0]
+    w1, w = timestep.fundamental_rad_s(slinky), 2 * np.pi * r.summary["f1_hz"]
+    assert rate == pytest.approx(0.5 * w * (eta / w1) * w, rel=LOSS_FACTOR_DECAY_REL)
