@@ -25,8 +25,9 @@ ALONE_S = 0.05
 # measured 3e-12 rad over 0.05 s. 1e-6 rad leaves room for round-off grown through contact switching, and is
 # far below the 1e-5 rad that a step rounded to 6 digits (an earlier bug) made.
 ALONE_TOLERANCE_RAD = 1e-6
-# The discrete integrator and the contacts only take energy out; the kicked pair lost 4 % in 0.2 s. A gain
-# above 1e-6 of the initial energy would be energy made by the attachment (a weld or contact gone soft).
+# The kicked pair's friction, its contacts' restitution and the wire's loss factor take energy out (under the
+# earlier `discrete` default it lost 4 % in 0.2 s); a gain above 1e-6 of the initial energy would be energy
+# made by the attachment (a weld or contact gone soft).
 ENERGY_GAIN_FRACTION = 1e-6
 
 
