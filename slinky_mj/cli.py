@@ -76,6 +76,11 @@ def add_model_arguments(parser: argparse.ArgumentParser) -> None:
                    help="the wire's loss factor eta (tan delta), >= 0; 0 turns it off (default: the material's)")
 
 
+# What the demo records after release. Under the physical defaults its dance (3 turns, friction 0.3) stops at
+# 0.82 s (`stopping_time_s`); 1.2 s shows it at rest as well. The protocol's 2 s cost 4.5 min of the demo's
+# 5.4 (simulating at the contact's 1.4e-5 s step), most of it spent on a spring at rest.
+DEMO_DURATION_S = 1.2
+
 def _mutually_exclusive(args, first: str, others: Sequence[str]) -> None:
     if getattr(args, first) is not None and any(getattr(args, o) is not None for o in others):
         flags = "/".join("--" + o.replace("_", "-") for o in others)
@@ -618,7 +623,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_model_arguments(demo)
     add_protocol_arguments(demo)
     demo.add_argument("--out", default="renders/demo", help="output folder (default: renders/demo)")
-    demo.set_defaults(func=_cmd_demo, duration_s=None)
+    demo.set_defaults(func=_cmd_demo, duration_s=DEMO_DURATION_S)
     rep = sub.add_parser("reproduce", help="the seed's programme in simulation: Table 1, experiments 1-3, the "
                                            "1080 degree run, lubrication, damping, limits, smallest visible twist")
     rep.add_argument("--out", required=True)
