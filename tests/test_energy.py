@@ -123,3 +123,17 @@ def test_the_loss_factor_damps_the_fundamental_at_the_kelvin_voigt_rate(eta):
     rate = -np.polyfit(t[peaks][late], np.log(np.abs(theta[peaks][late])), 1)[0]
     w1, w = timestep.fundamental_rad_s(slinky), 2 * np.pi * r.summary["f1_hz"]
     assert rate == pytest.approx(0.5 * w * (eta / w1) * w, rel=LOSS_FACTOR_DECAY_REL)
+
+
+# The seed setup with nothing dissipating (issue acceptance: 90 % left 0.6 s after release). Measured 0.946 at
+# the default step (min 0.933 over the record); at half the step 1.048, 10 points away where 2 were asked (the
+# cut welds' compliance follows the step; VALIDATION.md, "Dissipation from physics").
+SEED_ENERGY_KEPT = 0.90
+
+
+@pytest.mark.slow
+def test_the_seed_setup_with_nothing_dissipating_keeps_nine_tenths_of_its_energy():
+    r = simulate.run(presets.preset("mini"), ModelOptions(**NOTHING_DISSIPATES),
+                     simulate.TwistRelease(twist_turns=3.0, duration_s=0.6, fps=120))
+    energy = _energy_after_release(r)
+    assert energy.min() >= SEED_ENERGY_KEPT and energy.max() <= 1.0 + (1.0 - SEED_ENERGY_KEPT)
