@@ -128,7 +128,7 @@ class ContactChoice:
             if self.dampratio > 0:
                 fraction = min(fraction, DAMPER_STEP / (2.0 * self.dampratio))
             return fraction * self.timeconst_s
-        return self.timeconst_s * min(self.dampratio, 1.0)
+        return self.timeconst_s * self.dampratio
 
     def as_dict(self) -> dict:
         return {"timeconst_s": self.timeconst_s, "dampratio": self.dampratio, "restitution": self.restitution,
