@@ -410,8 +410,11 @@ def test_silhouette_at_release_matches_eq3_and_the_recorded_length(small_report)
 REQUIRED_KEYS = ("c_wire_m_s", "front_speed_axial_m_s", "f1_hz", "decay")
 
 
-def test_report_files_and_metrics_keys(small_report):
+def test_report_files_and_metrics_keys(small_report, small_run_dir):
     out, metrics = small_report
+    # summary.json measures axial symmetry as the report does (`extract.axisymmetry` on the same frames).
+    summary = json.loads((small_run_dir / recording.SUMMARY_FILE).read_text())
+    assert summary["axisymmetry"] == metrics["simulation"]["axisymmetry"]
     on_disk = json.loads((out / compare.METRICS_FILE).read_text())
     assert on_disk == metrics
     for name in ("simulation", *exporters.MODEL_NAMES):
@@ -436,6 +439,11 @@ def test_report_files_and_metrics_keys(small_report):
     for name in exporters.MODEL_NAMES:
         assert f"| {name} |" in markdown
     assert not list(out.glob("*.partial"))
+    axi = metrics["simulation"]["axisymmetry"]
+    assert set(axi) == {"centre_offset_rms_over_r", "centre_offset_p95_over_r", "lift_max_over_release_length",
+                        "axially_symmetric"}
+    assert "## Axial symmetry" in markdown
+    assert metrics["simulation"]["wavelength_ratio_about_centres"]
 
 
 # ----------------------------------------------------------------------------------------------------

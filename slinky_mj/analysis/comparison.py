@@ -166,8 +166,13 @@ def _check_record(run, geometry: extract.RunGeometry, top: extract.TopAngle) -> 
         )
 
 
-def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top: extract.TopAngle) -> dict:
+def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top: extract.TopAngle,
+            centred: Optional[extract.RotationProfile] = None, axisymmetry: Optional[dict] = None) -> dict:
     """The simulation's numbers (module docstring): f1, tracked front, decay fits, stop, wavelength ratio.
+
+    The wavelength ratio is taken from ``centred`` (every vertex's rotation about its own coil centre,
+    ``rotation_profile(points="wire_about_centres")``) where it is given, else from ``profile``; the
+    fixed-axis ratio is kept beside it.  ``axisymmetry`` (`extract.axisymmetry`) is passed through.
 
     Returns the ``simulation`` entry of ``metrics.json`` (without the eq. 20 fit, which needs the
     models' speeds as starting points).
@@ -181,7 +186,9 @@ def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top
     f1 = fundamental_hz(t, top.angle_rad, twist_rad=geometry.twist_rad, stopping_time_s=stop["stopping_time_s"])
     scale = geometry.wire_length_m / geometry.axial_length_m
     moving = motion_window(t, stop["stopping_time_s"])
-    ratio, ratio_note = checked_wavelength_ratio(profile.theta_rad[moving], profile.axial_coordinate_m)
+    fixed_axis_ratio, fixed_axis_note = checked_wavelength_ratio(profile.theta_rad[moving], profile.axial_coordinate_m)
+    ratio, ratio_note = (fixed_axis_ratio, fixed_axis_note) if centred is None else \
+        checked_wavelength_ratio(centred.theta_rad[moving], centred.axial_coordinate_m)
     entry = {
         "c_wire_m_s": None if front is None else front.speed_m_s * scale,
         "front_speed_axial_m_s": None if front is None else front.speed_m_s,
@@ -196,6 +203,9 @@ def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top
         "stopping": stop,
         "wavelength_ratio_top_to_bottom": ratio,
         "wavelength_ratio_note": ratio_note,
+        "wavelength_ratio_about_centres": centred is not None,
+        "wavelength_ratio_fixed_axis": fixed_axis_ratio,
+        "axisymmetry": axisymmetry,
         "motion_window_s": float(t[moving][-1]) if moving.any() else None,
         "notes": list(decay["notes"]) + ([] if ratio_note is None else [f"wavelength ratio not given: {ratio_note}"])
         + ([] if f1 is not None else [
@@ -420,7 +430,9 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
     _check_record(run, geometry, top)
     profile = extract.rotation_profile(run, points="wire", geometry=geometry)
     side = extract.side_view(run, geometry=geometry)
-    simulation = measure(geometry, profile, top)
+    simulation = measure(geometry, profile, top,
+                         centred=extract.rotation_profile(run, points="wire_about_centres", geometry=geometry),
+                         axisymmetry=extract.axisymmetry(run, geometry=geometry))
 
     tau_integrator = extract.integrator_kelvin_voigt_time_s(geometry) if integrator_damping else 0.0
     damping = {

@@ -36,6 +36,7 @@ import numpy as np
 import scipy.interpolate
 
 from slinky_mj.model import derived, helix as helix_lib
+from slinky_mj.analysis import coils
 from slinky_mj.analysis.continuum import coupled, fe3d, fitting, linear, nonlinear, seed
 from slinky_mj.analysis.continuum import section as section_lib
 from slinky_mj.analysis.continuum._modal import released_mode_response
@@ -278,14 +279,20 @@ def rotation_profile(run, *, points: str = "coils", geometry: Optional[RunGeomet
 
     ``"coils"`` gives one point per coil, as the seed's markings; ``"wire"`` keeps every vertex from the
     fixed base up (the base vertex, theta = 0, included), so a kymograph or a front has the chain's
-    resolution.  ``geometry`` saves recomputing :func:`run_geometry`.
+    resolution.  Both are azimuths about the fixed axis; ``"wire_about_centres"`` gives every vertex's
+    rotation about its own coil centre instead (:mod:`slinky_mj.analysis.coils`), the twist without the
+    coils' sideways motion.  ``geometry`` saves recomputing :func:`run_geometry`.
     """
     geometry = geometry or run_geometry(run)
     released = _released(run)
     base_height = run["wire_height_m"][released][0, geometry.base_vertex]
-    if points == "wire":
+    if points in ("wire", "wire_about_centres"):
         theta = run["wire_theta_rad"][released]
         heights = run["wire_height_m"][released]
+        if points == "wire_about_centres":
+            wire = wire_points_m(run, geometry=geometry)
+            theta = coils.rotation_about_centres_rad(
+                wire, coils.coil_centres_m(wire, geometry.segments_per_turn), rest_azimuth_rad(geometry))
         index = np.arange(geometry.base_vertex, theta.shape[1])
         theta, heights = theta[:, index], heights[:, index]
     elif points == "coils":
@@ -300,7 +307,7 @@ def rotation_profile(run, *, points: str = "coils", geometry: Optional[RunGeomet
         free = index >= geometry.base_vertex
         index, theta, heights = index[free], theta[:, free], heights[:, free]
     else:
-        raise ValueError(f"points must be 'wire' or 'coils', got {points!r}.")
+        raise ValueError(f"points must be 'wire', 'wire_about_centres' or 'coils', got {points!r}.")
     s = geometry.wire_coordinate_m(index)
     return RotationProfile(
         time_s=run["time_s"][released] - run["time_s"][released][0], theta_rad=theta, height_m=heights - base_height,
@@ -328,19 +335,47 @@ class SideView:
     wire_height_m: np.ndarray
 
 
+def wire_points_m(run, *, geometry: Optional[RunGeometry] = None) -> np.ndarray:
+    """World positions of every wire vertex after release (m), shape (nt, nvert, 3), from the recorded
+    rotation from rest, distance from the axis and height (the rest azimuth is the helix's, evenly spaced
+    in s: :mod:`slinky_mj.model.helix`)."""
+    geometry = geometry or run_geometry(run)
+    released = _released(run)
+    height = run["wire_height_m"][released]
+    phi = rest_azimuth_rad(geometry)[None, :] + run["wire_theta_rad"][released]
+    r = run["wire_radius_m"][released]
+    return np.stack([r * np.cos(phi), r * np.sin(phi), height], axis=-1)
+
+
+def rest_azimuth_rad(geometry: RunGeometry) -> np.ndarray:
+    """Every vertex's azimuth at rest (rad), shape (num_segments + 1,): the helix is cut into equal arcs."""
+    return 2.0 * math.pi * geometry.slinky.turns * np.arange(geometry.num_segments + 1) / geometry.num_segments
+
+
+def axisymmetry(run, *, geometry: Optional[RunGeometry] = None) -> dict:
+    """`coils.axisymmetry` of a run after release: its free coils' centres against the mean coil radius
+    at rest, and the free part's largest axial extent (its highest vertex above the base vertex) against
+    its length at release."""
+    geometry = geometry or run_geometry(run)
+    wire = wire_points_m(run, geometry=geometry)
+    free = wire[:, geometry.base_vertex:]
+    centres = coils.coil_centres_m(wire, geometry.segments_per_turn)[:, geometry.base_vertex:]
+    extent = free[..., 2].max(axis=1) - wire[0, geometry.base_vertex, 2]
+    return coils.axisymmetry(centres, geometry.slinky.mean_radius_m, axial_length_m=extent,
+                             length_at_release_m=geometry.axial_length_m)
+
+
 def side_view(run, *, geometry: Optional[RunGeometry] = None) -> SideView:
     """The side-view image of a run's markers and wire (see :class:`SideView`)."""
     geometry = geometry or run_geometry(run)
     released = _released(run)
-    wire_height = run["wire_height_m"][released]
-    base = wire_height[0, geometry.base_vertex]
-    rest_azimuth = 2.0 * math.pi * geometry.slinky.turns * np.arange(wire_height.shape[1]) / geometry.num_segments
-    phi = rest_azimuth[None, :] + run["wire_theta_rad"][released]
+    points = wire_points_m(run, geometry=geometry)
+    base = points[0, geometry.base_vertex, 2]
     markers = run["marker_pos_m"][released]
     return SideView(
         time_s=run["time_s"][released] - run["time_s"][released][0],
         marker_lateral_m=markers[:, :, 0], marker_height_m=markers[:, :, 2] - base,
-        wire_lateral_m=run["wire_radius_m"][released] * np.cos(phi), wire_height_m=wire_height - base,
+        wire_lateral_m=points[..., 0], wire_height_m=points[..., 2] - base,
     )
 
 

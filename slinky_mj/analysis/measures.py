@@ -13,6 +13,8 @@ Definitions (turns are 2 pi rad; time 0 is the release):
 * **Decay law**: `swing_envelope`, the better of the exponential and linear envelope of the
   half swings, with its R^2.
 * **Energy lost by t**: the fraction of the mechanical energy at release that is gone at time t.
+* **Axial symmetry**: the coil centres' offset from the axis over R and the largest axial extent over
+  the length at release (:mod:`slinky_mj.analysis.coils`, summary.json's ``axisymmetry``).
 * **Predictability horizon** between two runs: the first time their top angles differ by more than
   `HORIZON_TURNS`; None when they never do within the shorter record (no finite horizon).
 """
@@ -152,6 +154,9 @@ def dance(frames: dict, summary: dict) -> dict:
         "max_penetration_m": summary.get("max_penetration_m"),
         "penetration_fraction": summary.get("penetration_fraction"),
     }
+    axisymmetry = summary.get("axisymmetry") or {}
+    for key in ("centre_offset_rms_over_r", "centre_offset_p95_over_r", "lift_max_over_release_length"):
+        out[key] = axisymmetry.get(key)
     speed, length = summary.get("front_speed_axial_m_s"), summary.get("length_after_twist_m")
     out["front_arrival_s"] = length / speed if speed and length else None
     for k in range(SWING_COUNT):

@@ -176,7 +176,7 @@ class TwistRelease:
         data.ctrl[fixture["servo"]] = data.qpos[fixture["clamp_turn_qpos"]]
 
     def observables(self, built: BuiltModel, run, after: np.ndarray) -> dict:
-        """f1, front speed and stopping time, measured exactly as `compare` measures the recorded run
+        """f1, front speed, stopping time and axial symmetry, measured exactly as `compare` measures the recorded run
         (the same reading of the frames, `extract`, and the same definitions, `measures`)."""
         from slinky_mj.analysis import extract, measures
 
@@ -193,6 +193,7 @@ class TwistRelease:
                                              stopping_time_s=stop),
             "front_speed_axial_m_s": None if front is None else float(front.speed_m_s),
             "stopping_time_s": stop,
+            "axisymmetry": extract.axisymmetry(run, geometry=geometry),
         }
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from slinky_mj.analysis import extract
+from slinky_mj.analysis import coils, extract
 from slinky_mj.analysis.comparison import SEED_WAVELENGTH_RATIO
 from slinky_mj.formats import num, pct
 
@@ -61,8 +61,26 @@ def render_markdown(metrics: dict, figures: dict) -> str:
     lines += [
         "",
         f"Wavelength ratio: lambda_top / lambda_bottom from the RMS strain of the upper and lower third "
-        f"(`report.wavelength_ratio`); the seed reports {SEED_WAVELENGTH_RATIO[0]} +- {SEED_WAVELENGTH_RATIO[1]}.",
+        f"(`report.wavelength_ratio`); the seed reports {SEED_WAVELENGTH_RATIO[0]} +- {SEED_WAVELENGTH_RATIO[1]}. "
+        + ("The simulation's is taken from each point's rotation about its own coil centre "
+           f"(about the fixed axis: {num(sim.get('wavelength_ratio_fixed_axis'), '.3g')})."
+           if sim.get("wavelength_ratio_about_centres") else ""),
         "",
+    ]
+    axi = sim.get("axisymmetry")
+    if axi:
+        lines += [
+            "## Axial symmetry",
+            "",
+            f"Coil centres' offset from the axis over the coil radius R: rms {axi['centre_offset_rms_over_r']:.2f}, "
+            f"95th percentile {axi['centre_offset_p95_over_r']:.2f}; the free part's largest axial extent is "
+            f"{num(axi['lift_max_over_release_length'], '.2f')} times its length at release. The dance is "
+            + ("axially symmetric" if axi["axially_symmetric"] else "not axially symmetric")
+            + f" by the rms offset's limit of {coils.AXISYMMETRIC_RMS_OFFSET:g} R (the seed calls it "
+            "\"largely axially symmetric\", §2.3).",
+            "",
+        ]
+    lines += [
         "## Decay of the simulated top angle",
         "",
     ]

@@ -42,7 +42,8 @@ PERTURBABLE = {"twist": None, "friction": "friction", "air_damping": "air_dampin
 DEFAULT_PERTURB = {"twist": 1e-3, "friction": 0.02}
 STAT_QUANTITIES = ("extremum_1_turns", "extremum_2_turns", "extremum_3_turns", "swing_1_turns", "swing_2_turns",
                    "swing_3_turns", "stopping_time_s", "decay_r_squared", "front_speed_axial_m_s", "f1_hz",
-                   "energy_lost_fraction", "max_penetration_m")
+                   "energy_lost_fraction", "max_penetration_m", "centre_offset_rms_over_r",
+                   "lift_max_over_release_length")
 QUANTILES = (0.05, 0.95)
 ENSEMBLE_FILE = "ensemble.json"
 MEMBERS_FILE = "members.csv"
@@ -198,7 +199,7 @@ def summarise(slinky, options, protocol, perturb, seed, factors, results) -> dic
         "slinky": simulate.slinky_dict(slinky), "options": dataclasses.asdict(options),
         "protocol": {"name": protocol.name, **dataclasses.asdict(protocol)},
         "members_n": len(rows), "seed": seed, "perturb_relative_sigma": perturb, "shared_preparation": True,
-        "statistics": {q: statistics(row[q] for row in rows) for q in STAT_QUANTITIES},
+        "statistics": {q: statistics(row.get(q) for row in rows) for q in STAT_QUANTITIES},
         "horizon_against_member_0": {"threshold_turns": measures.HORIZON_TURNS, "values_s": horizons,
                                      "earliest_s": min(finite) if finite else None,
                                      "parted": len(finite)},
