@@ -137,3 +137,39 @@ def test_the_seed_setup_with_nothing_dissipating_keeps_nine_tenths_of_its_energy
                      simulate.TwistRelease(twist_turns=3.0, duration_s=0.6, fps=120))
     energy = _energy_after_release(r)
     assert energy.min() >= SEED_ENERGY_KEPT and energy.max() <= 1.0 + (1.0 - SEED_ENERGY_KEPT)
+
+
+# The shortest waves' kinetic energy (`SpringObserver.segment_scale_kinetic_energy_j`) against MuJoCo's own
+# body velocities (mj_objectVelocity): the same sums to rounding.
+SEGMENT_SCALE_RTOL = 1e-9
+
+
+def test_segment_scale_kinetic_energy_is_the_filtered_body_velocities():
+    from slinky_mj.model import generator
+    from slinky_mj.sim.observe import SpringObserver
+
+    slinky = presets.preset("mini")
+    built = generator.build(slinky, ModelOptions(segments_per_turn=8, gravity=False, free_base=True))
+    m = built.model
+    d = mujoco.MjData(m)
+    obs = SpringObserver(built)
+    rng = np.random.default_rng(0)
+    d.qvel[:] = rng.standard_normal(m.nv) * 0.1
+    mujoco.mj_forward(m, d)
+    six = np.zeros((obs.body_ids.size, 6))
+    for i, b in enumerate(obs.body_ids):
+        mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, int(b), six[i], 0)  # at the COM
+    omega, v = six[:, :3], six[:, 3:]
+    res = lambda x: x[1:-1] - 0.25 * (x[:-2] + 2.0 * x[1:-1] + x[2:])  # noqa: E731
+    rw = np.einsum("nji,nj->ni", d.ximat[obs.body_ids[1:-1]].reshape(-1, 3, 3), res(omega))
+    expected = 0.5 * (np.dot(obs.segment_mass[1:-1], np.sum(res(v) ** 2, axis=1))
+                      + np.sum(obs.segment_inertia[1:-1] * rw ** 2))
+    assert obs.segment_scale_kinetic_energy_j(d) == pytest.approx(expected, rel=SEGMENT_SCALE_RTOL)
+    assert 0.0 < expected < obs.kinetic_energy_j(d)
+    # A uniform translation of every body (each tree's root moving alike, the hinges still) holds none.
+    d.qvel[:] = 0.0
+    for j in range(m.njnt):
+        if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE:
+            d.qvel[m.jnt_dofadr[j]:m.jnt_dofadr[j] + 3] = (0.3, -0.2, 0.1)
+    mujoco.mj_forward(m, d)
+    assert obs.segment_scale_kinetic_energy_j(d) < SEGMENT_SCALE_RTOL * obs.kinetic_energy_j(d)

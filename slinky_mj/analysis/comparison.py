@@ -529,7 +529,9 @@ def _energy_entry(run) -> Optional[dict]:
 
     if "energy_integrator_j" not in run.arrays:
         return None
-    frames = {k: run[k] for k in ("energy_dissipated_j", *energy.FIELDS)}
+    stored = [k for k in energy.STORED_FIELDS if k in run.arrays]
+    frames = {k: run[k] for k in ("energy_dissipated_j", "energy_elastic_j", "energy_kinetic_j", *energy.FIELDS,
+                                  *stored)}
     return energy.summary(frames, run.released)
 
 

@@ -16,6 +16,10 @@ in tests/test_energy.py on a sliding box, whose friction and normal work equal i
 - `welds`: the equality rows (the subtree backend's cut welds and any fixed base), which should do no
   net work; a large value means they give way.
 
+Beside the budget, each frame records the kinetic energy held in the wire's shortest waves
+(`STORED_FIELDS`): energy the dance has handed to the segments' own modes, which the step does not
+resolve, and which the loss factor takes most quickly.
+
 The integrator's own loss is the remainder: energy lost (E at release minus E now) less the sum of the
 five. It holds the numerical damping of the integrator and any error of this accounting (forces taken
 from the step's start positions), and is reported as such, not as a physical mechanism.
@@ -32,6 +36,9 @@ MECHANISMS = ("friction", "impact", "joint_damping", "air", "welds")
 FIELDS = {f"energy_{name}_j": f"energy dissipated by {name.replace('_', ' ')} since release"
           for name in MECHANISMS}
 FIELDS["energy_integrator_j"] = "energy lost since release and not accounted for by a mechanism (the integrator)"
+# Energy held, not lost: the kinetic energy of the wire's shortest waves at each frame
+# (`SpringObserver.segment_scale_kinetic_energy_j`).
+STORED_FIELDS = {"energy_segment_scale_kinetic_j": "kinetic energy in the wire's shortest waves (2-4 segments)"}
 
 _PYRAMIDAL = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_PYRAMIDAL)
 _FRICTIONLESS = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_FRICTIONLESS)
@@ -109,4 +116,12 @@ def summary(frames: dict, after: np.ndarray) -> dict:
         value = float(frames[field][after][-1])
         out[f"{name}_j"] = value
         out[f"{name}_share"] = value / total if total > 0 else None
+    if "energy_segment_scale_kinetic_j" in frames:
+        # Held in the shortest waves, as a share of the elastic and kinetic energy at release (the twist's
+        # energy, which the dance spends; gravity's is counted from z = 0), not of the loss.
+        held = np.asarray(frames["energy_segment_scale_kinetic_j"])[after]
+        e0 = float(sum(np.asarray(frames[f"energy_{k}_j"])[after][0] for k in ("elastic", "kinetic")))
+        out["segment_scale_kinetic_end_j"] = float(held[-1])
+        out["segment_scale_kinetic_max_j"] = float(np.nanmax(held))
+        out["segment_scale_kinetic_max_of_release"] = out["segment_scale_kinetic_max_j"] / e0 if e0 else None
     return out

@@ -45,6 +45,12 @@ class SpringObserver:
         self.spring_bodies = spring_bodies
         self.spring_dofs = np.array([dof for dof in range(m.nv) if m.dof_bodyid[dof] in set(spring_bodies)], dtype=int)
         self.spring_mass = m.body_mass[spring_bodies]
+        # Each moving segment's whole mass and inertia, a cut segment's dummy half included (subtree backend).
+        dummies = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"{m.body(b).name}_dummy") for b in self.body_ids]
+        self.segment_mass = np.array([m.body_mass[b] + (m.body_mass[x] if x >= 0 else 0.0)
+                                      for b, x in zip(self.body_ids, dummies)])
+        self.segment_inertia = np.array([m.body_inertia[b] + (m.body_inertia[x] if x >= 0 else 0.0)
+                                         for b, x in zip(self.body_ids, dummies)])
         self.gravity = m.opt.gravity.copy()
 
     def wire_points_m(self, d: mujoco.MjData) -> np.ndarray:
@@ -82,6 +88,29 @@ class SpringObserver:
         mv = np.zeros(self.model.nv)
         mujoco.mj_mulM(self.model, d, mv, d.qvel)
         return 0.5 * float(np.dot(d.qvel[self.spring_dofs], mv[self.spring_dofs]))
+
+    def segment_scale_kinetic_energy_j(self, d: mujoco.MjData) -> float:
+        """Kinetic energy of the wire's shortest waves (J): of each segment's velocity and angular velocity
+        less their [1, 2, 1] / 4 average with the neighbouring segments along the wire.
+
+        The filter passes a wave of wavenumber k (radians per segment) with the weight sin^2(k / 2) in
+        amplitude, sin^4(k / 2) in energy: all of a two-segment wave, a quarter of a four-segment one, 2 %
+        of an eight-segment one and 3e-4 of a coil-length wave at 24 segments a turn. So it reads the band
+        that the step does not resolve (the segments' own modes), not the dance. The rigid motion of the
+        whole spring gives 0. The segments' own inertia is used (the hinges' armature is not a body's).
+        """
+        m = self.model
+        b = self.body_ids
+        if b.size < 3:
+            return 0.0
+        omega = d.cvel[b, :3]
+        v = d.cvel[b, 3:] + np.cross(omega, d.xipos[b] - d.subtree_com[m.body_rootid[b]])
+        rv = v[1:-1] - 0.25 * (v[:-2] + 2.0 * v[1:-1] + v[2:])
+        rw = omega[1:-1] - 0.25 * (omega[:-2] + 2.0 * omega[1:-1] + omega[2:])
+        rot = d.ximat[b[1:-1]].reshape(-1, 3, 3)
+        local = np.einsum("nji,nj->ni", rot, rw)  # into each segment's principal frame
+        return 0.5 * float(np.dot(self.segment_mass[1:-1], np.sum(rv * rv, axis=1))
+                           + np.sum(self.segment_inertia[1:-1] * local * local))
 
     def contact_stats(self, d: mujoco.MjData) -> tuple[int, float]:
         """(number of contacts, largest penetration in m; 0 if none)."""

@@ -55,6 +55,7 @@ FRAME_FIELDS = {
     "max_penetration_m": ("m", "largest contact penetration of any step since the previous frame"),
     "com_m": ("m", "(3,) centre of mass of the spring"),
     **{name: ("J", text) for name, text in energy.FIELDS.items()},
+    **{name: ("J", text) for name, text in energy.STORED_FIELDS.items()},
 }
 
 

@@ -288,11 +288,14 @@ class _Session:
             "top_angle_rad": theta[-1], "energy_elastic_j": e_el, "energy_kinetic_j": e_k,
             "energy_gravity_j": e_g, "energy_dissipated_j": lost,
             "contact_count": ncon, "max_penetration_m": pen, "com_m": obs.centre_of_mass_m(d),
+            "energy_segment_scale_kinetic_j": obs.segment_scale_kinetic_energy_j(d),
             **(self.budget.frame(lost) if self.released else energy_lib.empty_frame()),
         }
         self._append(frame)
 
     def _append(self, frame: dict) -> None:
+        for name in energy_lib.STORED_FIELDS:  # not in a preparation cached before it was recorded
+            frame.setdefault(name, float("nan"))
         for k, v in frame.items():
             self.frames[k].append(v)
         if self.writer is not None:
@@ -690,4 +693,4 @@ def frame_shapes(built: BuiltModel) -> dict:
             "wire_height_m": (nvert,), "wire_radius_m": (nvert,), "coil_theta_rad": (ncoil,),
             "coil_height_m": (ncoil,), "top_angle_rad": (), "energy_elastic_j": (), "energy_kinetic_j": (),
             "energy_gravity_j": (), "energy_dissipated_j": (), "contact_count": (), "max_penetration_m": (),
-            "com_m": (3,), **{name: () for name in energy_lib.FIELDS}}
+            "com_m": (3,), **{name: () for name in (*energy_lib.FIELDS, *energy_lib.STORED_FIELDS)}}

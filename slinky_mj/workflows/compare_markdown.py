@@ -171,6 +171,11 @@ def _contact_energy_markdown(metrics: dict) -> list:
                   "| --- | --- | --- | --- | --- | --- |",
                   "| " + " | ".join(f"{pct(budget[f'{k}_share'])}" for k in
                                    ("friction", "impact", "joint_damping", "air", "welds", "integrator")) + " |"]
+        if budget.get("segment_scale_kinetic_max_j") is not None:
+            lines += ["", f"Held, not lost: the wire's shortest waves (2-4 segments) carried at most "
+                      f"{budget['segment_scale_kinetic_max_j']:.3g} J of kinetic energy "
+                      f"({pct(budget['segment_scale_kinetic_max_of_release'], '.2g')} of the twist's energy at release), "
+                      f"{budget['segment_scale_kinetic_end_j']:.3g} J at the end."]
     return lines
 
 
