@@ -269,9 +269,9 @@ def _cmd_bench(args) -> int:
 
 
 def _run(path):
-    from slinky_mj.sim import recording
+    from slinky_mj import runfile
 
-    return recording.Run(path)
+    return runfile.Run(path)
 
 
 def _cmd_cache(args) -> int:
@@ -333,7 +333,8 @@ def _cmd_demo(args) -> int:
     """The main job: simulate the default slinky, render a side video, write the comparison report."""
     import pathlib
 
-    from slinky_mj.sim import recording, simulate
+    from slinky_mj import runfile
+    from slinky_mj.sim import simulate
     from slinky_mj.viz import render
     from slinky_mj.workflows import compare
 
@@ -343,7 +344,7 @@ def _cmd_demo(args) -> int:
           file=sys.stderr)
     simulate.run_to_dir(slinky_from_args(args), options_from_args(args), protocol, out / "run", progress=True)
     print("2/3 rendering the side view", file=sys.stderr)
-    run = recording.Run(out / "run")
+    run = runfile.Run(out / "run")
     render.render_video(run, path=out / "side.mp4", views="side", progress=True)
     print("3/3 comparing with the continuum models", file=sys.stderr)
     compare.compare(out / "run", out / "report", video=out / "side.mp4")

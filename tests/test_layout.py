@@ -1,13 +1,57 @@
-"""The subpackage layout: old flat names import as the same modules, and the run loop names no protocol."""
+"""The subpackage layout: imports run one way, old flat names import as the same modules, and the run loop
+names no protocol."""
 
+import ast
 import importlib
 import inspect
+import pathlib
 import pickle
 
 import pytest
 
+import slinky_mj
 from slinky_mj import _aliases
 from slinky_mj.sim import protocols, simulate
+
+
+PACKAGE = pathlib.Path(slinky_mj.__file__).parent
+UPPER = ("slinky_mj.sim", "slinky_mj.viz", "slinky_mj.workflows", "slinky_mj.cli")
+"""What runs a model, draws it or drives a command: analysis, the model and the run file sit below them."""
+BELOW_UPPER = {"analysis": UPPER, "model": (*UPPER, "slinky_mj.analysis"), "runfile.py": (*UPPER, "slinky_mj.analysis")}
+"""Each lower part and what it must not import (the model knows no analysis, nor does the run file)."""
+
+
+def _imported(path: pathlib.Path) -> set:
+    """Every slinky_mj module `path` imports, at the top or inside a function, under its current name."""
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+        if isinstance(node, ast.Import):
+            names.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            # `from slinky_mj import sim` imports slinky_mj.sim, `from slinky_mj.sim import energy` the same.
+            names.update(f"{node.module}.{alias.name}" for alias in node.names)
+    return {_aliases.new_name(n) or n for n in names if n.startswith("slinky_mj.")}
+
+
+def _lower_modules():
+    for part, forbidden in BELOW_UPPER.items():
+        for path in sorted((PACKAGE / part).rglob("*.py")) if (PACKAGE / part).is_dir() else [PACKAGE / part]:
+            yield pytest.param(path, forbidden, id=str(path.relative_to(PACKAGE)))
+
+
+@pytest.mark.parametrize("path, forbidden", _lower_modules())
+def test_imports_run_one_way(path, forbidden):
+    upward = sorted(n for n in _imported(path) if any(n == f or n.startswith(f + ".") for f in forbidden))
+    assert not upward, (f"{path.relative_to(PACKAGE)} imports {upward}: move what it needs below it "
+                        "(slinky_mj.runfile for the run file, slinky_mj.model.surface for the coil surface)")
+
+
+def test_the_import_check_sees_every_kind_of_import(tmp_path):
+    source = tmp_path / "m.py"
+    source.write_text("import slinky_mj.viz.mesh\nfrom slinky_mj import sim\nfrom slinky_mj.recording import Run\n"
+                      "def f():\n    from slinky_mj.workflows import compare\n")
+    assert _imported(source) == {"slinky_mj.viz.mesh", "slinky_mj.sim", "slinky_mj.sim.recording.Run",
+                                 "slinky_mj.workflows.compare"}
 
 
 @pytest.mark.parametrize("old, new", sorted(_aliases.OLD_NAMES.items()))

@@ -19,8 +19,7 @@ import conftest
 
 from slinky_mj import cli
 from slinky_mj.analysis import extract as exporters
-from slinky_mj.model import generator, presets
-from slinky_mj.viz import mesh
+from slinky_mj.model import generator, presets, surface as coil_surface
 from slinky_mj.sim import recording, simulate
 from slinky_mj.analysis import comparison, decay, measures, silhouette
 from slinky_mj.workflows import compare
@@ -72,7 +71,7 @@ STOP_SAMPLES_ATOL = 2
 ENVELOPE_ZERO_RTOL = 0.005
 """The linear envelope's zero on an exact Coulomb record: the extrema are parabola vertices through a
 sampled cosine, measured 0.17 % late."""
-TESSELLATION_FRACTION = 1.0 - math.cos(2.0 * math.pi / mesh.CAPSULE_COUNT[1])
+TESSELLATION_FRACTION = 1.0 - math.cos(2.0 * math.pi / coil_surface.CAPSULE_COUNT[1])
 """The capsules' 16-gon sections have their vertices on the true surface: the mesh is short of it by less
 than r (1 - cos(2 pi / 16)) in any direction (as in test_mesh)."""
 SILHOUETTE_RADIUS_ATOL = 0.005
@@ -287,7 +286,7 @@ def _helix_silhouette_radius(surface, slinky):
     r = slinky.section.radial_width_m / 2
     bottom, top = surface.bounds[0, 2] + r, surface.bounds[1, 2] - r
     resolution = slinky.section.axial_thickness_m / silhouette.SILHOUETTE_ROWS_PER_THICKNESS
-    sil = mesh.side_silhouette(surface, resolution_m=resolution)
+    sil = coil_surface.side_silhouette(surface, resolution_m=resolution)
     return silhouette.silhouette_radius_m(sil, bottom_m=bottom, top_m=top, pitch_m=slinky.effective_pitch_m,
                                       radial_half_width_m=r)
 
@@ -296,7 +295,7 @@ def test_silhouette_radius_of_a_chord_helix_at_rest():
     """12 chords a turn: with vertices in the viewing plane the outline is at R; turned half a chord, R cos(pi / 12)."""
     slinky = dataclasses.replace(presets.preset("mini"), turns=SHORT_TURNS)
     model = generator.build(slinky, OPTIONS).model
-    surface = mesh.surface_mesh((model, model.qpos0))
+    surface = coil_surface.surface_mesh(model, model.qpos0)
     r, radius = slinky.section.radial_width_m / 2, slinky.mean_radius_m
     assert radius - TESSELLATION_FRACTION * r <= _helix_silhouette_radius(surface, slinky) <= radius + 1e-12
     half_chord = math.pi / OPTIONS.segments_per_turn

@@ -27,7 +27,7 @@ Measurements of the simulation (:func:`measure`), all with :mod:`slinky_mj.analy
   stop near that zero tells Coulomb friction from viscous damping where the envelopes' R^2 cannot
   (:func:`stopping`);
 * silhouette: R and axial length of the side-view silhouette of the coil mesh
-  (:func:`slinky_mj.viz.mesh.side_silhouette`) at the side-view times, at release against seed eqs. 3 and 4
+  (:func:`slinky_mj.model.surface.side_silhouette`) at the side-view times, at release against seed eqs. 3 and 4
   (:func:`silhouette_entry`);
 * seed eq. 20: least squares of gamma and c of the damped wave (eq. 19) against the side view
   y = R theta(x_i, t_j) (eq. 10), with standard errors, set against the material prediction;
@@ -53,8 +53,9 @@ from typing import Optional
 
 import numpy as np
 
+from slinky_mj import runfile
 from slinky_mj.formats import json_ready, num
-from slinky_mj.analysis import extract
+from slinky_mj.analysis import extract, measures
 from slinky_mj.analysis.decay import decay_fits, fit_eq20, stopping
 from slinky_mj.analysis.silhouette import silhouette_entry, silhouette_frames
 from slinky_mj.analysis.continuum import fitting
@@ -407,7 +408,7 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
     """Measure a loaded run and evaluate every model on it; nothing is written.
 
     Args:
-        run: a :class:`slinky_mj.sim.recording.Run` of the twist protocol.
+        run: a :class:`slinky_mj.runfile.Run` of the twist protocol.
         integrator_damping: give the linear, nonlinear and fe3d models the Kelvin-Voigt time equivalent
             to the integrator's numerical damping (module docstring); False compares against the
             physical damping only.
@@ -511,14 +512,12 @@ def _contact_entry(run, geometry) -> dict:
 
 
 def _energy_entry(run) -> Optional[dict]:
-    """Where the energy went after release (the run's per-frame budget, `slinky_mj.sim.energy`); None for a
+    """Where the energy went after release (the run's per-frame budget, `measures.energy_budget`); None for a
     run recorded before the budget existed."""
-    from slinky_mj.sim import energy
-
     if "energy_integrator_j" not in run.arrays:
         return None
-    frames = {k: run[k] for k in ("energy_dissipated_j", *energy.FIELDS)}
-    return energy.summary(frames, run.released)
+    frames = {k: run[k] for k in ("energy_dissipated_j", *runfile.ENERGY_FIELDS)}
+    return measures.energy_budget(frames, run.released)
 
 
 def _run_entry(run, geometry, top, integrator_damping, tau_integrator) -> dict:
@@ -550,7 +549,7 @@ def _run_entry(run, geometry, top, integrator_damping, tau_integrator) -> dict:
 
 
 def predictability_entry(run, ensemble_dir) -> dict:
-    from slinky_mj.analysis import measures, predict as predictability
+    from slinky_mj.analysis import predict as predictability
 
     ens = predictability.load_ensemble(ensemble_dir) if ensemble_dir is not None else None
     if ens is not None:

@@ -1,6 +1,6 @@
 """Plain data out of a recorded run, and every continuum model evaluated on that run's geometry and times.
 
-Two halves, both free of file I/O (a :class:`slinky_mj.sim.recording.Run` is read by the caller):
+Two halves, both free of file I/O (a :class:`slinky_mj.runfile.Run` is read by the caller):
 
 * **Extraction.** :func:`rotation_profile` (theta(x, t) of the wire vertices or of the coil markers),
   :func:`side_view` (what the ``side`` camera sees), :func:`top_angle`, and :func:`run_geometry` (the

@@ -13,6 +13,7 @@ Definitions (turns are 2 pi rad; time 0 is the release):
 * **Decay law**: `swing_envelope`, the better of the exponential and linear envelope of the
   half swings, with its R^2.
 * **Energy lost by t**: the fraction of the mechanical energy at release that is gone at time t.
+* **Energy budget**: `energy_budget`, the J each mechanism took by the end of the record and its share.
 * **Predictability horizon** between two runs: the first time their top angles differ by more than
   `HORIZON_TURNS`; None when they never do within the shorter record (no finite horizon).
 """
@@ -22,6 +23,7 @@ from typing import Optional
 
 import numpy as np
 
+from slinky_mj import runfile
 from slinky_mj.analysis.continuum import fitting
 from slinky_mj.model import derived
 
@@ -116,6 +118,25 @@ def energy_lost_fraction(frames: dict, at_s: float = ENERGY_LOSS_TIME_S) -> Opti
     if available <= 0:
         return None
     return float((e[0] - np.interp(at_s, t, e)) / available)
+
+
+def energy_budget(frames: dict, after: np.ndarray) -> dict:
+    """{mechanism: J lost by the end of the record, and share of the loss} for `summary.json` and reports.
+
+    `frames` maps the run file's energy fields (`runfile.ENERGY_FIELDS` and `energy_dissipated_j`) to
+    (nframes,) arrays; `after` is (nframes,) bool, True after release. {} where nothing was released or
+    the record predates the budget.
+    """
+    if not after.any() or "energy_integrator_j" not in frames:
+        return {}
+    total = float(frames["energy_dissipated_j"][after][-1] - frames["energy_dissipated_j"][after][0])
+    out = {"lost_j": total}
+    for field in runfile.ENERGY_FIELDS:
+        name = field.removeprefix("energy_").removesuffix("_j")
+        value = float(frames[field][after][-1])
+        out[f"{name}_j"] = value
+        out[f"{name}_share"] = value / total if total > 0 else None
+    return out
 
 
 def horizon_s(time_a, top_a_rad, time_b, top_b_rad, *, threshold_turns: float = HORIZON_TURNS) -> Optional[float]:

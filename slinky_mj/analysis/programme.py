@@ -55,11 +55,11 @@ import math
 
 import numpy as np
 
+from slinky_mj import runfile
 from slinky_mj.analysis import comparison as comparison_lib, extract, measures
 from slinky_mj.analysis.measures import (
     _finite_or_none, linear_envelope_zero_s, swing_envelope, swing_hysteresis_rad, swings_turns,
 )
-from slinky_mj.sim import recording
 from slinky_mj.analysis.continuum import fitting, seed as seed_data
 
 AMPLITUDE_WINDOW_S = 0.2
@@ -277,7 +277,7 @@ def measure_run(run_dir, metrics: dict, *, models: bool = False) -> dict:
     Returns:
         plain data for reproduce.json.
     """
-    run = recording.Run(run_dir)
+    run = runfile.Run(run_dir)
     geometry = extract.run_geometry(run)
     top = extract.top_angle(run)
     side = extract.side_view(run, geometry=geometry)

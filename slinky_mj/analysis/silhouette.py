@@ -10,7 +10,7 @@ import numpy as np
 
 from slinky_mj.analysis import extract
 from slinky_mj.analysis.measures import relative_error
-from slinky_mj.viz import mesh
+from slinky_mj.model import surface
 
 SILHOUETTE_ROWS_PER_THICKNESS = 10
 """Silhouette rows per axial wire thickness: the edges are exact along each row, so this only sets how
@@ -32,7 +32,7 @@ def silhouette_radius_m(silhouette, *, bottom_m: float, top_m: float, pitch_m: f
     relative to the viewing direction.
 
     Args:
-        silhouette: :class:`slinky_mj.viz.mesh.Silhouette` of the spring, seen along y (world z rows).
+        silhouette: :class:`slinky_mj.model.surface.Silhouette` of the spring, seen along y (world z rows).
         bottom_m, top_m: heights (world z, m) between which rows count: the base and top vertices.
         pitch_m: window height (m), the axial length per free turn.
         radial_half_width_m: the wire section's radial half extent (m).
@@ -63,7 +63,7 @@ class SilhouetteFrame:
     Attributes:
         frame: index among the frames after release.
         time_s: release-relative time (s).
-        silhouette: :func:`slinky_mj.viz.mesh.side_silhouette` of the surface mesh, seen along y; world z.
+        silhouette: :func:`slinky_mj.model.surface.side_silhouette` of the surface mesh, seen along y; world z.
         base_height_m: world z of the base vertex at release, the side view's height origin (m).
         bottom_m, top_m: the mesh's lowest and highest z (m): the silhouette's exact vertical extent.
         base_vertex_m, top_vertex_m: world z of the base and the top vertex at this frame (m).
@@ -71,7 +71,7 @@ class SilhouetteFrame:
 
     frame: int
     time_s: float
-    silhouette: mesh.Silhouette
+    silhouette: surface.Silhouette
     base_height_m: float
     bottom_m: float
     top_m: float
@@ -90,11 +90,11 @@ def silhouette_frames(run, geometry: extract.RunGeometry, frames) -> tuple:
     result = []
     for frame in frames:
         i = int(released[frame])
-        surface = mesh.surface_mesh((model, run["qpos"][i]))
+        whole = surface.surface_mesh(model, run["qpos"][i])
         result.append(SilhouetteFrame(
             frame=int(frame), time_s=float(times[i] - times[released[0]]),
-            silhouette=mesh.side_silhouette(surface, axis="y", resolution_m=resolution), base_height_m=base_height,
-            bottom_m=float(surface.bounds[0, 2]), top_m=float(surface.bounds[1, 2]),
+            silhouette=surface.side_silhouette(whole, axis="y", resolution_m=resolution), base_height_m=base_height,
+            bottom_m=float(whole.bounds[0, 2]), top_m=float(whole.bounds[1, 2]),
             base_vertex_m=float(heights[i, geometry.base_vertex]), top_vertex_m=float(heights[i, -1]),
         ))
     return tuple(result)

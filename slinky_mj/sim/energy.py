@@ -27,11 +27,10 @@ elliptic cone the whole contact work goes to `impact`.
 import mujoco
 import numpy as np
 
-MECHANISMS = ("friction", "impact", "joint_damping", "air", "welds")
-# Frame fields of the run file (cumulative J since release, 0 before): one per mechanism plus the remainder.
-FIELDS = {f"energy_{name}_j": f"energy dissipated by {name.replace('_', ' ')} since release"
-          for name in MECHANISMS}
-FIELDS["energy_integrator_j"] = "energy lost since release and not accounted for by a mechanism (the integrator)"
+# The mechanisms' names and their fields are part of the run file's format; the summary of a recorded
+# budget is a measure of the run (summary.json and the comparison report read the same one).
+from slinky_mj.analysis.measures import energy_budget as summary  # noqa: F401
+from slinky_mj.runfile import ENERGY_FIELDS as FIELDS, ENERGY_MECHANISMS as MECHANISMS
 
 _PYRAMIDAL = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_PYRAMIDAL)
 _FRICTIONLESS = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_FRICTIONLESS)
@@ -96,17 +95,3 @@ class EnergyBudget:
 def empty_frame() -> dict:
     """The fields before release (no budget yet)."""
     return dict.fromkeys(FIELDS, 0.0)
-
-
-def summary(frames: dict, after: np.ndarray) -> dict:
-    """{mechanism: J lost by the end of the record, and share of the loss} for `summary.json` and reports."""
-    if not after.any() or "energy_integrator_j" not in frames:
-        return {}
-    total = float(frames["energy_dissipated_j"][after][-1] - frames["energy_dissipated_j"][after][0])
-    out = {"lost_j": total}
-    for field in FIELDS:
-        name = field.removeprefix("energy_").removesuffix("_j")
-        value = float(frames[field][after][-1])
-        out[f"{name}_j"] = value
-        out[f"{name}_share"] = value / total if total > 0 else None
-    return out

@@ -33,8 +33,7 @@ from typing import Callable, Iterator, Optional, Sequence, Union
 import mujoco
 import numpy as np
 
-from slinky_mj import atomic
-from slinky_mj.sim import recording
+from slinky_mj import atomic, runfile
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.generator import CAMERAS
 
@@ -311,7 +310,7 @@ def _check_times(recorded_times_s: np.ndarray, times_s: np.ndarray) -> np.ndarra
     return times
 
 
-def _caption(run: recording.Run) -> Callable[[int], str]:
+def _caption(run: runfile.Run) -> Callable[[int], str]:
     """Overlay text for recorded frame i: time since release, the protocol's twist and the phase."""
     protocol = run.params.get("protocol", {})
     turns = protocol.get("twist_turns")
@@ -321,7 +320,7 @@ def _caption(run: recording.Run) -> Callable[[int], str]:
     return lambda i: f"t = {times[i]:.3f} s   {what}   {'released' if released[i] else 'held'}"
 
 
-def _ghost_source(run: recording.Run, ghost: Optional[GhostSource], model: mujoco.MjModel):
+def _ghost_source(run: runfile.Run, ghost: Optional[GhostSource], model: mujoco.MjModel):
     """A function frame index -> list of (pos, radius, rgba), checking the ghost's shape once."""
     if ghost is None:
         return lambda i: ()
@@ -367,7 +366,7 @@ class Frames:
     Each iteration renders again; `np.stack(list(frames))` gives a (nout, H, W, 3) array.
     """
 
-    def __init__(self, run: recording.Run, *, views: tuple, width: int, height: int, fps: float,
+    def __init__(self, run: runfile.Run, *, views: tuple, width: int, height: int, fps: float,
                  times_s: np.ndarray, overlay: bool, ghost: Optional[GhostSource], progress: bool, backend: str,
                  quality: Quality):
         self._run = run
@@ -426,7 +425,7 @@ def _bar(enabled: bool, total: int):
     return tqdm(total=total, unit="frame", leave=False, disable=not enabled)
 
 
-def render_frames(run: recording.Run, *, views: Union[str, Sequence[str]] = ("side",), width: int = 1280,
+def render_frames(run: runfile.Run, *, views: Union[str, Sequence[str]] = ("side",), width: int = 1280,
                   height: int = 720, fps: Optional[float] = None, slowmo: float = 1.0,
                   times_s: Optional[Sequence[float]] = None, overlay: bool = True,
                   ghost_marker_pos_m: Optional[GhostSource] = None, progress: bool = False,
@@ -517,7 +516,7 @@ def write_video(frames: Iterator[np.ndarray], path: os.PathLike, *, fps: float) 
     return path
 
 
-def render_video(run: recording.Run, *, path: os.PathLike, views: Union[str, Sequence[str]] = ("side",),
+def render_video(run: runfile.Run, *, path: os.PathLike, views: Union[str, Sequence[str]] = ("side",),
                  fps: Optional[float] = None, width: int = 1280, height: int = 720, slowmo: float = 1.0,
                  progress: bool = False, **options) -> Frames:
     """`render_frames` written to `path` (.mp4 or .gif); the path is checked first.
@@ -531,7 +530,7 @@ def render_video(run: recording.Run, *, path: os.PathLike, views: Union[str, Seq
     return frames
 
 
-def write_still(run: recording.Run, *, time_s: float, path: os.PathLike, view: str = "side", width: int = 1280,
+def write_still(run: runfile.Run, *, time_s: float, path: os.PathLike, view: str = "side", width: int = 1280,
                 height: int = 720, **options) -> pathlib.Path:
     """PNG of the recorded frame nearest `time_s` (s, 0 at release) from camera `view` ("all" tiles them).
 
@@ -606,7 +605,7 @@ class FpsReport:
         return self.frames / self.wall_s
 
 
-def measure_fps(run: recording.Run, *, views: Union[str, Sequence[str]] = ("side",), width: int = 1280,
+def measure_fps(run: runfile.Run, *, views: Union[str, Sequence[str]] = ("side",), width: int = 1280,
                 height: int = 720, frames: int = 300, encode: bool = True, **options) -> FpsReport:
     """Renders (and encodes to a temporary MP4 if `encode`) `frames` distinct recorded frames, timing each part.
 

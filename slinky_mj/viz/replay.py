@@ -72,7 +72,7 @@ def wire_points_m(*, radius_m: np.ndarray, height_m: np.ndarray, azimuth_rad: np
 
 
 def from_run(run, *, max_frames: int = MAX_FRAMES) -> Replay:
-    """The replay of a recorded run (`recording.Run`), at most `max_frames` frames, evenly strided."""
+    """The replay of a recorded run (`runfile.Run`), at most `max_frames` frames, evenly strided."""
     if max_frames < 2:
         raise SlinkyInputError(f"a replay needs at least 2 frames (got max_frames={max_frames})")
     time_s = np.asarray(run["time_s"], dtype=float)

@@ -11,10 +11,9 @@ from __future__ import annotations
 import json
 import pathlib
 
-from slinky_mj import atomic
+from slinky_mj import atomic, runfile
 from slinky_mj.analysis.comparison import analyse, predictability_entry
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.sim import recording
 from slinky_mj.viz.compare_figures import FIGURES
 from slinky_mj.viz import replay
 from slinky_mj.viz.figures import png
@@ -53,7 +52,7 @@ def compare(run_dir, out_dir, *, integrator_damping: bool = True, ensemble_dir=N
     out = pathlib.Path(out_dir)
     if out.exists() and not out.is_dir():
         raise SlinkyInputError(f"cannot create output folder {str(out)!r}: a file is in the way; choose another --out")
-    run = recording.Run(run_dir)
+    run = runfile.Run(run_dir)
     comparison = analyse(run, integrator_damping=integrator_damping)
     comparison.metrics["predictability"] = predictability_entry(run, ensemble_dir)
     figures = {key: png(draw(comparison)) for key, draw in FIGURES.items()}

@@ -159,7 +159,7 @@ def _contact_energy_markdown(metrics: dict) -> list:
 def _silhouette_markdown(entry: dict) -> list:
     lines = [
         "", "## Side-view silhouette", "",
-        "The coil mesh's outline seen along y (`mesh.side_silhouette`, rows "
+        "The coil mesh's outline seen along y (`surface.side_silhouette`, rows "
         f"{1e3 * entry['resolution_m']:.3g} mm apart). R: half the width of each one-pitch window (rightmost "
         "right edge minus leftmost left edge), median over the windows, less half the wire's radial width (a "
         "chain of chords reads up to 1 - cos(pi / segments per turn) low). Axial length: the silhouette's "
