@@ -3,7 +3,7 @@
 Layout (one concept per module):
 
 * ``slinky_mj.model``: the spring and its MJCF (params, presets, derived, helix, backends, generator,
-  timestep, contact);
+  timestep, contact, dissipation, the coil surface);
 * ``slinky_mj.sim``: running it (protocols and the run loop in simulate, observe, recording, energy,
   task, batch);
 * ``slinky_mj.analysis``: what a run measures and what theory predicts (measures, extract, predict,
@@ -11,13 +11,14 @@ Layout (one concept per module):
 * ``slinky_mj.viz``: pictures (render, mesh, figures);
 * ``slinky_mj.workflows``: what the CLI runs (compare, reproduce, calibrate, sweep, bench, converge,
   ensemble);
+* ``slinky_mj.runfile``: the run file's format and its reader, below everything that reads a run;
 * ``slinky_mj.cli``, ``slinky_mj.errors``, ``slinky_mj.atomic``: the command line and shared plumbing.
 
 The flat names of earlier versions (``slinky_mj.simulate``, ``slinky_mj.report``, ...) still import;
 see :mod:`slinky_mj._aliases`.
 """
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 from slinky_mj import _aliases
 
