@@ -1,4 +1,4 @@
-"""The seed setup at several twists, simulated and compared, for the coupled models' table (issue 16).
+"""The seed setup at several twists, simulated and compared, for the coupled models' table.
 
     python scripts/coupled_seed_setup.py 1 2 3 4
 

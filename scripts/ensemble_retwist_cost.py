@@ -1,10 +1,10 @@
-"""Issue 12: what re-twisting a shared preparation saves an ensemble, against preparing every member.
+"""What re-twisting a shared preparation saves an ensemble, against preparing every member.
 
     python scripts/ensemble_retwist_cost.py [--members 4] [--duration-s 0.5]
 
 The seed's default experiment (mini slinky, 3 turns, the model's defaults) with `ensemble`'s default
 perturbation draws (seed 0). In one process, one after the other: every member prepared from rest and
-released (`simulate.run`, the ensemble before issue 12), then one shared preparation and every member
+released (`simulate.run`, as `ensemble` did before it re-twisted), then one shared preparation and every member
 re-twisted from it and released (`simulate.retwist`, `simulate.run_from`). Prints the wall times and, per
 member, the first swing both ways.
 """

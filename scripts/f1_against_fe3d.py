@@ -1,4 +1,4 @@
-"""Free-space f1 and front against the 3D frame model at several segment counts (issue 12).
+"""Free-space f1 and front against the 3D frame model at several segment counts.
 
     python scripts/f1_against_fe3d.py 8,12,16,24
 

@@ -1,10 +1,10 @@
-"""The worst penetration of one run recorded at two frame rates (VALIDATION.md, Contact).
+"""The worst penetration of one run recorded at two frame rates (VALIDATION.md, Penetration).
 
 Each frame holds the largest penetration of every step since the frame before. Before the step-resolved reading a frame held
 only its own instant's, and the mini at 4 turns read 7.4 % of the thickness at 120 fps against 12.7 % at
 2000 fps. The two runs were not the same run: the settling test ran once per tracking chunk, which the frame
 rate sets, so they released at instants a chunk apart and then parted (the dance is chaotic past its
-horizon); after the fix they read 26.0 % and 15.5 %, two draws. Since issue 23 the settling test runs at
+horizon); after the fix they read 26.0 % and 15.5 %, two draws. Now the settling test runs at
 fixed intervals of simulated time and the two are one run: 17.5 % at both, over the 10 % limit.
 
 Run from the repository root: python scripts/penetration_sampling.py [TWIST_TURNS SEGMENTS_PER_TURN DURATION_S]

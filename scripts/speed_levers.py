@@ -1,4 +1,4 @@
-"""Issue 12: the cost of the seed's default dance, where it goes, and what each lever buys at what accuracy.
+"""The cost of the seed's default dance, where it goes, and what each lever buys at what accuracy.
 
     python scripts/speed_levers.py [--after-s 0.45] [--out renders/speed_levers.json]
 

@@ -1,4 +1,4 @@
-"""Issue 14: does the walk survive a smaller step, finer segments and a tiny perturbation?
+"""Does the walk survive a smaller step, finer segments and a tiny perturbation?
 
     python scripts/stairs_convergence.py [--preset plastic] [--only NAME,...] [--out renders/stairs/convergence.json]
 

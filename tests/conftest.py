@@ -1,6 +1,6 @@
-"""Runs shared by several test modules, simulated once per test session.
+"""Runs shared by several test modules, simulated once per test run.
 
-The cache of prepared springs (`slinky_mj.sim.cache`) lives in a temporary folder: one for the session's
+The cache of prepared springs (`slinky_mj.sim.cache`) lives in a temporary folder: one for the
 shared runs, and a fresh one for each test, so that no test reads a preparation another test made (or the
 user's own cache) and none writes to ~/.cache. Subprocesses inherit it through the environment.
 

@@ -16,7 +16,7 @@ from slinky_mj.model.params import ModelOptions
 ORDER_EXACT = 1e-9
 # MuJoCo's discrete integrator is first order in h; with contact the observed order of the first swing
 # was 1.1 (friction 0) and 2.1 (friction 0.3) on this case with chord-inertia segments. With the arc's
-# inertia (issue 12) the steps 4e-4, 2e-4, 1e-4 s are not yet asymptotic (order 0.38, measured) and
+# inertia the steps 4e-4, 2e-4, 1e-4 s are not yet asymptotic (order 0.38, measured) and
 # 2e-4, 1e-4, 5e-5 s give 0.77, so the finer three are used. On a later host (AMD EPYC, the same MuJoCo
 # 4.1.0 and the same code) they gave 0.45 (-0.7719, -0.7764, -0.7796 turns): the order, a ratio of two
 # differences of 4e-3 and 3e-3 turns, moves with the host's floating point in a contact-rich step. Accept

@@ -19,7 +19,7 @@ from slinky_mj.model.params import RibbonSection
 
 TURNS = conftest.SHARED_TURNS
 TWIST_TURNS = conftest.LINEAR_TWIST.twist_turns
-"""A small twist on a short spring: n / N0 = 1.7 %, the linear regime (the session's `linear_run_dir`)."""
+"""A small twist on a short spring: n / N0 = 1.7 %, the linear regime (conftest's shared `linear_run_dir`)."""
 OPTIONS = conftest.FREE_OPTIONS
 
 ROUND_OFF_ATOL = 1e-12

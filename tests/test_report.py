@@ -30,7 +30,7 @@ from slinky_mj.model.params import ModelOptions
 SHORT_TURNS = conftest.SHARED_TURNS
 OPTIONS = conftest.FREE_OPTIONS
 SMALL_TWIST = conftest.LINEAR_TWIST
-"""n / N0 = 1.7 %: linear.  0.5 s is four linear periods of the 3-turn spring (the session's `linear_run_dir`)."""
+"""n / N0 = 1.7 %: linear.  0.5 s is four linear periods of the 3-turn spring (conftest's shared `linear_run_dir`)."""
 LARGE_TWIST = simulate.TwistRelease(twist_turns=0.5, duration_s=0.5, fps=500)
 """n / N0 = 17 %.  The largest twist on 3 turns where the 1D nonlinear model still beats the linear one:
 at 1 turn the 3-turn spring's response is 3D (lateral and rocking modes take over within a period) and

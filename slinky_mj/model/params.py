@@ -299,7 +299,7 @@ class ModelOptions:
     chord inertia), and the seed setup's first swing at 3 turns is -2.20 turns at 8, 12, 16 and 24 a turn
     alike. 12 a turn is not the default although the seed's demo then runs 1.35x faster: its 12-gon coils
     touch 1.65x as often after release (63 against 38 contacts on average) and that run stopped at 0.73 s
-    against 1.61 s (BENCHMARKS.md, issue 12). The axial rate G J / (S R^2) is 2.0 % low at 12 a turn,
+    against 1.61 s (BENCHMARKS.md). The axial rate G J / (S R^2) is 2.0 % low at 12 a turn,
     0.55 % at 24.
     """
 
