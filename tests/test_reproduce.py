@@ -1,6 +1,7 @@
 """`slinky-mj reproduce --quick`: the CI-sized rerun of the seed's programme, and its measurements."""
 
 import dataclasses
+import io
 import json
 import math
 import pathlib
@@ -9,10 +10,11 @@ import shutil
 import numpy as np
 import pytest
 
-from slinky_mj import cli
+from slinky_mj import cli, runfile
 from slinky_mj.model import derived, presets
 from slinky_mj.analysis import programme
 from slinky_mj.sim import resume
+from slinky_mj.viz import browser, replay
 from slinky_mj.workflows import reproduce
 from slinky_mj.errors import SlinkyInputError
 
@@ -31,6 +33,15 @@ CREST_SPEED_REL = 1e-9
 # The markers ride on the coils, whose centres also sway sideways (the rocking modes, largest at the top):
 # up to 1.3 R in the quick runs. Twice R would mean a coil flung a whole radius off the axis.
 SIDE_AMPLITUDE_MAX_RADII = 2.0
+REPLAY_READY_MS = 30_000
+"""Unpacking three.js and the data and the first WebGL frame take about 1 s under SwiftShader (as in
+test_html_report); the 1080 degree run has more frames than that test's run."""
+REPLAY_BACKGROUND_RGB = (0xF4, 0xF4, 0xF4)
+REPLAY_COLOUR_ATOL = 40
+"""Shading spreads the tubes' colours; the background is flat."""
+REPLAY_MIN_DRAWN_FRACTION = 0.005
+"""The wire covers a few per cent of the canvas at the default camera (3.1 % in test_html_report's run); a
+blank canvas 0."""
 TABLE1_KEYS = {"twist_turns", "seed_theoretical_m_s", "seed_experimental_m_s", "simulated_m_s", "linear_m_s",
                "nonlinear_m_s"}
 PARTS = ("table1", "coupled", "experiment1", "experiment2", "experiment3", "long_run", "friction", "damping",
@@ -80,7 +91,30 @@ def test_every_part_is_in_the_json_and_the_report(quick):
         assert f"]({name})" in text
     page = (out / reproduce.HTML_FILE).read_text()
     assert page.count("data:image/png;base64,") == len(reproduce.FIGURE_FILES)
-    assert page.count("<h2>") == sum(line.startswith("## ") for line in text.splitlines()) > 0
+    # Every section of the Markdown, and the replay of the 1080 degree run before them.
+    assert page.count("<h2>") == sum(line.startswith("## ") for line in text.splitlines()) + 1 > 1
+    assert page.count('id="replay-canvas"') == 1
+
+
+@pytest.mark.skipif(browser.executable() is None, reason="no Chromium (Debian: apt-get install -y chromium)")
+def test_the_page_in_a_browser_shows_its_figures_and_the_1080_degree_replay(quick):
+    from PIL import Image
+
+    out, _ = quick
+    with browser.open_page(out / reproduce.HTML_FILE) as (page, messages):
+        page.wait_for_selector("#replay-canvas[data-state]", timeout=REPLAY_READY_MS)
+        assert page.get_attribute("#replay-canvas", "data-state") == "ready", page.text_content("#replay-time")
+        widths = page.evaluate("Array.from(document.images, i => i.complete ? i.naturalWidth : 0)")
+        assert len(widths) == len(reproduce.FIGURE_FILES) and min(widths) > 0
+        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        shot = np.asarray(Image.open(io.BytesIO(page.locator("#replay-canvas").screenshot())).convert("RGB"))
+        drawn = np.mean(np.any(np.abs(shot.astype(int) - REPLAY_BACKGROUND_RGB) > REPLAY_COLOUR_ATOL, axis=-1))
+        assert drawn > REPLAY_MIN_DRAWN_FRACTION
+        # The replay is the 1080 degree run's, at its recorded frames (at most `replay.MAX_FRAMES`).
+        plan = reproduce.Plan.quick()
+        long_run = runfile.Run(out / reproduce.run_keys(plan)["long"][0].name(plan) / "run")
+        assert int(page.get_attribute("#replay-slider", "max")) == replay.from_run(long_run).time_s.size - 1
+    assert [text for kind, text in messages if kind in ("error", "pageerror")] == []
 
 
 def test_the_claims_table_judges_every_claim_from_the_run(quick):

@@ -28,7 +28,8 @@ simulation and the linear and nonlinear models side by side where they apply:
 
 The measurements are defined in :mod:`slinky_mj.analysis.programme`. Outputs: `table1.json`, `experiment3.json`,
 `reproduce.json` (every number), `reproduce.md` and its PNG figures, `reproduce.html` (the same
-Markdown as one page, figures embedded), one `run_NAME/` folder per run, and the
+Markdown as one page, figures embedded, with a 3D replay of the 1080 degree run), one `run_NAME/` folder
+per run, and the
 ensembles' folders (`ensemble_long/`, `ensemble_friction_muF/`). `--resume` reuses the recordings already
 there that are this plan's runs (`slinky_mj.sim.resume`).
 """
@@ -41,7 +42,7 @@ import pathlib
 from typing import Optional
 
 
-from slinky_mj import atomic
+from slinky_mj import atomic, runfile
 from slinky_mj.sim import batch, resume, simulate
 from slinky_mj.workflows import compare, ensemble as ensemble_lib, html_report
 from slinky_mj.analysis import claims as claims_lib, programme
@@ -49,6 +50,7 @@ from slinky_mj.analysis.continuum import seed as seed_data
 from slinky_mj.analysis.reproduction import (  # noqa: F401  (limits_table, penetration_table: the old names)
     ENSEMBLE_DIR, add_friction_ensembles, assemble, ensemble_dir_of, ensemble_judgement, limits_table,
     penetration_table)
+from slinky_mj.viz import replay
 from slinky_mj.viz.figures import png
 from slinky_mj.viz.reproduce_figures import FIGURE_FILES, FIGURES
 from slinky_mj.workflows.reproduce_markdown import markdown
@@ -299,9 +301,19 @@ def write_outputs(plan: Plan, out: pathlib.Path, keys: dict, results: dict, ense
     atomic.write_text(out / "reproduce.json", json.dumps(numbers, indent=2) + "\n")
     text = markdown(numbers)
     atomic.write_text(out / "reproduce.md", text)
+    long_run = keys["long"][0]
     atomic.write_text(out / HTML_FILE, html_report.render_html(
-        text, figures={FIGURE_FILES[key]: data for key, data in figures.items()}))
+        text, figures={FIGURE_FILES[key]: data for key, data in figures.items()},
+        replay_html=long_run_replay(out / long_run.name(plan) / "run", results.get(long_run))))
     return numbers
+
+
+def long_run_replay(run_dir: pathlib.Path, result: Optional[dict]) -> Optional[str]:
+    """The 3D replay of the 1080 degree run (the seed's 5.7.1 record) for reproduce.html, as compare's
+    report.html has it (`viz.replay`); None where that run failed, and the page then has no replay."""
+    if result is None or result.get("error") is not None:
+        return None
+    return replay.html(replay.pack(replay.from_run(runfile.Run(run_dir))))
 
 
 # ----------------------------------------------------------------------------------------------------
