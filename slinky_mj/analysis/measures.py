@@ -15,6 +15,7 @@ Definitions (turns are 2 pi rad; time 0 is the release):
 * **Energy lost by t**: the fraction of the mechanical energy at release that is gone at time t.
 * **Axial symmetry**: the coil centres' offset from the axis over R and the largest axial extent over
   the length at release (:mod:`slinky_mj.analysis.coils`, summary.json's ``axisymmetry``).
+* **Energy budget**: `energy_budget`, the J each mechanism took by the end of the record and its share.
 * **Predictability horizon** between two runs: the first time their top angles differ by more than
   `HORIZON_TURNS`; None when they never do within the shorter record (no finite horizon).
 """
@@ -24,6 +25,7 @@ from typing import Optional
 
 import numpy as np
 
+from slinky_mj import runfile
 from slinky_mj.analysis.continuum import fitting
 from slinky_mj.model import derived
 
@@ -118,6 +120,33 @@ def energy_lost_fraction(frames: dict, at_s: float = ENERGY_LOSS_TIME_S) -> Opti
     if available <= 0:
         return None
     return float((e[0] - np.interp(at_s, t, e)) / available)
+
+
+def energy_budget(frames: dict, after: np.ndarray) -> dict:
+    """{mechanism: J lost by the end of the record, and share of the loss} for `summary.json` and reports.
+
+    `frames` maps the run file's energy fields (`runfile.ENERGY_FIELDS` and `energy_dissipated_j`, and where
+    recorded `runfile.STORED_ENERGY_FIELDS` with the elastic and kinetic energies) to (nframes,) arrays; `after` is (nframes,) bool, True after release. {} where nothing was released or
+    the record predates the budget.
+    """
+    if not after.any() or "energy_integrator_j" not in frames:
+        return {}
+    total = float(frames["energy_dissipated_j"][after][-1] - frames["energy_dissipated_j"][after][0])
+    out = {"lost_j": total}
+    for field in runfile.ENERGY_FIELDS:
+        name = field.removeprefix("energy_").removesuffix("_j")
+        value = float(frames[field][after][-1])
+        out[f"{name}_j"] = value
+        out[f"{name}_share"] = value / total if total > 0 else None
+    if "energy_segment_scale_kinetic_j" in frames:
+        # Held in the shortest waves, as a share of the elastic and kinetic energy at release (the twist's
+        # energy, which the dance spends; gravity's is counted from z = 0), not of the loss.
+        held = np.asarray(frames["energy_segment_scale_kinetic_j"])[after]
+        e0 = float(sum(np.asarray(frames[f"energy_{k}_j"])[after][0] for k in ("elastic", "kinetic")))
+        out["segment_scale_kinetic_end_j"] = float(held[-1])
+        out["segment_scale_kinetic_max_j"] = float(np.nanmax(held))
+        out["segment_scale_kinetic_max_of_release"] = out["segment_scale_kinetic_max_j"] / e0 if e0 else None
+    return out
 
 
 def horizon_s(time_a, top_a_rad, time_b, top_b_rad, *, threshold_turns: float = HORIZON_TURNS) -> Optional[float]:

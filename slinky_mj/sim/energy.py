@@ -31,14 +31,11 @@ elliptic cone the whole contact work goes to `impact`.
 import mujoco
 import numpy as np
 
-MECHANISMS = ("friction", "impact", "joint_damping", "air", "welds")
-# Frame fields of the run file (cumulative J since release, 0 before): one per mechanism plus the remainder.
-FIELDS = {f"energy_{name}_j": f"energy dissipated by {name.replace('_', ' ')} since release"
-          for name in MECHANISMS}
-FIELDS["energy_integrator_j"] = "energy lost since release and not accounted for by a mechanism (the integrator)"
-# Energy held, not lost: the kinetic energy of the wire's shortest waves at each frame
-# (`SpringObserver.segment_scale_kinetic_energy_j`).
-STORED_FIELDS = {"energy_segment_scale_kinetic_j": "kinetic energy in the wire's shortest waves (2-4 segments)"}
+# The mechanisms' names and their fields are part of the run file's format; the summary of a recorded
+# budget is a measure of the run (summary.json and the comparison report read the same one).
+from slinky_mj.analysis.measures import energy_budget as summary  # noqa: F401
+from slinky_mj.runfile import ENERGY_FIELDS as FIELDS, ENERGY_MECHANISMS as MECHANISMS  # noqa: F401
+from slinky_mj.runfile import STORED_ENERGY_FIELDS as STORED_FIELDS  # noqa: F401
 
 _PYRAMIDAL = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_PYRAMIDAL)
 _FRICTIONLESS = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_FRICTIONLESS)
@@ -103,25 +100,3 @@ class EnergyBudget:
 def empty_frame() -> dict:
     """The fields before release (no budget yet)."""
     return dict.fromkeys(FIELDS, 0.0)
-
-
-def summary(frames: dict, after: np.ndarray) -> dict:
-    """{mechanism: J lost by the end of the record, and share of the loss} for `summary.json` and reports."""
-    if not after.any() or "energy_integrator_j" not in frames:
-        return {}
-    total = float(frames["energy_dissipated_j"][after][-1] - frames["energy_dissipated_j"][after][0])
-    out = {"lost_j": total}
-    for field in FIELDS:
-        name = field.removeprefix("energy_").removesuffix("_j")
-        value = float(frames[field][after][-1])
-        out[f"{name}_j"] = value
-        out[f"{name}_share"] = value / total if total > 0 else None
-    if "energy_segment_scale_kinetic_j" in frames:
-        # Held in the shortest waves, as a share of the elastic and kinetic energy at release (the twist's
-        # energy, which the dance spends; gravity's is counted from z = 0), not of the loss.
-        held = np.asarray(frames["energy_segment_scale_kinetic_j"])[after]
-        e0 = float(sum(np.asarray(frames[f"energy_{k}_j"])[after][0] for k in ("elastic", "kinetic")))
-        out["segment_scale_kinetic_end_j"] = float(held[-1])
-        out["segment_scale_kinetic_max_j"] = float(np.nanmax(held))
-        out["segment_scale_kinetic_max_of_release"] = out["segment_scale_kinetic_max_j"] / e0 if e0 else None
-    return out
