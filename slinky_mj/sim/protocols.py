@@ -41,6 +41,7 @@ from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model import contact as contact_lib, generator, stairs as stairs_lib, timestep as timestep_lib
 from slinky_mj.model.generator import BuiltModel
 from slinky_mj.model.params import ModelOptions, Slinky
+from slinky_mj.sim import equilibrium_start
 
 # Position servo of the clamp: stiff enough that the clamp lags the commanded angle by less than 1e-3 of
 # the twist at the spring's static torque, critically damped. Both are implicit under `discrete`.
@@ -64,6 +65,10 @@ STAIRS_IMPACT_FACTOR = 2.0
 # Stairs: the resolution the CLI uses when the user names none. The walk's landings agree at 6 and 8 a
 # turn (VALIDATION.md, stairs), and 6 keeps a 3-step walk of a preset to minutes (24 would take hours).
 STAIRS_SEGMENTS_PER_TURN = 6
+# How a twist-and-release preparation reaches the twisted stack: `equilibrium` places the spring in its
+# computed equilibrium pose (`equilibrium_start`) and settles from there; `twist` turns the top with the servo
+# at the twist rate from rest, as the seed's experiment does, and then settles (the reference).
+STARTS = ("equilibrium", "twist")
 # Drop: the bottom has started to move when it is this many wire thicknesses from where it hung.
 DROP_ONSET_THICKNESSES = 0.5
 # Drop: the collapse (the top has caught up with the bottom) is the first minimum of the axial extent
@@ -97,6 +102,7 @@ class TwistRelease:
     settle_kinetic_ratio: float = 1e-4
     max_settle_s: float = 5.0
     settle_damping_s: Optional[float] = None
+    start: str = "twist"
 
     name = "twist"
     settles = True
@@ -108,6 +114,8 @@ class TwistRelease:
         if not (math.isfinite(self.twist_rate_turns_s) and self.twist_rate_turns_s > 0):
             raise SlinkyInputError(f"twist rate must be > 0 turns/s (got {self.twist_rate_turns_s!r}); "
                                    "fix --twist-rate-turns-s")
+        if self.start not in STARTS:
+            raise SlinkyInputError(f"unknown start {self.start!r}; choose one of {', '.join(STARTS)} (fix --start)")
 
     @property
     def twist_rad(self) -> float:
@@ -116,8 +124,8 @@ class TwistRelease:
 
     @property
     def drive_s(self) -> float:
-        """How long the servo turns the top before settling starts."""
-        return abs(self.twist_turns) / self.twist_rate_turns_s
+        """How long the servo turns the top before settling starts (none from the computed start)."""
+        return 0.0 if self.start == "equilibrium" else abs(self.twist_turns) / self.twist_rate_turns_s
 
     def model_options(self, options: ModelOptions, slinky: Slinky) -> ModelOptions:
         if options.closing_speed_m_s is not None:
@@ -151,15 +159,22 @@ class TwistRelease:
         return {
             "equality": mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, "clamp_weld"),
             "clamp_turn_qpos": model.jnt_qposadr[joint("clamp_turn")],
+            "clamp_slide_qpos": model.jnt_qposadr[joint("clamp_slide")],
             "clamp_dofs": [model.jnt_dofadr[joint(j)] for j in ("clamp_slide", "clamp_turn")],
             "servo": mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, "clamp_servo"),
         }
 
     def initial_state(self, built: BuiltModel, data: mujoco.MjData, fixture: dict) -> None:
-        """The spring at rest, as built."""
+        """The spring at rest, as built (`twist`), or twisted in its computed equilibrium (`equilibrium`)."""
+        if self.start == "equilibrium":
+            equilibrium_start.place(built, data, fixture, twist_rad=self.twist_rad)
 
     def drive(self, data: mujoco.MjData, fixture: dict, time_s: float) -> bool:
-        """Turns the servo at the twist rate up to the twist; True while it is still turning."""
+        """Turns the servo at the twist rate up to the twist; True while it is still turning. From the
+        computed start the servo holds the twist from the first step."""
+        if self.start == "equilibrium":
+            data.ctrl[fixture["servo"]] = self.twist_rad
+            return False
         full = abs(self.twist_rad)
         target = math.copysign(min(full, 2.0 * math.pi * self.twist_rate_turns_s * time_s), self.twist_rad)
         data.ctrl[fixture["servo"]] = target

@@ -35,6 +35,7 @@ from slinky_mj import __version__, stopping
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.generator import BuiltModel
 from slinky_mj.model.helix import marker_vertex_indices
+from slinky_mj.sim.equilibrium_start import REFERENCE_AZIMUTH_KEY
 from slinky_mj.sim.observe import AngleUnwrapper, SpringObserver
 from slinky_mj.model.params import ModelOptions, Slinky
 from slinky_mj.sim.protocols import (  # noqa: F401  (the documented names simulate.TwistRelease, ...)
@@ -246,7 +247,10 @@ class _Session:
         # (`frame_steps`, kept while preparing) missed it by up to half a chunk (55 and 64 fps were recorded
         # for 60). The intervals then differ by a step at most; `measures.sample_interval_s` is their mean.
 
-        self.unwrap = AngleUnwrapper(self.obs.wire_azimuth_rad(d), self.obs.rest_azimuth_rad)
+        # Unwrapped from the rest shape, or from the azimuths of a start placed away from it (a top turned by
+        # whole turns would otherwise read as not turned at all).
+        self.unwrap = AngleUnwrapper(self.obs.wire_azimuth_rad(d),
+                                     self.fixture.get(REFERENCE_AZIMUTH_KEY, self.obs.rest_azimuth_rad))
         self.marker_vertices = np.array([int(v) for v in _marker_vertices(self.built)])
         self.writer = None
         self.frames = {name: [] for name in recording.FRAME_FIELDS}
