@@ -183,6 +183,10 @@ def add_protocol_arguments(parser: argparse.ArgumentParser) -> None:
     g.add_argument("--twist-turns", type=float, default=simulate.TwistRelease.twist_turns,
                    help="turns of twist at the top; any real number")
     g.add_argument("--twist-rate-turns-s", type=float, default=simulate.TwistRelease.twist_rate_turns_s)
+    g.add_argument("--start", choices=simulate.STARTS, default=simulate.TwistRelease.start,
+                   help="twist: how the twisted stack is reached; equilibrium places it in its computed pose (seed "
+                        "eqs. 3-4) and settles, twist turns the top from rest at the twist rate "
+                        f"(default: {simulate.TwistRelease.start})")
     g.add_argument("--duration-s", type=float, help="time recorded after release (default: protocol's)")
     g.add_argument("--fps", type=float, help="recorded frames per second (default: protocol's)")
     g.add_argument("--settle-kinetic-ratio", type=float, help="settled when kinetic < ratio x elastic energy")
@@ -211,7 +215,7 @@ def protocol_from_args(args):
     kwargs = {k: v for k, v in (("duration_s", args.duration_s), ("fps", args.fps),
                                 ("settle_kinetic_ratio", args.settle_kinetic_ratio)) if v is not None}
     if cls is simulate.TwistRelease:
-        kwargs.update(twist_turns=args.twist_turns, twist_rate_turns_s=args.twist_rate_turns_s)
+        kwargs.update(twist_turns=args.twist_turns, twist_rate_turns_s=args.twist_rate_turns_s, start=args.start)
     if cls is simulate.StairsWalk:
         kwargs.update(step_height_m=1e-3 * args.step_height_mm, step_depth_m=1e-3 * args.step_depth_mm,
                       steps=args.steps, tip_angle_deg=args.tip_angle_deg, place=args.place,

@@ -8,10 +8,15 @@ pitches (seed eq. 4). The pose built here is that helix, made exact for the rigi
   angle limit of eq. 3);
 - the base vertex stays where the base clamp holds it, and the top segment where the clamp's weld holds it:
   at the rest radius, turned by the twist and lifted by the stack's growth (the clamp slides);
-- between them the coils wind about an axis offset from the clamps' axis by R0 - R, so that a coil of the
-  smaller radius R passes through both ends. At whole turns of twist the offset is the same at both ends
-  (the coils are circles through the base vertex, as the servo's twist leaves them); otherwise it turns
-  with the top, and the axis runs straight between the two offsets;
+- between them the coils wind at the radius R about an axis offset from the clamps' axis: at each end it
+  passes through the centre of the circle of radius R that holds that end's rest chord (the clamped top
+  segment's; at the base, the chord that would end at the base vertex). At whole turns of twist the two
+  centres coincide and every coil is the same circle through the base vertex, as the servo's twist leaves
+  them; otherwise the axis runs straight from one centre to the other;
+- the clamped top segment keeps its rest slope over the wider angle it spans about that axis, so the last
+  coil climbs the difference to put it a pitch above the coil below (at whole turns the stack then stands
+  N0 + n pitches high, eq. 4, as the servo's twist leaves it; without the climb it stood lower by the
+  difference, 1 % on a 3-turn spring at 8 a turn, and the contacts lifted it while settling);
 - the section frames follow the helix convention (`model.helix`: x along the chord, y towards the coils'
   axis), and the hinge angles are the rotations between neighbouring frames against the rest shape.
 
@@ -58,7 +63,7 @@ class TwistedPose:
       azimuth_rad: (nseg + 1,) the vertices' azimuths about the clamps' axis, unwrapped along the wire
         from the base's rest azimuth.
       radius_m: the coils' radius R between the end segments.
-      axis_offset_m: |R0 - R|, how far the coils' axis lies from the clamps'.
+      axis_offset_m: how far the coils' axis lies from the clamps' at the base (about R0 - R).
       clamp_lift_m: how far the top clamp slides up.
     """
 
@@ -104,34 +109,42 @@ def twisted_pose(helix: HelixDiscretisation, *, num_fixed: int, twist_rad: float
         return (reach * np.array([math.cos(bisector_b), math.sin(bisector_b)]),
                 reach * np.array([math.cos(bisector_t), math.sin(bisector_t)]))
 
-    def ends(radius: float) -> tuple[float, float]:
-        """The azimuths, about the axis at each end, of the base vertex and of the top segment's first."""
+    def ends(radius: float) -> tuple[float, float, float]:
+        """The azimuths, about the axis at each end, of the base vertex and of the top segment's first, and
+        how much more than the coils' pitch the last coil rises."""
         c_b, c_t = centres(radius)
-        (xb, yb), (xt, yt) = rest_v[base, :2] - c_b, held[0, :2] - c_t
+        (xb, yb), (xt, yt), (xe, ye) = rest_v[base, :2] - c_b, held[0, :2] - c_t, held[1, :2] - c_t
         start, end = math.atan2(yb, xb), math.atan2(yt, xt)
         # The same turn count as the clamp's azimuth: the wrap of the end about its own centre follows it.
         end += 2.0 * math.pi * round((rest_phi[top] + twist_rad - rest_phi[base] - (end - start)) / (2.0 * math.pi))
-        return start, end
+        # The clamped top segment keeps its rest slope over the wider angle it spans about the smaller coils'
+        # axis: on the stack it would end lower than a pitch above the coil below it, so the last coil climbs
+        # the difference (at whole turns the top then stands N0 + n pitches high, seed eq. 4).
+        span = (math.atan2(ye, xe) - end) % (2.0 * math.pi)
+        rise = pitch_per_rad * span - (rest_v[top + 1, 2] - rest_v[top, 2]) if stacked else 0.0
+        return start, end, rise
 
-    def curve(phi: float, radius: float, start: float, end: float) -> np.ndarray:
+    def curve(phi: float, radius: float, start: float, end: float, rise: float) -> np.ndarray:
         c_b, c_t = centres(radius)
         u = (phi - start) / (end - start)
         centre = (1.0 - u) * c_b + u * c_t
+        last = min(2.0 * math.pi, end - start)
+        climb = rise * min(max((phi - end + last) / last, 0.0), 1.0)
         return np.array([centre[0] + radius * math.cos(phi), centre[1] + radius * math.sin(phi),
-                         z_b + pitch_per_rad * (phi - start)])
+                         z_b + pitch_per_rad * (phi - start) + climb])
 
     def march(radius: float) -> tuple[np.ndarray, float]:
         """The azimuths of the vertices from the base, each a chord on from the one before, and the last
         one's miss of the top segment's azimuth."""
-        start, end = ends(radius)
+        start, end, rise = ends(radius)
         phis = [start]
         step = (end - start) / len(chords)
         for chord in chords:
-            here = curve(phis[-1], radius, start, end)
+            here = curve(phis[-1], radius, start, end, rise)
             for _ in range(_MAX_ITERATIONS):
                 # Newton on |P(phi + step) - P(phi)|^2 = chord^2, the derivative by a central difference.
                 h = 1e-7 * max(step, 1e-3)
-                gap = lambda s: float(np.sum((curve(phis[-1] + s, radius, start, end) - here) ** 2)) - chord * chord
+                gap = lambda s: float(np.sum((curve(phis[-1] + s, radius, start, end, rise) - here) ** 2)) - chord**2
                 value = gap(step)
                 change = value / ((gap(step + h) - gap(step - h)) / (2.0 * h))
                 step -= change
@@ -154,12 +167,12 @@ def twisted_pose(helix: HelixDiscretisation, *, num_fixed: int, twist_rad: float
                                "use --start twist")
     radius = rb
     phis = march(radius)[0]
-    start, end = ends(radius)
+    start, end, rise = ends(radius)
 
     vertices = rest_v.copy()
     frames = rest_f.copy()
     for k, phi in enumerate(phis):
-        vertices[num_fixed + k] = curve(phi, radius, start, end)
+        vertices[num_fixed + k] = curve(phi, radius, start, end, rise)
     for k in range(len(chords)):
         i = num_fixed + k
         x = vertices[i + 1] - vertices[i]
