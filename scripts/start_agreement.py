@@ -6,7 +6,7 @@ starts alternated so that a shared machine's load falls on both alike).
 
 Run from the repository root:
     python scripts/start_agreement.py [--preset mini] [--twists 1,2,3,4] [--segments-per-turn 24]
-                                      [--release-s 0.35] [--repeats 1] [--json out.json]
+                                      [--release-s 0.35] [--repeats 1] [--prepare-only] [--json out.json]
 """
 
 import argparse
@@ -26,9 +26,10 @@ GEOMETRY_TOLERANCE = 0.01
 STARTS = ("equilibrium", "twist")
 
 
-def compare_starts(slinky, options: ModelOptions, *, twist_turns: float, release_s: float, repeats: int) -> dict:
+def compare_starts(slinky, options: ModelOptions, *, twist_turns: float, release_s: float, repeats: int,
+                   release: bool = True) -> dict:
     """Both starts of one twist: per start, the median preparation wall time, the radius, length and settling
-    time at release, and the first swing (turns) and its time after release."""
+    time at release, and (with `release`) the first swing (turns) and its time after release."""
     out = {}
     prepared = {}
     walls = {start: [] for start in STARTS}
@@ -40,8 +41,10 @@ def compare_starts(slinky, options: ModelOptions, *, twist_turns: float, release
             prepared[start] = p
     for start in STARTS:
         p = prepared[start]
-        run = simulate.run_from(p)
-        dance = measures.dance(run.frames, run.summary)
+        dance = {"first_swing_extremum_turns": None, "first_swing_time_s": None}
+        if release:
+            run = simulate.run_from(p)
+            dance = measures.dance(run.frames, run.summary)
         out[start] = {"prepare_wall_s": statistics.median(walls[start]), "prepare_walls_s": walls[start],
                       "radius_m": p.observables["radius_after_twist_m"],
                       "length_m": p.observables["length_after_twist_m"],
@@ -52,8 +55,9 @@ def compare_starts(slinky, options: ModelOptions, *, twist_turns: float, release
     rel = lambda key: None if eq[key] is None or tw[key] is None else eq[key] / tw[key] - 1.0  # noqa: E731
     out["difference"] = {key: rel(key) for key in ("radius_m", "length_m", "first_swing_turns")}
     d = out["difference"]
-    out["agrees"] = (d["first_swing_turns"] is not None and abs(d["first_swing_turns"]) <= FIRST_SWING_TOLERANCE
-                     and abs(d["radius_m"]) <= GEOMETRY_TOLERANCE and abs(d["length_m"]) <= GEOMETRY_TOLERANCE)
+    swing_ok = (d["first_swing_turns"] is not None and abs(d["first_swing_turns"]) <= FIRST_SWING_TOLERANCE
+                if release else True)
+    out["agrees"] = swing_ok and abs(d["radius_m"]) <= GEOMETRY_TOLERANCE and abs(d["length_m"]) <= GEOMETRY_TOLERANCE
     return out
 
 
@@ -84,13 +88,15 @@ def main() -> None:
     parser.add_argument("--release-s", type=float, default=0.35,
                         help="time run after release: long enough for the first extremum of the top angle")
     parser.add_argument("--repeats", type=int, default=1, help="preparations per start, for the wall time's median")
+    parser.add_argument("--prepare-only", action="store_true", help="time the preparations; release nothing")
     parser.add_argument("--json", help="also write the numbers here")
     args = parser.parse_args()
     slinky = presets.preset(args.preset)
     options = ModelOptions(segments_per_turn=args.segments_per_turn, backend=args.backend)
     rows = {}
     for n in (float(t) for t in args.twists.split(",")):
-        rows[n] = compare_starts(slinky, options, twist_turns=n, release_s=args.release_s, repeats=args.repeats)
+        rows[n] = compare_starts(slinky, options, twist_turns=n, release_s=args.release_s, repeats=args.repeats,
+                                 release=not args.prepare_only)
         print(json.dumps({"twist_turns": n, **rows[n]}, default=float), flush=True)
     print(table(rows, preset=args.preset, segments_per_turn=args.segments_per_turn, repeats=args.repeats))
     if args.json:

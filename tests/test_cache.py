@@ -62,6 +62,19 @@ def test_a_miss_then_a_hit_gives_the_same_run_from_the_release(tmp_path):
     assert len(cache.entries()) == 1
 
 
+def test_the_start_is_part_of_the_key():
+    # The computed start and the simulated twist settle to nearly the same state, not the same one: each has
+    # its own entry, and each hit restores its own.
+    by_start = {start: dataclasses.replace(TWIST, start=start) for start in simulate.STARTS}
+    first = {start: _run(protocol) for start, protocol in by_start.items()}
+    assert not any(r.summary["prepared_from_cache"] for r in first.values())
+    assert len(cache.entries()) == len(simulate.STARTS)
+    for start, protocol in by_start.items():
+        again = _run(protocol)
+        assert again.summary["prepared_from_cache"]
+        np.testing.assert_array_equal(again.frames["qpos"], first[start].frames["qpos"], err_msg=start)
+
+
 def test_a_hung_spring_is_cached_too():
     # The drop's initial state sets the hanger's weld in the model (`hang_prestretch`): a hit rebuilds it.
     drop = simulate.HangDrop(duration_s=0.02, fps=1000)

@@ -31,6 +31,7 @@ piece's root).
 """
 
 import dataclasses
+import functools
 import math
 
 import mujoco
@@ -104,6 +105,7 @@ def twisted_pose(helix: HelixDiscretisation, *, num_fixed: int, twist_rad: float
     bisector_t = 0.5 * float(rest_phi[top] + rest_phi[top + 1]) + twist_rad
     half_chord = r0 * math.sin(0.5 * rest_step)
 
+    @functools.lru_cache(maxsize=4)  # each march asks for one radius's thousands of times
     def centres(radius: float) -> tuple[np.ndarray, np.ndarray]:
         reach = r0 * math.cos(0.5 * rest_step) - math.sqrt(max(radius * radius - half_chord * half_chord, 0.0))
         return (reach * np.array([math.cos(bisector_b), math.sin(bisector_b)]),
