@@ -37,7 +37,7 @@ PLACED_WELD_M = 1e-9
 
 def _pose(twist_turns):
     h = helix_lib.discretise(SLINKY, OPTIONS.segments_per_turn)
-    return h, equilibrium_start.twisted_pose(h, num_fixed=0, twist_rad=2 * math.pi * twist_turns, stacked=True)
+    return h, equilibrium_start.twisted_pose(h, num_fixed=0, twist_rad=2 * math.pi * twist_turns)
 
 
 def _polygon_radius_m(twist_turns, segments_per_turn):
@@ -70,7 +70,7 @@ def test_the_radius_converges_on_seed_eq_3_as_the_coils_are_refined():
     errors = []
     for k in (8, 16, 32):
         h = helix_lib.discretise(SLINKY, k)
-        pose = equilibrium_start.twisted_pose(h, num_fixed=0, twist_rad=2 * math.pi, stacked=True)
+        pose = equilibrium_start.twisted_pose(h, num_fixed=0, twist_rad=2 * math.pi)
         errors.append(abs(pose.radius_m / eq3 - 1.0))
     # The polygon's error is of second order in the angle a chord spans: a quarter at each halving.
     assert errors[1] < 0.3 * errors[0] and errors[2] < 0.3 * errors[1]

@@ -20,8 +20,10 @@ pitches (seed eq. 4). The pose built here is that helix, made exact for the rigi
 - the section frames follow the helix convention (`model.helix`: x along the chord, y towards the coils'
   axis), and the hinge angles are the rotations between neighbouring frames against the rest shape.
 
-Off the stack (no contact or no gravity, or an open-coiled spring) the coils do not rest on each other and
-elasticity sets the length, which a twist changes little (PHYSICS §1): the pose keeps the axial length.
+Off the stack (no contact or no gravity) the same pose, pitch kept, is the better start: a 3-turn mini in free
+space twisted by half a turn settled 18 % longer than at rest, about as eq. 4 has it (PHYSICS §1 expects little
+change there), from this start as from a pose that kept the length; the settling test leaves a free spring's
+length open by about 1 % (from the servo's twist it settled 1.1 % longer again), which a stack's contacts do not.
 
 The protocol then settles from this pose exactly as it settles after a simulated twist; what the pose
 leaves out (the wire's own twist about its tangent, the contacts' give, the top junction's kink) settles
@@ -76,10 +78,9 @@ class TwistedPose:
     clamp_lift_m: float
 
 
-def twisted_pose(helix: HelixDiscretisation, *, num_fixed: int, twist_rad: float, stacked: bool) -> TwistedPose:
+def twisted_pose(helix: HelixDiscretisation, *, num_fixed: int, twist_rad: float) -> TwistedPose:
     """The pose of the spring `helix` (at rest) with its top turned by `twist_rad` and its bottom `num_fixed`
-    segments fixed (module docstring). `stacked`: the coils keep the rest pitch (seed eq. 4); otherwise the
-    axial length is kept."""
+    segments fixed, the coils at the rest pitch (module docstring)."""
     nseg = helix.num_segments
     top = nseg - 1
     if top - num_fixed < 1:
@@ -92,9 +93,7 @@ def twisted_pose(helix: HelixDiscretisation, *, num_fixed: int, twist_rad: float
         raise SlinkyInputError(f"a twist of {twist_rad / (2 * math.pi):g} turns unwinds the free coils entirely; "
                                "twist less")
     z_b = float(rest_v[base, 2])
-    rest_pitch_per_rad = (rest_v[top, 2] - z_b) / (rest_phi[top] - rest_phi[base])
-    pitch_per_rad = rest_pitch_per_rad if stacked else (
-        rest_pitch_per_rad * (rest_phi[top] - rest_phi[base]) / (rest_phi[top] + twist_rad - rest_phi[base]))
+    pitch_per_rad = (rest_v[top, 2] - z_b) / (rest_phi[top] - rest_phi[base])
     chords = helix.chord_lengths_m[base:top]
     # The coils' axis passes, at each end, through the centre of the circle of radius R that holds that end's
     # rest chord (the top segment's, turned with the clamp; at the base the chord that would end at the base
@@ -123,7 +122,7 @@ def twisted_pose(helix: HelixDiscretisation, *, num_fixed: int, twist_rad: float
         # axis: on the stack it would end lower than a pitch above the coil below it, so the last coil climbs
         # the difference (at whole turns the top then stands N0 + n pitches high, seed eq. 4).
         span = (math.atan2(ye, xe) - end) % (2.0 * math.pi)
-        rise = pitch_per_rad * span - (rest_v[top + 1, 2] - rest_v[top, 2]) if stacked else 0.0
+        rise = pitch_per_rad * span - (rest_v[top + 1, 2] - rest_v[top, 2])
         return start, end, rise
 
     def curve(phi: float, radius: float, start: float, end: float, rise: float) -> np.ndarray:
@@ -209,8 +208,7 @@ def place(built: BuiltModel, data: mujoco.MjData, fixture: dict, *, twist_rad: f
     segment i - 1's frame and segment i's against the rest shape, and a piece root's free joint takes its
     segment's world pose. Stores the vertices' azimuths under `REFERENCE_AZIMUTH_KEY`."""
     m, options, helix = built.model, built.options, built.helix
-    pose = twisted_pose(helix, num_fixed=built.layout.num_fixed_segments, twist_rad=twist_rad,
-                        stacked=options.contact and options.gravity and built.slinky.stacked)
+    pose = twisted_pose(helix, num_fixed=built.layout.num_fixed_segments, twist_rad=twist_rad)
     rest, frames = helix.frames, pose.frames
     for j in range(m.njnt):
         name, adr = m.joint(j).name, m.jnt_qposadr[j]

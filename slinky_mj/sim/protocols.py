@@ -15,7 +15,8 @@ this order, without knowing which protocol it runs:
 
 Twist-and-release (seed §5.2-5.3): a top clamp, like the seed's servo, is welded to the top segment. It
 can slide freely along the spring axis (twisting changes the length, seed eq. 4) and a stiff position
-servo turns it about the axis by n turns at a set rate. At t = 0 the weld is switched off.
+servo turns it about the axis by n turns at a set rate, or (the default start) the spring is put straight into
+its twisted equilibrium with the servo holding the twist (`equilibrium_start`). At t = 0 the weld is switched off.
 
 Hang-and-drop: the base is free, the top segment is welded to the world, the spring settles to its
 hanging equilibrium, and at t = 0 the weld is switched off.
@@ -65,9 +66,12 @@ STAIRS_IMPACT_FACTOR = 2.0
 # Stairs: the resolution the CLI uses when the user names none. The walk's landings agree at 6 and 8 a
 # turn (VALIDATION.md, stairs), and 6 keeps a 3-step walk of a preset to minutes (24 would take hours).
 STAIRS_SEGMENTS_PER_TURN = 6
-# How a twist-and-release preparation reaches the twisted stack: `equilibrium` places the spring in its
-# computed equilibrium pose (`equilibrium_start`) and settles from there; `twist` turns the top with the servo
-# at the twist rate from rest, as the seed's experiment does, and then settles (the reference).
+# How a twist-and-release preparation reaches the twisted stack: `equilibrium` (the default) places the spring
+# in its computed equilibrium pose (`equilibrium_start`) and settles from there; `twist` turns the top with the
+# servo at the twist rate from rest, as the seed's experiment does, and then settles (the reference). On the
+# mini slinky at 24 a turn, 1-4 turns, the two agree on the first swing within 0.17 %, on the radius at release
+# within 0.05 % and the length within 0.32 %, and the computed start prepares 2.4-9x faster
+# (scripts/start_agreement.py).
 STARTS = ("equilibrium", "twist")
 # Drop: the bottom has started to move when it is this many wire thicknesses from where it hung.
 DROP_ONSET_THICKNESSES = 0.5
@@ -93,7 +97,9 @@ def _check_common(p) -> None:
 
 @dataclasses.dataclass(frozen=True)
 class TwistRelease:
-    """The dancing slinky: base fixed, top twisted `twist_turns` (any real) at a rate, released."""
+    """The dancing slinky: base fixed, top twisted `twist_turns` (any real), settled, released. `start`: put in
+    its computed twisted equilibrium (`equilibrium`), or turned from rest by the servo at `twist_rate_turns_s`
+    (`twist`, the seed's way and the reference; `STARTS`)."""
 
     twist_turns: float = 3.0
     twist_rate_turns_s: float = 2.0
@@ -102,7 +108,7 @@ class TwistRelease:
     settle_kinetic_ratio: float = 1e-4
     max_settle_s: float = 5.0
     settle_damping_s: Optional[float] = None
-    start: str = "twist"
+    start: str = "equilibrium"
 
     name = "twist"
     settles = True
