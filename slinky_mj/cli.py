@@ -182,7 +182,8 @@ def add_protocol_arguments(parser: argparse.ArgumentParser) -> None:
                    help="twist (dancing slinky), drop (falling slinky) or stairs (walking down stairs)")
     g.add_argument("--twist-turns", type=float, default=simulate.TwistRelease.twist_turns,
                    help="turns of twist at the top; any real number")
-    g.add_argument("--twist-rate-turns-s", type=float, default=simulate.TwistRelease.twist_rate_turns_s)
+    g.add_argument("--twist-rate-turns-s", type=float, default=simulate.TwistRelease.twist_rate_turns_s,
+                   help="how fast the servo turns the top, with --start twist")
     g.add_argument("--start", choices=simulate.STARTS, default=simulate.TwistRelease.start,
                    help="twist: how the twisted stack is reached; equilibrium places it in its computed pose (seed "
                         "eqs. 3-4) and settles, twist turns the top from rest at the twist rate "
