@@ -365,8 +365,10 @@ def _cmd_reproduce(args) -> int:
 
 
 def _cmd_calibrate(args) -> int:
+    from slinky_mj.sim import warp_batch
     from slinky_mj.workflows import calibrate, calibrate_speeds
 
+    warp_batch.check_engine(args.engine)
     if (args.data is None) == (args.example is None):
         raise SlinkyInputError("give a DATA.csv record or --example NAME (one of them)")
     for flag in ("young_factors", "frictions", "members"):
@@ -389,7 +391,8 @@ def _cmd_calibrate(args) -> int:
     out = _calibration_folder(args)
     slinky, options = slinky_from_args(args), options_from_args(args)
     result = calibrate.calibrate(slinky, options, target, [n.strip() for n in args.fit.split(",") if n.strip()],
-                                 max_iterations=args.max_iterations, workers=args.workers, progress=True)
+                                 max_iterations=args.max_iterations, workers=args.workers, progress=True,
+                                 engine=args.engine)
     path = calibrate.write(result, slinky, options, out)
     if not result.improved:
         print("warning: no step improved on the start (a rough, stick-slip misfit); the values are the start "
@@ -434,7 +437,8 @@ def _calibrate_joint(args) -> int:
             "members": calibrate_joint.MEMBERS if args.members is None else args.members}
     calibrate_joint.check_grid(**grid)
     out = _calibration_folder(args)
-    result = calibrate_joint.calibrate(slinky, options, out / "cells", workers=args.workers, progress=True, **grid)
+    result = calibrate_joint.calibrate(slinky, options, out / "cells", workers=args.workers, progress=True,
+                                       engine=args.engine, **grid)
     path = calibrate_joint.write(result, slinky, options, out)
     b = result["best"]
     print(f"young = {b['young_pa']:.4g} Pa ({b['young_pa_range'][0]:.3g}-{b['young_pa_range'][1]:.3g}), "
@@ -452,7 +456,8 @@ def _calibrate_speeds(args, target) -> int:
                                "drop --fit or use --fit young")
     out = _calibration_folder(args)
     slinky, options = slinky_from_args(args), options_from_args(args)
-    result = calibrate_speeds.calibrate(slinky, options, target, workers=args.workers, progress=True)
+    result = calibrate_speeds.calibrate(slinky, options, target, workers=args.workers, progress=True,
+                                        engine=args.engine)
     path = calibrate_speeds.write(result, slinky, options, out)
     fit = result["fit"]
     se = fit["log_young_standard_error"]
@@ -462,8 +467,10 @@ def _calibrate_speeds(args, target) -> int:
 
 
 def _cmd_sweep(args) -> int:
+    from slinky_mj.sim import warp_batch
     from slinky_mj.workflows import sweep
 
+    warp_batch.check_engine(args.engine)
     grid = sweep.Grid.parse(args.grid)
     protocol = protocol_from_args(args)
     if args.regime_map:
@@ -475,7 +482,7 @@ def _cmd_sweep(args) -> int:
         regime_map.check_path(args.regime_map)
     table = sweep.run_sweep(grid.points(), base_slinky=slinky_from_args(args), base_options=options_from_args(args),
                             base_protocol=protocol, out_path=args.out, workers=args.workers,
-                            scheduler=args.scheduler)
+                            scheduler=args.scheduler, engine=args.engine)
     failed = sum(row["status"] == "error" for row in table)
     print(f"{args.out}  ({len(table)} runs, {failed} failed; per-run results in {sweep.runs_dir(args.out)})")
     if args.regime_map:
@@ -521,6 +528,13 @@ def _cmd_ensemble(args) -> int:
     return 0
 
 
+def add_engine_argument(parser: argparse.ArgumentParser, runs: str) -> None:
+    parser.add_argument("--engine", default="mujoco", choices=("mujoco", "warp"),
+                        help=f"mujoco: each of the {runs} on the C engine (default); warp: each prepared on the C engine, "
+                             f"the {runs} that share a model released together as the worlds of one MuJoCo Warp batch "
+                             "(GPU if present, else Warp's CPU device; needs pip install 'slinky_mj[warp]')")
+
+
 def build_parser() -> argparse.ArgumentParser:
     from slinky_mj.sim import cache
 
@@ -558,6 +572,7 @@ def build_parser() -> argparse.ArgumentParser:
     swp.add_argument("--out", required=True, help="FILE.csv or FILE.parquet; per-run results go to FILE.runs/")
     swp.add_argument("--workers", type=int, help="local processes (default: every core)")
     swp.add_argument("--scheduler", help="Dask scheduler ADDRESS (tcp://host:port), or 'local' for a loopback cluster")
+    add_engine_argument(swp, "grid points")
     swp.add_argument("--regime-map", metavar="FILE.png",
                      help="stairs: also draw where the spring walks, stops or tumbles over the step height and depth")
     swp.set_defaults(func=_cmd_sweep)
@@ -583,10 +598,7 @@ def build_parser() -> argparse.ArgumentParser:
     ens.add_argument("--resume", action="store_true",
                      help="reuse the members already recorded in --out that are this ensemble's (same parameters, "
                           "complete); simulate only the rest")
-    ens.add_argument("--engine", default="mujoco", choices=("mujoco", "warp"),
-                     help="mujoco: each member on the C engine (default); warp: prepared on the C engine, released "
-                          "together as the worlds of one MuJoCo Warp batch (GPU if present, else Warp's CPU device; "
-                          "needs pip install 'slinky_mj[warp]' and --backend chain)")
+    add_engine_argument(ens, "members")
     ens.set_defaults(func=_cmd_ensemble)
     ren = sub.add_parser("render", help="headless video of a recorded run (MP4 or GIF)")
     ren.add_argument("run_dir")
@@ -649,6 +661,7 @@ def build_parser() -> argparse.ArgumentParser:
     cal.add_argument("--max-iterations", type=int, default=8, help="residual evaluations of the least squares")
     cal.add_argument("--workers", type=int, help="processes for the Jacobian's runs (default 1)")
     cal.add_argument("--out", required=True, help="folder for calibration.json, overlay.png, calibration.md")
+    add_engine_argument(cal, "runs of an evaluation (a point and its Jacobian's steps, or a grid's cells)")
     cal.add_argument("--young-factors", help="--example seed-joint: E of the grid, as factors of the start's "
                                              "(default 1,1.5,2.25)")
     cal.add_argument("--frictions", help="--example seed-joint: coil frictions of the grid (default 0.15,0.3,0.6)")

@@ -17,6 +17,7 @@ from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model import presets
 from slinky_mj.model.params import ModelOptions
 from slinky_mj.sim import simulate, warp_batch
+from slinky_mj.workflows import sweep
 
 # The first swing of each world against the C engine's run from the same prepared state. float32 contact
 # events part the engines as rounding parts two C runs; the first swing (-1.685 turns, at about 0.08 s)
@@ -26,9 +27,11 @@ FIRST_SWING_TOLERANCE = 0.01
 # (BADQACC) near the first swing's extremum, at 0.080-0.092 s (`loss_factor=0` brings that back, below).
 DURATION_S = 0.3
 SPRING = dataclasses.replace(presets.preset("mini"), turns=3)
-# The chain backend: the subtree's cut welds are beyond float32 (`warp_batch.check_model`). `discrete` is the
-# project's default integrator; MJWarp has it.
+# The chain backend: the subtree's cut welds at `discrete`'s impedance are beyond float32
+# (`warp_batch.check_model`); `discrete` takes a step 5 times `implicitfast`'s here, and Warp's CPU device is slow.
 OPTIONS = ModelOptions(segments_per_turn=8, backend="chain", integrator="discrete")
+# The sweep's record: its first swing ends at about 0.08 s.
+SWEEP_DURATION_S = 0.12
 TWIST = simulate.TwistRelease(twist_turns=1.0, duration_s=DURATION_S, fps=200)
 
 needs_warp = pytest.mark.skipif(not warp_batch.available(), reason="MuJoCo Warp is not installed (pip install "
@@ -93,3 +96,45 @@ def test_worlds_match_the_c_engine_over_the_first_swing(tmp_path):
         summary = json.loads((tmp_path / str(i) / "summary.json").read_text())
         assert summary["engine"]["device"] == run.summary["engine"]["device"]
         assert np.isfinite(run.frames["top_angle_rad"]).all()
+
+
+def _batch_key(options=OPTIONS, twist=TWIST):
+    built, _ = simulate.build_for(SPRING, options, twist)
+    return warp_batch.batch_key(built.model, 1.0 / twist.fps, round(twist.duration_s / built.model.opt.timestep))
+
+
+def test_release_options_share_a_batch_and_a_new_step_or_condim_does_not():
+    key = _batch_key()
+    # Per world: friction, material damping, air damping, and a twist that leaves the step alone.
+    for changed in (dict(friction=0.33), dict(material_damping_s=1e-4), dict(air_damping_per_s=0.5), dict(loss_factor=0.02)):
+        assert _batch_key(dataclasses.replace(OPTIONS, **changed)) == key, changed
+    assert _batch_key(twist=dataclasses.replace(TWIST, twist_turns=0.5)) == key
+    # Batches of their own: a twist whose closing speed shortens the step, friction 0 (condim 1), another
+    # integrator, another frame rate.
+    assert _batch_key(twist=dataclasses.replace(TWIST, twist_turns=2.0)) != key
+    assert _batch_key(dataclasses.replace(OPTIONS, friction=0.0)) != key
+    assert _batch_key(dataclasses.replace(OPTIONS, integrator="implicitfast")) != key
+    assert _batch_key(twist=dataclasses.replace(TWIST, fps=100)) != key
+
+
+def test_the_default_backend_and_integrator_are_not_refused():
+    # The subtree's welds under implicitfast: torquescale^2 d/(1-d) = 1.9e5, far inside float32 (measured on
+    # this spring: the first swing -1.63494 turns on Warp's CPU device against -1.63498 on the C engine).
+    warp_batch.check_model(_model(dataclasses.replace(OPTIONS, backend="subtree", integrator="implicitfast")))
+
+
+@pytest.mark.slow  # 130 s on 2 shared cores, 50 of them compiling Warp's kernels into the test's fresh cache
+@needs_warp
+def test_a_warp_sweep_agrees_with_the_c_sweep_on_the_first_extremum(tmp_path):
+    points = sweep.Grid.parse(["friction=0.3,0.33"]).points()
+    base = dict(base_slinky=SPRING, base_options=OPTIONS,
+                base_protocol=dataclasses.replace(TWIST, duration_s=SWEEP_DURATION_S))
+    c = sweep.run_sweep(points, out_path=tmp_path / "c.csv", workers=1, **base)
+    w = sweep.run_sweep(points, out_path=tmp_path / "w.csv", workers=1, engine="warp", **base)
+    assert [r["run_id"] for r in c] != [r["run_id"] for r in w]  # the engines' results are kept apart
+    for rc, rw in zip(c, w):
+        assert rc["status"] == rw["status"] == "ok", (rc["error"], rw["error"])
+        assert (rc["engine"], rw["engine"]) == ("mujoco", "warp")
+        assert rw["device"] == warp_batch.device_name() and rw["batch_worlds"] == 2
+        swing_c, swing_w = (r["first_swing_extremum_turns"] - 1.0 for r in (rc, rw))
+        assert abs(swing_w - swing_c) < FIRST_SWING_TOLERANCE * abs(swing_c), (rc["friction"], swing_c, swing_w)

@@ -20,7 +20,7 @@ from typing import Any, Callable, Optional, Sequence
 
 from slinky_mj import stopping
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.sim import simulate
+from slinky_mj.sim import simulate, warp_batch
 from slinky_mj.model.params import ModelOptions, Slinky
 
 
@@ -52,26 +52,64 @@ def _run_one(job: Job, extract: Optional[Callable] = None) -> Outcome:
 
 def run_many(jobs: Sequence[Job], *, workers: Optional[int] = None,
              extract: Optional[Callable[[simulate.RunResult], Any]] = None,
-             on_done: Optional[Callable[[], None]] = None) -> list[Outcome]:
+             on_done: Optional[Callable[[], None]] = None, engine: str = "mujoco",
+             scheduler: Optional[str] = None) -> list[Outcome]:
     """Runs the jobs on `workers` processes (default: every core); workers=1 runs them here, in order.
 
     `extract`, a module-level function (it is pickled to the workers), takes what else a caller needs
     from each finished run (e.g. a recorded trace) into `Outcome.extra`. `on_done()` is called as each
-    run finishes (a progress bar's update).
+    run finishes (a progress bar's update). `scheduler`: the pool is Dask's (`executor`).
+
+    `engine` "warp": each job is prepared on the C engine (on the pool, through the cache of prepared
+    springs) and released on MuJoCo Warp, the jobs that share a model as the worlds of one batch
+    (`warp_batch.release_groups`); a batch that fails is an error in each of its jobs.
     """
+    warp_batch.check_engine(engine)
     workers = workers or os.cpu_count() or 1
-    one = functools.partial(_run_one, extract=extract)
-    with executor(1 if len(jobs) == 1 else min(workers, len(jobs))) as pool:
-        futures = []
-        for job in jobs:  # the callback is attached as each is submitted: inline, each has run by then
-            futures.append(pool.submit(one, job))
-            if on_done is not None:
-                futures[-1].add_done_callback(lambda _: on_done())
-        outcomes = [f.result() for f in futures]
+    size = 1 if len(jobs) == 1 else min(workers, len(jobs))
+    if engine == "warp":
+        outcomes = _run_on_warp(jobs, size, scheduler, extract, on_done)
+    else:
+        one = functools.partial(_run_one, extract=extract)
+        with executor(size, scheduler=scheduler) as pool:
+            futures = []
+            for job in jobs:  # the callback is attached as each is submitted: inline, each has run by then
+                futures.append(pool.submit(one, job))
+                if on_done is not None:
+                    futures[-1].add_done_callback(lambda _: on_done())
+            outcomes = [f.result() for f in futures]
     # A run cut short by Ctrl-C or SIGTERM comes back truncated: it is not a result, and the caller must not
     # go on as if it were (a calibration interrupted mid-grid wrote a fit from the runs before the signal).
     if stopping.requested() or any(o.summary is not None and o.summary.get("truncated") for o in outcomes):
         raise KeyboardInterrupt
+    return outcomes
+
+
+def _prepare_one(job: Job) -> tuple:
+    """(the job's `simulate.Prepared`, None), or (None, the reason it failed)."""
+    try:
+        return simulate.prepare(job.slinky, job.options, job.protocol), None
+    except Exception as exc:  # a failed preparation is a result, recorded with its reason
+        return None, f"{type(exc).__name__}: {exc}"
+
+
+def _run_on_warp(jobs, workers, scheduler, extract, on_done) -> list[Outcome]:
+    with executor(workers, scheduler=scheduler) as pool:
+        prepared = list(pool.map(_prepare_one, jobs))
+    ready = [i for i, (prep, _) in enumerate(prepared) if prep is not None]
+    outcomes = [Outcome(job=job, summary=None, error=error) for job, (_, error) in zip(jobs, prepared)]
+    released = warp_batch.release_groups([prepared[i][0] for i in ready], [None] * len(ready))
+    for i, run in zip(ready, released):
+        if isinstance(run, KeyboardInterrupt):
+            raise KeyboardInterrupt
+        if isinstance(run, Exception):
+            outcomes[i] = Outcome(job=jobs[i], summary=None, error=f"{type(run).__name__}: {run}")
+        else:
+            outcomes[i] = Outcome(job=jobs[i], summary=run.summary, error=None,
+                                  extra=None if extract is None else extract(run))
+    if on_done is not None:
+        for _ in jobs:
+            on_done()
     return outcomes
 
 

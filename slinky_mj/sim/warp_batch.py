@@ -1,13 +1,16 @@
 """Members of one experiment as the worlds of one MuJoCo Warp batch (`--engine warp`).
 
 Each member is prepared on the C engine (`simulate.prepare`, and `simulate.retwist` for its own twist),
-so the preparation, its settling test and its cache are the C engine's. The prepared states are copied
-into `nworld` worlds of one `mujoco_warp` model, which differ in state (the prepared state, the released
-clamp) and in what `simulate.RELEASE_OPTIONS` let members change: friction (`geom_friction`) and material
-damping (`dof_damping`), as per-world model fields. The batch is stepped on the GPU when Warp sees one,
-on Warp's CPU device otherwise. At every tracking chunk the worlds' states are pulled back into each
-member's C `simulate._Session`, which unwraps the angles and records its frames exactly as on the C
-engine: the same run.h5 and summary.json, with the engine and device recorded in both.
+so the preparation, its settling test and its cache are the C engine's. The prepared states of members
+that share a model are copied into the `nworld` worlds of one `mujoco_warp` model, which differ in state
+(the prepared state, the released clamp) and in the model fields that `simulate.RELEASE_OPTIONS` set and
+MJWarp holds per world (`PER_WORLD_FIELDS`, `PER_WORLD_OPTIONS`): friction, material damping and the loss
+factor, the contact's restitution and damping ratio, air damping. Members whose models differ in anything
+else (the step, the integrator, the spring) run as batches of their own, one after the other
+(`release_groups`, `batch_key`). A batch is stepped on the GPU when Warp sees one, on Warp's CPU device
+otherwise. At every tracking chunk the worlds' states are pulled back into each member's C
+`simulate._Session`, which unwraps the angles and records its frames exactly as on the C engine: the same
+run.h5 and summary.json, with the engine and device recorded in both.
 
 What differs from the C engine's recording:
 - MJWarp is float32 (C MuJoCo float64). Contact events at the threshold of touching toggle on rounding,
@@ -21,7 +24,9 @@ Buffers are sized from the model (`buffer_sizes`), and models MJWarp cannot step
 with the reason (`check_model`).
 """
 
+import copy
 import dataclasses
+import hashlib
 import importlib.util
 import math
 import pathlib
@@ -55,13 +60,15 @@ def available() -> bool:
     return importlib.util.find_spec("mujoco_warp") is not None and importlib.util.find_spec("warp") is not None
 
 
+MISSING = "--engine warp needs MuJoCo Warp: pip install 'slinky_mj[warp]' (or use --engine mujoco)"
+
+
 def check_engine(engine: str) -> None:
     """One-line errors for an unknown engine, or warp without MuJoCo Warp installed."""
     if engine not in ENGINES:
         raise SlinkyInputError(f"unknown engine {engine!r}; choose one of {', '.join(ENGINES)}")
     if engine == "warp" and not available():
-        raise SlinkyInputError("--engine warp needs MuJoCo Warp: pip install 'slinky_mj[warp]' "
-                               "(or use --engine mujoco)")
+        raise SlinkyInputError(MISSING)
 
 
 def buffer_sizes(m: mujoco.MjModel) -> tuple[int, int]:
@@ -119,7 +126,8 @@ def check_model(m: mujoco.MjModel) -> None:
             name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_EQUALITY, e)
             raise SlinkyInputError(
                 f"weld {name!r} is too stiff for MuJoCo Warp's float32 solver (torquescale^2 d/(1-d) = {ratio:.2g} > "
-                f"{FLOAT32_WELD_RATIO_LIMIT:.0e}; it diverges within 10 steps): use --backend chain with --engine warp")
+                f"{FLOAT32_WELD_RATIO_LIMIT:.0e}; it diverges within 10 steps): use --backend chain, or --integrator "
+                f"implicitfast (whose welds are softer), with --engine warp")
     pyramid = m.opt.cone == mujoco.mjtCone.mjCONE_PYRAMIDAL
     if pyramid and np.any((m.geom_condim == 3) & (m.geom_friction[:, 0] < MIN_PYRAMID_FRICTION)):
         raise SlinkyInputError("friction 0 with condim 3 makes MuJoCo Warp's pyramidal cone degenerate (NaN in the "
@@ -128,10 +136,13 @@ def check_model(m: mujoco.MjModel) -> None:
 
 def _modules():
     """(mujoco_warp, warp), Warp told to be quiet before it starts (it prints its devices otherwise)."""
-    import warp as wp
+    try:
+        import warp as wp
 
-    wp.config.quiet = True
-    import mujoco_warp
+        wp.config.quiet = True
+        import mujoco_warp
+    except ImportError as exc:  # found but not importable (a broken or partial install)
+        raise SlinkyInputError(f"{MISSING}; importing it failed: {exc}") from None
 
     wp.init()
     return mujoco_warp, wp
@@ -142,89 +153,160 @@ def device_name() -> str:
     return str(_modules()[1].get_preferred_device())
 
 
+def record_of(engine: str) -> dict:
+    """What a workflow's output records of the engine it ran on (as each run's summary does)."""
+    check_engine(engine)
+    return engine_record() if engine == "warp" else dict(simulate.C_ENGINE)
+
+
 def engine_record() -> dict:
     mujoco_warp, wp = _modules()
     return {"name": "warp", "device": device_name(), "mujoco_warp_version": getattr(mujoco_warp, "__version__", None),
             "warp_version": wp.config.version, "precision": "float32"}
 
 
-# Model fields the members may differ in (their release options), set per world.
-_PER_WORLD_FIELDS = ("geom_friction", "dof_damping")
+# What members of one batch may differ in, one value per world (`Model` fields MJWarp batches), and the
+# release options that set them: friction -> geom_friction; material damping and the loss factor ->
+# dof_damping; restitution and the contact damping ratio -> geom_solref; air damping -> opt.viscosity; the
+# twist -> the prepared state. Everything else makes another model, batched apart (`batch_key`): the step
+# (restitution, the contact damping ratio or the twist's closing speed can move it; MJWarp would batch
+# opt.timestep, but the worlds are stepped and recorded in step with one another), the integrator, the
+# contact's condim (friction 0 is condim 1), the spring, the backend, and the protocol's frame rate and
+# duration.
+PER_WORLD_FIELDS = ("geom_friction", "dof_damping", "geom_solref")
+PER_WORLD_OPTIONS = ("viscosity",)
 
 
-def _member_differences(models: Sequence[mujoco.MjModel]) -> list:
-    m0 = models[0]
-    for m in models[1:]:
-        if m.opt.timestep != m0.opt.timestep or m.opt.viscosity != m0.opt.viscosity:
-            raise SlinkyInputError("the warp engine runs members at one time step and one air damping; perturb "
-                                   "twist, friction or material damping only, or use --engine mujoco")
-    return [f for f in _PER_WORLD_FIELDS if any(not np.array_equal(getattr(m, f), getattr(m0, f)) for m in models)]
+def batch_key(m: mujoco.MjModel, frame_dt_s: float, steps: int) -> str:
+    """Members with equal keys run as worlds of one batch: a hash of the model with its per-world fields
+    (`PER_WORLD_FIELDS`, `PER_WORLD_OPTIONS`) blanked, of the frame interval and of the steps after release."""
+    blank = copy.copy(m)
+    for f in PER_WORLD_FIELDS:
+        getattr(blank, f)[:] = 0.0
+    for f in PER_WORLD_OPTIONS:
+        setattr(blank.opt, f, 0.0)
+    mjb = np.zeros(mujoco.mj_sizeModel(blank), dtype=np.uint8)
+    mujoco.mj_saveModel(blank, None, mjb)
+    h = hashlib.sha256(mjb.tobytes())
+    h.update(np.array([frame_dt_s, steps], dtype=float).tobytes())
+    return h.hexdigest()
 
 
-def release_all(prepared: Sequence[simulate.Prepared], options: Sequence[Optional[ModelOptions]], out_dirs,
-                *, duration_s: Optional[float] = None) -> list[simulate.RunResult]:
-    """Releases each prepared member under its options as one world of a MuJoCo Warp batch; writes
-    `out_dir/run.h5` and `summary.json` for each (as `simulate.run_from_to_dir`) and returns the results.
+def _session(prep: simulate.Prepared, opts: Optional[ModelOptions], out, duration_s: Optional[float],
+             engine: dict) -> simulate._Session:
+    opts = prep.options if opts is None else simulate.options_for(prep.protocol, opts, prep.slinky)
+    protocol = prep.protocol if duration_s is None else dataclasses.replace(prep.protocol, duration_s=duration_s)
+    session = simulate._Session(prep.slinky, opts, protocol)
+    session.restore(prep)
+    session.out_dir = None
+    if out is not None:
+        out = pathlib.Path(out)
+        out.mkdir(parents=True, exist_ok=True)
+        session.writer = simulate.writer_to(out)(session.built, simulate._run_attrs(session.built, protocol, engine))
+        session.out_dir = out
+    return session
 
-    The members must share one model structure (one spring, backend and protocol); they may differ in
-    their prepared state and in friction and material damping.
+
+def _key(session: simulate._Session) -> str:
+    # The run's model, which the release passes the prepared state to (the preparation's may be another,
+    # `simulate.preparation_options`).
+    return batch_key(session.built.model, session.frame_dt,
+                     int(round(session.protocol.duration_s / session.built.model.opt.timestep)))
+
+
+def release_groups(prepared: Sequence[simulate.Prepared], options: Sequence[Optional[ModelOptions]],
+                   out_dirs: Optional[Sequence] = None, *, duration_s: Optional[float] = None) -> list:
+    """Releases each prepared member under its options (None: the preparation's) as one world of a MuJoCo
+    Warp batch, one batch per model (`batch_key`): a list, in the members' order, of each member's
+    `simulate.RunResult`, or the `SlinkyInputError` that stopped its batch (MJWarp diverged, a model it
+    refuses). With `out_dirs` each member's `run.h5` and `summary.json` are written there (as
+    `simulate.run_from_to_dir`); without, nothing is written (as `simulate.run`).
     """
     from slinky_mj.sim import recording
 
     mjw, wp = _modules()
     engine = engine_record()
-    sessions = []
-    for prep, opts, out in zip(prepared, options, out_dirs):
-        opts = prep.options if opts is None else simulate.options_for(prep.protocol, opts, prep.slinky)
-        protocol = prep.protocol if duration_s is None else dataclasses.replace(prep.protocol, duration_s=duration_s)
-        session = simulate._Session(prep.slinky, opts, protocol)
-        session.restore(prep)
-        out = pathlib.Path(out)
-        out.mkdir(parents=True, exist_ok=True)
-        session.writer = simulate.writer_to(out)(session.built, simulate._run_attrs(session.built, protocol, engine))
-        session.out_dir = out
-        sessions.append(session)
-    # The run's model, which the release passes the prepared state to (the preparation's may be another,
-    # `simulate.preparation_options`).
-    m0 = sessions[0].built.model
-    check_model(m0)
-    for s in sessions[1:]:
-        m = s.built.model
-        if (m.nq, m.nv, m.ngeom, m.neq) != (m0.nq, m0.nv, m0.ngeom, m0.neq):
-            raise SlinkyInputError("the warp engine batches members of one model; these differ in structure")
-    varying = _member_differences([s.built.model for s in sessions])
-    nworld = len(sessions)
+    out_dirs = [None] * len(prepared) if out_dirs is None else list(out_dirs)
+    sessions = [_session(p, o, out, duration_s, engine) for p, o, out in zip(prepared, options, out_dirs)]
+    by_key = {}
+    for i, s in enumerate(sessions):
+        by_key.setdefault(_key(s), []).append(i)
+    results = [None] * len(sessions)
     try:
-        for s in sessions:
-            for frame in s.restored_frames:
-                s._append(frame)
-            s.restored_frames = None
-            s.release()
-            # The budget needs every step's constraint forces, which stay on the device (module docstring).
-            s.budget.work = dict.fromkeys(s.budget.work, math.nan)
-        nconmax, njmax = buffer_sizes(m0)
-        with wp.ScopedDevice(engine["device"]):
-            mw = mjw.put_model(m0, batch_sizes={f: nworld for f in varying})
-            mw.opt.warn_overflow = 0
-            for f in varying:
-                getattr(mw, f).assign(np.stack([getattr(s.m, f) for s in sessions]))
-            dw = mjw.put_data(m0, sessions[0].d, nworld=nworld, nconmax=nconmax, njmax=njmax)
-            for name in ("qpos", "qvel", "act", "qacc_warmstart", "ctrl", "eq_active", "mocap_pos", "mocap_quat"):
-                if getattr(sessions[0].d, name).size:
-                    getattr(dw, name).assign(np.stack([getattr(s.d, name) for s in sessions]))
-            dw.time.assign(np.array([s.d.time for s in sessions]))
-            truncated, steps_after, wall = _step_all(mjw, wp, mw, dw, sessions)
+        for members in by_key.values():
+            group = [sessions[i] for i in members]
+            try:
+                truncated, steps_after, wall = _run_batch(mjw, wp, engine, group)
+            except SlinkyInputError as exc:
+                for i in members:
+                    if sessions[i].writer is not None:
+                        sessions[i].writer.abort()
+                        sessions[i].writer = None
+                    results[i] = exc
+                continue
+            for i, s in zip(members, group):
+                result = s.finish(steps_after, wall, truncated, engine=engine)
+                s.writer = None  # closed by `finish`
+                # The batch's wall time is shared by its worlds.
+                result.summary["batch_worlds"] = len(group)
+                if s.out_dir is not None:
+                    recording.write_summary(s.out_dir, result.summary)
+                results[i] = result
+            if truncated:
+                break
     except BaseException:
         for s in sessions:
             if s.writer is not None:
                 s.writer.abort()
         raise
-    results = []
-    for s in sessions:
-        result = s.finish(steps_after, wall, truncated, engine=engine)
-        recording.write_summary(s.out_dir, result.summary)
-        results.append(result)
+    for i, s in enumerate(sessions):
+        if results[i] is None:  # a batch after an interrupted one: not run
+            if s.writer is not None:
+                s.writer.abort()
+            results[i] = KeyboardInterrupt()
     return results
+
+
+def release_all(prepared: Sequence[simulate.Prepared], options: Sequence[Optional[ModelOptions]], out_dirs,
+                *, duration_s: Optional[float] = None) -> list[simulate.RunResult]:
+    """`release_groups`, for members that must all run (an ensemble): the first member's error is raised."""
+    results = release_groups(prepared, options, out_dirs, duration_s=duration_s)
+    for r in results:
+        if isinstance(r, BaseException):
+            raise r
+    return results
+
+
+def _run_batch(mjw, wp, engine: dict, sessions: Sequence[simulate._Session]) -> tuple:
+    """Releases the sessions (members of one model) and steps them as the worlds of one batch."""
+    m0 = sessions[0].built.model
+    check_model(m0)
+    varying = [f for f in PER_WORLD_FIELDS
+               if any(not np.array_equal(getattr(s.built.model, f), getattr(m0, f)) for s in sessions)]
+    for s in sessions:
+        for frame in s.restored_frames:
+            s._append(frame)
+        s.restored_frames = None
+        s.release()
+        # The budget needs every step's constraint forces, which stay on the device (module docstring).
+        s.budget.work = dict.fromkeys(s.budget.work, math.nan)
+    nworld = len(sessions)
+    nconmax, njmax = buffer_sizes(m0)
+    with wp.ScopedDevice(engine["device"]):
+        mw = mjw.put_model(m0, batch_sizes={f: nworld for f in varying})
+        mw.opt.warn_overflow = 0
+        for f in varying:
+            getattr(mw, f).assign(np.stack([getattr(s.m, f) for s in sessions]))
+        for f in PER_WORLD_OPTIONS:
+            values = np.array([getattr(s.m.opt, f) for s in sessions], dtype=np.float32)
+            if np.any(values != values[0]):
+                setattr(mw.opt, f, wp.array(values, dtype=float))
+        dw = mjw.put_data(m0, sessions[0].d, nworld=nworld, nconmax=nconmax, njmax=njmax)
+        for name in ("qpos", "qvel", "act", "qacc_warmstart", "ctrl", "eq_active", "mocap_pos", "mocap_quat"):
+            if getattr(sessions[0].d, name).size:
+                getattr(dw, name).assign(np.stack([getattr(s.d, name) for s in sessions]))
+        dw.time.assign(np.array([s.d.time for s in sessions]))
+        return _step_all(mjw, wp, mw, dw, sessions)
 
 
 def _step_all(mjw, wp, mw, dw, sessions) -> tuple:
@@ -232,12 +314,14 @@ def _step_all(mjw, wp, mw, dw, sessions) -> tuple:
     `simulate._Session.execute` does. Returns (truncated, steps after release, wall time)."""
     s0 = sessions[0]
     dt, n_after = s0.dt, int(round(s0.protocol.duration_s / s0.dt))
+    # The members' twists differ: each chunk is short enough for the fastest top's unwrapping.
+    track_steps = min(s.track_steps for s in sessions)
     steps_after, frame, recorded, truncated = 0, 1, 0, False
     t0 = time.perf_counter()
     try:
         while steps_after < n_after:
             boundary = max(recorded + 1, int(round(frame * s0.frame_dt / dt)))
-            n = min(s0.track_steps, boundary - steps_after, n_after - steps_after)
+            n = min(track_steps, boundary - steps_after, n_after - steps_after)
             for _ in range(n):
                 mjw.step(mw, dw)
             steps_after += n

@@ -49,7 +49,7 @@ import numpy as np
 import scipy.optimize
 
 from slinky_mj import __version__, atomic
-from slinky_mj.sim import batch, simulate
+from slinky_mj.sim import batch, simulate, warp_batch
 from slinky_mj.analysis import measures
 from slinky_mj.analysis.continuum import fitting
 from slinky_mj.analysis.continuum import seed as seed_data
@@ -250,6 +250,7 @@ class Calibration:
     initial_trace: tuple
     fitted_swings: tuple
     correlation: Optional[list] = None
+    engine: dict = dataclasses.field(default_factory=lambda: dict(simulate.C_ENGINE))
 
     @property
     def improved(self) -> bool:
@@ -269,6 +270,7 @@ class Calibration:
             "residuals": "swings / twist" + (", turning times / mean half period" if "young" in self.names else ""),
             "runs": self.evaluations,
             "status": self.status,
+            "engine": self.engine,
             "target": {"name": self.target.name, "twist_turns": self.target.twist_turns,
                        "duration_s": self.target.duration_s, "fps": self.target.fps,
                        "swings_rad": self.target.swings_rad.tolist(),
@@ -282,9 +284,9 @@ class Calibration:
 class _Problem:
     """Residuals and their Jacobian, each point one simulation; remembers every run it made."""
 
-    def __init__(self, slinky, options, target: Target, names, *, workers: int, progress):
+    def __init__(self, slinky, options, target: Target, names, *, workers: int, progress, engine: str = "mujoco"):
         self.slinky, self.options, self.target, self.names = slinky, options, target, list(names)
-        self.workers, self.progress = workers, progress
+        self.workers, self.progress, self.engine = workers, progress, engine
         self.runs = 0
         self.cache = {}
         self.twist_rad = 2.0 * math.pi * target.twist_turns
@@ -297,7 +299,8 @@ class _Problem:
         todo = [tuple(p) for p in points if tuple(p) not in self.cache]
         if todo:
             jobs = [batch.Job(*configure(self.slinky, self.options, self.names, p), self.protocol) for p in todo]
-            for p, outcome in zip(todo, batch.run_many(jobs, workers=self.workers, extract=_top_angle)):
+            outcomes = batch.run_many(jobs, workers=self.workers, extract=_top_angle, engine=self.engine)
+            for p, outcome in zip(todo, outcomes):
                 if outcome.error is not None:
                     raise SlinkyInputError(f"a calibration run failed at {dict(zip(self.names, p))}: {outcome.error}")
                 self.cache[p] = outcome.extra
@@ -338,10 +341,16 @@ class _Problem:
 
 
 def calibrate(slinky: Slinky, options: ModelOptions, target: Target, names: Sequence[str], *,
-              max_iterations: int = 8, workers: Optional[int] = None, progress: bool = False) -> Calibration:
+              max_iterations: int = 8, workers: Optional[int] = None, progress: bool = False,
+              engine: str = "mujoco") -> Calibration:
     """Fits the named parameters (keys of PARAMETERS) to the target, starting from the slinky's and
     options' own values. At most `max_iterations` residual evaluations, each followed by a Jacobian
-    (one run per parameter, in parallel)."""
+    (one run per parameter, in parallel).
+
+    `engine` "warp": the runs of an evaluation (a Jacobian's steps) are released on MuJoCo Warp
+    (`batch.run_many`): those that differ in damping and friction only as the worlds of one batch, a step of
+    E (a model of its own: its step follows the wave speed) as a batch of its own."""
+    warp_batch.check_engine(engine)
     names = list(dict.fromkeys(names))
     unknown = [n for n in names if n not in PARAMETERS]
     if unknown or not names:
@@ -360,7 +369,7 @@ def calibrate(slinky: Slinky, options: ModelOptions, target: Target, names: Sequ
     if progress:
         from tqdm.auto import tqdm
         bar = tqdm(total=max_iterations * (1 + len(names)), unit="run", desc="calibrate", leave=False)
-    problem = _Problem(slinky, options, target, names, workers=workers or 1, progress=bar)
+    problem = _Problem(slinky, options, target, names, workers=workers or 1, progress=bar, engine=engine)
     try:
         res = scipy.optimize.least_squares(problem.fun, x0, jac=problem.jac, bounds=(lower, upper),
                                            x_scale=np.maximum(np.abs(x0), floors), max_nfev=max_iterations,
@@ -392,7 +401,8 @@ def calibrate(slinky: Slinky, options: ModelOptions, target: Target, names: Sequ
         residual_rms=float(np.sqrt(np.mean(res.fun**2))), initial_residual_rms=start_rms,
         evaluations=problem.runs, status=res.message,
         target=target, fitted_trace=fitted, initial_trace=start,
-        fitted_swings=swings(*fitted, problem.twist_rad), correlation=correlation)
+        fitted_swings=swings(*fitted, problem.twist_rad), correlation=correlation,
+        engine=warp_batch.record_of(engine))
 
 
 def write(calibration: Calibration, slinky: Slinky, options: ModelOptions, out_dir) -> pathlib.Path:
@@ -428,7 +438,8 @@ def _fmt(value, error) -> str:
 def markdown(c: Calibration) -> str:
     lines = [f"# Calibration to {c.target.name}", "",
              f"Twist {c.target.twist_turns:g} turns, {c.target.duration_s:g} s after release; "
-             f"{len(c.target.swings_rad)} swings matched; {c.evaluations} simulations; {c.status}", "",
+             f"{len(c.target.swings_rad)} swings matched; {c.evaluations} simulations "
+             f"({c.engine['name']} on {c.engine['device']}); {c.status}", "",
              "| parameter | fitted | initial | unit |", "| --- | --- | --- | --- |"]
     for n in c.names:
         lines.append(f"| {n} | {_fmt(c.values[n], c.standard_errors[n])} | {c.initial[n]:.4g} | {PARAMETERS[n].unit} |")

@@ -37,7 +37,7 @@ from slinky_mj.analysis import claims as claims_lib
 from slinky_mj.analysis.continuum import seed as seed_data
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions, Slinky
-from slinky_mj.sim import simulate
+from slinky_mj.sim import simulate, warp_batch
 from slinky_mj.workflows import calibrate_speeds, ensemble as ensemble_lib
 
 E_FACTORS = (1.0, 1.5, 2.25)
@@ -156,33 +156,42 @@ def check_grid(young_factors, frictions, members) -> None:
 
 
 def calibrate(slinky: Slinky, options: ModelOptions, out_dir, *, workers: Optional[int] = None,
-              progress: bool = False, young_factors=E_FACTORS, frictions=FRICTIONS, members: int = MEMBERS) -> dict:
+              progress: bool = False, young_factors=E_FACTORS, frictions=FRICTIONS, members: int = MEMBERS,
+              engine: str = "mujoco") -> dict:
     """The grid (module docstring; `young_factors` x the start's E, by `frictions`, `members` a cell's
-    ensemble) into `out_dir` (one ensemble folder per cell); returns the result."""
+    ensemble) into `out_dir` (one ensemble folder per cell); returns the result.
+
+    Every cell's Table 1 runs go to the pool (or MuJoCo Warp, `engine`) together. Under warp the cells of one
+    E share a model at each twist (friction is set per world), so each (E, twist) is one batch of the
+    frictions; each cell's 1080 degree ensemble is one batch of its members (`ensemble`)."""
     check_grid(young_factors, frictions, members)
+    warp_batch.check_engine(engine)
     out = pathlib.Path(out_dir)
     table = calibrate_speeds.seed_table1()
     swings_seed = tuple(seed_data.SWINGS_1080_TURNS)
     start = slinky.material.young_pa
     t0 = time.perf_counter()
+    grid = [(factor, calibrate_speeds.with_young(slinky, start * factor), mu)
+            for factor in young_factors for mu in frictions]
+    jobs = [job for _, stiffer, mu in grid for job in calibrate_speeds.front_speed_jobs(
+        stiffer, dataclasses.replace(options, friction=mu), table.twist_turns)]
+    speeds = calibrate_speeds.speeds_of(calibrate_speeds.run_jobs(jobs, workers=workers, progress=progress,
+                                                                  engine=engine)).reshape(len(grid), -1)
     cells = []
-    for factor in young_factors:
-        stiffer = calibrate_speeds.with_young(slinky, start * factor)
-        for mu in frictions:
-            cell_options = dataclasses.replace(options, friction=mu)
-            speeds = calibrate_speeds.front_speeds(stiffer, cell_options, table.twist_turns, [stiffer.material.young_pa],
-                                                   workers=workers, progress=progress)[0]
-            protocol = simulate.TwistRelease(twist_turns=claims_lib.SEED_1080_TWIST_TURNS, duration_s=DURATION_S,
-                                             fps=seed_data.SEED_CAMERA_FPS)
-            ens = ensemble_lib.ensemble(stiffer, cell_options, protocol, out / f"E{factor:g}_mu{mu:g}",
-                                        members=members, workers=workers, progress=progress)
-            stats = [(ens["statistics"][f"swing_{k}_turns"].get("mean"), ens["statistics"][f"swing_{k}_turns"].get("std"))
-                     for k in (1, 2, 3)]
-            cells.append({"young_pa": stiffer.material.young_pa, "friction": mu, "speeds_m_s": speeds.tolist(),
-                          "swings_turns": stats})
+    for (factor, stiffer, mu), cell_speeds in zip(grid, speeds):
+        protocol = simulate.TwistRelease(twist_turns=claims_lib.SEED_1080_TWIST_TURNS, duration_s=DURATION_S,
+                                         fps=seed_data.SEED_CAMERA_FPS)
+        ens = ensemble_lib.ensemble(stiffer, dataclasses.replace(options, friction=mu), protocol,
+                                    out / f"E{factor:g}_mu{mu:g}", members=members, workers=workers,
+                                    progress=progress, engine=engine)
+        stats = [(ens["statistics"][f"swing_{k}_turns"].get("mean"), ens["statistics"][f"swing_{k}_turns"].get("std"))
+                 for k in (1, 2, 3)]
+        cells.append({"young_pa": stiffer.material.young_pa, "friction": mu, "speeds_m_s": cell_speeds.tolist(),
+                      "swings_turns": stats})
     target = {"table1_m_s": list(table.speeds_m_s), "table1_twist_turns": list(table.twist_turns),
               "swings_1080_turns": list(swings_seed)}
-    return {**judge(cells, target), "start_young_pa": start, "members": members, "wall_s": time.perf_counter() - t0}
+    return {**judge(cells, target), "start_young_pa": start, "members": members, "wall_s": time.perf_counter() - t0,
+            "engine": warp_batch.record_of(engine)}
 
 
 def judge(cells: list, target: dict) -> dict:
@@ -238,5 +247,6 @@ def markdown(r: dict) -> str:
     t = r["target"]
     lines += ["", f"Seed: Table 1 {', '.join(f'{v:.2f}' for v in t['table1_m_s'])} m/s; swings "
               f"{', '.join(f'{v:g}' for v in t['swings_1080_turns'])} turns. {r['members']} members a cell; "
-              f"{r['wall_s']:.0f} s wall.", ""]
+              f"{r['wall_s']:.0f} s wall; engine {(r.get('engine') or simulate.C_ENGINE)['name']} on "
+              f"{(r.get('engine') or simulate.C_ENGINE)['device']}.", ""]
     return "\n".join(lines)

@@ -31,7 +31,7 @@ from slinky_mj import __version__, atomic
 from slinky_mj.analysis.continuum import seed as seed_data
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions, Slinky
-from slinky_mj.sim import batch, simulate
+from slinky_mj.sim import batch, simulate, warp_batch
 from slinky_mj.workflows.calibrate import with_young
 
 GRID_FACTORS = (0.5, 1.0, 2.0, 4.0)
@@ -70,30 +70,48 @@ EXAMPLES = {"seed-table1": seed_table1}
 
 
 def front_speeds(slinky: Slinky, options: ModelOptions, twists: Sequence[float], youngs: Sequence[float], *,
-                 workers: Optional[int], progress: bool) -> np.ndarray:
+                 workers: Optional[int], progress: bool, engine: str = "mujoco") -> np.ndarray:
     """(len(youngs), len(twists)) simulated 5 % front speeds (m/s), NaN where a run gave none or did not
-    release the seed's state (`not_the_seed_state`)."""
-    jobs = [batch.Job(with_young(slinky, e), options,
-                      simulate.TwistRelease(twist_turns=n, duration_s=RECORD_S, fps=seed_data.SEED_CAMERA_FPS))
-            for e in youngs for n in twists]
+    release the seed's state (`not_the_seed_state`). `engine`: `batch.run_many`'s (under warp each E is a
+    model of its own, and so is each twist whose closing speed moves the step)."""
+    jobs = [job for e in youngs for job in front_speed_jobs(with_young(slinky, e), options, twists)]
+    return speeds_of(run_jobs(jobs, workers=workers, progress=progress, engine=engine)).reshape(len(youngs), len(twists))
+
+
+def front_speed_jobs(slinky: Slinky, options: ModelOptions, twists: Sequence[float]) -> list[batch.Job]:
+    """The runs that measure the front speed of this spring at each twist."""
+    return [batch.Job(slinky, options, simulate.TwistRelease(twist_turns=n, duration_s=RECORD_S,
+                                                             fps=seed_data.SEED_CAMERA_FPS)) for n in twists]
+
+
+def run_jobs(jobs: Sequence[batch.Job], *, workers: Optional[int], progress: bool, engine: str) -> list:
+    """`batch.run_many` with a progress bar; a failed run is a one-line error naming its twist and E."""
     bar = None
     if progress:
         from tqdm.auto import tqdm
         bar = tqdm(total=len(jobs), unit="run", desc="calibrate", leave=False)
     try:
-        outcomes = batch.run_many(jobs, workers=workers, on_done=None if bar is None else lambda: bar.update(1))
+        outcomes = batch.run_many(jobs, workers=workers, on_done=None if bar is None else lambda: bar.update(1),
+                                  engine=engine)
     finally:
         if bar is not None:
             bar.close()
-    speeds = []
     for o in outcomes:
         if o.error is not None:
             raise SlinkyInputError(f"a calibration run failed ({o.job.protocol.twist_turns:g} turns, "
                                    f"E = {o.job.slinky.material.young_pa:.3g} Pa): {o.error}")
+    return outcomes
+
+
+def speeds_of(outcomes) -> np.ndarray:
+    """(len(outcomes),) each run's front speed (m/s), NaN where it gave none or did not release the seed's
+    state."""
+    speeds = []
+    for o in outcomes:
         v = o.summary.get("front_speed_axial_m_s")
         ok = not_the_seed_state(o.summary, o.job.slinky, o.job.protocol.twist_turns) is None
         speeds.append(float(v) if v is not None and ok else math.nan)
-    return np.array(speeds).reshape(len(youngs), len(twists))
+    return np.array(speeds)
 
 
 def not_the_seed_state(summary: dict, slinky: Slinky, twist_turns: float) -> Optional[str]:
@@ -133,15 +151,18 @@ def fit_young(youngs, speeds, target) -> dict:
 
 
 def calibrate(slinky: Slinky, options: ModelOptions, target: SpeedTarget, *, workers: Optional[int] = None,
-              progress: bool = False) -> dict:
-    """Fits E to the target's speeds (module docstring); returns the plain-data result."""
+              progress: bool = False, engine: str = "mujoco") -> dict:
+    """Fits E to the target's speeds (module docstring); returns the plain-data result. `engine`: where the
+    runs are released (`front_speeds`)."""
     if len(target.twist_turns) < MIN_TWISTS:
         raise SlinkyInputError(f"a speed target needs at least {MIN_TWISTS} twists (got {len(target.twist_turns)})")
     start = slinky.material.young_pa
     youngs = [start * f for f in GRID_FACTORS]
-    grid = front_speeds(slinky, options, target.twist_turns, youngs, workers=workers, progress=progress)
+    grid = front_speeds(slinky, options, target.twist_turns, youngs, workers=workers, progress=progress,
+                        engine=engine)
     fit = fit_young(youngs, grid, target.speeds_m_s)
-    after = front_speeds(slinky, options, target.twist_turns, [fit["young_pa"]], workers=workers, progress=progress)[0]
+    after = front_speeds(slinky, options, target.twist_turns, [fit["young_pa"]], workers=workers, progress=progress,
+                         engine=engine)[0]
     before = grid[GRID_FACTORS.index(1.0)]
     seed = np.asarray(target.speeds_m_s)
 
@@ -164,6 +185,7 @@ def calibrate(slinky: Slinky, options: ModelOptions, target: SpeedTarget, *, wor
         "mape_after": mape(after),
         "speed_up_target": float(seed[-1] / seed[0]),
         "speed_up_after": _num(after[-1] / after[0]),
+        "engine": warp_batch.record_of(engine),
     }
 
 
@@ -218,4 +240,6 @@ def markdown(r: dict) -> str:
               f"seed's state). From the first to the last twist the target speeds up x{r['speed_up_target']:.2f}, the "
               f"calibrated model {'-' if ratio is None else f'x{ratio:.2f}'}: E scales every speed alike, so it cannot "
               "change that ratio.", ""]
+    engine = r.get("engine") or simulate.C_ENGINE
+    lines += [f"Engine: {engine['name']} on {engine['device']}.", ""]
     return "\n".join(lines)

@@ -6,7 +6,14 @@ each a plain dict `{key: value}`. `configure` turns a point into (Slinky, ModelO
 
 `run_sweep` runs the points on a local process pool (every core) or on Dask. Each finished run is saved
 at once as `<out_path>.runs/<run_id>.json`, where `run_id` is a hash of the point *and* the base
-configuration; the table at `out_path` is then rebuilt from those files. A rerun of the same sweep finds
+configuration (and the engine, under warp); the table at `out_path` is then rebuilt from those files.
+
+`engine="warp"` prepares every point on the C engine (the pool, or Dask) and releases the points that
+share a model as the worlds of one MuJoCo Warp batch (`warp_batch.release_groups`): points that differ in
+twist, friction, material damping, loss factor, restitution, contact damping ratio or air damping share
+one, unless the change moves the step (a larger twist's closing speed can) or the contact's condim
+(friction 0); points that differ in the spring, the backend, the integrator, the step or the protocol's
+duration or frame rate are batches of their own. Each row's `engine` and `device` say where it ran. A rerun of the same sweep finds
 the files and skips those runs, so an interrupted sweep resumes where it stopped. A failed run (bad
 point, diverged simulation) is a row with status "error" and its message, never dropped.
 """
@@ -26,7 +33,8 @@ import typing
 from typing import Callable, Optional, Sequence, Union
 
 from slinky_mj import atomic
-from slinky_mj.sim import batch, simulate
+from slinky_mj.analysis import measures
+from slinky_mj.sim import batch, simulate, warp_batch
 from slinky_mj.model import presets
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions, Slinky
@@ -137,13 +145,28 @@ def configure(point: Point, *, base_slinky: Slinky, base_options: ModelOptions,
     return slinky, options, protocol
 
 
-def run_id(point: Point, *, base_slinky: Slinky, base_options: ModelOptions, base_protocol: simulate.Protocol) -> str:
-    """Stable hash (16 hex digits) of the point and the base it applies to: same inputs, same id."""
-    text = json.dumps({"point": point, "slinky": dataclasses.asdict(base_slinky),
-                       "options": dataclasses.asdict(base_options),
-                       "protocol": {"name": base_protocol.name, **dataclasses.asdict(base_protocol)}},
-                      sort_keys=True, default=str)
+def run_id(point: Point, *, base_slinky: Slinky, base_options: ModelOptions, base_protocol: simulate.Protocol,
+           engine: str = "mujoco") -> str:
+    """Stable hash (16 hex digits) of the point, the base it applies to and the engine (the C engine's ids
+    are those from before there was a choice): same inputs, same id."""
+    doc = {"point": point, "slinky": dataclasses.asdict(base_slinky), "options": dataclasses.asdict(base_options),
+           "protocol": {"name": base_protocol.name, **dataclasses.asdict(base_protocol)}}
+    if engine != "mujoco":
+        doc["engine"] = engine
+    text = json.dumps(doc, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+# What a row of a twist-and-release run adds to its summary from the recorded top angle (`measures.dance`):
+# the first swing, where two engines are compared (`warp_batch`).
+DANCE_COLUMNS = ("first_swing_extremum_turns", "first_swing_time_s")
+
+
+def _dance_columns(result: simulate.RunResult) -> dict:
+    if result.summary.get("protocol") != "twist":
+        return {}
+    dance = measures.dance(result.frames, result.summary)
+    return {k: dance[k] for k in DANCE_COLUMNS}
 
 
 def _run_job(job: batch.Job) -> dict:
@@ -154,12 +177,15 @@ def _run_job(job: batch.Job) -> dict:
     except Exception as exc:  # a failed run is a result, recorded with its reason
         return {"summary": None, "error": f"{type(exc).__name__}: {exc}", "wall_s": time.perf_counter() - t0,
                 "truncated": False}
-    return {"summary": result.summary, "error": None, "wall_s": time.perf_counter() - t0,
-            "truncated": result.truncated}
+    return {"summary": {**result.summary, **_dance_columns(result)}, "error": None,
+            "wall_s": time.perf_counter() - t0, "truncated": result.truncated}
 
 
 def _scalars(summary: dict) -> dict:
-    return {k: v for k, v in summary.items() if v is None or isinstance(v, (bool, int, float, str))}
+    out = {k: v for k, v in summary.items() if v is None or isinstance(v, (bool, int, float, str))}
+    engine = summary.get("engine") or simulate.C_ENGINE
+    out.update(engine=engine["name"], device=engine["device"])
+    return out
 
 
 def _record(rid: str, point: Point, outcome: dict) -> dict:
@@ -237,6 +263,20 @@ def _results_local(jobs: dict, workers: int):
                 future.cancel()
 
 
+def _results_warp(jobs: dict, workers: int, scheduler: Optional[str]):
+    """Yields (run_id, outcome) for every job once the batches have run (`batch.run_many`, engine warp)."""
+    if not jobs:
+        return
+    t0 = time.perf_counter()
+    outcomes = batch.run_many(list(jobs.values()), workers=workers, engine="warp", scheduler=scheduler,
+                              extract=_dance_columns)
+    share = (time.perf_counter() - t0) / len(outcomes)
+    for rid, o in zip(jobs, outcomes):
+        # A world's wall time is its share of the whole: the preparations and the batches.
+        yield rid, {"summary": o.summary and {**o.summary, **o.extra}, "error": o.error, "wall_s": share,
+                    "truncated": bool(o.summary and o.summary.get("truncated"))}
+
+
 def _results_dask(jobs: dict, client):
     from dask.distributed import as_completed
 
@@ -251,7 +291,8 @@ def _results_dask(jobs: dict, client):
 def run_sweep(grid_points: Sequence[Point], *, base_slinky: Slinky, base_options: ModelOptions,
               base_protocol: simulate.Protocol, out_path: Union[str, os.PathLike], workers: Optional[int] = None,
               scheduler: Optional[str] = None, scheduler_timeout_s: float = SCHEDULER_TIMEOUT_S,
-              retry_failed: bool = False, on_result: Optional[Callable[[dict], None]] = None) -> list[dict]:
+              retry_failed: bool = False, on_result: Optional[Callable[[dict], None]] = None,
+              engine: str = "mujoco") -> list[dict]:
     """Runs every point and writes the table to `out_path` (.csv, or .parquet with pandas and pyarrow).
 
     Args:
@@ -265,11 +306,14 @@ def run_sweep(grid_points: Sequence[Point], *, base_slinky: Slinky, base_options
       retry_failed: run again points whose saved result is an error (default: keep them, they repeat).
       on_result: called with each new record (dict with run_id, point, status, error, wall_s, summary)
         after it is saved; an exception it raises stops the sweep, keeping what was saved.
+      engine: "mujoco" (the C engine, a run per process) or "warp" (module docstring; the runs are saved
+        when every batch has run).
 
     Returns the table's rows in the order of `grid_points`, including points run by an earlier call.
     Runs whose results already exist are not run again. Ctrl-C stops the sweep; the table then holds
     the runs finished so far, and a rerun does the rest.
     """
+    warp_batch.check_engine(engine)
     out_path = pathlib.Path(out_path)
     _check_out_path(out_path)
     keys = list(dict.fromkeys(k for p in grid_points for k in p))
@@ -284,7 +328,7 @@ def run_sweep(grid_points: Sequence[Point], *, base_slinky: Slinky, base_options
         raise SlinkyInputError(f"grid key {misplaced[0]} does not apply to the {base_protocol.name} protocol; "
                                f"drop it from --grid or use --protocol {owner}")
     base = dict(base_slinky=base_slinky, base_options=base_options, base_protocol=base_protocol)
-    ids = [run_id(p, **base) for p in grid_points]
+    ids = [run_id(p, **base, engine=engine) for p in grid_points]
     folder = runs_dir(out_path)
     folder.mkdir(exist_ok=True)
     records = {}
@@ -296,7 +340,7 @@ def run_sweep(grid_points: Sequence[Point], *, base_slinky: Slinky, base_options
                 records[rid] = rec
 
     client = cluster = None
-    if scheduler is not None and len(records) < len(set(ids)):
+    if scheduler is not None and engine == "mujoco" and len(records) < len(set(ids)):
         client, cluster = batch.dask_client(scheduler, scheduler_timeout_s)
 
     def save(rid: str, point: Point, outcome: dict) -> None:
@@ -316,8 +360,13 @@ def run_sweep(grid_points: Sequence[Point], *, base_slinky: Slinky, base_options
                 points[rid] = point
             except SlinkyInputError as exc:
                 save(rid, point, {"summary": None, "error": f"{type(exc).__name__}: {exc}", "wall_s": 0.0})
-        results = (_results_dask(jobs, client) if client is not None
-                   else _results_local(jobs, workers or os.cpu_count() or 1))
+        workers = workers or os.cpu_count() or 1
+        if engine == "warp":
+            results = _results_warp(jobs, workers, scheduler)
+        elif client is not None:
+            results = _results_dask(jobs, client)
+        else:
+            results = _results_local(jobs, workers)
         with contextlib.closing(results):
             for rid, outcome in results:
                 if outcome["truncated"]:
