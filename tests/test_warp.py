@@ -71,14 +71,60 @@ def test_frictionless_pyramid_is_refused():
         warp_batch.check_model(pyramid)
 
 
-def test_warp_engine_without_mujoco_warp_is_one_line_exit_2(monkeypatch, tmp_path, capsys):
-    monkeypatch.setattr(warp_batch, "available", lambda: False)
-    with pytest.raises(SlinkyInputError, match="pip install"):
-        warp_batch.check_engine("warp")
-    code = cli.main(["ensemble", "--preset", "mini", "--turns", "3", "--members", "2", "--engine", "warp",
-                     "--out", str(tmp_path / "e")])
+def _without_warp(monkeypatch):
+    """MuJoCo Warp as if not installed: neither found nor importable."""
+    import builtins
+    import importlib.util
+
+    hidden = ("warp", "mujoco_warp")
+    find_spec, real_import = importlib.util.find_spec, builtins.__import__
+
+    def fake_find_spec(name, *args, **kwargs):
+        return None if name.split(".")[0] in hidden else find_spec(name, *args, **kwargs)
+
+    def fake_import(name, *args, **kwargs):
+        if name.split(".")[0] in hidden:
+            raise ModuleNotFoundError(f"No module named {name!r}")
+        return real_import(name, *args, **kwargs)
+
+    monkeypatch.setattr(importlib.util, "find_spec", fake_find_spec)
+    monkeypatch.setattr(builtins, "__import__", fake_import)
+
+
+SMALL_ARGS = ["--preset", "mini", "--turns", "3", "--segments-per-turn", "8"]
+
+
+@pytest.mark.parametrize("argv", [
+    ["ensemble", *SMALL_ARGS, "--members", "2"],
+    ["sweep", *SMALL_ARGS, "--grid", "friction=0.3,0.33"],
+    ["calibrate", *SMALL_ARGS, "--example", "seed-1080"],
+    ["calibrate", *SMALL_ARGS, "--example", "seed-table1"],
+    ["calibrate", *SMALL_ARGS, "--example", "seed-joint"],
+], ids=["ensemble", "sweep", "calibrate", "calibrate-table1", "calibrate-joint"])
+def test_warp_engine_without_mujoco_warp_is_one_line_naming_the_extra_exit_2(argv, monkeypatch, tmp_path, capsys):
+    _without_warp(monkeypatch)
+    out = tmp_path / ("s.csv" if argv[0] == "sweep" else "out")
+    code = cli.main([*argv, "--engine", "warp", "--out", str(out)])
+    err = capsys.readouterr().err.strip().splitlines()
     assert code == 2
-    assert len(capsys.readouterr().err.strip().splitlines()) == 1
+    assert len(err) == 1 and "slinky_mj[warp]" in err[0], err
+    assert not (tmp_path / "s.csv.runs").exists()  # refused before anything ran
+
+
+def test_a_found_but_broken_warp_is_the_same_one_line_error(monkeypatch):
+    import builtins
+
+    real_import = builtins.__import__
+
+    def fake_import(name, *args, **kwargs):
+        if name.split(".")[0] == "mujoco_warp":
+            raise ImportError("libcuda.so: cannot open shared object file")
+        return real_import(name, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "__import__", fake_import)
+    monkeypatch.delitem(__import__("sys").modules, "mujoco_warp", raising=False)
+    with pytest.raises(SlinkyInputError, match=r"slinky_mj\[warp\].*importing it failed"):
+        warp_batch.device_name()
 
 
 @needs_warp
