@@ -152,12 +152,15 @@ def _batch_key(options=OPTIONS, twist=TWIST):
 def test_release_options_share_a_batch_and_a_new_step_or_condim_does_not():
     key = _batch_key()
     # Per world: friction, material damping, air damping, and a twist that leaves the step alone.
-    for changed in (dict(friction=0.33), dict(material_damping_s=1e-4), dict(air_damping_per_s=0.5), dict(loss_factor=0.02)):
+    for changed in (dict(friction=0.33), dict(material_damping_s=1e-4), dict(air_damping_per_s=0.5), dict(loss_factor=0.02),
+                    dict(restitution=0.5), dict(contact_dampratio=1.5)):
         assert _batch_key(dataclasses.replace(OPTIONS, **changed)) == key, changed
     assert _batch_key(twist=dataclasses.replace(TWIST, twist_turns=0.5)) == key
-    # Batches of their own: a twist whose closing speed shortens the step, friction 0 (condim 1), another
-    # integrator, another frame rate.
+    # Batches of their own: a twist whose closing speed shortens the step, an underdamped contact (its step
+    # resolves the oscillation: 5.2e-5 s against 6.1e-5), friction 0 (condim 1), another integrator, another
+    # frame rate.
     assert _batch_key(twist=dataclasses.replace(TWIST, twist_turns=2.0)) != key
+    assert _batch_key(dataclasses.replace(OPTIONS, contact_dampratio=0.5)) != key
     assert _batch_key(dataclasses.replace(OPTIONS, friction=0.0)) != key
     assert _batch_key(dataclasses.replace(OPTIONS, integrator="implicitfast")) != key
     assert _batch_key(twist=dataclasses.replace(TWIST, fps=100)) != key
@@ -172,7 +175,9 @@ def test_the_default_backend_and_integrator_are_not_refused():
 @pytest.mark.slow  # 130 s on 2 shared cores, 50 of them compiling Warp's kernels into the test's fresh cache
 @needs_warp
 def test_a_warp_sweep_agrees_with_the_c_sweep_on_the_first_extremum(tmp_path):
-    points = sweep.Grid.parse(["friction=0.3,0.33"]).points()
+    # Friction, and air damping in one world only: MJWarp computes fluid forces only if the batch's model has
+    # them (`warp_batch._run_batch`); at 2 /s the first swing is 1.7 % smaller, beyond the tolerance.
+    points = [{"friction": 0.3}, {"friction": 0.33, "air_damping_per_s": 2.0}]
     base = dict(base_slinky=SPRING, base_options=OPTIONS,
                 base_protocol=dataclasses.replace(TWIST, duration_s=SWEEP_DURATION_S))
     c = sweep.run_sweep(points, out_path=tmp_path / "c.csv", workers=1, **base)
@@ -184,3 +189,4 @@ def test_a_warp_sweep_agrees_with_the_c_sweep_on_the_first_extremum(tmp_path):
         assert rw["device"] == warp_batch.device_name() and rw["batch_worlds"] == 2
         swing_c, swing_w = (r["first_swing_extremum_turns"] - 1.0 for r in (rc, rw))
         assert abs(swing_w - swing_c) < FIRST_SWING_TOLERANCE * abs(swing_c), (rc["friction"], swing_c, swing_w)
+    assert c[1]["first_swing_extremum_turns"] != pytest.approx(c[0]["first_swing_extremum_turns"], rel=0.01)

@@ -159,9 +159,16 @@ def record_of(engine: str) -> dict:
     return engine_record() if engine == "warp" else dict(simulate.C_ENGINE)
 
 
-def engine_record() -> dict:
+def engine_record(device: Optional[str] = None) -> dict:
+    """The engine as each run's summary records it; `device` a Warp device name ("cpu", "cuda:0"), None
+    Warp's preferred one (`device_name`)."""
     mujoco_warp, wp = _modules()
-    return {"name": "warp", "device": device_name(), "mujoco_warp_version": getattr(mujoco_warp, "__version__", None),
+    if device is not None:
+        try:
+            device = str(wp.get_device(device))
+        except (RuntimeError, ValueError) as exc:
+            raise SlinkyInputError(f"Warp has no device {device!r} ({exc}); use cpu or cuda:N") from None
+    return {"name": "warp", "device": device or device_name(), "mujoco_warp_version": getattr(mujoco_warp, "__version__", None),
             "warp_version": wp.config.version, "precision": "float32"}
 
 
@@ -215,17 +222,20 @@ def _key(session: simulate._Session) -> str:
 
 
 def release_groups(prepared: Sequence[simulate.Prepared], options: Sequence[Optional[ModelOptions]],
-                   out_dirs: Optional[Sequence] = None, *, duration_s: Optional[float] = None) -> list:
+                   out_dirs: Optional[Sequence] = None, *, duration_s: Optional[float] = None,
+                   device: Optional[str] = None) -> list:
     """Releases each prepared member under its options (None: the preparation's) as one world of a MuJoCo
     Warp batch, one batch per model (`batch_key`): a list, in the members' order, of each member's
-    `simulate.RunResult`, or the `SlinkyInputError` that stopped its batch (MJWarp diverged, a model it
-    refuses). With `out_dirs` each member's `run.h5` and `summary.json` are written there (as
-    `simulate.run_from_to_dir`); without, nothing is written (as `simulate.run`).
+    `simulate.RunResult` (its summary's `batch_worlds` says how many worlds its batch had, and so shared
+    the wall time in `us_per_step`), or the `SlinkyInputError` that stopped its batch (MJWarp diverged, a
+    model it refuses), or a `KeyboardInterrupt` for a member of a batch that a stop left unrun. With `out_dirs` each member's `run.h5` and `summary.json` are written there (as
+    `simulate.run_from_to_dir`); without, nothing is written (as `simulate.run`). `device`: Warp's device
+    (`engine_record`).
     """
     from slinky_mj.sim import recording
 
     mjw, wp = _modules()
-    engine = engine_record()
+    engine = engine_record(device)
     out_dirs = [None] * len(prepared) if out_dirs is None else list(out_dirs)
     sessions = [_session(p, o, out, duration_s, engine) for p, o, out in zip(prepared, options, out_dirs)]
     by_key = {}
@@ -247,7 +257,6 @@ def release_groups(prepared: Sequence[simulate.Prepared], options: Sequence[Opti
             for i, s in zip(members, group):
                 result = s.finish(steps_after, wall, truncated, engine=engine)
                 s.writer = None  # closed by `finish`
-                # The batch's wall time is shared by its worlds.
                 result.summary["batch_worlds"] = len(group)
                 if s.out_dir is not None:
                     recording.write_summary(s.out_dir, result.summary)
@@ -268,9 +277,9 @@ def release_groups(prepared: Sequence[simulate.Prepared], options: Sequence[Opti
 
 
 def release_all(prepared: Sequence[simulate.Prepared], options: Sequence[Optional[ModelOptions]], out_dirs,
-                *, duration_s: Optional[float] = None) -> list[simulate.RunResult]:
+                *, duration_s: Optional[float] = None, device: Optional[str] = None) -> list[simulate.RunResult]:
     """`release_groups`, for members that must all run (an ensemble): the first member's error is raised."""
-    results = release_groups(prepared, options, out_dirs, duration_s=duration_s)
+    results = release_groups(prepared, options, out_dirs, duration_s=duration_s, device=device)
     for r in results:
         if isinstance(r, BaseException):
             raise r
@@ -279,7 +288,10 @@ def release_all(prepared: Sequence[simulate.Prepared], options: Sequence[Optiona
 
 def _run_batch(mjw, wp, engine: dict, sessions: Sequence[simulate._Session]) -> tuple:
     """Releases the sessions (members of one model) and steps them as the worlds of one batch."""
-    m0 = sessions[0].built.model
+    # The batch's model is the member's with the most air damping: MJWarp decides at `put_model` whether
+    # any fluid force is computed (`has_fluid`), and the worlds' own viscosities are set below.
+    template = max(sessions, key=lambda s: s.built.model.opt.viscosity)
+    m0 = template.built.model
     check_model(m0)
     varying = [f for f in PER_WORLD_FIELDS
                if any(not np.array_equal(getattr(s.built.model, f), getattr(m0, f)) for s in sessions)]
@@ -301,9 +313,9 @@ def _run_batch(mjw, wp, engine: dict, sessions: Sequence[simulate._Session]) -> 
             values = np.array([getattr(s.m.opt, f) for s in sessions], dtype=np.float32)
             if np.any(values != values[0]):
                 setattr(mw.opt, f, wp.array(values, dtype=float))
-        dw = mjw.put_data(m0, sessions[0].d, nworld=nworld, nconmax=nconmax, njmax=njmax)
+        dw = mjw.put_data(m0, template.d, nworld=nworld, nconmax=nconmax, njmax=njmax)
         for name in ("qpos", "qvel", "act", "qacc_warmstart", "ctrl", "eq_active", "mocap_pos", "mocap_quat"):
-            if getattr(sessions[0].d, name).size:
+            if getattr(template.d, name).size:
                 getattr(dw, name).assign(np.stack([getattr(s.d, name) for s in sessions]))
         dw.time.assign(np.array([s.d.time for s in sessions]))
         return _step_all(mjw, wp, mw, dw, sessions)
