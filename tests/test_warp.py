@@ -166,17 +166,32 @@ def test_release_options_share_a_batch_and_a_new_step_or_condim_does_not():
     assert _batch_key(twist=dataclasses.replace(TWIST, fps=100)) != key
 
 
+DEFAULT_MODEL = dataclasses.replace(OPTIONS, backend=ModelOptions.backend, integrator=ModelOptions.integrator)
+
+
 def test_the_default_backend_and_integrator_are_not_refused():
-    # The subtree's welds under implicitfast: torquescale^2 d/(1-d) = 1.9e5, far inside float32 (measured on
-    # this spring: the first swing -1.63494 turns on Warp's CPU device against -1.63498 on the C engine).
-    warp_batch.check_model(_model(dataclasses.replace(OPTIONS, backend="subtree", integrator="implicitfast")))
+    # The subtree's welds under implicitfast: torquescale^2 d/(1-d) = 1.9e5, far inside float32.
+    warp_batch.check_model(_model(DEFAULT_MODEL))
+
+
+@pytest.mark.slow  # implicitfast's step is a fifth of discrete's here: 9,400 steps on Warp's CPU device
+@needs_warp
+def test_the_default_backend_and_integrator_match_the_c_engine_over_the_first_swing(tmp_path):
+    # Measured over 0.3 s: the first swing -1.63494 turns on Warp's CPU device against -1.63498 on the C engine.
+    twist = dataclasses.replace(TWIST, duration_s=SWEEP_DURATION_S)
+    prepared = simulate.prepare(SPRING, DEFAULT_MODEL, twist)
+    [run] = warp_batch.release_all([prepared], [None], [tmp_path / "0"])
+    c, w = (measures.dance(r.frames, r.summary) for r in (simulate.run_from(prepared), run))
+    swing_c, swing_w = c["first_swing_extremum_turns"] - 1.0, w["first_swing_extremum_turns"] - 1.0
+    assert abs(swing_w - swing_c) < FIRST_SWING_TOLERANCE * abs(swing_c), (swing_c, swing_w)
 
 
 @pytest.mark.slow  # 130 s on 2 shared cores, 50 of them compiling Warp's kernels into the test's fresh cache
 @needs_warp
 def test_a_warp_sweep_agrees_with_the_c_sweep_on_the_first_extremum(tmp_path):
     # Friction, and air damping in one world only: MJWarp computes fluid forces only if the batch's model has
-    # them (`warp_batch._run_batch`); at 2 /s the first swing is 1.7 % smaller, beyond the tolerance.
+    # them (`warp_batch._run_batch`); at 2 /s the first swing is 1.4 % smaller (-1.609 against -1.632 turns on
+    # the C engine), beyond the tolerance, so a world left without its air damping fails.
     points = [{"friction": 0.3}, {"friction": 0.33, "air_damping_per_s": 2.0}]
     base = dict(base_slinky=SPRING, base_options=OPTIONS,
                 base_protocol=dataclasses.replace(TWIST, duration_s=SWEEP_DURATION_S))
@@ -189,4 +204,5 @@ def test_a_warp_sweep_agrees_with_the_c_sweep_on_the_first_extremum(tmp_path):
         assert rw["device"] == warp_batch.device_name() and rw["batch_worlds"] == 2
         swing_c, swing_w = (r["first_swing_extremum_turns"] - 1.0 for r in (rc, rw))
         assert abs(swing_w - swing_c) < FIRST_SWING_TOLERANCE * abs(swing_c), (rc["friction"], swing_c, swing_w)
-    assert c[1]["first_swing_extremum_turns"] != pytest.approx(c[0]["first_swing_extremum_turns"], rel=0.01)
+    swing_0, swing_1 = (r["first_swing_extremum_turns"] - 1.0 for r in c)
+    assert abs(swing_1 - swing_0) > FIRST_SWING_TOLERANCE * abs(swing_0)
