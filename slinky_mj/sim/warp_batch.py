@@ -343,7 +343,15 @@ def _step_all(mjw, wp, mw, dw, sessions) -> tuple:
                 s.d.qpos[:], s.d.qvel[:], s.d.time = qpos[w], qvel[w], float(t[w])
                 if s.d.act.size:
                     s.d.act[:] = act[w]
-                mujoco.mj_forward(s.m, s.d)
+                if steps_after == boundary:
+                    mujoco.mj_forward(s.m, s.d)  # a frame reads energies and the mass matrix
+                else:
+                    # Between frames only the unwrapping (positions) and the penetration (contacts) are read, so
+                    # the constraint solve of a full forward is skipped: 10 ms for the 10-turn seed spring
+                    # (measured on 2 shared cores), which at 64 worlds and the 966 chunks of a 2 s record would
+                    # be 620 s of host time against the device's steps.
+                    mujoco.mj_kinematics(s.m, s.d)
+                    mujoco.mj_collision(s.m, s.d)
                 s._see_contacts()
                 s.unwrap.update(s.obs.wire_azimuth_rad(s.d))
                 if steps_after == boundary:
