@@ -9,13 +9,16 @@ at once as `<out_path>.runs/<run_id>.json`, where `run_id` is a hash of the poin
 configuration (and the engine, under warp); the table at `out_path` is then rebuilt from those files.
 
 `engine="warp"` prepares every point on the C engine (the pool, or Dask) and releases the points that
-share a model as the worlds of one MuJoCo Warp batch (`warp_batch.release_groups`): points that differ in
+share a model as the worlds of one MuJoCo Warp batch (`warp_batch.release_groups`). Points that differ in
 twist, friction, material damping, loss factor, restitution, contact damping ratio or air damping share
-one, unless the change moves the step (a larger twist's closing speed can) or the contact's condim
-(friction 0); points that differ in the spring, the backend, the integrator, the step or the protocol's
-duration or frame rate are batches of their own. Each row's `engine` and `device` say where it ran. A rerun of the same sweep finds
-the files and skips those runs, so an interrupted sweep resumes where it stopped. A failed run (bad
-point, diverged simulation) is a row with status "error" and its message, never dropped.
+one, unless the change moves the step (a twist of 2 turns for 1 on the 3-turn mini did, and so did a
+contact damping ratio of 0.5, not one of 1.5) or the contact's condim (friction 0); points that differ in the spring, the backend, the
+integrator, the step or the protocol's duration or frame rate are batches of their own. Each row's
+`engine` and `device` say where it ran, and `batch_worlds` how many worlds its batch had.
+
+A rerun of the same sweep finds the files and skips those runs, so an interrupted sweep resumes where it
+stopped. A failed run (bad point, diverged simulation) is a row with status "error" and its message, never
+dropped.
 """
 
 import concurrent.futures
@@ -306,8 +309,8 @@ def run_sweep(grid_points: Sequence[Point], *, base_slinky: Slinky, base_options
       retry_failed: run again points whose saved result is an error (default: keep them, they repeat).
       on_result: called with each new record (dict with run_id, point, status, error, wall_s, summary)
         after it is saved; an exception it raises stops the sweep, keeping what was saved.
-      engine: "mujoco" (the C engine, a run per process) or "warp" (module docstring; the runs are saved
-        when every batch has run).
+      engine: "mujoco" (the C engine, a run per process) or "warp" (module docstring). Under warp the runs
+        are saved when every batch has run, so a stop keeps none of this call's runs (a rerun does them all).
 
     Returns the table's rows in the order of `grid_points`, including points run by an earlier call.
     Runs whose results already exist are not run again. Ctrl-C stops the sweep; the table then holds
