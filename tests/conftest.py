@@ -1,7 +1,7 @@
 """Runs shared by several test modules, simulated once per test run.
 
 The cache of prepared springs (`slinky_mj.sim.cache`) lives in a temporary folder: one for the
-shared runs, and a fresh one for each test, so that no test reads a preparation another test made (or the
+shared runs, and a fresh one for each test (Warp's kernel cache is one for the whole run), so that no test reads a preparation another test made (or the
 user's own cache) and none writes to ~/.cache. Subprocesses inherit it through the environment.
 
 Each is small (3 free turns of the mini slinky at 12 segments per turn, in free space, at a fixed step so
@@ -37,6 +37,9 @@ def _session_cache_dir(tmp_path_factory):
     with pytest.MonkeyPatch.context() as mp:
         mp.setenv("XDG_CACHE_HOME", str(tmp_path_factory.mktemp("xdg_cache")))
         mp.delenv("SLINKY_MJ_NO_CACHE", raising=False)
+        # Warp keeps its compiled kernels under XDG_CACHE_HOME unless told otherwise: one folder for the
+        # whole run, so that MuJoCo Warp's kernels compile once (25-50 s), not in every test that uses them.
+        mp.setenv("WARP_CACHE_PATH", str(tmp_path_factory.mktemp("warp_kernels")))
         yield
 
 
