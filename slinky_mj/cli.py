@@ -377,7 +377,7 @@ def _cmd_calibrate(args) -> int:
     warp_batch.check_engine(args.engine)
     if (args.data is None) == (args.example is None):
         raise SlinkyInputError("give a DATA.csv record or --example NAME (one of them)")
-    for flag in ("young_factors", "frictions", "members"):
+    for flag in ("young_factors", "frictions", "restitutions", "members"):
         if getattr(args, flag) is not None and args.example != JOINT_EXAMPLE:
             raise SlinkyInputError(f"--{flag.replace('_', '-')} sets the grid of --example {JOINT_EXAMPLE} only; drop it")
     if args.example in calibrate_speeds.EXAMPLES:
@@ -440,7 +440,8 @@ def _calibrate_joint(args) -> int:
     slinky, options = slinky_from_args(args), options_from_args(args)
     grid = {"young_factors": _floats(args.young_factors, "--young-factors", "1,1.5,2.25") if args.young_factors else calibrate_joint.E_FACTORS,
             "frictions": _floats(args.frictions, "--frictions", "0.15,0.3,0.6") if args.frictions else calibrate_joint.FRICTIONS,
-            "members": calibrate_joint.MEMBERS if args.members is None else args.members}
+            "members": calibrate_joint.MEMBERS if args.members is None else args.members,
+            "restitutions": _floats(args.restitutions, "--restitutions", "0.3,0.6,0.9") if args.restitutions else None}
     calibrate_joint.check_grid(**grid)
     out = _calibration_folder(args)
     result = calibrate_joint.calibrate(slinky, options, out / "cells", workers=args.workers, progress=True,
@@ -449,7 +450,9 @@ def _calibrate_joint(args) -> int:
     b = result["best"]
     print(f"young = {b['young_pa']:.4g} Pa ({b['young_pa_range'][0]:.3g}-{b['young_pa_range'][1]:.3g}), "
           f"friction = {b['friction']:g} ({b['friction_range'][0]:g}-{b['friction_range'][1]:g}), "
-          f"chi2/dof = {b['chi2_per_dof'] if b['chi2_per_dof'] is None else round(b['chi2_per_dof'], 2)}")
+          + (f"restitution = {b['restitution']:g} ({b['restitution_range'][0]:g}-{b['restitution_range'][1]:g}), "
+             if b.get("fitted_parameters") == 3 else "")
+          + f"chi2/dof = {b['chi2_per_dof'] if b['chi2_per_dof'] is None else round(b['chi2_per_dof'], 2)}")
     print(path)
     return 0
 
@@ -671,6 +674,8 @@ def build_parser() -> argparse.ArgumentParser:
     cal.add_argument("--young-factors", help="--example seed-joint: E of the grid, as factors of the start's "
                                              "(default 1,1.5,2.25)")
     cal.add_argument("--frictions", help="--example seed-joint: coil frictions of the grid (default 0.15,0.3,0.6)")
+    cal.add_argument("--restitutions", help="--example seed-joint: coefficients of restitution as a third axis of "
+                                            "the grid, e.g. 0.3,0.6,0.9 (default: the material's, not fitted)")
     cal.add_argument("--members", type=int, help="--example seed-joint: members of each cell's 1080 degree ensemble "
                                                  "(default 3)")
     add_model_arguments(cal)

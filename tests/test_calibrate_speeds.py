@@ -101,6 +101,28 @@ def test_the_joint_region_is_the_cells_within_the_one_sigma_step_of_the_best():
             calibrate_joint.check_grid(**{"young_factors": (1.0, 2.0), "frictions": (0.3,), "members": 3, **bad})
 
 
+def test_a_restitution_axis_makes_three_fitted_parameters_and_their_region():
+    """With restitutions on the grid the region is chi2 within 3.53 (three parameters) and the dof n - 3."""
+    from slinky_mj.workflows import calibrate_joint
+
+    cells = [{"young_pa": 2e9, "friction": 0.3, "restitution": e, "chi2": chi2, "n": 7}
+             for e, chi2 in ((0.3, 8.0), (0.6, 4.0), (0.9, 7.4))]
+    best = calibrate_joint.best_region(cells)
+    assert best["fitted_parameters"] == 3 and best["dof"] == 4
+    assert best["restitution"] == 0.6 and best["restitution_range"] == [0.6, 0.9]  # 7.4 <= 4 + 3.53 < 8
+    assert best["restitution_bracket"] == [0.3, 0.9]
+    assert "restitution" not in calibrate_joint.best_region([dict(c, restitution=0.6) for c in cells])
+    for bad in ((), (1.2,), (-0.1, 0.5)):
+        with pytest.raises(SlinkyInputError, match="--restitutions"):
+            calibrate_joint.check_grid((1.0, 2.0), (0.3,), 3, bad)
+    judged_md = calibrate_joint.markdown({"best": best, "cells": [dict(c, speeds_m_s=[0.4], swings_turns=[(5.0, 0.1)] * 3,
+                                                                       chi2_per_number=1.0, chi2_own_twists=c["chi2"],
+                                                                       n_own_twists=7) for c in cells],
+                                          "table1_twists_scored": [1], "members": 3, "wall_s": 1.0,
+                                          "target": {"table1_m_s": [0.39], "swings_1080_turns": [5, 3.75, 2.5]}})
+    assert "and restitution" in judged_md and "best e = **0.6**" in judged_md
+
+
 def test_the_joint_cells_are_compared_on_the_twists_all_of_them_measured():
     """A cell that failed to measure a twist must not score lower for it (a bias of the first joint fit)."""
     from slinky_mj.workflows import calibrate_joint

@@ -1,10 +1,12 @@
-"""`slinky-mj calibrate --example seed-joint`: one (E, mu) for Table 1 and the 1080 degree record together.
+"""`slinky-mj calibrate --example seed-joint`: one (E, mu) for Table 1 and the 1080 degree record together,
+optionally with the coils' coefficient of restitution e as a third axis.
 
 The seed reports two records of one spring: Table 1's front speeds (§9.1) and the swings of the top after
 a 1080 degree release (5, 3.75 and 2.5 turns, §5.7.1). E sets the speeds (and the swings' pace), the coil
 friction mu how fast the swings shrink. The question is whether one pair explains both.
 
-How. A grid: every E of `E_FACTORS` (times the start) and every mu of `FRICTIONS`. At each cell the four
+How. A grid: every E of `E_FACTORS` (times the start) and every mu of `FRICTIONS` (and, where restitutions
+are given, every e of them; else the material's own e, not fitted). At each cell the four
 Table 1 twists are run (`calibrate_speeds.front_speeds`), and the 1080 degree release is run as an
 ensemble (`workflows.ensemble`, `MEMBERS` members with the default perturbations), because its later swings
 lie past the predictability horizon: the first swing is compared with the seed's directly, the later ones
@@ -16,9 +18,10 @@ against the members' spread. The misfit of a cell is a chi-square,
 with the seed's own stated accuracy (5 %, §9.1) as the measurement error of its numbers, and sigma_k the
 members' standard deviation of swing k combined with that 5 % of the seed's value. The cells are compared
 on the Table 1 twists that all of them measured (`common_twists`). The best cell is the
-least chi2; the cells within `DELTA_CHI2_1SIGMA` of it are the joint one-sigma region, reported as ranges
-of E and mu (a grid's honest uncertainty, not a curvature). One pair explains both records when the least
-chi2 per degree of freedom (n - 2) is at most `EXPLAINS_CHI2_PER_DOF`.
+least chi2; the cells within `DELTA_CHI2_1SIGMA` of it (for the grid's number of fitted parameters) are the
+joint one-sigma region, reported as ranges of E and mu (and e) (a grid's honest uncertainty, not a
+curvature). One set explains both records when the least chi2 per degree of freedom (n less the fitted
+parameters) is at most `EXPLAINS_CHI2_PER_DOF`.
 """
 
 import dataclasses
@@ -51,8 +54,9 @@ MEMBERS = 3
 freedom), at a third of the cost of the reproduce plan's eight."""
 DURATION_S = 2.0
 """The 1080 degree record after release: its three swings take about 1.2 s on the mini slinky."""
-DELTA_CHI2_1SIGMA = 2.30
-"""chi2 above its least by this much bounds the joint one-sigma region of two parameters (68.3 %)."""
+DELTA_CHI2_1SIGMA = {2: 2.30, 3: 3.53}
+"""chi2 above its least by this much bounds the joint one-sigma region (68.3 %) of two and of three fitted
+parameters (the chi-square distribution's 68.3 % point with that many degrees of freedom)."""
 EXPLAINS_CHI2_PER_DOF = 2.0
 """Least chi2 per degree of freedom at or below this: one (E, mu) explains both records within the seed's
 stated accuracy (about one sigma per number, with room for a grid cell's step)."""
@@ -110,16 +114,28 @@ def score(cells: list, target_speeds, target_swings) -> np.ndarray:
     return common
 
 
+def fitted_parameters(cells: list) -> int:
+    """E and mu, and e where the grid has more than one restitution."""
+    return 3 if len({c.get("restitution") for c in cells}) > 1 else 2
+
+
 def best_region(cells: list) -> dict:
     """The least-chi2 cell and the grid's one-sigma region (cells within DELTA_CHI2_1SIGMA). Pure."""
     ok = [c for c in cells if math.isfinite(c["chi2"])]
     if not ok:
         raise SlinkyInputError("no grid cell gave a misfit; every run failed")
     best = min(ok, key=lambda c: c["chi2"])
-    region = [c for c in ok if c["chi2"] <= best["chi2"] + DELTA_CHI2_1SIGMA]
-    dof = best["n"] - 2
+    params = fitted_parameters(ok)
+    region = [c for c in ok if c["chi2"] <= best["chi2"] + DELTA_CHI2_1SIGMA[params]]
+    dof = best["n"] - params
     per_dof = best["chi2"] / dof if dof > 0 else None
-    return {"young_pa": best["young_pa"], "friction": best["friction"], "chi2": best["chi2"], "dof": dof,
+    restitution = {}
+    if params == 3:
+        restitution = {"restitution": best["restitution"],
+                       "restitution_range": [min(c["restitution"] for c in region), max(c["restitution"] for c in region)],
+                       "restitution_bracket": _bracket([c["restitution"] for c in ok], best["restitution"])}
+    return {**restitution, "fitted_parameters": params,
+            "young_pa": best["young_pa"], "friction": best["friction"], "chi2": best["chi2"], "dof": dof,
             "chi2_per_dof": per_dof,
             "young_pa_range": [min(c["young_pa"] for c in region), max(c["young_pa"] for c in region)],
             "friction_range": [min(c["friction"] for c in region), max(c["friction"] for c in region)],
@@ -143,8 +159,10 @@ def _between(bracket, scale=1.0, spec="g") -> str:
     return f"{lo or 'beyond the grid'}-{hi or 'beyond the grid'}"
 
 
-def check_grid(young_factors, frictions, members) -> None:
+def check_grid(young_factors, frictions, members, restitutions=None) -> None:
     """Raises SlinkyInputError (one line) for a grid that cannot be run or judged."""
+    if restitutions is not None and (not restitutions or not all(0.0 <= e <= 1.0 for e in restitutions)):
+        raise SlinkyInputError(f"--restitutions must be numbers in [0, 1], e.g. 0.3,0.6,0.9 (got {restitutions!r})")
     if not young_factors or not all(math.isfinite(f) and f > 0 for f in young_factors):
         raise SlinkyInputError(f"--young-factors must be positive numbers, e.g. 1,1.5,2.25 (got {young_factors!r})")
     if not frictions or not all(math.isfinite(m) and m >= 0 for m in frictions):
@@ -157,37 +175,43 @@ def check_grid(young_factors, frictions, members) -> None:
 
 def calibrate(slinky: Slinky, options: ModelOptions, out_dir, *, workers: Optional[int] = None,
               progress: bool = False, young_factors=E_FACTORS, frictions=FRICTIONS, members: int = MEMBERS,
-              engine: str = "mujoco") -> dict:
+              engine: str = "mujoco", restitutions=None) -> dict:
     """The grid (module docstring; `young_factors` x the start's E, by `frictions`, `members` a cell's
     ensemble) into `out_dir` (one ensemble folder per cell); returns the result.
 
     Every cell's Table 1 runs go to the pool (or MuJoCo Warp, `engine`) together. Under warp the cells of one
     E share a model at each twist (friction is set per world), so each (E, twist) is one batch of the
     frictions; each cell's 1080 degree ensemble is one batch of its members (`ensemble`)."""
-    check_grid(young_factors, frictions, members)
+    check_grid(young_factors, frictions, members, restitutions)
     warp_batch.check_engine(engine)
     out = pathlib.Path(out_dir)
     table = calibrate_speeds.seed_table1()
     swings_seed = tuple(seed_data.SWINGS_1080_TURNS)
     start = slinky.material.young_pa
     t0 = time.perf_counter()
-    grid = [(factor, calibrate_speeds.with_young(slinky, start * factor), mu)
-            for factor in young_factors for mu in frictions]
-    jobs = [job for _, stiffer, mu in grid for job in calibrate_speeds.front_speed_jobs(
-        stiffer, dataclasses.replace(options, friction=mu), table.twist_turns)]
+    grid = [(factor, calibrate_speeds.with_young(slinky, start * factor), mu, e)
+            for factor in young_factors for mu in frictions for e in (restitutions or (None,))]
+
+    def cell_options(mu, e):
+        return dataclasses.replace(options, friction=mu, **({} if e is None else {"restitution": e}))
+
+    jobs = [job for _, stiffer, mu, e in grid for job in calibrate_speeds.front_speed_jobs(
+        stiffer, cell_options(mu, e), table.twist_turns)]
     speeds = calibrate_speeds.speeds_of(calibrate_speeds.run_jobs(jobs, workers=workers, progress=progress,
                                                                   engine=engine)).reshape(len(grid), -1)
     cells = []
-    for (factor, stiffer, mu), cell_speeds in zip(grid, speeds):
+    for (factor, stiffer, mu, e), cell_speeds in zip(grid, speeds):
         protocol = simulate.TwistRelease(twist_turns=claims_lib.SEED_1080_TWIST_TURNS, duration_s=DURATION_S,
                                          fps=seed_data.SEED_CAMERA_FPS)
-        ens = ensemble_lib.ensemble(stiffer, dataclasses.replace(options, friction=mu), protocol,
-                                    out / f"E{factor:g}_mu{mu:g}", members=members, workers=workers,
-                                    progress=progress, engine=engine)
+        ens = ensemble_lib.ensemble(stiffer, cell_options(mu, e), protocol,
+                                    out / (f"E{factor:g}_mu{mu:g}" + ("" if e is None else f"_e{e:g}")),
+                                    members=members, workers=workers, progress=progress, engine=engine)
         stats = [(ens["statistics"][f"swing_{k}_turns"].get("mean"), ens["statistics"][f"swing_{k}_turns"].get("std"))
                  for k in (1, 2, 3)]
-        cells.append({"young_pa": stiffer.material.young_pa, "friction": mu, "speeds_m_s": cell_speeds.tolist(),
-                      "swings_turns": stats})
+        cells.append({"young_pa": stiffer.material.young_pa, "friction": mu,
+                      "restitution": (stiffer.material.restitution if options.restitution is None
+                                      else options.restitution) if e is None else e,
+                      "speeds_m_s": cell_speeds.tolist(), "swings_turns": stats})
     target = {"table1_m_s": list(table.speeds_m_s), "table1_twist_turns": list(table.twist_turns),
               "swings_1080_turns": list(swings_seed)}
     return {**judge(cells, target), "start_young_pa": start, "members": members, "wall_s": time.perf_counter() - t0,
@@ -209,7 +233,8 @@ def write(result: dict, slinky: Slinky, options: ModelOptions, out_dir) -> pathl
     out.mkdir(parents=True, exist_ok=True)
     doc = {"format": "slinky_mj joint calibration 1", **result,
            "model": {"slinky": simulate.slinky_dict(slinky), "options": dataclasses.asdict(options)},
-           "units": {"young_pa": "Pa", "friction": "Coulomb coefficient", "speeds_m_s": "m/s", "swings": "turns"},
+           "units": {"young_pa": "Pa", "friction": "Coulomb coefficient", "restitution": "1 (rebound over approach speed)",
+                     "speeds_m_s": "m/s", "swings": "turns"},
            "versions": {"slinky_mj": __version__, "mujoco": mujoco.__version__, "python": platform.python_version()}}
     atomic.write_text(out / "joint.md", markdown(result))
     path = out / "joint.json"
@@ -223,11 +248,15 @@ def _f(x, spec=".2f"):
 
 def markdown(r: dict) -> str:
     b = r["best"]
-    lines = ["# Joint calibration of E and coil friction to Table 1 and the 1080 degree record", "",
+    three = b.get("fitted_parameters") == 3
+    lines = ["# Joint calibration of E and coil friction" + (" and restitution" if three else "")
+             + " to Table 1 and the 1080 degree record", "",
              f"Best cell E = **{b['young_pa'] / 1e9:.3g} GPa**, mu = **{b['friction']:g}**: chi2 {b['chi2']:.1f} on "
              f"{b['dof']} degrees of freedom ({_f(b['chi2_per_dof'])} per degree). One-sigma region of the grid "
              f"({b['region_cells']} cells): E {b['young_pa_range'][0] / 1e9:.3g}-{b['young_pa_range'][1] / 1e9:.3g} GPa, "
              f"mu {b['friction_range'][0]:g}-{b['friction_range'][1]:g}"
+             + (f", e {b['restitution_range'][0]:g}-{b['restitution_range'][1]:g} (best e = **{b['restitution']:g}**)"
+                if three else "")
              + (f" (one cell: narrower than the grid, so the best pair is known only to lie between the neighbouring "
                 f"values, E {_between(b['young_pa_bracket'], 1e9, '.3g')} GPa and mu "
                 f"{_between(b['friction_bracket'])}). " if b["region_cells"] == 1 else ". ")
@@ -236,12 +265,13 @@ def markdown(r: dict) -> str:
              f"Every cell is scored on the Table 1 twists all cells measured "
              f"({', '.join(f'{n:g}' for n in r['table1_twists_scored'])} turns) and on the three swings, so that no "
              "cell gains by failing to measure a twist; chi2 on the twists the cell itself measured is beside it.", "",
-             "| E (GPa) | mu | speeds 1-4 turns (m/s) | swings (turns, mean +- std) | chi2 (n) | per number "
+             "| E (GPa) | mu | e | speeds 1-4 turns (m/s) | swings (turns, mean +- std) | chi2 (n) | per number "
              "| chi2 on its own twists (n) |",
-             "| --- | --- | --- | --- | --- | --- | --- |"]
+             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for c in r["cells"]:
         sw = ", ".join(f"{_f(abs(m) if m is not None else None)} +- {_f(s)}" for m, s in c["swings_turns"])
-        lines.append(f"| {c['young_pa'] / 1e9:.3g} | {c['friction']:g} | {', '.join(_f(v) for v in c['speeds_m_s'])} "
+        lines.append(f"| {c['young_pa'] / 1e9:.3g} | {c['friction']:g} | {_f(c.get('restitution'), 'g')} "
+                     f"| {', '.join(_f(v) for v in c['speeds_m_s'])} "
                      f"| {sw} | {c['chi2']:.1f} ({c['n']}) | {_f(c['chi2_per_number'], '.1f')} "
                      f"| {c['chi2_own_twists']:.1f} ({c['n_own_twists']}) |")
     t = r["target"]
