@@ -184,10 +184,11 @@ def add_protocol_arguments(parser: argparse.ArgumentParser) -> None:
                    help="turns of twist at the top; any real number")
     g.add_argument("--twist-rate-turns-s", type=float, default=simulate.TwistRelease.twist_rate_turns_s,
                    help="how fast the servo turns the top, with --start twist")
-    g.add_argument("--start", choices=simulate.STARTS, default=simulate.TwistRelease.start,
+    g.add_argument("--start", choices=simulate.STARTS, default=None,
                    help="twist: how the twisted stack is reached; equilibrium places it in its computed pose (seed "
-                        "eqs. 3-4) and settles, twist turns the top from rest at the twist rate "
-                        f"(default: {simulate.TwistRelease.start})")
+                        "eqs. 3-4) and settles, twist turns the top from rest at the twist rate (default: "
+                        f"equilibrium up to {simulate.EQUILIBRIUM_START_MAX_TURNS:g} turns, twist beyond, where the "
+                        "servo's twist buckles)")
     g.add_argument("--duration-s", type=float, help="time recorded after release (default: protocol's)")
     g.add_argument("--fps", type=float, help="recorded frames per second (default: protocol's)")
     g.add_argument("--settle-kinetic-ratio", type=float, help="settled when kinetic < ratio x elastic energy")

@@ -120,3 +120,13 @@ def test_another_start_is_refused_with_one_line(capsys, tmp_path):
     assert err.count("\n") == 1 and "--start" in err and "equilibrium" in err
     with pytest.raises(ValueError, match="unknown start"):
         simulate.TwistRelease(start="bogus")
+
+
+def test_the_default_start_is_computed_within_the_checked_twists_and_the_servos_beyond():
+    """VALIDATION.md, computed start: checked on 1-4 turns; past them the servo's twist buckles."""
+    limit = simulate.EQUILIBRIUM_START_MAX_TURNS
+    assert simulate.TwistRelease(twist_turns=limit).start == "equilibrium"
+    assert simulate.TwistRelease(twist_turns=-limit).start == "equilibrium"
+    assert simulate.TwistRelease(twist_turns=limit + 1).start == "twist"
+    assert simulate.TwistRelease(twist_turns=limit + 1, start="equilibrium").start == "equilibrium"
+    assert simulate.TwistRelease(twist_turns=1, start="twist").drive_s > 0

@@ -73,6 +73,15 @@ STAIRS_SEGMENTS_PER_TURN = 6
 # within 0.05 % and the length within 0.32 %, and the computed start prepares 2.4-9x faster
 # (scripts/start_agreement.py).
 STARTS = ("equilibrium", "twist")
+EQUILIBRIUM_START_MAX_TURNS = 4.0
+"""The default start is the computed one up to this twist, the range where it was checked against the
+servo's twist (above); past it the servo's twist buckles (5 and 6 turns never settle, radius 7 % smaller
+and length 85 against 47 mm), a state the computed pose does not reach, so the default is `twist` there."""
+
+
+def default_start(twist_turns: float) -> str:
+    """`equilibrium` up to `EQUILIBRIUM_START_MAX_TURNS` of twist either way, `twist` beyond."""
+    return "equilibrium" if abs(twist_turns) <= EQUILIBRIUM_START_MAX_TURNS else "twist"
 # Drop: the bottom has started to move when it is this many wire thicknesses from where it hung.
 DROP_ONSET_THICKNESSES = 0.5
 # Drop: the collapse (the top has caught up with the bottom) is the first minimum of the axial extent
@@ -99,7 +108,7 @@ def _check_common(p) -> None:
 class TwistRelease:
     """The dancing slinky: base fixed, top twisted `twist_turns` (any real), settled, released. `start`: put in
     its computed twisted equilibrium (`equilibrium`), or turned from rest by the servo at `twist_rate_turns_s`
-    (`twist`, the seed's way and the reference; `STARTS`)."""
+    (`twist`, the seed's way and the reference; `STARTS`); None chooses by the twist (`default_start`)."""
 
     twist_turns: float = 3.0
     twist_rate_turns_s: float = 2.0
@@ -108,7 +117,7 @@ class TwistRelease:
     settle_kinetic_ratio: float = 1e-4
     max_settle_s: float = 5.0
     settle_damping_s: Optional[float] = None
-    start: str = "equilibrium"
+    start: Optional[str] = None
 
     name = "twist"
     settles = True
@@ -120,6 +129,8 @@ class TwistRelease:
         if not (math.isfinite(self.twist_rate_turns_s) and self.twist_rate_turns_s > 0):
             raise SlinkyInputError(f"twist rate must be > 0 turns/s (got {self.twist_rate_turns_s!r}); "
                                    "fix --twist-rate-turns-s")
+        if self.start is None:
+            object.__setattr__(self, "start", default_start(self.twist_turns))
         if self.start not in STARTS:
             raise SlinkyInputError(f"unknown start {self.start!r}; choose one of {', '.join(STARTS)} (fix --start)")
 

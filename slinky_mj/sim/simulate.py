@@ -39,8 +39,8 @@ from slinky_mj.sim.equilibrium_start import REFERENCE_AZIMUTH_KEY
 from slinky_mj.sim.observe import AngleUnwrapper, SpringObserver
 from slinky_mj.model.params import ModelOptions, Slinky
 from slinky_mj.sim.protocols import (  # noqa: F401  (the documented names simulate.TwistRelease, ...)
-    DROP_IMPACT_FACTOR, PROTOCOLS, STARTS, FixtureParts, HangDrop, Protocol, StairsWalk, TwistRelease,
-    collapse_speed_m_s, hang_prestretch)
+    DROP_IMPACT_FACTOR, EQUILIBRIUM_START_MAX_TURNS, PROTOCOLS, STARTS, FixtureParts, HangDrop, Protocol,
+    StairsWalk, TwistRelease, collapse_speed_m_s, hang_prestretch)
 
 # The protocol's observables are measured on records of at least this many frames after release (fewer
 # cannot hold a period of the fundamental at the default frame rates).
