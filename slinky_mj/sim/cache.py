@@ -33,7 +33,9 @@ import numpy as np
 
 from slinky_mj import __version__, atomic
 
-FORMAT = "slinky_mj.prepared/1"
+# /2: a twist that buckles ends its preparation once still (`settling`), not at `max_settle_s`; an entry
+# of /1 holds such a preparation run to the end, so it is not read.
+FORMAT = "slinky_mj.prepared/2"
 NO_CACHE_ENV = "SLINKY_MJ_NO_CACHE"
 SUFFIX = ".npz"
 # Arrays of an entry besides the frames (`frame.<name>`, each (nframes, ...)).

@@ -9,9 +9,11 @@ this order, without knowing which protocol it runs:
 4. `initial_state(built, data, fixture)`: the state preparation starts from;
 5. `drive(data, fixture, time_s)`: commands while preparing; returns True while still driving (the
    settling test starts once it returns False);
-6. `prepared_observables(model, data, fixture)`: what is measured at the end of preparation;
-7. `release(model, data, fixture)`: what t = 0 switches off;
-8. `observables(built, run, after)`: what `summary.json` measures on the record.
+6. `buckled(built, data, fixture)`: while settling, whether the prepared state has buckled and will not
+   settle (`settling`; the preparation then ends once its motion has died away);
+7. `prepared_observables(model, data, fixture)`: what is measured at the end of preparation;
+8. `release(model, data, fixture)`: what t = 0 switches off;
+9. `observables(built, run, after)`: what `summary.json` measures on the record.
 
 Twist-and-release (seed §5.2-5.3): a top clamp, like the seed's servo, is welded to the top segment. It
 can slide freely along the spring axis (twisting changes the length, seed eq. 4) and a stiff position
@@ -64,6 +66,11 @@ STAIRS_IMPACT_FACTOR = 2.0
 # Stairs: the resolution the CLI uses when the user names none. The walk's landings agree at 6 and 8 a
 # turn (VALIDATION.md, stairs), and 6 keeps a 3-step walk of a preset to minutes (24 would take hours).
 STAIRS_SEGMENTS_PER_TURN = 6
+# Twist: the stack has buckled (`TwistRelease.buckled`) when the clamp holds less than this fraction of the
+# straight spring's static torque k_t theta. A straight twisted stack holds it to a fraction of a per cent
+# (the reproduce plan's 3-turn twist, with contact and friction: 1.003 k_t theta while settling); one that
+# has kinked sideways has turned part of its twist into writhe and held 0.38-0.67 of it (5 turns).
+BUCKLED_TORQUE_FRACTION = 0.8
 # Drop: the bottom has started to move when it is this many wire thicknesses from where it hung.
 DROP_ONSET_THICKNESSES = 0.5
 # Drop: the collapse (the top has caught up with the bottom) is the first minimum of the axial extent
@@ -165,6 +172,13 @@ class TwistRelease:
         data.ctrl[fixture["servo"]] = target
         return abs(target) < full
 
+    def buckled(self, built: BuiltModel, data: mujoco.MjData, fixture: dict) -> bool:
+        """Whether the twisted stack has buckled: the clamp holds less than `BUCKLED_TORQUE_FRACTION` of the
+        straight spring's static torque k_t theta (`settling`)."""
+        static_n_m = built.slinky.torsion_rate_n_m_per_rad * self.twist_rad
+        held_n_m = float(data.qfrc_actuator[fixture["clamp_dofs"][1]])
+        return static_n_m != 0.0 and held_n_m / static_n_m < BUCKLED_TORQUE_FRACTION
+
     def prepared_observables(self, model: mujoco.MjModel, data: mujoco.MjData, fixture: dict) -> dict:
         """The torque the clamp holds at release (the static torque of the twisted spring)."""
         return {"clamp_torque_at_release_n_m": float(-data.qfrc_actuator[fixture["clamp_dofs"][1]])}
@@ -244,6 +258,10 @@ class HangDrop:
 
     def drive(self, data: mujoco.MjData, fixture: dict, time_s: float) -> bool:
         """Nothing is driven: the spring settles from the start."""
+        return False
+
+    def buckled(self, built: BuiltModel, data: mujoco.MjData, fixture: dict) -> bool:
+        """A hanging spring carries no twist to buckle under."""
         return False
 
     def prepared_observables(self, model: mujoco.MjModel, data: mujoco.MjData, fixture: dict) -> dict:
@@ -389,6 +407,10 @@ class StairsWalk:
                            fixture["hand_quat0"])
         data.mocap_quat[fixture["mocap"]] = q
         return moving
+
+    def buckled(self, built: BuiltModel, data: mujoco.MjData, fixture: dict) -> bool:
+        """The stairs do not settle: the hand lets go once the top coil is down."""
+        return False
 
     def prepared_observables(self, model: mujoco.MjModel, data: mujoco.MjData, fixture: dict) -> dict:
         """Nothing is twisted: the preparation's twist measures do not apply."""

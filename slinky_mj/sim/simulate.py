@@ -3,9 +3,11 @@
 The protocols themselves (what is fixed, driven, released and measured) live in `protocols`; this
 module knows none of them by name. Preparation ends when the kinetic energy is below
 `settle_kinetic_ratio` times the stored elastic energy *and* the stored energy changed by less than that
-fraction over the last period of the fundamental. The drive is commanded at every step and the test runs
-every `SETTLE_TEST_INTERVAL_S` of simulated time, so the frame rate does not change the run. At t = 0 the
-protocol's fixture lets go and the run goes on for `duration_s`.
+fraction over the last period of the fundamental, or, for a twisted stack that has buckled and will not
+settle, once its motion has died away (`settling`; the summary's `settle_outcome` and `settle_buckled`).
+The drive is commanded at every step and the test runs every `SETTLE_TEST_INTERVAL_S` of simulated time,
+so the frame rate does not change the run. At t = 0 the protocol's fixture lets go and the run goes on
+for `duration_s`.
 
 A preparation is kept in the cache of prepared springs (`cache`) and a later run with the same key starts
 at the release, bit for bit the run it would have been (`_Session.prepare_or_load`).
@@ -17,7 +19,6 @@ Angles about the axis are unwrapped every `track interval`, short enough that no
 than pi/4 between two readings, even at the top's fastest spin (c_wire Theta / S, PHYSICS §3).
 """
 
-import collections
 import dataclasses
 import hashlib
 import json
@@ -30,7 +31,7 @@ import mujoco
 import numpy as np
 
 from slinky_mj.model import contact as contact_lib, generator
-from slinky_mj.sim import cache, energy as energy_lib, recording
+from slinky_mj.sim import cache, energy as energy_lib, recording, settling
 from slinky_mj import __version__, stopping
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.generator import BuiltModel
@@ -339,14 +340,9 @@ class _Session:
         t0 = time.perf_counter()
         m.dof_damping[:] = self.prep_damping
         try:
-            settle_start = None
+            settle_start, test = None, None
             steps = 0
-            # Settled: kinetic energy below ratio x stored energy, and the stored energy changed by less
-            # than that ratio over the last fundamental period (a heavily damped spring can creep with
-            # almost no kinetic energy, so the first test alone ends too early).
             period_s = 2.0 * math.pi / self.built.step.fundamental_rad_s
-            history = collections.deque()
-            past = (0.0, math.inf)
             # The commands follow the drive at every step and the test runs every `SETTLE_TEST_INTERVAL_S`
             # of simulated time, counted from the start of preparation: neither depends on the tracking
             # chunk (--fps), so neither does the moment of release.
@@ -367,15 +363,13 @@ class _Session:
                     bar.update(min(self.frame_steps * self.dt, max(0.0, protocol.drive_s - bar.n)) if driving else 0.0)
                 if settle_start is None or steps % settle_steps:
                     continue
-                stored = self.obs.elastic_energy_j(d)
-                history.append((d.time, stored))
-                while history and history[0][0] < d.time - period_s:
-                    past = history.popleft()
-                if (stored > 0 and self.obs.kinetic_energy_j(d) < protocol.settle_kinetic_ratio * stored
-                        and d.time - settle_start >= period_s
-                        and abs(stored - past[1]) < protocol.settle_kinetic_ratio * stored):
-                    break
-                if d.time - settle_start > protocol.max_settle_s:
+                # Settled, or buckled and still (`settling`), or waited `max_settle_s`.
+                test = test or settling.SettleTest(kinetic_ratio=protocol.settle_kinetic_ratio, period_s=period_s,
+                                                   max_settle_s=protocol.max_settle_s, start_s=settle_start)
+                outcome = test.check(d.time, elastic_j=self.obs.elastic_energy_j(d),
+                                     kinetic_j=self.obs.kinetic_energy_j(d),
+                                     buckled=protocol.buckled(self.prep_built, d, self.fixture))
+                if outcome is not None:
                     break
         finally:
             m.dof_damping[:] = self.base_damping
@@ -391,7 +385,9 @@ class _Session:
             "length_after_twist_m": float(pts[-1, 2] - pts[0, 2]),
             "top_angle_after_twist_rad": float(unwrap.value[-1] - obs.rest_azimuth_rad[-1]),
             "settle_s": settled_s,
-            "settled": bool(settled_s <= protocol.max_settle_s),
+            "settled": outcome == settling.SETTLED,
+            "settle_outcome": outcome,
+            "settle_buckled": test.buckled,
             "elastic_energy_at_release_j": obs.elastic_energy_j(d),
         }
         self.observables.update(protocol.prepared_observables(m, d, self.fixture))
