@@ -91,10 +91,13 @@ def test_a_buckled_stack_that_keeps_moving_runs_out_of_time_and_one_still_and_se
     assert outcome == settling.SETTLED and end_s == pytest.approx(PERIOD_S, abs=2 * INTERVAL_S)
 
 
-def test_a_buckled_verdict_is_kept_once_given():
+def test_a_buckled_verdict_is_kept_once_given_and_not_taken_in_the_first_period():
     t = _times(3.0)
     readings = [(a, 1.0 + 0.1 * math.exp(-a), 1e-6, bool(abs(a - 0.5) < INTERVAL_S / 2)) for a in t]
     assert _run(readings)[1] == settling.BUCKLED
+    # The clamp's stop at the end of the drive is a transient of its torque, not a buckle.
+    transient = [(a, 1.0 + 0.1 * math.exp(-a), 1e-6, a < 0.05) for a in _times(6.0)]
+    assert _run(transient)[1] == settling.TIMED_OUT
 
 
 def test_twist_buckled_when_the_clamp_holds_less_than_the_fraction_of_the_static_torque():

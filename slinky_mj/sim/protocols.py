@@ -67,9 +67,11 @@ STAIRS_IMPACT_FACTOR = 2.0
 # turn (VALIDATION.md, stairs), and 6 keeps a 3-step walk of a preset to minutes (24 would take hours).
 STAIRS_SEGMENTS_PER_TURN = 6
 # Twist: the stack has buckled (`TwistRelease.buckled`) when the clamp holds less than this fraction of the
-# straight spring's static torque k_t theta. A straight twisted stack holds it to a fraction of a per cent
-# (the reproduce plan's 3-turn twist, with contact and friction: 1.003 k_t theta while settling); one that
-# has kinked sideways has turned part of its twist into writhe and held 0.38-0.67 of it (5 turns).
+# straight spring's static torque k_t theta. A straight twisted stack holds it to within 1 % (the reproduce
+# plan's 3- and 4-turn twists, with contact and friction: 1.002-1.009 k_t theta while settling); one that
+# has kinked sideways has turned part of its twist into writhe and held 0.38-0.67 of it (5 turns, kinked
+# near the end of the twist: its length jumped from 44 to 113 mm and its coils' centres moved 1.9 R off
+# the axis, against 0.3 R for the straight stacks). 0.8 lies well between the two.
 BUCKLED_TORQUE_FRACTION = 0.8
 # Drop: the bottom has started to move when it is this many wire thicknesses from where it hung.
 DROP_ONSET_THICKNESSES = 0.5

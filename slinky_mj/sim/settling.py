@@ -15,6 +15,8 @@ reproduce plan's 5-turn twist the stored energy still changed by 0.26 % a period
 (32.1 mm and 0.39 of the static torque, against 32.0 mm and 0.395 at 5 s). So once buckled, the
 preparation ends as soon as the kinetic test has held for `BUCKLED_QUIET_PERIODS` periods (the kink's
 collapse is over), without waiting for the creep to stop: the run is released from the buckled state.
+The protocol's verdict counts from one period after the drive stopped, as the settled test does: the
+clamp's own stop is a transient in its torque.
 """
 
 import collections
@@ -44,7 +46,8 @@ class SettleTest:
         period_s: the fundamental's period (s).
         max_settle_s: the longest wait after the drive (s).
         start_s: when the drive stopped (s, simulated time).
-        buckled: whether the protocol has reported the stack buckled (it stays so once reported).
+        buckled: whether the protocol has reported the stack buckled, a period or more after the drive
+            stopped (it stays so once reported).
     """
 
     kinetic_ratio: float
@@ -66,7 +69,9 @@ class SettleTest:
         if (calm and time_s - self.start_s >= self.period_s
                 and abs(elastic_j - self._past_j) < self.kinetic_ratio * elastic_j):
             return SETTLED
-        self.buckled = self.buckled or buckled
+        # Judged from a period after the drive stopped: the clamp stopping is a transient of the servo (the
+        # 1-turn twist's clamp held 0.32 of the static torque at the first reading, 1.002 by 20 ms).
+        self.buckled = self.buckled or (buckled and time_s - self.start_s >= self.period_s)
         if self.buckled:
             self._quiet_since_s = (time_s if self._quiet_since_s is None else self._quiet_since_s) if calm else None
             if self._quiet_since_s is not None and time_s - self._quiet_since_s >= BUCKLED_QUIET_PERIODS * self.period_s:
