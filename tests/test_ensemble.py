@@ -11,6 +11,7 @@ from slinky_mj import cli
 from slinky_mj.workflows import ensemble
 from slinky_mj.model import presets
 from slinky_mj.sim import resume, simulate
+from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions
 
 # Statistics are recomputed from members.csv, which holds Python's repr of each float: exact.
@@ -97,3 +98,12 @@ def test_an_ensemble_on_dask_gives_the_pool_s_statistics(tmp_path):
     dask = ensemble.ensemble(presets.preset("mini"), ModelOptions(**SMALL), PROTOCOL, tmp_path / "dask",
                              scheduler="local", **kwargs)
     assert dask["statistics"] == local["statistics"]  # the same runs, bitwise, wherever they ran
+
+
+def test_a_preparation_shared_with_another_ensemble_may_differ_in_release_options_only(tmp_path):
+    """Ensembles at several frictions start from one preparation (`preparation_options`): its release
+    options may differ from the ensemble's, its model's structure may not (refused before any run)."""
+    with pytest.raises(SlinkyInputError, match="only in release options"):
+        ensemble.ensemble(presets.preset("mini"), ModelOptions(**SMALL, friction=0.05), PROTOCOL, tmp_path,
+                          members=2, workers=1, preparation_options=ModelOptions(segments_per_turn=8))
+    assert not (tmp_path / ensemble.ENSEMBLE_FILE).exists()

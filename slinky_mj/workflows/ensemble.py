@@ -6,8 +6,9 @@ i draws a factor 1 + sigma * N(0, 1) for each key from `numpy.random.default_rng
 is reproducible on its own and the table records what it drew. Keys: `twist` (the twist angle),
 `friction`, `air_damping`, `material_damping` (the `ModelOptions` of the same names).
 
-Preparation is shared: one preparation (twisted and settled at the nominal options, `simulate.prepare`)
-is released by every member with its own friction and damping (`simulate.run_from`). The settled state
+Preparation is shared: one preparation (twisted and settled at the nominal options, `simulate.prepare`,
+or at `preparation_options` where a caller shares one preparation between ensembles) is released by every
+member with its own friction and damping (`simulate.run_from`). The settled state
 then carries the nominal friction's stick, which the member's friction takes over from the release on.
 A member with a perturbed twist first turns the shared preparation on to its own twist with the clamp's
 servo and settles again (`simulate.retwist`, at least a fundamental period), which costs a fraction of
@@ -107,7 +108,7 @@ def _release_member(prepared, options, out_dir, twist_turns=None) -> dict:
 def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRelease, out_dir, *, members: int,
              perturb: Optional[dict] = None, seed: int = 0, workers: Optional[int] = None,
              scheduler: Optional[str] = None, progress: bool = False, resume: bool = False,
-             engine: str = "mujoco") -> dict:
+             engine: str = "mujoco", preparation_options: Optional[ModelOptions] = None) -> dict:
     """Runs the ensemble (module docstring) into `out_dir`; returns what `ensemble.json` holds.
 
     Members run on `batch.executor`: `workers` local processes, or Dask when `scheduler` is given (an
@@ -117,6 +118,10 @@ def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
 
     `engine` "warp" releases the members left as the worlds of one MuJoCo Warp batch (`warp_batch`): the
     preparation and each member's retwist still run on the C engine (on the pool), the release on Warp.
+
+    `preparation_options` (default `options`) are those the shared preparation is made under; they may
+    differ from `options` only in `simulate.RELEASE_OPTIONS`. Ensembles at several frictions then start
+    from one twisted stack, prepared once (and kept in the cache of prepared springs).
     """
     warp_batch.check_engine(engine)
     if not isinstance(protocol, simulate.TwistRelease):
@@ -126,6 +131,13 @@ def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
     perturb = dict(DEFAULT_PERTURB if perturb is None else perturb)
     # The contact follows the nominal twist's closing speed in every member (one contact model).
     options = simulate.options_for(protocol, options, slinky)
+    prep_options = options if preparation_options is None else simulate.options_for(protocol, preparation_options,
+                                                                                      slinky)
+    changed = [f.name for f in dataclasses.fields(ModelOptions) if f.name not in simulate.RELEASE_OPTIONS
+               and getattr(prep_options, f.name) != getattr(options, f.name)]
+    if changed:
+        raise SlinkyInputError(f"the ensemble's preparation may differ from its options only in release options "
+                               f"({', '.join(simulate.RELEASE_OPTIONS)}), not in {', '.join(changed)}")
     factors = draws(perturb, members, seed)
     out = pathlib.Path(out_dir)
     (out / "members").mkdir(parents=True, exist_ok=True)
@@ -141,11 +153,11 @@ def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
 
     bar = tqdm(total=len(left) + 1 if left else 0, unit="run", disable=not progress or not left, leave=False)
     if engine == "warp" and left:
-        _release_on_warp(slinky, options, protocol, setups, left, member_dir, results, workers, scheduler, bar)
+        _release_on_warp(slinky, prep_options, protocol, setups, left, member_dir, results, workers, scheduler, bar)
         left = []
     with batch.executor(workers, scheduler=scheduler) as pool:
         # One preparation for all (module docstring); the members follow it.
-        pending = {pool.submit(simulate.prepare, slinky, options, protocol): "prepare"} if left else {}
+        pending = {pool.submit(simulate.prepare, slinky, prep_options, protocol): "prepare"} if left else {}
         while pending:
             done, _ = concurrent.futures.wait(pending, return_when=concurrent.futures.FIRST_COMPLETED)
             for future in done:
@@ -161,6 +173,7 @@ def ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRele
     bar.close()
     summary = summarise(slinky, options, protocol, perturb, seed, factors, results)
     summary["engine"] = results[0]["summary"].get("engine", simulate.C_ENGINE)
+    summary["preparation_options"] = dataclasses.asdict(prep_options)
     atomic.write_text(out / ENSEMBLE_FILE, json.dumps(summary, indent=1) + "\n")
     atomic.write_text(out / MEMBERS_FILE, members_csv(summary["members"]))
     atomic.write_text(out / "ensemble.md", markdown(summary))
