@@ -15,6 +15,7 @@ from slinky_mj.analysis import programme
 from slinky_mj.sim import resume
 from slinky_mj.workflows import reproduce
 from slinky_mj.errors import SlinkyInputError
+from slinky_mj.model.params import ModelOptions
 
 # The stacked radius against the chord-polygon form of eq. 3 (`derived.polygon_twisted_radius_m`):
 # measured within 0.03 % at 8 segments a turn; contact softness and the end coils allow 0.5 %.
@@ -162,6 +163,56 @@ def test_friction_damping_and_visibility_tables(quick):
     assert [r["visible_until_s"] for r in rows] == sorted(r["visible_until_s"] for r in rows)
     visible = [r["twist_turns"] for r in rows if r["visible"]]
     assert vis["smallest_visible_turns"] == (min(visible) if visible else None)
+
+
+def test_runs_that_differ_in_release_options_share_one_preparation(quick):
+    """The quick plan's 2-turn runs at mu = 0.3 and 0.05 are released from one preparation, made once
+    (at the default options): they report the same preparation, to the last bit of its wall time."""
+    out, _ = quick
+    shared = [json.loads((out / name / "run" / "summary.json").read_text()) for name in ("twist_2", "twist_2_mu0.05")]
+    assert shared[0]["prepare_wall_s"] == shared[1]["prepare_wall_s"]
+    assert shared[0]["top_angle_after_twist_rad"] == shared[1]["top_angle_after_twist_rad"]
+    other = json.loads((out / "twist_1" / "run" / "summary.json").read_text())
+    assert other["prepare_wall_s"] != shared[0]["prepare_wall_s"]
+
+
+def test_the_scheduler_prepares_each_shared_preparation_once_and_starts_the_longest_first(monkeypatch, tmp_path):
+    """`run_jobs` on one worker (inline), with the preparation and the run stubbed: what is handed out, in
+    which order, and what each run is released from."""
+    handed = []
+
+    def prepare(job):
+        handed.append(("prepare", job.protocol.twist_turns, job.options.friction))
+        return ("prepared", job.protocol.twist_turns)
+
+    def run_one(args):
+        job, _, _, _, prepared = args
+        handed.append(("run", job.protocol.twist_turns, job.options.friction))
+        return {"job": job, "prepared": prepared}
+
+    monkeypatch.setattr(reproduce, "_prepare", prepare)
+    monkeypatch.setattr(reproduce, "_run_one", run_one)
+    plan = reproduce.Plan()
+    _, tasks = reproduce.plan_tasks(plan, tmp_path)
+    results = reproduce.run_jobs([(*t[:3], False) for t in tasks], 1,
+                                 base=ModelOptions(segments_per_turn=plan.segments_per_turn))
+    assert [r["job"] for r in results] == [t[0] for t in tasks]  # in the tasks' order
+    # The 1080 degree run, the friction sweep and Table 1's 3-turn run: one preparation at mu = 0.3.
+    assert [h for h in handed if h[0] == "prepare"] == [("prepare", plan.long_twist_turns, ModelOptions().friction)]
+    sharing = [r for r in results if r["prepared"] is not None]
+    assert len(sharing) == len(plan.frictions) + 1
+    assert {r["job"].protocol.twist_turns for r in sharing} == {plan.long_twist_turns}
+    assert {r["job"].options.friction for r in sharing} == set(plan.frictions)
+    # Longest first: each piece handed out is estimated no shorter than the next one that was ready with it.
+    assert handed[0] == ("run", 6.0, ModelOptions().friction)
+    singles = [h[1] for h in handed if h[0] == "run" and h[1] != plan.long_twist_turns]
+    assert singles == sorted(singles, reverse=True)
+    # A run alone at another friction is still prepared at the default options (in its own worker), as it
+    # would be beside the others.
+    lone = [t for t in tasks if t[0].options.friction != ModelOptions().friction][:1]
+    (result,) = reproduce.run_jobs([(*t[:3], False) for t in lone], 1, base=ModelOptions(segments_per_turn=24))
+    assert result["prepared"] == reproduce.preparation_of(lone[0][0], ModelOptions(segments_per_turn=24))
+    assert result["prepared"].options.friction == ModelOptions().friction
 
 
 @pytest.mark.slow  # 75 s: the quick plan's runs are all measured again (test_ensemble checks reuse cheaply)

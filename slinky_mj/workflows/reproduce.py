@@ -3,8 +3,12 @@
 Every run is the seed's own setup (the mini slinky standing under gravity with coil contact and
 friction, base fixed, top twisted n turns and released), recorded into its own folder with its
 `compare.compare` against the continuum models. The runs the parts need are pooled (a run shared by two
-parts is run once) and run on a process pool (`Plan.workers`). The tables put the seed's values, the
-simulation and the linear and nonlinear models side by side where they apply:
+parts is run once) and run on a process pool (`Plan.workers`), the longest first. Runs that differ only
+in release options (the friction sweep's, and the 1080 degree run beside Table 1's run of the same twist)
+share one preparation, twisted and settled once at the default options and released by each with its own
+(`run_jobs`), as the ensembles' members share theirs: each then starts from the same twisted stack. The
+tables put the seed's values, the simulation and the linear and nonlinear models side by side where they
+apply:
 
 - Table 1 (§9.1): axial wave-front speed for the Table 1 twists, with the errors against both of the
   seed's columns.
@@ -33,6 +37,7 @@ ensembles' folders (`ensemble_long/`, `ensemble_friction_muF/`). `--resume` reus
 there that are this plan's runs (`slinky_mj.sim.resume`).
 """
 
+import concurrent.futures
 import dataclasses
 import json
 import math
@@ -52,7 +57,7 @@ from slinky_mj.analysis.reproduction import (  # noqa: F401  (limits_table, pene
 from slinky_mj.viz.figures import png
 from slinky_mj.viz.reproduce_figures import FIGURE_FILES, FIGURES
 from slinky_mj.workflows.reproduce_markdown import markdown
-from slinky_mj.model import presets
+from slinky_mj.model import helix as helix_lib, presets, timestep as timestep_lib
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions
 
@@ -175,13 +180,24 @@ def run_keys(plan: Plan) -> dict:
 def _run_one(args) -> dict:
     """Worker: simulate one run into its folder, compare it, measure the programme on it.
 
-    A failed run comes back as {"error": reason}, never raised, so one bad run does not lose the others.
+    The run is released from `prepared`: a `simulate.Prepared` shared by several runs, or a `batch.Job`
+    to prepare here first (`preparation_of`: its release options are not the job's), or None: the job's own
+    preparation. A failed run comes back as {"error": reason}, never raised, so one bad run does not lose
+    the others.
     """
-    job, run_dir, with_models, reuse = args
+    job, run_dir, with_models, reuse, prepared = args
     run_dir = pathlib.Path(run_dir)
     try:
         reused = resume.reuse(run_dir / "run", job.slinky, job.options, job.protocol) if reuse else None
-        result = reused or simulate.run_to_dir(job.slinky, job.options, job.protocol, run_dir / "run")
+        if reused is None and isinstance(prepared, batch.Job):
+            prepared = _prepare(prepared)
+        if reused is not None:
+            result = reused
+        elif prepared is not None:
+            result = simulate.run_from_to_dir(prepared, job.options, run_dir / "run",
+                                              duration_s=job.protocol.duration_s)
+        else:
+            result = simulate.run_to_dir(job.slinky, job.options, job.protocol, run_dir / "run")
         metrics = compare.compare(run_dir / "run", run_dir / "report")
         measured = programme.measure_run(run_dir / "run", metrics, models=with_models)
         return {"error": None, "summary": result.summary, "metrics": metrics, "measured": measured,
@@ -190,8 +206,58 @@ def _run_one(args) -> dict:
         return {"error": f"{type(exc).__name__}: {exc}"}
 
 
-def run_jobs(tasks: list, workers: Optional[int], *, progress: bool = False) -> list:
-    """Runs (batch.Job, run folder, with_models, reuse) tasks on `workers` processes, in order.
+def _prepare(job: batch.Job) -> simulate.Prepared:
+    """Worker: the preparation that several runs share (`simulate.prepare`)."""
+    return simulate.prepare(job.slinky, job.options, job.protocol)
+
+
+# Steps of the settling counted by the scheduler's estimate (`estimated_steps`): one fundamental period,
+# the settle test's shortest wait; the default 3-turn twist settled in 0.41 s against a 0.40 s period.
+# Only the order in which runs start depends on it.
+SETTLE_ESTIMATE_PERIODS = 1.0
+
+
+def estimated_steps(job: batch.Job, *, preparation: bool = True, release: bool = True) -> float:
+    """The steps a run takes, preparing (drive, and `SETTLE_ESTIMATE_PERIODS` of settling, at the
+    preparation's step) and after release (`duration_s` at the run's step): the scheduler's measure of a
+    run's length. A step costs about as much in either (2.45 against 2.54 ms in the default demo), while
+    the steps differ eightfold (discrete's 1.2e-4 s against the released contact's 1.4e-5 s)."""
+    options = simulate.options_for(job.protocol, job.options, job.slinky)
+    helix = helix_lib.discretise(job.slinky, options.segments_per_turn)
+    steps = 0.0
+    if preparation:
+        step = timestep_lib.choose(job.slinky, simulate.preparation_options(options), helix)
+        settle_s = SETTLE_ESTIMATE_PERIODS * 2.0 * math.pi / step.fundamental_rad_s
+        steps += (job.protocol.drive_s + settle_s) / step.timestep_s
+    if release:
+        steps += job.protocol.duration_s / timestep_lib.choose(job.slinky, options, helix).timestep_s
+    return steps
+
+
+def preparation_of(job: batch.Job, base: ModelOptions) -> batch.Job:
+    """The job whose preparation `job` can be released from: its release options
+    (`simulate.RELEASE_OPTIONS`: friction, step, damping) set back to `base`'s. Runs with equal
+    preparations share one."""
+    options = dataclasses.replace(job.options, **{f: getattr(base, f) for f in simulate.RELEASE_OPTIONS})
+    return batch.Job(slinky=job.slinky, options=options, protocol=job.protocol)
+
+
+def _same_preparation(job: batch.Job) -> tuple:
+    # The duration after release is no part of a preparation (nor of its key in the cache).
+    return job.slinky, job.options, dataclasses.replace(job.protocol, duration_s=1.0)
+
+
+def run_jobs(tasks: list, workers: Optional[int], *, progress: bool = False,
+             base: Optional[ModelOptions] = None) -> list:
+    """Runs (batch.Job, run folder, with_models, reuse) tasks on `workers` processes; the results in the
+    tasks' order.
+
+    Runs whose preparations are equal once their release options are set back to `base`'s
+    (`preparation_of`; default `ModelOptions()` at the tasks' segments) share one: one worker makes it,
+    once, and each of those runs is released from it (`simulate.run_from`). A run whose recording is
+    reused (`reuse`, `resume.recorded`) needs none. Work is handed to the pool a piece at a time, the
+    longest first (`estimated_steps`; a preparation counts with the longest run that waits for it), so
+    the pool does not end on one long run while the other workers idle.
 
     `batch.run_many` returns summaries only; the parts here need each run's recording and comparison,
     so the same pool (`batch.executor`) runs a worker that writes the run folder.
@@ -199,12 +265,55 @@ def run_jobs(tasks: list, workers: Optional[int], *, progress: bool = False) -> 
     from tqdm import tqdm
 
     workers = min(workers or os.cpu_count() or 1, max(1, len(tasks)))
+    shared = {}  # the preparation -> the tasks released from it
+    for i, (job, run_dir, _, reuse) in enumerate(tasks):
+        if reuse and resume.recorded(pathlib.Path(run_dir) / "run", job.slinky, job.options, job.protocol):
+            shared[("reused", i)] = (None, [i])
+            continue
+        prep = preparation_of(job, base or ModelOptions(segments_per_turn=job.options.segments_per_turn))
+        shared.setdefault(_same_preparation(prep), (prep, []))[1].append(i)
+    release_steps = [estimated_steps(t[0], preparation=False) for t in tasks]
+    # (estimated steps of this piece and of all that waits for it, kind, payload)
+    ready = []
+    for prep, members in shared.values():
+        if len(members) == 1:  # prepared and released by one worker
+            i = members[0]
+            own = prep is None or prep == tasks[i][0]
+            ready.append((estimated_steps(tasks[i][0], release=False) + release_steps[i], "run",
+                          (i, None if own else prep)))
+        else:
+            ready.append((estimated_steps(prep, release=False) + max(release_steps[i] for i in members),
+                          "prepare", (prep, members)))
+    results = [None] * len(tasks)
     with batch.executor(workers) as pool, tqdm(total=len(tasks), unit="run", disable=not progress,
                                                 leave=False) as bar:
-        futures = [pool.submit(_run_one, t) for t in tasks]
-        for future in futures:
-            future.add_done_callback(lambda _: bar.update(1))
-        return [f.result() for f in futures]
+        running = {}
+        while ready or running:
+            ready.sort(key=lambda item: -item[0])
+            while ready and len(running) < workers:
+                _, kind, payload = ready.pop(0)
+                if kind == "prepare":
+                    running[pool.submit(_prepare, payload[0])] = (kind, payload)
+                else:
+                    i, prepared = payload
+                    job, run_dir, with_models, reuse = tasks[i]
+                    running[pool.submit(_run_one, (job, run_dir, with_models, reuse, prepared))] = (kind, payload)
+            done, _ = concurrent.futures.wait(running, return_when=concurrent.futures.FIRST_COMPLETED)
+            for future in done:
+                kind, payload = running.pop(future)
+                if kind == "run":
+                    results[payload[0]] = future.result()
+                    bar.update(1)
+                    continue
+                try:
+                    prepared = future.result()
+                except Exception as exc:  # every run that waited for it fails with its reason
+                    for i in payload[1]:
+                        results[i] = {"error": f"{type(exc).__name__}: {exc}"}
+                    bar.update(len(payload[1]))
+                    continue
+                ready.extend((release_steps[i], "run", (i, prepared)) for i in payload[1])
+    return results
 
 
 def run(plan: Plan, out_dir, *, progress: bool = False, resume: bool = False) -> dict:
@@ -222,7 +331,8 @@ def run(plan: Plan, out_dir, *, progress: bool = False, resume: bool = False) ->
             from exc
     keys, tasks = plan_tasks(plan, out)
     jobs = [(*t[:3], resume) for t in tasks]
-    results = dict(zip([t[3] for t in tasks], run_jobs(jobs, plan.workers, progress=progress)))
+    results = dict(zip([t[3] for t in tasks], run_jobs(jobs, plan.workers, progress=progress,
+                                                       base=ModelOptions(segments_per_turn=plan.segments_per_turn))))
     long_ensemble = run_ensemble(plan, out, progress=progress, resume=resume)
     frictions = run_friction_ensembles(plan, out, long_ensemble, progress=progress, resume=resume)
     return write_outputs(plan, out, keys, results, long_ensemble, frictions)
@@ -245,7 +355,9 @@ def run_friction_ensembles(plan: Plan, out: pathlib.Path, long_ensemble: Optiona
                            resume: bool = False) -> dict:
     """friction -> ensemble (`Plan.friction_members` members, `Plan.ensemble_perturb`) of the lubrication
     sweep's run at that friction, into `out/ensemble_friction_muF/`. The sweep's run at the default friction
-    is the 1080 degree run, so its ensemble is `long_ensemble` (None: that one failed)."""
+    is the 1080 degree run, so its ensemble is `long_ensemble` (None: that one failed). Each is released
+    from the preparation at the default options that the sweep's runs share (read from the cache of
+    prepared springs when the runs made it)."""
     mu0 = ModelOptions().friction
     out_ensembles = {}
     for friction in plan.frictions:
@@ -255,7 +367,8 @@ def run_friction_ensembles(plan: Plan, out: pathlib.Path, long_ensemble: Optiona
         out_ensembles[friction] = ensemble_lib.ensemble(
             _slinky(plan), ModelOptions(segments_per_turn=plan.segments_per_turn, friction=float(friction)),
             _long_protocol(plan), out / ensemble_dir_of(friction), members=plan.friction_members,
-            perturb=dict(plan.ensemble_perturb), workers=plan.workers, progress=progress, resume=resume)
+            perturb=dict(plan.ensemble_perturb), workers=plan.workers, progress=progress, resume=resume,
+            preparation_options=ModelOptions(segments_per_turn=plan.segments_per_turn))
     return out_ensembles
 
 
@@ -265,17 +378,17 @@ def _slinky(plan: Plan):
 
 def plan_tasks(plan: Plan, out: pathlib.Path) -> tuple:
     """(part -> RunKeys, [(batch.Job, run folder, with_models, RunKey)]), one task per distinct run,
-    the longest first so the pool does not end on one long run while the other workers idle."""
+    the longest first (`estimated_steps`; `run_jobs` hands them to the pool in that order, preparations
+    shared)."""
     slinky = _slinky(plan)
     keys = run_keys(plan)
-    unique = list(dict.fromkeys(k for part in keys.values() for k in part))
-    unique.sort(key=lambda k: -(k.duration_s + k.twist_turns / simulate.TwistRelease().twist_rate_turns_s))
     tasks = []
-    for k in unique:
+    for k in dict.fromkeys(k for part in keys.values() for k in part):
         options = ModelOptions(segments_per_turn=plan.segments_per_turn, friction=k.friction)
         protocol = simulate.TwistRelease(twist_turns=k.twist_turns, duration_s=k.duration_s, fps=plan.fps)
         tasks.append((batch.Job(slinky=slinky, options=options, protocol=protocol), str(out / k.name(plan)),
                       k == keys["long"][0], k))
+    tasks.sort(key=lambda t: -estimated_steps(t[0]))
     return keys, tasks
 
 
