@@ -37,6 +37,9 @@ import scipy.sparse.linalg
 
 from slinky_mj.analysis.continuum.section import Section
 
+ARPACK_START_SEED = 0
+"""Seed of the start vector of `modes`' ARPACK iteration (any fixed one: it makes the modes repeatable)."""
+
 __all__ = [
     "DOFS_PER_NODE",
     "FrameModel",
@@ -296,7 +299,11 @@ def modes(model: FrameModel, *, n_modes: int | None = 20) -> tuple[np.ndarray, n
     if n_modes is None or n_modes >= n_free - 1:
         values, vectors = scipy.linalg.eigh(model.stiffness.toarray(), model.mass.toarray())
     else:
-        values, vectors = scipy.sparse.linalg.eigsh(model.stiffness, k=n_modes, M=model.mass, sigma=0.0, which="LM")
+        # A seeded start vector: ARPACK's own is random, and the same run compared twice differed in the
+        # 11th digit (f1, the front speed), so that two reports of one run were not the same file.
+        start = np.random.default_rng(ARPACK_START_SEED).standard_normal(n_free)
+        values, vectors = scipy.sparse.linalg.eigsh(model.stiffness, k=n_modes, M=model.mass, sigma=0.0, which="LM",
+                                                    v0=start)
         order = np.argsort(values)
         values, vectors = values[order], vectors[:, order]
         norms = np.sqrt(np.einsum("ij,ij->j", vectors, model.mass @ vectors))
