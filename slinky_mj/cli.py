@@ -225,7 +225,10 @@ def _cmd_simulate(args) -> int:
     protocol = protocol_from_args(args)
     result = simulate.run_to_dir(slinky_from_args(args), options_from_args(args), protocol, args.out, progress=True)
     _print_summary(result.summary)
-    if result.summary.get("settled") is False and protocol.settles:
+    if result.summary.get("settle_buckled"):
+        print(f"note: the twist buckled the stack; it was released from the buckled state once still, "
+              f"{result.summary['settle_s']:.3g} s after the twist (see slinky_mj/sim/settling.py)", file=sys.stderr)
+    elif result.summary.get("settled") is False and protocol.settles:
         print(f"warning: the spring had not settled after {result.summary['settle_s']:.3g} s when it was released "
               "(in free space a large twist can buckle the coils through each other; use --contact)", file=sys.stderr)
     if result.summary.get("penetration_ok") is False:
@@ -254,14 +257,16 @@ def _print_summary(summary: dict) -> None:
 def _cmd_bench(args) -> int:
     import pathlib
 
+    from slinky_mj.sim import simulate
     from slinky_mj.workflows import bench
 
     out = pathlib.Path(args.out)
     if not out.is_dir():
         raise SlinkyInputError(f"output folder {str(out)!r} does not exist; create it or pass another --out")
     turns = tuple(int(t) for t in args.scaling_turns.split(","))
+    demo = simulate.TwistRelease(duration_s=DEMO_DURATION_S) if args.demo else None
     report = bench.run(backends=tuple(args.backends.split(",")), quick=args.quick, steps=args.steps,
-                       repeats=args.repeats, scaling_turns=turns, dance=args.dance, stairs=args.stairs,
+                       repeats=args.repeats, scaling_turns=turns, dance=args.dance, stairs=args.stairs, demo=demo,
                        progress=lambda label, be: print(f"timing {be}: {label}", file=sys.stderr, flush=True))
     bench.write(report, out / "bench.json", out / "bench.md")
     print(bench.markdown(report))
@@ -331,24 +336,11 @@ def _cmd_compare(args) -> int:
 
 def _cmd_demo(args) -> int:
     """The main job: simulate the default slinky, render a side video, write the comparison report."""
-    import pathlib
+    from slinky_mj.workflows import demo
 
-    from slinky_mj.sim import recording, simulate
-    from slinky_mj.viz import render
-    from slinky_mj.workflows import compare
-
-    out = pathlib.Path(args.out)
-    protocol = protocol_from_args(args)
-    print(f"1/3 simulating {args.preset} ({protocol.name}, {getattr(protocol, 'twist_turns', 0):g} turns) -> {out}",
-          file=sys.stderr)
-    simulate.run_to_dir(slinky_from_args(args), options_from_args(args), protocol, out / "run", progress=True)
-    print("2/3 rendering the side view", file=sys.stderr)
-    run = recording.Run(out / "run")
-    render.render_video(run, path=out / "side.mp4", views="side", progress=True)
-    print("3/3 comparing with the continuum models", file=sys.stderr)
-    compare.compare(out / "run", out / "report", video=out / "side.mp4")
-    for path in (out / "run" / "run.h5", out / "run" / "summary.json", out / "side.mp4", out / "report" / "report.md",
-                 out / "report" / "report.html"):
+    paths = demo.demo(slinky_from_args(args), options_from_args(args), protocol_from_args(args), args.out,
+                      progress=True, say=lambda line: print(line, file=sys.stderr, flush=True))
+    for path in paths:
         print(path)
     return 0
 
@@ -669,6 +661,10 @@ def build_parser() -> argparse.ArgumentParser:
     ben.add_argument("--stairs", action="store_true",
                      help="also time the plastic preset's 3-step walk down the default stairs at 6 and 8 segments "
                           "a turn (about ten minutes)")
+    ben.add_argument("--demo", action="store_true",
+                     help="also time `slinky-mj demo` on a fresh cache: its render and comparison side by side "
+                          "against one after the other, and a second simulate's preparation against the first's "
+                          "(about five minutes)")
     ben.set_defaults(func=_cmd_bench)
     cac = sub.add_parser("cache", help=f"list or clear the cache of prepared springs ({cache.cache_dir()})")
     cac.add_argument("action", choices=("list", "clear"), help="list: entries, sizes, total and location; "

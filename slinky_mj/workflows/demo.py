@@ -1,0 +1,102 @@
+"""`slinky-mj demo`: the main job in one command: simulate, then render a side video and write the
+comparison with the continuum models, those two side by side.
+
+The video and the comparison each read the finished recording and nothing else (the report links the
+video by its path only), so they run at once: the comparison in a second process (`compare.report`,
+computed in memory), the video here, with its progress bar. On the two cores of a laptop the demo then
+waits for the longer of the two instead of their sum.
+
+Nothing is half-written, and a failed stage leaves what the sequential path (`parallel=False`) leaves:
+the recording, the video and every report file are written whole (to a temporary name, then renamed),
+and the report is written only once the video is done and the comparison has succeeded. A failed
+render stops the comparison and writes no report; a failed comparison leaves the video and no report.
+Either error is raised here, as the sequential path raises it.
+"""
+
+import multiprocessing
+import pathlib
+from typing import Callable, Optional
+
+from slinky_mj import stopping
+from slinky_mj.model.params import ModelOptions, Slinky
+from slinky_mj.sim import recording, simulate
+from slinky_mj.viz import render
+from slinky_mj.workflows import compare
+
+RUN_DIR = "run"
+VIDEO_FILE = "side.mp4"
+REPORT_DIR = "report"
+
+
+def outputs(out_dir) -> list[pathlib.Path]:
+    """The files a demo in `out_dir` leaves, in the order the CLI lists them."""
+    out = pathlib.Path(out_dir)
+    return [out / RUN_DIR / recording.RUN_FILE, out / RUN_DIR / "summary.json", out / VIDEO_FILE,
+            out / REPORT_DIR / compare.REPORT_FILE, out / REPORT_DIR / compare.HTML_FILE]
+
+
+def demo(slinky: Slinky, options: ModelOptions, protocol: simulate.Protocol, out_dir, *, progress: bool = False,
+         parallel: bool = True, say: Optional[Callable[[str], None]] = None) -> list[pathlib.Path]:
+    """Simulates into `out_dir/run`, renders `out_dir/side.mp4` and writes `out_dir/report`; returns
+    `outputs(out_dir)`. `say` gets one line as each stage starts; `parallel=False` runs the render and
+    the comparison one after the other (the reference the parallel path must equal, file for file).
+
+    Raises:
+        SlinkyInputError: bad input, or a run the comparison cannot use (module docstring).
+        KeyboardInterrupt: Ctrl-C or SIGTERM; the truncated recording is kept, nothing else is written.
+    """
+    say = say or (lambda text: None)
+    out = pathlib.Path(out_dir)
+    run_dir = out / RUN_DIR
+    say(f"1/3 simulating {slinky.name} ({protocol.name}, {getattr(protocol, 'twist_turns', 0):g} turns) -> {out}")
+    result = simulate.run_to_dir(slinky, options, protocol, run_dir, progress=progress)
+    if result.truncated:
+        raise KeyboardInterrupt
+    render_and_compare(out, progress=progress, parallel=parallel, say=say)
+    return outputs(out)
+
+
+def render_and_compare(out_dir, *, progress: bool = False, parallel: bool = True,
+                       say: Optional[Callable[[str], None]] = None) -> dict:
+    """The demo's stages 2 and 3 on the recording in `out_dir/run`: the video and the report, side by side
+    (`parallel`) or one after the other. Returns the comparison's metrics."""
+    say = say or (lambda text: None)
+    out = pathlib.Path(out_dir)
+    run_dir, video, report_dir = out / RUN_DIR, out / VIDEO_FILE, out / REPORT_DIR
+    if parallel:
+        computed = _render_beside_compare(run_dir, video, report_dir, progress=progress, say=say)
+    else:
+        say("2/3 rendering the side view")
+        _render(run_dir, video, progress=progress)
+        say("3/3 comparing with the continuum models")
+        computed = compare.report(run_dir, report_dir, video=video)
+    compare.write(computed, report_dir)
+    return computed.metrics
+
+
+def _render(run_dir: pathlib.Path, video: pathlib.Path, *, progress: bool) -> None:
+    render.render_video(recording.Run(run_dir), path=video, views="side", progress=progress)
+
+
+def _render_beside_compare(run_dir, video, report_dir, *, progress: bool, say) -> compare.Report:
+    """Renders here while a second process computes the comparison; returns the comparison.
+
+    The worker is started by "spawn" (a fresh interpreter: nothing GL- or thread-related is inherited, as
+    in `batch.executor`) and records Ctrl-C instead of raising it (`stopping.install_in_worker`): this
+    process decides. On any error or interrupt here the worker is terminated at once; it has written
+    nothing, since the comparison comes back in memory.
+    """
+    pool = multiprocessing.get_context("spawn").Pool(1, initializer=stopping.install_in_worker)
+    try:
+        pending = pool.apply_async(compare.report, (str(run_dir), str(report_dir)), {"video": str(video)})
+        say("2/3 rendering the side view (the comparison with the continuum models runs beside it)")
+        _render(run_dir, video, progress=progress)
+        say("3/3 comparing with the continuum models (begun beside the render)")
+        computed = pending.get()
+        pool.close()
+    except BaseException:
+        pool.terminate()
+        raise
+    finally:
+        pool.join()
+    return computed
