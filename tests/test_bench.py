@@ -31,3 +31,29 @@ def test_the_stairs_rows_give_each_walk_against_the_first_of_the_same_run():
     text = bench.markdown({"cases": [], "scaling": {}, "ratios_vs_chain": {},
                            "stairs": [row(6, 200.0), row(8, 300.0)]})
     assert "| 8 | 80 | 6e-05 | 300 |" in text and "| 1.50 |" in text
+
+
+def test_the_demo_row_times_its_stages_on_a_fresh_cache_against_the_old_order(tmp_path, monkeypatch):
+    """`demo_timings` on a tiny run (the shared spring in free space, half a turn, 0.3 s at 120 fps): the
+    first simulation prepares (its cache is fresh and its own, whatever XDG_CACHE_HOME says), the second
+    reads the preparation back, and the table gives each side-by-side time against its reference."""
+    import pytest
+
+    import conftest
+    from slinky_mj.errors import SlinkyInputError
+    from slinky_mj.sim import cache, simulate
+    from slinky_mj.viz import render
+
+    try:
+        render.select_backend()
+    except SlinkyInputError as exc:
+        pytest.skip(f"no OpenGL backend works on this machine: {exc}")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "users_cache"))
+    row = bench.demo_timings(protocol=simulate.TwistRelease(twist_turns=0.5, duration_s=0.3, fps=120),
+                             slinky=conftest.shared_slinky(), options=conftest.FREE_OPTIONS)
+    assert row["first_prepared_from_cache"] is False and row["second_prepared_from_cache"] is True
+    assert row["second_prepare_wall_s"] < row["first_prepare_wall_s"]
+    assert row["demo_s"] == row["simulate_s"] + row["render_and_compare_side_by_side_s"]
+    assert not cache.entries()  # the user's cache was not touched
+    text = bench.markdown({"cases": [], "scaling": {}, "ratios_vs_chain": {}, "demo": row})
+    assert "| preparing, second simulate (from the cache: True) |" in text

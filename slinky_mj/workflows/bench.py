@@ -10,15 +10,25 @@ defaults and at `DANCE_COARSE_SEGMENTS` a turn, one after the other in this run:
 the released record, the contacts and the first swing, so a coarser model's speed-up is a same-run ratio
 at a checked accuracy.
 
+The demo (`demo_timings`, with `--demo`): `slinky-mj demo`'s spring, model and protocol on a fresh, empty
+cache of prepared springs: the simulation, then its render and comparison side by side against the same
+two one after the other on the same recording (the demo as it was), and a second simulation of the same
+spring against the first (its preparation read from the cache, `prepare_wall_s`), each a ratio within
+this run with the absolute times beside it.
+
 The stairs (`stairs_timings`, with `--stairs`): the plastic preset's walk down the default flight (three
 60 x 100 mm steps) at `STAIRS_SEGMENTS` a turn, one after the other: the whole run's wall time (the hand's
 start and the walk), sim s per wall s after release, and what it did (steps descended, step period).
 """
 
+import contextlib
 import dataclasses
 import json
+import os
+import pathlib
 import platform
 import statistics
+import tempfile
 import time
 from typing import Optional
 
@@ -40,6 +50,9 @@ STAIRS_SEGMENTS = (6, 8)
 """Segments per turn of the timed walks: the stairs' default, and the next finer that VALIDATION checks."""
 DANCE_FPS = 480.0
 """Frames per second of the timed record: resolves the first swing's extremum to 2 ms."""
+SECOND_SIMULATE_S = 0.05
+"""s recorded after release by the demo's second simulation: the preparation is what it times (read from
+the cache; the key leaves out the duration), so its record is kept short."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -127,7 +140,9 @@ def fit_exponent(turns, us_per_step) -> float:
 
 def run(*, backends=("subtree", "chain"), quick: bool = False, steps: Optional[int] = None,
         repeats: int = 5, scaling_turns=SCALING_TURNS, progress=None, dance: Optional[bool] = None,
-        stairs: bool = False) -> dict:
+        stairs: bool = False, demo: Optional[simulate.TwistRelease] = None) -> dict:
+    """The report (`markdown`). `demo`: the demo's protocol, to time the demo under it (`demo_timings`), or
+    None."""
     steps = steps or (20 if quick else 100)
     results = []
     all_cases = cases(backends=backends, quick=quick)
@@ -156,10 +171,16 @@ def run(*, backends=("subtree", "chain"), quick: bool = False, steps: Optional[i
         if progress:
             progress("the plastic preset's walk down three steps", "subtree")
         stairs_rows = stairs_timings()
+    demo_row = None
+    if demo is not None:
+        if progress:
+            progress("the demo on a fresh cache, its stages side by side and one after the other", "subtree")
+        demo_row = demo_timings(protocol=demo)
     return {"slinky_mj_version": __version__, "mujoco_version": mujoco.__version__,
-            "machine": platform.platform(), "processor": platform.processor(), "steps": steps, "repeats": repeats,
+            "machine": platform.platform(), "processor": platform.processor(), "cpus": os.cpu_count(),
+            "load_average": list(os.getloadavg()), "steps": steps, "repeats": repeats,
             "cases": [r.as_dict() for r in results], "scaling": scaling, "ratios_vs_chain": _ratios(results),
-            "dance": dance_rows, "stairs": stairs_rows}
+            "dance": dance_rows, "stairs": stairs_rows, "demo": demo_row}
 
 
 def dance_timings(*, segments=(None, DANCE_COARSE_SEGMENTS), after_s: float = DANCE_AFTER_S) -> list:
@@ -202,6 +223,55 @@ def stairs_timings(*, segments=STAIRS_SEGMENTS) -> list:
     return rows
 
 
+@contextlib.contextmanager
+def _cache_at(folder: pathlib.Path):
+    """The cache of prepared springs in `folder` (through XDG_CACHE_HOME, which pool workers inherit)."""
+    from slinky_mj.sim import cache
+
+    saved = {name: os.environ.get(name) for name in ("XDG_CACHE_HOME", cache.NO_CACHE_ENV)}
+    os.environ["XDG_CACHE_HOME"] = str(folder)
+    os.environ.pop(cache.NO_CACHE_ENV, None)
+    try:
+        yield
+    finally:
+        for name, value in saved.items():
+            if value is None:
+                os.environ.pop(name, None)
+            else:
+                os.environ[name] = value
+
+
+def demo_timings(*, protocol: simulate.TwistRelease, slinky: Optional[Slinky] = None,
+                 options: Optional[ModelOptions] = None) -> dict:
+    """`slinky-mj demo` timed by stage on a fresh cache, under `protocol` (the CLI's demo protocol) and by
+    default the demo's spring and model: wall seconds of the simulation, of the render and comparison side
+    by side and one after the other (on the same recording), and the preparation of a second simulation of
+    the same spring."""
+    from slinky_mj.workflows import demo
+
+    slinky = slinky or presets.preset("mini")
+    options = options or ModelOptions()
+    with tempfile.TemporaryDirectory(prefix="slinky_mj_bench_") as tmp, _cache_at(pathlib.Path(tmp) / "cache"):
+        out = pathlib.Path(tmp)
+        t0 = time.perf_counter()
+        first = simulate.run_to_dir(slinky, options, protocol, out / "side" / demo.RUN_DIR).summary
+        simulate_s = time.perf_counter() - t0
+        (out / "apart").mkdir()
+        os.symlink(out / "side" / demo.RUN_DIR, out / "apart" / demo.RUN_DIR)
+        t0 = time.perf_counter()
+        demo.render_and_compare(out / "side", parallel=True)
+        side_s = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        demo.render_and_compare(out / "apart", parallel=False)
+        apart_s = time.perf_counter() - t0
+        second = simulate.run(slinky, options, dataclasses.replace(protocol, duration_s=SECOND_SIMULATE_S)).summary
+    return {"duration_s": protocol.duration_s, "simulate_s": simulate_s, "first_prepare_wall_s": first["prepare_wall_s"],
+            "first_prepared_from_cache": first["prepared_from_cache"], "render_and_compare_side_by_side_s": side_s,
+            "render_and_compare_one_after_the_other_s": apart_s, "demo_s": simulate_s + side_s,
+            "demo_before_s": simulate_s + apart_s, "second_prepare_wall_s": second["prepare_wall_s"],
+            "second_prepared_from_cache": second["prepared_from_cache"]}
+
+
 def _ratios(results: list[Timing]) -> dict:
     chain = {r.label: r.us_per_step for r in results if r.backend == "chain"}
     return {f"{r.backend}: {r.label}": chain[r.label] / r.us_per_step for r in results
@@ -238,6 +308,22 @@ def markdown(report: dict) -> str:
                          f"{r['sim_seconds_per_wall_second']:.3g} | {ratio:.2f} | "
                          f"{r['mean_contacts_after_release']:.0f} | {swing} | "
                          f"{100 * r['penetration_fraction']:.1f} % |")
+    row = report.get("demo")
+    if row:
+        lines += ["", "| the demo on a fresh cache, this run | wall (s) | x against the reference, same run |",
+                  "| --- | --- | --- |",
+                  f"| simulate ({row['duration_s']:g} s after release; preparing {row['first_prepare_wall_s']:.1f} s) | "
+                  f"{row['simulate_s']:.1f} | |",
+                  f"| render and compare, one after the other (reference) | "
+                  f"{row['render_and_compare_one_after_the_other_s']:.1f} | 1 |",
+                  f"| render and compare, side by side | {row['render_and_compare_side_by_side_s']:.1f} | "
+                  f"{row['render_and_compare_side_by_side_s'] / row['render_and_compare_one_after_the_other_s']:.2f} |",
+                  f"| the demo, one after the other (reference) | {row['demo_before_s']:.1f} | 1 |",
+                  f"| the demo, side by side | {row['demo_s']:.1f} | {row['demo_s'] / row['demo_before_s']:.2f} |",
+                  f"| preparing, first simulate (reference) | {row['first_prepare_wall_s']:.2f} | 1 |",
+                  f"| preparing, second simulate (from the cache: {row['second_prepared_from_cache']}) | "
+                  f"{row['second_prepare_wall_s']:.2f} | "
+                  f"{row['second_prepare_wall_s'] / row['first_prepare_wall_s']:.3f} |"]
     walks = report.get("stairs") or []
     if walks:
         lines += ["", "| the plastic preset down three 60 x 100 mm steps: segments per turn | dofs | dt (s) | wall (s), "
