@@ -50,7 +50,7 @@ def test_the_demo_row_times_its_stages_on_a_fresh_cache_against_the_old_order(tm
         pytest.skip(f"no OpenGL backend works on this machine: {exc}")
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "users_cache"))
     row = bench.demo_timings(protocol=simulate.TwistRelease(twist_turns=0.5, duration_s=0.3, fps=120),
-                             slinky=conftest.shared_slinky(), options=conftest.FREE_OPTIONS)
+                             slinky=conftest.shared_slinky(), options=conftest.FREE_OPTIONS, stage_repeats=1)
     assert row["first_prepared_from_cache"] is False and row["second_prepared_from_cache"] is True
     assert row["second_prepare_wall_s"] < row["first_prepare_wall_s"]
     assert row["demo_s"] == row["simulate_s"] + row["render_and_compare_side_by_side_s"]

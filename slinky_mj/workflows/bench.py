@@ -50,6 +50,10 @@ STAIRS_SEGMENTS = (6, 8)
 """Segments per turn of the timed walks: the stairs' default, and the next finer that VALIDATION checks."""
 DANCE_FPS = 480.0
 """Frames per second of the timed record: resolves the first swing's extremum to 2 ms."""
+STAGE_REPEATS = 3
+"""Timings of the demo's render and comparison each way, in alternating order (one after the other first,
+then side by side first, ...): the first in a process pays for starting the renderer and warming the
+file cache, which on one sample made the side-by-side stage, timed first, 1.26x the other."""
 SECOND_SIMULATE_S = 0.05
 """s recorded after release by the demo's second simulation: the preparation is what it times (read from
 the cache; the key leaves out the duration), so its record is kept short."""
@@ -242,11 +246,11 @@ def _cache_at(folder: pathlib.Path):
 
 
 def demo_timings(*, protocol: simulate.TwistRelease, slinky: Optional[Slinky] = None,
-                 options: Optional[ModelOptions] = None) -> dict:
+                 options: Optional[ModelOptions] = None, stage_repeats: int = STAGE_REPEATS) -> dict:
     """`slinky-mj demo` timed by stage on a fresh cache, under `protocol` (the CLI's demo protocol) and by
     default the demo's spring and model: wall seconds of the simulation, of the render and comparison side
-    by side and one after the other (on the same recording), and the preparation of a second simulation of
-    the same spring."""
+    by side and one after the other (on the same recording; medians of `stage_repeats`, alternating), and
+    the preparation of a second simulation of the same spring."""
     from slinky_mj.workflows import demo
 
     slinky = slinky or presets.preset("mini")
@@ -258,16 +262,18 @@ def demo_timings(*, protocol: simulate.TwistRelease, slinky: Optional[Slinky] = 
         simulate_s = time.perf_counter() - t0
         (out / "apart").mkdir()
         os.symlink(out / "side" / demo.RUN_DIR, out / "apart" / demo.RUN_DIR)
-        t0 = time.perf_counter()
-        demo.render_and_compare(out / "side", parallel=True)
-        side_s = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        demo.render_and_compare(out / "apart", parallel=False)
-        apart_s = time.perf_counter() - t0
+        samples = {True: [], False: []}
+        for i in range(stage_repeats):
+            for parallel in ((False, True) if i % 2 == 0 else (True, False)):
+                t0 = time.perf_counter()
+                demo.render_and_compare(out / ("side" if parallel else "apart"), parallel=parallel)
+                samples[parallel].append(time.perf_counter() - t0)
+        side_s, apart_s = statistics.median(samples[True]), statistics.median(samples[False])
         second = simulate.run(slinky, options, dataclasses.replace(protocol, duration_s=SECOND_SIMULATE_S)).summary
     return {"duration_s": protocol.duration_s, "simulate_s": simulate_s, "first_prepare_wall_s": first["prepare_wall_s"],
             "first_prepared_from_cache": first["prepared_from_cache"], "render_and_compare_side_by_side_s": side_s,
-            "render_and_compare_one_after_the_other_s": apart_s, "demo_s": simulate_s + side_s,
+            "render_and_compare_one_after_the_other_s": apart_s, "stage_samples_s": {
+                "side_by_side": samples[True], "one_after_the_other": samples[False]}, "demo_s": simulate_s + side_s,
             "demo_before_s": simulate_s + apart_s, "second_prepare_wall_s": second["prepare_wall_s"],
             "second_prepared_from_cache": second["prepared_from_cache"]}
 
