@@ -19,8 +19,7 @@ import conftest
 
 from slinky_mj import cli
 from slinky_mj.analysis import extract as exporters
-from slinky_mj.model import generator, presets
-from slinky_mj.viz import mesh
+from slinky_mj.model import generator, presets, surface as coil_surface
 from slinky_mj.sim import recording, simulate
 from slinky_mj.analysis import comparison, decay, measures, silhouette
 from slinky_mj.workflows import compare
@@ -31,7 +30,7 @@ from slinky_mj.model.params import ModelOptions
 SHORT_TURNS = conftest.SHARED_TURNS
 OPTIONS = conftest.FREE_OPTIONS
 SMALL_TWIST = conftest.LINEAR_TWIST
-"""n / N0 = 1.7 %: linear.  0.5 s is four linear periods of the 3-turn spring (the session's `linear_run_dir`)."""
+"""n / N0 = 1.7 %: linear.  0.5 s is four linear periods of the 3-turn spring (conftest's shared `linear_run_dir`)."""
 LARGE_TWIST = simulate.TwistRelease(twist_turns=0.5, duration_s=0.5, fps=500)
 """n / N0 = 17 %.  The largest twist on 3 turns where the 1D nonlinear model still beats the linear one:
 at 1 turn the 3-turn spring's response is 3D (lateral and rocking modes take over within a period) and
@@ -72,7 +71,7 @@ STOP_SAMPLES_ATOL = 2
 ENVELOPE_ZERO_RTOL = 0.005
 """The linear envelope's zero on an exact Coulomb record: the extrema are parabola vertices through a
 sampled cosine, measured 0.17 % late."""
-TESSELLATION_FRACTION = 1.0 - math.cos(2.0 * math.pi / mesh.CAPSULE_COUNT[1])
+TESSELLATION_FRACTION = 1.0 - math.cos(2.0 * math.pi / coil_surface.CAPSULE_COUNT[1])
 """The capsules' 16-gon sections have their vertices on the true surface: the mesh is short of it by less
 than r (1 - cos(2 pi / 16)) in any direction (as in test_mesh)."""
 SILHOUETTE_RADIUS_ATOL = 0.005
@@ -287,7 +286,7 @@ def _helix_silhouette_radius(surface, slinky):
     r = slinky.section.radial_width_m / 2
     bottom, top = surface.bounds[0, 2] + r, surface.bounds[1, 2] - r
     resolution = slinky.section.axial_thickness_m / silhouette.SILHOUETTE_ROWS_PER_THICKNESS
-    sil = mesh.side_silhouette(surface, resolution_m=resolution)
+    sil = coil_surface.side_silhouette(surface, resolution_m=resolution)
     return silhouette.silhouette_radius_m(sil, bottom_m=bottom, top_m=top, pitch_m=slinky.effective_pitch_m,
                                       radial_half_width_m=r)
 
@@ -296,7 +295,7 @@ def test_silhouette_radius_of_a_chord_helix_at_rest():
     """12 chords a turn: with vertices in the viewing plane the outline is at R; turned half a chord, R cos(pi / 12)."""
     slinky = dataclasses.replace(presets.preset("mini"), turns=SHORT_TURNS)
     model = generator.build(slinky, OPTIONS).model
-    surface = mesh.surface_mesh((model, model.qpos0))
+    surface = coil_surface.surface_mesh(model, model.qpos0)
     r, radius = slinky.section.radial_width_m / 2, slinky.mean_radius_m
     assert radius - TESSELLATION_FRACTION * r <= _helix_silhouette_radius(surface, slinky) <= radius + 1e-12
     half_chord = math.pi / OPTIONS.segments_per_turn
@@ -410,8 +409,11 @@ def test_silhouette_at_release_matches_eq3_and_the_recorded_length(small_report)
 REQUIRED_KEYS = ("c_wire_m_s", "front_speed_axial_m_s", "f1_hz", "decay")
 
 
-def test_report_files_and_metrics_keys(small_report):
+def test_report_files_and_metrics_keys(small_report, small_run_dir):
     out, metrics = small_report
+    # summary.json measures axial symmetry as the report does (`extract.axisymmetry` on the same frames).
+    summary = json.loads((small_run_dir / recording.SUMMARY_FILE).read_text())
+    assert summary["axisymmetry"] == metrics["simulation"]["axisymmetry"]
     on_disk = json.loads((out / compare.METRICS_FILE).read_text())
     assert on_disk == metrics
     for name in ("simulation", *exporters.MODEL_NAMES):
@@ -436,6 +438,11 @@ def test_report_files_and_metrics_keys(small_report):
     for name in exporters.MODEL_NAMES:
         assert f"| {name} |" in markdown
     assert not list(out.glob("*.partial"))
+    axi = metrics["simulation"]["axisymmetry"]
+    assert set(axi) == {"centre_offset_rms_over_r", "centre_offset_p95_over_r", "lift_max_over_release_length",
+                        "axially_symmetric"}
+    assert "## Axial symmetry" in markdown
+    assert metrics["simulation"]["wavelength_ratio_about_centres"]
 
 
 # ----------------------------------------------------------------------------------------------------

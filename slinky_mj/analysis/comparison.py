@@ -27,7 +27,7 @@ Measurements of the simulation (:func:`measure`), all with :mod:`slinky_mj.analy
   stop near that zero tells Coulomb friction from viscous damping where the envelopes' R^2 cannot
   (:func:`stopping`);
 * silhouette: R and axial length of the side-view silhouette of the coil mesh
-  (:func:`slinky_mj.viz.mesh.side_silhouette`) at the side-view times, at release against seed eqs. 3 and 4
+  (:func:`slinky_mj.model.surface.side_silhouette`) at the side-view times, at release against seed eqs. 3 and 4
   (:func:`silhouette_entry`);
 * seed eq. 20: least squares of gamma and c of the damped wave (eq. 19) against the side view
   y = R theta(x_i, t_j) (eq. 10), with standard errors, set against the material prediction;
@@ -53,8 +53,9 @@ from typing import Optional
 
 import numpy as np
 
+from slinky_mj import runfile
 from slinky_mj.formats import json_ready, num
-from slinky_mj.analysis import extract
+from slinky_mj.analysis import extract, measures
 from slinky_mj.analysis.decay import decay_fits, fit_eq20, stopping
 from slinky_mj.analysis.silhouette import silhouette_entry, silhouette_frames
 from slinky_mj.analysis.continuum import fitting
@@ -166,8 +167,13 @@ def _check_record(run, geometry: extract.RunGeometry, top: extract.TopAngle) -> 
         )
 
 
-def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top: extract.TopAngle) -> dict:
+def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top: extract.TopAngle,
+            centred: Optional[extract.RotationProfile] = None, axisymmetry: Optional[dict] = None) -> dict:
     """The simulation's numbers (module docstring): f1, tracked front, decay fits, stop, wavelength ratio.
+
+    The wavelength ratio is taken from ``centred`` (every vertex's rotation about its own coil centre,
+    ``rotation_profile(points="wire_about_centres")``) where it is given, else from ``profile``; the
+    fixed-axis ratio is kept beside it.  ``axisymmetry`` (`extract.axisymmetry`) is passed through.
 
     Returns the ``simulation`` entry of ``metrics.json`` (without the eq. 20 fit, which needs the
     models' speeds as starting points).
@@ -181,7 +187,9 @@ def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top
     f1 = fundamental_hz(t, top.angle_rad, twist_rad=geometry.twist_rad, stopping_time_s=stop["stopping_time_s"])
     scale = geometry.wire_length_m / geometry.axial_length_m
     moving = motion_window(t, stop["stopping_time_s"])
-    ratio, ratio_note = checked_wavelength_ratio(profile.theta_rad[moving], profile.axial_coordinate_m)
+    fixed_axis_ratio, fixed_axis_note = checked_wavelength_ratio(profile.theta_rad[moving], profile.axial_coordinate_m)
+    ratio, ratio_note = (fixed_axis_ratio, fixed_axis_note) if centred is None else \
+        checked_wavelength_ratio(centred.theta_rad[moving], centred.axial_coordinate_m)
     entry = {
         "c_wire_m_s": None if front is None else front.speed_m_s * scale,
         "front_speed_axial_m_s": None if front is None else front.speed_m_s,
@@ -196,6 +204,9 @@ def measure(geometry: extract.RunGeometry, profile: extract.RotationProfile, top
         "stopping": stop,
         "wavelength_ratio_top_to_bottom": ratio,
         "wavelength_ratio_note": ratio_note,
+        "wavelength_ratio_about_centres": centred is not None,
+        "wavelength_ratio_fixed_axis": fixed_axis_ratio,
+        "axisymmetry": axisymmetry,
         "motion_window_s": float(t[moving][-1]) if moving.any() else None,
         "notes": list(decay["notes"]) + ([] if ratio_note is None else [f"wavelength ratio not given: {ratio_note}"])
         + ([] if f1 is not None else [
@@ -407,7 +418,7 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
     """Measure a loaded run and evaluate every model on it; nothing is written.
 
     Args:
-        run: a :class:`slinky_mj.sim.recording.Run` of the twist protocol.
+        run: a :class:`slinky_mj.runfile.Run` of the twist protocol.
         integrator_damping: give the linear, nonlinear and fe3d models the Kelvin-Voigt time equivalent
             to the integrator's numerical damping (module docstring); False compares against the
             physical damping only.
@@ -420,7 +431,9 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
     _check_record(run, geometry, top)
     profile = extract.rotation_profile(run, points="wire", geometry=geometry)
     side = extract.side_view(run, geometry=geometry)
-    simulation = measure(geometry, profile, top)
+    simulation = measure(geometry, profile, top,
+                         centred=extract.rotation_profile(run, points="wire_about_centres", geometry=geometry),
+                         axisymmetry=extract.axisymmetry(run, geometry=geometry))
 
     tau_integrator = extract.integrator_kelvin_voigt_time_s(geometry) if integrator_damping else 0.0
     damping = {
@@ -511,14 +524,14 @@ def _contact_entry(run, geometry) -> dict:
 
 
 def _energy_entry(run) -> Optional[dict]:
-    """Where the energy went after release (the run's per-frame budget, `slinky_mj.sim.energy`); None for a
+    """Where the energy went after release (the run's per-frame budget, `measures.energy_budget`); None for a
     run recorded before the budget existed."""
-    from slinky_mj.sim import energy
-
     if "energy_integrator_j" not in run.arrays:
         return None
-    frames = {k: run[k] for k in ("energy_dissipated_j", *energy.FIELDS)}
-    return energy.summary(frames, run.released)
+    stored = [k for k in runfile.STORED_ENERGY_FIELDS if k in run.arrays]
+    frames = {k: run[k] for k in ("energy_dissipated_j", "energy_elastic_j", "energy_kinetic_j",
+                                  *runfile.ENERGY_FIELDS, *stored)}
+    return measures.energy_budget(frames, run.released)
 
 
 def _run_entry(run, geometry, top, integrator_damping, tau_integrator) -> dict:
@@ -550,7 +563,7 @@ def _run_entry(run, geometry, top, integrator_damping, tau_integrator) -> dict:
 
 
 def predictability_entry(run, ensemble_dir) -> dict:
-    from slinky_mj.analysis import measures, predict as predictability
+    from slinky_mj.analysis import predict as predictability
 
     ens = predictability.load_ensemble(ensemble_dir) if ensemble_dir is not None else None
     if ens is not None:

@@ -16,6 +16,10 @@ in tests/test_energy.py on a sliding box, whose friction and normal work equal i
 - `welds`: the equality rows (the subtree backend's cut welds and any fixed base), which should do no
   net work; a large value means they give way.
 
+Beside the budget, each frame records the kinetic energy held in the wire's shortest waves
+(`STORED_FIELDS`): energy the dance has handed to the segments' own modes, which the step does not
+resolve, and which the loss factor takes most quickly.
+
 The integrator's own loss is the remainder: energy lost (E at release minus E now) less the sum of the
 five. It holds the numerical damping of the integrator and any error of this accounting (forces taken
 from the step's start positions), and is reported as such, not as a physical mechanism.
@@ -27,11 +31,11 @@ elliptic cone the whole contact work goes to `impact`.
 import mujoco
 import numpy as np
 
-MECHANISMS = ("friction", "impact", "joint_damping", "air", "welds")
-# Frame fields of the run file (cumulative J since release, 0 before): one per mechanism plus the remainder.
-FIELDS = {f"energy_{name}_j": f"energy dissipated by {name.replace('_', ' ')} since release"
-          for name in MECHANISMS}
-FIELDS["energy_integrator_j"] = "energy lost since release and not accounted for by a mechanism (the integrator)"
+# The mechanisms' names and their fields are part of the run file's format; the summary of a recorded
+# budget is a measure of the run (summary.json and the comparison report read the same one).
+from slinky_mj.analysis.measures import energy_budget as summary  # noqa: F401
+from slinky_mj.runfile import ENERGY_FIELDS as FIELDS, ENERGY_MECHANISMS as MECHANISMS  # noqa: F401
+from slinky_mj.runfile import STORED_ENERGY_FIELDS as STORED_FIELDS  # noqa: F401
 
 _PYRAMIDAL = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_PYRAMIDAL)
 _FRICTIONLESS = int(mujoco.mjtConstraint.mjCNSTR_CONTACT_FRICTIONLESS)
@@ -96,17 +100,3 @@ class EnergyBudget:
 def empty_frame() -> dict:
     """The fields before release (no budget yet)."""
     return dict.fromkeys(FIELDS, 0.0)
-
-
-def summary(frames: dict, after: np.ndarray) -> dict:
-    """{mechanism: J lost by the end of the record, and share of the loss} for `summary.json` and reports."""
-    if not after.any() or "energy_integrator_j" not in frames:
-        return {}
-    total = float(frames["energy_dissipated_j"][after][-1] - frames["energy_dissipated_j"][after][0])
-    out = {"lost_j": total}
-    for field in FIELDS:
-        name = field.removeprefix("energy_").removesuffix("_j")
-        value = float(frames[field][after][-1])
-        out[f"{name}_j"] = value
-        out[f"{name}_share"] = value / total if total > 0 else None
-    return out

@@ -17,7 +17,8 @@ this order, without knowing which protocol it runs:
 
 Twist-and-release (seed §5.2-5.3): a top clamp, like the seed's servo, is welded to the top segment. It
 can slide freely along the spring axis (twisting changes the length, seed eq. 4) and a stiff position
-servo turns it about the axis by n turns at a set rate. At t = 0 the weld is switched off.
+servo turns it about the axis by n turns at a set rate, or (the default start) the spring is put straight into
+its twisted equilibrium with the servo holding the twist (`equilibrium_start`). At t = 0 the weld is switched off.
 
 Hang-and-drop: the base is free, the top segment is welded to the world, the spring settles to its
 hanging equilibrium, and at t = 0 the weld is switched off.
@@ -43,6 +44,7 @@ from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model import contact as contact_lib, generator, stairs as stairs_lib, timestep as timestep_lib
 from slinky_mj.model.generator import BuiltModel
 from slinky_mj.model.params import ModelOptions, Slinky
+from slinky_mj.sim import equilibrium_start
 
 # Position servo of the clamp: stiff enough that the clamp lags the commanded angle by less than 1e-3 of
 # the twist at the spring's static torque, critically damped. Both are implicit under `discrete`.
@@ -73,6 +75,13 @@ STAIRS_SEGMENTS_PER_TURN = 6
 # near the end of the twist: its length jumped from 44 to 113 mm and its coils' centres moved 1.9 R off
 # the axis, against 0.3 R for the straight stacks). 0.8 lies well between the two.
 BUCKLED_TORQUE_FRACTION = 0.8
+# How a twist-and-release preparation reaches the twisted stack: `equilibrium` (the default) places the spring
+# in its computed equilibrium pose (`equilibrium_start`) and settles from there; `twist` turns the top with the
+# servo at the twist rate from rest, as the seed's experiment does, and then settles (the reference). On the
+# mini slinky at 24 a turn, 1-4 turns, the two agree on the first swing within 0.17 %, on the radius at release
+# within 0.05 % and the length within 0.32 %, and the computed start prepares 2.4-9x faster
+# (scripts/start_agreement.py).
+STARTS = ("equilibrium", "twist")
 # Drop: the bottom has started to move when it is this many wire thicknesses from where it hung.
 DROP_ONSET_THICKNESSES = 0.5
 # Drop: the collapse (the top has caught up with the bottom) is the first minimum of the axial extent
@@ -97,7 +106,9 @@ def _check_common(p) -> None:
 
 @dataclasses.dataclass(frozen=True)
 class TwistRelease:
-    """The dancing slinky: base fixed, top twisted `twist_turns` (any real) at a rate, released."""
+    """The dancing slinky: base fixed, top twisted `twist_turns` (any real), settled, released. `start`: put in
+    its computed twisted equilibrium (`equilibrium`), or turned from rest by the servo at `twist_rate_turns_s`
+    (`twist`, the seed's way and the reference; `STARTS`)."""
 
     twist_turns: float = 3.0
     twist_rate_turns_s: float = 2.0
@@ -106,6 +117,7 @@ class TwistRelease:
     settle_kinetic_ratio: float = 1e-4
     max_settle_s: float = 5.0
     settle_damping_s: Optional[float] = None
+    start: str = "equilibrium"
 
     name = "twist"
     settles = True
@@ -117,6 +129,8 @@ class TwistRelease:
         if not (math.isfinite(self.twist_rate_turns_s) and self.twist_rate_turns_s > 0):
             raise SlinkyInputError(f"twist rate must be > 0 turns/s (got {self.twist_rate_turns_s!r}); "
                                    "fix --twist-rate-turns-s")
+        if self.start not in STARTS:
+            raise SlinkyInputError(f"unknown start {self.start!r}; choose one of {', '.join(STARTS)} (fix --start)")
 
     @property
     def twist_rad(self) -> float:
@@ -125,8 +139,8 @@ class TwistRelease:
 
     @property
     def drive_s(self) -> float:
-        """How long the servo turns the top before settling starts."""
-        return abs(self.twist_turns) / self.twist_rate_turns_s
+        """How long the servo turns the top before settling starts (none from the computed start)."""
+        return 0.0 if self.start == "equilibrium" else abs(self.twist_turns) / self.twist_rate_turns_s
 
     def model_options(self, options: ModelOptions, slinky: Slinky) -> ModelOptions:
         if options.closing_speed_m_s is not None:
@@ -160,15 +174,22 @@ class TwistRelease:
         return {
             "equality": mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, "clamp_weld"),
             "clamp_turn_qpos": model.jnt_qposadr[joint("clamp_turn")],
+            "clamp_slide_qpos": model.jnt_qposadr[joint("clamp_slide")],
             "clamp_dofs": [model.jnt_dofadr[joint(j)] for j in ("clamp_slide", "clamp_turn")],
             "servo": mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, "clamp_servo"),
         }
 
     def initial_state(self, built: BuiltModel, data: mujoco.MjData, fixture: dict) -> None:
-        """The spring at rest, as built."""
+        """The spring at rest, as built (`twist`), or twisted in its computed equilibrium (`equilibrium`)."""
+        if self.start == "equilibrium":
+            equilibrium_start.place(built, data, fixture, twist_rad=self.twist_rad)
 
     def drive(self, data: mujoco.MjData, fixture: dict, time_s: float) -> bool:
-        """Turns the servo at the twist rate up to the twist; True while it is still turning."""
+        """Turns the servo at the twist rate up to the twist; True while it is still turning. From the
+        computed start the servo holds the twist from the first step."""
+        if self.start == "equilibrium":
+            data.ctrl[fixture["servo"]] = self.twist_rad
+            return False
         full = abs(self.twist_rad)
         target = math.copysign(min(full, 2.0 * math.pi * self.twist_rate_turns_s * time_s), self.twist_rad)
         data.ctrl[fixture["servo"]] = target
@@ -192,7 +213,7 @@ class TwistRelease:
         data.ctrl[fixture["servo"]] = data.qpos[fixture["clamp_turn_qpos"]]
 
     def observables(self, built: BuiltModel, run, after: np.ndarray) -> dict:
-        """f1, front speed and stopping time, measured exactly as `compare` measures the recorded run
+        """f1, front speed, stopping time and axial symmetry, measured exactly as `compare` measures the recorded run
         (the same reading of the frames, `extract`, and the same definitions, `measures`)."""
         from slinky_mj.analysis import extract, measures
 
@@ -209,6 +230,7 @@ class TwistRelease:
                                              stopping_time_s=stop),
             "front_speed_axial_m_s": None if front is None else float(front.speed_m_s),
             "stopping_time_s": stop,
+            "axisymmetry": extract.axisymmetry(run, geometry=geometry),
         }
 
 

@@ -36,10 +36,11 @@ from slinky_mj import __version__, stopping
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.generator import BuiltModel
 from slinky_mj.model.helix import marker_vertex_indices
+from slinky_mj.sim.equilibrium_start import REFERENCE_AZIMUTH_KEY
 from slinky_mj.sim.observe import AngleUnwrapper, SpringObserver
 from slinky_mj.model.params import ModelOptions, Slinky
 from slinky_mj.sim.protocols import (  # noqa: F401  (the documented names simulate.TwistRelease, ...)
-    DROP_IMPACT_FACTOR, PROTOCOLS, FixtureParts, HangDrop, Protocol, StairsWalk, TwistRelease,
+    DROP_IMPACT_FACTOR, PROTOCOLS, STARTS, FixtureParts, HangDrop, Protocol, StairsWalk, TwistRelease,
     collapse_speed_m_s, hang_prestretch)
 
 # The protocol's observables are measured on records of at least this many frames after release (fewer
@@ -247,7 +248,10 @@ class _Session:
         # (`frame_steps`, kept while preparing) missed it by up to half a chunk (55 and 64 fps were recorded
         # for 60). The intervals then differ by a step at most; `measures.sample_interval_s` is their mean.
 
-        self.unwrap = AngleUnwrapper(self.obs.wire_azimuth_rad(d), self.obs.rest_azimuth_rad)
+        # Unwrapped from the rest shape, or from the azimuths of a start placed away from it (a top turned by
+        # whole turns would otherwise read as not turned at all).
+        self.unwrap = AngleUnwrapper(self.obs.wire_azimuth_rad(d),
+                                     self.fixture.get(REFERENCE_AZIMUTH_KEY, self.obs.rest_azimuth_rad))
         self.marker_vertices = np.array([int(v) for v in _marker_vertices(self.built)])
         self.writer = None
         self.frames = {name: [] for name in recording.FRAME_FIELDS}
@@ -289,11 +293,14 @@ class _Session:
             "top_angle_rad": theta[-1], "energy_elastic_j": e_el, "energy_kinetic_j": e_k,
             "energy_gravity_j": e_g, "energy_dissipated_j": lost,
             "contact_count": ncon, "max_penetration_m": pen, "com_m": obs.centre_of_mass_m(d),
+            "energy_segment_scale_kinetic_j": obs.segment_scale_kinetic_energy_j(d),
             **(self.budget.frame(lost) if self.released else energy_lib.empty_frame()),
         }
         self._append(frame)
 
     def _append(self, frame: dict) -> None:
+        for name in energy_lib.STORED_FIELDS:  # not in a preparation cached before it was recorded
+            frame.setdefault(name, float("nan"))
         for k, v in frame.items():
             self.frames[k].append(v)
         if self.writer is not None:
@@ -686,4 +693,4 @@ def frame_shapes(built: BuiltModel) -> dict:
             "wire_height_m": (nvert,), "wire_radius_m": (nvert,), "coil_theta_rad": (ncoil,),
             "coil_height_m": (ncoil,), "top_angle_rad": (), "energy_elastic_j": (), "energy_kinetic_j": (),
             "energy_gravity_j": (), "energy_dissipated_j": (), "contact_count": (), "max_penetration_m": (),
-            "com_m": (3,), **{name: () for name in energy_lib.FIELDS}}
+            "com_m": (3,), **{name: () for name in (*energy_lib.FIELDS, *energy_lib.STORED_FIELDS)}}

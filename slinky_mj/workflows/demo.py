@@ -17,9 +17,9 @@ import multiprocessing
 import pathlib
 from typing import Callable, Optional
 
-from slinky_mj import stopping
+from slinky_mj import runfile, stopping
 from slinky_mj.model.params import ModelOptions, Slinky
-from slinky_mj.sim import recording, simulate
+from slinky_mj.sim import simulate
 from slinky_mj.viz import render
 from slinky_mj.workflows import compare
 
@@ -31,7 +31,7 @@ REPORT_DIR = "report"
 def outputs(out_dir) -> list[pathlib.Path]:
     """The files a demo in `out_dir` leaves, in the order the CLI lists them."""
     out = pathlib.Path(out_dir)
-    return [out / RUN_DIR / recording.RUN_FILE, out / RUN_DIR / "summary.json", out / VIDEO_FILE,
+    return [out / RUN_DIR / runfile.RUN_FILE, out / RUN_DIR / runfile.SUMMARY_FILE, out / VIDEO_FILE,
             out / REPORT_DIR / compare.REPORT_FILE, out / REPORT_DIR / compare.HTML_FILE]
 
 
@@ -75,7 +75,7 @@ def render_and_compare(out_dir, *, progress: bool = False, parallel: bool = True
 
 
 def _render(run_dir: pathlib.Path, video: pathlib.Path, *, progress: bool) -> None:
-    render.render_video(recording.Run(run_dir), path=video, views="side", progress=progress)
+    render.render_video(runfile.Run(run_dir), path=video, views="side", progress=progress)
 
 
 def _render_beside_compare(run_dir, video, report_dir, *, progress: bool, say) -> compare.Report:
