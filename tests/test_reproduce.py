@@ -222,7 +222,7 @@ def test_the_scheduler_prepares_each_shared_preparation_once_and_starts_the_long
     def run_one(args):
         job, _, _, _, prepared = args
         handed.append(("run", job.protocol.twist_turns, job.options.friction))
-        return {"job": job, "prepared": prepared}
+        return {"job": job, "prepared": prepared, "order": len(handed)}
 
     monkeypatch.setattr(reproduce, "_prepare", prepare)
     monkeypatch.setattr(reproduce, "_run_one", run_one)
@@ -239,7 +239,8 @@ def test_the_scheduler_prepares_each_shared_preparation_once_and_starts_the_long
     assert {r["job"].options.friction for r in sharing} == set(plan.frictions)
     # Longest first: each piece handed out is estimated no shorter than the next one that was ready with it.
     assert handed[0] == ("run", 6.0, ModelOptions().friction)
-    singles = [h[1] for h in handed if h[0] == "run" and h[1] != plan.long_twist_turns]
+    singles = [reproduce.estimated_steps(r["job"]) for r in sorted(results, key=lambda r: r["order"])
+               if r["prepared"] is None]
     assert singles == sorted(singles, reverse=True)
     # A run alone at another friction is still prepared at the default options (in its own worker), as it
     # would be beside the others.
