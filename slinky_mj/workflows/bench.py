@@ -265,8 +265,12 @@ def demo_timings(*, protocol: simulate.TwistRelease, slinky: Optional[Slinky] = 
         samples = {True: [], False: []}
         for i in range(stage_repeats):
             for parallel in ((False, True) if i % 2 == 0 else (True, False)):
+                # As in the demo, the comparison's process is up (it starts before the simulation).
+                pool = demo.comparer() if parallel else None
+                if pool is not None:
+                    pool.apply(int)
                 t0 = time.perf_counter()
-                demo.render_and_compare(out / ("side" if parallel else "apart"), parallel=parallel)
+                demo.render_and_compare(out / ("side" if parallel else "apart"), parallel=parallel, pool=pool)
                 samples[parallel].append(time.perf_counter() - t0)
         side_s, apart_s = statistics.median(samples[True]), statistics.median(samples[False])
         second = simulate.run(slinky, options, dataclasses.replace(protocol, duration_s=SECOND_SIMULATE_S)).summary

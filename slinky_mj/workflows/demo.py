@@ -3,8 +3,10 @@ comparison with the continuum models, those two side by side.
 
 The video and the comparison each read the finished recording and nothing else (the report links the
 video by its path only), so they run at once: the comparison in a second process (`compare.report`,
-computed in memory), the video here, with its progress bar. On the two cores of a laptop the demo then
-waits for the longer of the two instead of their sum.
+computed in memory), the video here, with its progress bar. That process is started before the
+simulation (`comparer`), so its imports (3 s) are made while the spring is simulated and it starts on the
+recording at once. On the two cores of a laptop the demo then waits for the longer of the two instead of
+their sum.
 
 Nothing is half-written, and a failed stage leaves what the sequential path (`parallel=False`) leaves:
 the recording, the video and every report file are written whole (to a temporary name, then renamed),
@@ -14,6 +16,7 @@ Either error is raised here, as the sequential path raises it.
 """
 
 import multiprocessing
+import multiprocessing.pool
 import pathlib
 from typing import Callable, Optional
 
@@ -48,23 +51,44 @@ def demo(slinky: Slinky, options: ModelOptions, protocol: simulate.Protocol, out
     say = say or (lambda text: None)
     out = pathlib.Path(out_dir)
     run_dir = out / RUN_DIR
-    say(f"1/3 simulating {slinky.name} ({protocol.name}, {getattr(protocol, 'twist_turns', 0):g} turns) -> {out}")
-    result = simulate.run_to_dir(slinky, options, protocol, run_dir, progress=progress)
-    if result.truncated:
-        raise KeyboardInterrupt
-    render_and_compare(out, progress=progress, parallel=parallel, say=say)
+    pool = comparer() if parallel else None
+    try:
+        say(f"1/3 simulating {slinky.name} ({protocol.name}, {getattr(protocol, 'twist_turns', 0):g} turns) -> {out}")
+        result = simulate.run_to_dir(slinky, options, protocol, run_dir, progress=progress)
+        if result.truncated:
+            raise KeyboardInterrupt
+    except BaseException:
+        if pool is not None:
+            pool.terminate()
+            pool.join()
+        raise
+    render_and_compare(out, progress=progress, parallel=parallel, say=say, pool=pool)
     return outputs(out)
 
 
+def comparer() -> multiprocessing.pool.Pool:
+    """The process the comparison runs in (`render_and_compare`): a pool of one, started by "spawn" (a fresh
+    interpreter: nothing GL- or thread-related is inherited, as in `batch.executor`). It records Ctrl-C
+    instead of raising it (`stopping.install_in_worker`): the demo's own process decides."""
+    return multiprocessing.get_context("spawn").Pool(1, initializer=_start_comparer)
+
+
+def _start_comparer() -> None:
+    # Unpickling this function imports this module, and with it the comparison's (the pool's warm-up).
+    stopping.install_in_worker()
+
+
 def render_and_compare(out_dir, *, progress: bool = False, parallel: bool = True,
-                       say: Optional[Callable[[str], None]] = None) -> dict:
+                       say: Optional[Callable[[str], None]] = None,
+                       pool: Optional[multiprocessing.pool.Pool] = None) -> dict:
     """The demo's stages 2 and 3 on the recording in `out_dir/run`: the video and the report, side by side
-    (`parallel`) or one after the other. Returns the comparison's metrics."""
+    (`parallel`, the comparison in `pool`, by default a `comparer` started here; the pool is closed when
+    done) or one after the other. Returns the comparison's metrics."""
     say = say or (lambda text: None)
     out = pathlib.Path(out_dir)
     run_dir, video, report_dir = out / RUN_DIR, out / VIDEO_FILE, out / REPORT_DIR
     if parallel:
-        computed = _render_beside_compare(run_dir, video, report_dir, progress=progress, say=say)
+        computed = _render_beside_compare(run_dir, video, report_dir, pool or comparer(), progress=progress, say=say)
     else:
         say("2/3 rendering the side view")
         _render(run_dir, video, progress=progress)
@@ -78,15 +102,12 @@ def _render(run_dir: pathlib.Path, video: pathlib.Path, *, progress: bool) -> No
     render.render_video(runfile.Run(run_dir), path=video, views="side", progress=progress)
 
 
-def _render_beside_compare(run_dir, video, report_dir, *, progress: bool, say) -> compare.Report:
-    """Renders here while a second process computes the comparison; returns the comparison.
+def _render_beside_compare(run_dir, video, report_dir, pool, *, progress: bool, say) -> compare.Report:
+    """Renders here while `pool` (a `comparer`) computes the comparison; returns the comparison.
 
-    The worker is started by "spawn" (a fresh interpreter: nothing GL- or thread-related is inherited, as
-    in `batch.executor`) and records Ctrl-C instead of raising it (`stopping.install_in_worker`): this
-    process decides. On any error or interrupt here the worker is terminated at once; it has written
-    nothing, since the comparison comes back in memory.
+    On any error or interrupt here the worker is terminated at once; it has written nothing, since the
+    comparison comes back in memory.
     """
-    pool = multiprocessing.get_context("spawn").Pool(1, initializer=stopping.install_in_worker)
     try:
         pending = pool.apply_async(compare.report, (str(run_dir), str(report_dir)), {"video": str(video)})
         say("2/3 rendering the side view (the comparison with the continuum models runs beside it)")
