@@ -71,9 +71,10 @@ STAIRS_SEGMENTS_PER_TURN = 6
 # Twist: the stack has buckled (`TwistRelease.buckled`) when the clamp holds less than this fraction of the
 # straight spring's static torque k_t theta. A straight twisted stack holds it to within 1 % (the reproduce
 # plan's 3- and 4-turn twists, with contact and friction: 1.002-1.009 k_t theta while settling); one that
-# has kinked sideways has turned part of its twist into writhe and held 0.38-0.67 of it (5 turns, kinked
-# near the end of the twist: its length jumped from 44 to 113 mm and its coils' centres moved 1.9 R off
-# the axis, against 0.3 R for the straight stacks). 0.8 lies well between the two.
+# has kinked sideways has turned part of its twist into writhe and held 0.38-0.67 of it (5 turns turned by
+# the servo, `--start twist`, kinked near the end of the twist: its length jumped from 44 to 113 mm and its
+# coils' centres moved 1.9 R off the axis, against 0.3 R for the straight stacks; from the computed start
+# the 5- and 6-turn stacks stay straight, 1.004 k_t theta). 0.8 lies well between the two.
 BUCKLED_TORQUE_FRACTION = 0.8
 # How a twist-and-release preparation reaches the twisted stack: `equilibrium` (the default) places the spring
 # in its computed equilibrium pose (`equilibrium_start`) and settles from there; `twist` turns the top with the

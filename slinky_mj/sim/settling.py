@@ -10,7 +10,9 @@ problem): part of the twist goes into the writhe of the kinked axis, and the cla
 the straight spring's static torque (the protocol's `buckled`, `protocols.BUCKLED_TORQUE_FRACTION`). The
 kinked stack then creeps towards a shorter shape for seconds: a soft mode, which the settling damping
 (Kelvin-Voigt, damping ratio w tau / 2, critical for the fundamental) leaves nearly undamped. In the
-reproduce plan's 5-turn twist the stored energy still changed by 0.26 % a period after the whole 5 s
+reproduce plan's 5-turn twist turned by the servo (`--start twist`; from the computed start the 5- and
+6-turn stacks stay straight and settle in a period) the stored energy still changed by 0.26 % a period
+after the whole 5 s
 `max_settle_s`, while the length and the clamp's torque had stopped changing 1.3 s into the settling
 (32.1 mm and 0.39 of the static torque, against 32.0 mm and 0.395 at 5 s). So once buckled, the
 preparation ends as soon as the kinetic test has held for `BUCKLED_QUIET_PERIODS` periods (the kink's
