@@ -24,8 +24,10 @@ FREE_OPTIONS = ModelOptions(segments_per_turn=12, gravity=False, contact=False, 
                             integrator="discrete", timestep_s=2e-4, loss_factor=0.0)
 LINEAR_TWIST = simulate.TwistRelease(twist_turns=0.05, duration_s=0.5, fps=500)
 """n / N0 = 1.7 %: the linear regime. 0.5 s is four linear periods of the 3-turn spring."""
-VISIBLE_TWIST = simulate.TwistRelease(twist_turns=0.5, duration_s=0.3, fps=60)
-"""Half a turn: a motion a renderer and a mesh can see, at a video's frame rate."""
+VISIBLE_TWIST = simulate.TwistRelease(twist_turns=0.5, duration_s=0.3, fps=60, start="twist")
+"""Half a turn: a motion a renderer and a mesh can see, at a video's frame rate. Turned by the servo from
+rest (`start="twist"`), so that the record begins with the untwisted spring, its coil markers facing the
+side camera, as the render tests look for."""
 
 
 def shared_slinky():
