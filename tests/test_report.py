@@ -18,6 +18,7 @@ import pytest
 import conftest
 
 from slinky_mj import cli
+from slinky_mj.formats import num
 from slinky_mj.analysis import extract as exporters
 from slinky_mj.model import generator, presets, surface as coil_surface
 from slinky_mj.sim import recording, simulate
@@ -109,12 +110,12 @@ def large_report(tmp_path_factory):
 
 def _print_numbers(metrics, label):
     sim = metrics["simulation"]
-    print(f"\n{label}: simulation f1 {sim['f1_hz']:.4g} Hz, front {sim['front_speed_axial_m_s']:.4g} m/s")
+    print(f"\n{label}: simulation f1 {num(sim['f1_hz'])} Hz, front {num(sim['front_speed_axial_m_s'])} m/s")
     for name in exporters.MODEL_NAMES:
         m = metrics[name]
         err = m["relative_error"]
-        print(f"  {name:9s} f1 {m['f1_hz']:.4g} ({err['f1_hz']:+.3f}), front {m['front_speed_axial_m_s']:.4g} "
-              f"({err['front_speed_axial_m_s']:+.3f}), tracked {err['front_speed_axial_tracked_m_s']}, "
+        print(f"  {name:9s} f1 {num(m['f1_hz'])} ({num(err['f1_hz'], '+.3f')}), front {num(m['front_speed_axial_m_s'])} "
+              f"({num(err['front_speed_axial_m_s'], '+.3f')}), tracked {err['front_speed_axial_tracked_m_s']}, "
               f"top RMS {m['top_angle_rms_rad']}")
 
 
