@@ -725,3 +725,11 @@ def test_the_axial_verdict_follows_the_share_of_the_variance_explained():
     assert "explains the vertical motion" in comparison._axial_verdict(good, simulation)[0]
     assert "does not explain" in comparison._axial_verdict(bad, simulation)[0]
     assert comparison._axial_verdict({}, simulation) == []
+
+
+def test_a_record_with_nothing_released_has_no_swings():
+    """A run stopped while preparing (a sweep's interrupted row) has no dance to measure, not an IndexError."""
+    frames = {k: np.zeros(0) for k in ("released", "time_s", "top_angle_rad", "energy_elastic_j",
+                                        "energy_kinetic_j", "energy_gravity_j")}
+    dance = measures.dance(frames, {"top_angle_after_twist_rad": 1.0})
+    assert dance["first_swing_extremum_turns"] is None and dance["swing_1_turns"] is None

@@ -185,7 +185,7 @@ def test_ctrl_c_on_the_command_line_keeps_finished_runs_and_a_rerun_does_the_res
     assert proc.poll() is None, "the sweep ended before it could be interrupted"
     proc.send_signal(getattr(signal, signum))
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode == 130 and "interrupted" in err and "Traceback" not in err
+    assert proc.returncode == 130 and "interrupted" in err and "Traceback" not in err, err
     finished = {p.name: p.read_text() for p in saved()}
     assert 1 <= len(finished) < 4 and len(_read_csv(out)) == len(finished)
     # The rerun completes the grid and leaves the finished runs' results as they were.

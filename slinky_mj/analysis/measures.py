@@ -393,6 +393,8 @@ def turning_points(time_s, angle_rad, *, hysteresis_rad: float):
     """
     t = np.asarray(time_s, dtype=float)
     y = np.asarray(angle_rad, dtype=float)
+    if t.size == 0:  # nothing released (a run stopped while preparing)
+        return [], []
     times, values = [t[0]], [y[0]]
     direction = 0  # +1 rising toward a maximum, -1 falling toward a minimum, 0 not yet known
     ext_i = 0
