@@ -50,6 +50,18 @@ def _test_cache_dir(tmp_path_factory, monkeypatch):
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path_factory.mktemp("xdg_cache")))
 
 
+@pytest.fixture(scope="module")
+def backend():
+    """The OpenGL backend the render tests draw with; they are skipped where none works."""
+    from slinky_mj.errors import SlinkyInputError
+    from slinky_mj.viz import render
+
+    try:
+        return render.select_backend()
+    except SlinkyInputError as exc:
+        pytest.skip(f"no OpenGL backend works on this machine: {exc}")
+
+
 @pytest.fixture(scope="session")
 def linear_run_dir(tmp_path_factory):
     """A small twist released in free space (`LINEAR_TWIST`): the continuum models' home ground."""

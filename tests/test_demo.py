@@ -15,7 +15,6 @@ import conftest
 from slinky_mj import cli
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.sim import simulate
-from slinky_mj.viz import render
 from slinky_mj.workflows import compare, demo
 
 PROTOCOL = simulate.TwistRelease(twist_turns=0.5, duration_s=0.3, fps=120)
@@ -23,14 +22,6 @@ TOO_SHORT = simulate.TwistRelease(twist_turns=0.5, duration_s=0.05, fps=120)
 """6 frames after release: a video can be made of them, a comparison cannot."""
 CLI_SPRING = ["--turns", str(conftest.SHARED_TURNS), "--segments-per-turn", "12", "--no-gravity", "--no-contact",
               "--integrator", "discrete", "--timestep-s", "2e-4", "--loss-factor", "0"]
-
-
-@pytest.fixture(scope="module")
-def backend():
-    try:
-        return render.select_backend()
-    except SlinkyInputError as exc:
-        pytest.skip(f"no OpenGL backend works on this machine: {exc}")
 
 
 def _report_files(folder):

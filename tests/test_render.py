@@ -34,14 +34,6 @@ def run(visible_run_dir):
     return recording.Run(visible_run_dir)
 
 
-@pytest.fixture(scope="module")
-def backend():
-    try:
-        return render.select_backend()
-    except SlinkyInputError as exc:
-        pytest.skip(f"no OpenGL backend works on this machine: {exc}")
-
-
 def _frames(run, **kwargs):
     kwargs.setdefault("width", WIDTH)
     kwargs.setdefault("height", HEIGHT)

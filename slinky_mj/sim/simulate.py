@@ -299,8 +299,6 @@ class _Session:
         self._append(frame)
 
     def _append(self, frame: dict) -> None:
-        for name in energy_lib.STORED_FIELDS:  # not in a preparation cached before it was recorded
-            frame.setdefault(name, float("nan"))
         for k, v in frame.items():
             self.frames[k].append(v)
         if self.writer is not None:
