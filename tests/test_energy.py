@@ -63,15 +63,15 @@ def test_hinge_damping_is_the_loss_under_a_conservative_integrator():
 
 
 # Nothing dissipates (friction 0, restitution 1, loss factor 0, no air): the spring is a Hamiltonian system and
-# what its mechanical energy loses after release is numerical. The issue asked for 99 % left after 1 s in free
-# space; measured on the mini at 0.5 turn, 1 s: 0.973 at the default step. The hinges' springs keep it (0.2 % at
-# cut welds of impedance 0.9999); the subtree's cut welds at MuJoCo's default impedance (which the seed setup
-# needs under implicitfast, `backends.subtree.WELD_IMPEDANCE_EXPLICIT`) take the rest, and the budget names
-# them (`welds`). `discrete` lost 15.5 % in the same 1 s, all of it unnamed.
-FREE_SPACE_ENERGY_KEPT = 0.97
+# what its mechanical energy loses after release is numerical. The issue's acceptance: 99 % left after 1 s in free
+# space, and the run at half the step within 2 points of it. Measured on the mini at 0.5 turn, 1 s: 1.0002 at the
+# default step and at half of it (extremes 0.9986-1.0013), with the subtree's welds nearly rigid without contact
+# (`backends.subtree.WELD_IMPEDANCE_FREE`); at MuJoCo's default weld impedance it was 0.973 / 0.9905, the welds'
+# dampers taking the difference. `discrete` lost 15.5 % in the same 1 s, all of it unnamed.
+FREE_SPACE_ENERGY_KEPT = 0.99
 HALF_STEP_POINTS = 0.02
-# What is lost goes to a named line: the budget's remainder within 5 % of the loss (the issue's acceptance).
-REMAINDER_SHARE = 0.05
+# Where almost nothing is lost the budget's shares of the loss are noise, so its lines (welds, remainder, the
+# loss) are judged against the energy released instead: each within the acceptance's own 1 % of it.
 NOTHING_DISSIPATES = dict(friction=0.0, restitution=1.0, loss_factor=0.0, air_damping_per_s=0.0)
 
 
@@ -94,8 +94,9 @@ def test_free_space_release_with_nothing_dissipating_keeps_its_energy():
         assert energy.min() >= FREE_SPACE_ENERGY_KEPT and energy.max() <= 1.0 + (1.0 - FREE_SPACE_ENERGY_KEPT)
     assert abs(kept[0][-1] - kept[1][-1]) <= HALF_STEP_POINTS
     assert runs[0].summary["integrator"] == "implicitfast"
-    budget = runs[0].summary["energy_budget"]
-    assert abs(budget["integrator_share"]) <= REMAINDER_SHARE and budget["welds_share"] > 1 - REMAINDER_SHARE
+    budget, released = runs[0].summary["energy_budget"], runs[0].summary["elastic_energy_at_release_j"]
+    for line in ("welds_j", "integrator_j", "lost_j"):
+        assert abs(budget[line]) <= (1.0 - FREE_SPACE_ENERGY_KEPT) * released
 
 
 # The loss factor's Kelvin-Voigt time tau = eta / w1 damps a mode w at the rate zeta w = w^2 tau / 2 (damping
@@ -125,18 +126,27 @@ def test_the_loss_factor_damps_the_fundamental_at_the_kelvin_voigt_rate(eta):
     assert rate == pytest.approx(0.5 * w * (eta / w1) * w, rel=LOSS_FACTOR_DECAY_REL)
 
 
-# The seed setup with nothing dissipating (issue acceptance: 90 % left 0.6 s after release). Measured 0.946 at
-# the default step (min 0.933 over the record); at half the step 1.048, 10 points away where 2 were asked (the
-# cut welds' compliance follows the step; VALIDATION.md, "Dissipation from physics").
-SEED_ENERGY_KEPT = 0.90
+# The seed setup with nothing dissipating (issue acceptance: within 10 % of the release 0.6 s after it, and the run
+# at half the step within 2 points). Where nothing dissipates the step is halved (`timestep.CONSERVATIVE_STEP_FACTOR`):
+# measured 1.042 there (min 0.998) and 1.036 at half of it; at the step a dissipating model gets it was 0.953, 9
+# points from the next halving. What is left of the gain is MuJoCo's soft contact, whose force is no potential
+# force (VALIDATION.md, "Nothing dissipating"), and the remainder, which halves with the step.
+SEED_ENERGY_BAND = 0.10
 
 
 @pytest.mark.slow
-def test_the_seed_setup_with_nothing_dissipating_keeps_nine_tenths_of_its_energy():
-    r = simulate.run(presets.preset("mini"), ModelOptions(**NOTHING_DISSIPATES),
-                     simulate.TwistRelease(twist_turns=3.0, duration_s=0.6, fps=120))
-    energy = _energy_after_release(r)
-    assert energy.min() >= SEED_ENERGY_KEPT and energy.max() <= 1.0 + (1.0 - SEED_ENERGY_KEPT)
+def test_the_seed_setup_with_nothing_dissipating_keeps_its_energy_and_is_converged_in_the_step():
+    options = ModelOptions(**NOTHING_DISSIPATES)
+    prepared = simulate.prepare(presets.preset("mini"), options, simulate.TwistRelease(twist_turns=3.0,
+                                                                                        duration_s=0.6, fps=120))
+    runs = [simulate.run_from(prepared)]
+    runs.append(simulate.run_from(prepared, dataclasses.replace(
+        options, timestep_s=runs[0].summary["timestep_s"] / 2.0)))
+    kept = [_energy_after_release(r) for r in runs]
+    for energy in kept:
+        assert np.all(np.abs(energy - 1.0) <= SEED_ENERGY_BAND)
+    assert abs(kept[0][-1] - kept[1][-1]) <= HALF_STEP_POINTS
+    assert "nothing dissipates" in runs[0].summary["step_choice"]["reason"]
 
 
 # The shortest waves' kinetic energy (`SpringObserver.segment_scale_kinetic_energy_j`) against MuJoCo's own

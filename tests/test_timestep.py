@@ -67,3 +67,27 @@ def test_the_recorded_choice_is_what_the_model_uses():
     assert record["contact"]["solref"] == pytest.approx(list(built.model.geom_solref[0]), rel=1e-12)
     assert record["contact"]["timeconst_s"] == pytest.approx((-built.model.geom_solref[0, 0]) ** -0.5, rel=1e-12)
     assert dataclasses.asdict(built.step.contact)["timeconst_s"] == record["contact"]["timeconst_s"]
+
+
+def test_where_nothing_dissipates_the_step_is_halved_with_the_armature_of_the_full_step():
+    """`CONSERVATIVE_STEP_FACTOR`: friction 0, restitution 1, loss factor 0 and no air make a Hamiltonian system,
+    whose step is halved; the armature stays that of the step a dissipating model gets, so the two refine one
+    model. Any one dissipation brings the full step back."""
+    mini = presets.preset("mini")
+    nothing = ModelOptions(friction=0.0, restitution=1.0, loss_factor=0.0, air_damping_per_s=0.0)
+    assert not nothing.dissipates(mini)
+    dissipating = _choose(dataclasses.replace(nothing, loss_factor=0.01))
+    conservative = _choose(nothing)
+    assert conservative.timestep_s == pytest.approx(timestep.CONSERVATIVE_STEP_FACTOR * dissipating.timestep_s)
+    assert conservative.armature_kg_m2 == pytest.approx(dissipating.armature_kg_m2)
+    assert "nothing dissipates" in conservative.reason
+    for change in (dict(friction=0.1), dict(restitution=0.9), dict(loss_factor=0.01), dict(air_damping_per_s=0.1),
+                   dict(material_damping_s=1e-5), dict(contact_dampratio=0.2)):
+        options = dataclasses.replace(nothing, **change)
+        assert options.dissipates(mini), change
+        assert _choose(options).timestep_s == pytest.approx(dissipating.timestep_s), change
+    # Without contact, friction and restitution take nothing.
+    assert not dataclasses.replace(nothing, contact=False, friction=0.5, restitution=0.2).dissipates(mini)
+    # A user's step is kept as given.
+    user = _choose(dataclasses.replace(nothing, timestep_s=1e-6))
+    assert user.timestep_s == 1e-6 and user.armature_kg_m2 == pytest.approx(dissipating.armature_kg_m2)

@@ -358,6 +358,14 @@ class ModelOptions:
         """The loss factor this model uses: the option's, else the material's."""
         return slinky.material.loss_factor if self.loss_factor is None else self.loss_factor
 
+    def dissipates(self, slinky: Slinky) -> bool:
+        """Whether anything physical takes energy from the spring: friction or an impact's loss (with contact),
+        the loss factor, material damping or air. False makes a Hamiltonian system."""
+        contact_loss = self.contact and (self.friction > 0 or self.restitution_of(slinky) < 1.0
+                                         or (self.contact_dampratio or 0.0) > 0)
+        return bool(contact_loss or self.loss_factor_of(slinky) > 0 or self.material_damping_s > 0
+                    or self.air_damping_per_s > 0)
+
     def check_against(self, slinky: Slinky) -> None:
         """Validate options that depend on the spring."""
         if self.backend == "subtree" and self.integrator == "euler":

@@ -9,9 +9,10 @@ Three choices (`ModelOptions.integrator`):
 
 - `implicitfast` (the default): MuJoCo's implicit-in-velocity integrator. It is explicit (symplectic Euler)
   in the springs, so it has no numerical damping of them: with friction, restitution, loss factor and air all
-  off, the released mini in free space keeps its energy to 0.2 % over 1 s with rigid cut welds, and to 2.7 %
-  with the subtree's welds at the impedance the seed setup needs (they take the rest, named in the energy
-  budget; tests/test_energy.py). Joint damping
+  off, the released mini in free space keeps its energy to 0.02 % over 1 s at the chosen step and at half
+  of it (the subtree's welds nearly rigid without contact, `backends.subtree.WELD_IMPEDANCE_FREE`;
+  tests/test_energy.py). Where nothing dissipates at all the step is halved (`CONSERVATIVE_STEP_FACTOR`):
+  the seed setup's energy is step-converged to within 2 points only from there on. Joint damping
   (the loss factor) is implicit, so it is stable at any value. Joint armature a slows each hinge family's
   zig-zag mode to 2 sqrt(k / (I + a)); it is set so that mode sits at `EXPLICIT_SAFETY` of the stability
   limit of `ARMATURE_STEP_FACTOR` steps, well below the step's own. Armature adds inertia to relative
@@ -64,6 +65,16 @@ ARMATURE_BUDGET = 3.0
 # dissipating, 0.3 s after release: 87 % of the energy left with the armature for one step (at h and h / 2
 # alike), 90 % with it for four.
 ARMATURE_STEP_FACTOR = 4.0
+
+
+# Where nothing dissipates (`ModelOptions.dissipates` False) the step is this fraction of the one the physics
+# chose, with the armature of the unhalved step. What such a run loses is all numerical, and at the chosen step
+# it is not converged. Measured, seed setup at 3 turns with nothing dissipating, energy left 0.6 s after release
+# at the chosen step / 1/2 / 1/4 of it: 0.953 / 1.042 / 1.036 (the cut welds took 0.053 / 0.009 / 0.003 J of
+# 0.336 J, the remainder gave 0.028 / 0.017 / 0.010 J). From half the step on, halving it again moves the result
+# by 0.6 points, inside the 2 asked for; at the chosen step it moved 9 points. With physical dissipation on, the
+# welds and the remainder are a few percent of the loss, and the chosen step stands (VALIDATION.md).
+CONSERVATIVE_STEP_FACTOR = 0.5
 
 
 @dataclasses.dataclass(frozen=True)
@@ -154,6 +165,9 @@ def choose(slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) ->
         dt = contact.max_step_s(options.integrator)
         reason = f"resolves the contact time constant {contact.timeconst_s:.3g} s"
     chosen = dt
+    if options.integrator == "implicitfast" and not options.dissipates(slinky):
+        # The armature and the contact stay those of `chosen`, so the halved step refines the same model.
+        dt, reason = dt * CONSERVATIVE_STEP_FACTOR, f"{reason}; halved, nothing dissipates"
     if options.timestep_s is not None:
         dt, reason = options.timestep_s, "set by the user"
         if contact is not None:
