@@ -183,3 +183,20 @@ def test_segment_scale_kinetic_energy_is_the_filtered_body_velocities():
             d.qvel[m.jnt_dofadr[j]:m.jnt_dofadr[j] + 3] = (0.3, -0.2, 0.1)
     mujoco.mj_forward(m, d)
     assert obs.segment_scale_kinetic_energy_j(d) < SEGMENT_SCALE_RTOL * obs.kinetic_energy_j(d)
+
+
+# The budget closes at the defaults (issue acceptance: the unnamed remainder within 5 % of the loss, with friction
+# and without). Measured 0.0 % at 3 turns, friction 0.3 and friction 0 (VALIDATION.md, "The budget at the
+# defaults").
+DEFAULT_REMAINDER_SHARE = 0.05
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("friction", [0.3, 0.0])
+def test_the_budget_at_the_defaults_names_all_but_five_percent_of_the_loss(friction):
+    r = simulate.run(presets.preset("mini"), ModelOptions(friction=friction),
+                     simulate.TwistRelease(twist_turns=3.0, duration_s=0.6, fps=120))
+    budget = r.summary["energy_budget"]
+    assert budget["lost_j"] > 0.5 * r.summary["elastic_energy_at_release_j"]  # the dissipation is real
+    assert abs(budget["integrator_share"]) <= DEFAULT_REMAINDER_SHARE
+    assert budget["joint_damping_share"] > 0 and (friction == 0) == (budget["friction_j"] == 0)
