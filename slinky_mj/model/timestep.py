@@ -10,7 +10,7 @@ Three choices (`ModelOptions.integrator`):
 - `implicitfast` (the default): MuJoCo's implicit-in-velocity integrator. It is explicit (symplectic Euler)
   in the springs, so it has no numerical damping of them: with friction, restitution, loss factor and air all
   off, the released mini in free space keeps its energy to 0.02 % over 1 s at the chosen step and at half
-  of it (the subtree's welds nearly rigid without contact, `backends.subtree.WELD_IMPEDANCE_FREE`;
+  of it (the subtree's welds nearly rigid there, `backends.subtree.WELD_IMPEDANCE_FREE`;
   tests/test_energy.py). Where nothing dissipates at all the step is halved (`CONSERVATIVE_STEP_FACTOR`):
   the seed setup's energy is step-converged to within 2 points only from there on. Joint damping
   (the loss factor) is implicit, so it is stable at any value. Joint armature a slows each hinge family's
@@ -93,6 +93,8 @@ class StepChoice:
     # The step the physics chose, before a user's `timestep_s`: what the numerical stiffeners (armature, the
     # subtree's welds) are made for, so that a shorter step refines the same model.
     model_step_s: Optional[float] = None
+    # Nothing in the model dissipates (`ModelOptions.dissipates` False): a Hamiltonian system.
+    conservative: bool = False
 
     def as_dict(self) -> dict:
         return {"contact": self.contact.as_dict() if self.contact is not None else None,
@@ -100,7 +102,8 @@ class StepChoice:
                 "stiffest_local_mode_rad_s": self.stiffest_local_mode_rad_s,
                 "explicit_stable_step_s": self.explicit_stable_step_s,
                 "fundamental_rad_s": self.fundamental_rad_s, "reason": self.reason,
-                "armature_kg_m2": list(self.armature_kg_m2), "model_step_s": self.model_step_s}
+                "armature_kg_m2": list(self.armature_kg_m2), "model_step_s": self.model_step_s,
+                "conservative": self.conservative}
 
 
 def hinge_families(slinky: Slinky, helix: HelixDiscretisation) -> tuple:
@@ -165,7 +168,8 @@ def choose(slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) ->
         dt = contact.max_step_s(options.integrator)
         reason = f"resolves the contact time constant {contact.timeconst_s:.3g} s"
     chosen = dt
-    if options.integrator == "implicitfast" and not options.dissipates(slinky):
+    conservative = not options.dissipates(slinky)
+    if options.integrator == "implicitfast" and conservative:
         # The armature and the contact stay those of `chosen`, so the halved step refines the same model.
         dt, reason = dt * CONSERVATIVE_STEP_FACTOR, f"{reason}; halved, nothing dissipates"
     if options.timestep_s is not None:
@@ -180,4 +184,4 @@ def choose(slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) ->
     return StepChoice(timestep_s=dt, integrator=integrator, integrator_name=options.integrator,
                       stiffest_local_mode_rad_s=omega_max, explicit_stable_step_s=explicit,
                       fundamental_rad_s=omega_1, reason=reason, armature_kg_m2=armature, contact=contact,
-                      model_step_s=max(dt, chosen))
+                      model_step_s=max(dt, chosen), conservative=conservative)

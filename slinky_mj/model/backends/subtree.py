@@ -9,7 +9,8 @@ root, cost O(nseg). Each cut must keep the spring at the junction it removes:
 
 D and F each carry half of the segment's mass and inertia, so the welded pair is one segment. The weld
 is as stiff as the solver allows (time constant `WELD_TIMECONST_S`; impedance 0.9999 under `discrete`, and under
-`implicitfast` 0.999 without contact and MuJoCo's default 0.9-0.95 with it: `weld_impedance`) and
+`implicitfast` 0.999 where nothing dissipates and nothing touches, else MuJoCo's default 0.9-0.95:
+`weld_impedance`) and
 weighs rotation errors `WELD_TORQUESCALE` times more than translation; at MuJoCo's default torquescale (1) the
 welds give way in rotation and soften the spring by about 1 % (a 5-40 % softening was seen in earlier
 trials with soft welds). With these settings, on a 2-turn spring at dt = 1 ms under the `discrete`
@@ -36,12 +37,14 @@ WELD_IMPEDANCE = (0.9999, 0.9999, 0.001, 0.5, 2.0)
 # the impedance above the seed setup gained energy after release until it diverged (x22 in 0.6 s); at
 # MuJoCo's default impedance it kept 0.99 of it over 0.15 s (both frictionless, nothing dissipating).
 WELD_IMPEDANCE_EXPLICIT = (0.9, 0.95, 0.001, 0.5, 2.0)
-# Without contact the welds can be nearly rigid under the explicit-in-springs integrators too. At d < 1 a weld
-# lets the fraction 1 - d of the pieces' relative acceleration through, and its damper takes energy from that
-# give. Measured, mini at 0.5 turn in free space with nothing dissipating, energy left after 1 s at the default
-# step / half of it: 0.973 / 0.9905 at the impedance above, 0.994 / 0.999 at d = 0.99, 1.0002 / 1.0002 at d =
-# 0.999. With contact the stiffer welds gained energy instead (seed setup at 3 turns, 0.6 s: 1.19 at d = 0.99,
-# against 0.95 above), so there the impedance above stays.
+# Where nothing dissipates and nothing touches, the welds are nearly rigid under the explicit-in-springs
+# integrators too. At d < 1 a weld lets the fraction 1 - d of the pieces' relative acceleration through, and its
+# damper takes energy from that give: in a conservative model the only loss. Measured, mini at 0.5 turn in free
+# space with nothing dissipating, energy left after 1 s at 1.27e-4 s / half of it: 0.973 / 0.9905 at the
+# impedance above, 0.994 / 0.999 at d = 0.99, 1.0002 / 1.0002 at d = 0.999. Elsewhere they are not stiffened:
+# - with contact they gained energy (seed setup at 3 turns, 0.6 s: 1.19 at d = 0.99, against 0.95 above);
+# - with strong hinge damping they did not settle: the 3-turn mini at 24 a turn with `material_damping_s` 0.05 s
+#   (tests/test_statics.py) reached joint speeds of 1e3 rad/s at d = 0.99 and 0.999, against 1e-8 above.
 WELD_IMPEDANCE_FREE = (0.999, 0.999, 0.001, 0.5, 2.0)
 WELD_TORQUESCALE = 100.0
 
@@ -99,7 +102,7 @@ def _weld(spec: mujoco.MjSpec, body1: str, body2: str, *, step) -> None:
 
 def weld_impedance(step: timestep.StepChoice) -> tuple:
     """The cut welds' solimp: rigid under `discrete`; under the explicit-in-springs integrators, nearly rigid
-    without contact and MuJoCo's default with it (see the constants)."""
+    where nothing dissipates and nothing touches, and MuJoCo's default elsewhere (see the constants)."""
     if step.integrator_name == "discrete":
         return WELD_IMPEDANCE
-    return WELD_IMPEDANCE_FREE if step.contact is None else WELD_IMPEDANCE_EXPLICIT
+    return WELD_IMPEDANCE_FREE if step.contact is None and step.conservative else WELD_IMPEDANCE_EXPLICIT
