@@ -20,6 +20,8 @@ see :mod:`slinky_mj._aliases`.
 
 __version__ = "0.2.1"
 
-from slinky_mj import _aliases
+from slinky_mj import _aliases, stopping as _stopping
 
+# A worker of slinky_mj's own process pool records a stop from here on, before the rest of its imports.
+_stopping.install_if_pool_worker()
 _aliases.install()

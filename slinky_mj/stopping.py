@@ -8,9 +8,14 @@ interrupt is raised again there, within a frame. The dropped one is not printed 
 its "Exception ignored ... Traceback" on stderr looked like a crash of a run that stopped cleanly.
 """
 
+import os
 import signal
 import sys
 import threading
+
+# Set by `batch.executor` to its own pid while its process pool lives: a process whose parent that is, is one
+# of the pool's workers (`install_if_pool_worker`).
+POOL_WORKER_ENV = "SLINKY_MJ_POOL_PARENT"
 
 _requested = threading.Event()
 
@@ -57,10 +62,23 @@ def _flag_only(signum, frame) -> None:
 def install_in_worker() -> None:
     """A pool worker's handlers (`batch.executor`'s initializer): Ctrl-C and SIGTERM only record the request.
     A run in the worker then stops at its next step batch (`check`), and an idle worker, waiting for work,
-    is not torn out of the pool's own loop with a traceback."""
-    clear()
+    is not torn out of the pool's own loop with a traceback.
+
+    It keeps a request already recorded: a worker installs these handlers when it first imports slinky_mj
+    (`install_if_pool_worker`), before the initializer runs them again (a worker is a fresh interpreter, so it
+    starts with none)."""
     signal.signal(signal.SIGTERM, _flag_only)
     signal.signal(signal.SIGINT, _flag_only)
+
+
+def install_if_pool_worker() -> None:
+    """`install_in_worker` in a worker of `batch.executor`'s pool, called when slinky_mj is first imported.
+
+    A worker started by "spawn" imports the parent's main module before its initializer runs, and those
+    imports take seconds on a loaded machine. A stop that arrived meanwhile was raised as a KeyboardInterrupt
+    out of an import, and its traceback reached the command's stderr."""
+    if os.environ.get(POOL_WORKER_ENV) == str(os.getppid()) and threading.current_thread() is threading.main_thread():
+        install_in_worker()
 
 
 def clear() -> None:

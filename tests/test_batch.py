@@ -2,6 +2,8 @@
 
 import dataclasses
 
+import pytest
+
 from slinky_mj.sim import batch, simulate
 from slinky_mj.model import presets
 from slinky_mj.model.params import ModelOptions
@@ -96,3 +98,38 @@ def test_sigterm_stops_a_pooled_command_without_running_its_queued_work(tmp_path
     run = recording.Run(out / "members" / "000")
     assert run.attrs["truncated"] and not first.exists()
     assert not (out / "members" / "003").exists()  # queued: never started
+
+
+# A pool worker imports the parent's main module before its initializer runs; a stop that arrives then must be
+# recorded, not raised out of an import (a CI run printed that traceback when SIGTERM reached a pooled command
+# whose second worker was still importing scipy). The child stands in for a worker: it imports slinky_mj, is
+# interrupted while it goes on importing, and reports whether the stop was recorded.
+_WORKER_STARTING = """
+import os, signal
+import slinky_mj
+from slinky_mj import stopping
+os.kill(os.getpid(), signal.SIGINT)
+import scipy.optimize  # the rest of a worker's imports
+print("recorded" if stopping.requested() else "not recorded")
+"""
+
+
+@pytest.mark.parametrize("pool_child", [True, False])
+def test_a_starting_pool_worker_records_a_stop_and_another_process_does_not(pool_child):
+    import os
+    import subprocess
+    import sys
+
+    from slinky_mj import stopping
+
+    env = {k: v for k, v in os.environ.items() if k != stopping.POOL_WORKER_ENV}
+    if pool_child:
+        env[stopping.POOL_WORKER_ENV] = str(os.getpid())  # as `batch.executor` sets it for its workers
+    proc = subprocess.run([sys.executable, "-c", _WORKER_STARTING], env=env, capture_output=True, text=True,
+                          timeout=120)
+    if pool_child:
+        assert proc.returncode == 0 and proc.stdout.strip() == "recorded", proc.stderr
+        assert "Traceback" not in proc.stderr
+    else:
+        # Anywhere else Ctrl-C keeps Python's meaning.
+        assert proc.returncode != 0 and "KeyboardInterrupt" in proc.stderr

@@ -152,6 +152,9 @@ def executor(workers: Optional[int] = None, *, scheduler: Optional[str] = None, 
         return
     pool = concurrent.futures.ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
                                                   initializer=stopping.install_in_worker)
+    # The workers record a stop from their first import of slinky_mj on (`stopping.install_if_pool_worker`).
+    previous = os.environ.get(stopping.POOL_WORKER_ENV)
+    os.environ[stopping.POOL_WORKER_ENV] = str(os.getpid())
     try:
         yield pool
     except BaseException:
@@ -163,7 +166,13 @@ def executor(workers: Optional[int] = None, *, scheduler: Optional[str] = None, 
                 os.kill(child.pid, signal.SIGINT)
         pool.shutdown(wait=True, cancel_futures=True)
         raise
-    pool.shutdown(wait=True)
+    else:
+        pool.shutdown(wait=True)
+    finally:
+        if previous is None:
+            os.environ.pop(stopping.POOL_WORKER_ENV, None)
+        else:
+            os.environ[stopping.POOL_WORKER_ENV] = previous
 
 
 def dask_client(scheduler: str, timeout_s: float):
