@@ -62,7 +62,8 @@ def main() -> None:
     args = parser.parse_args()
     simulate.prepare(presets.preset("mini"), ModelOptions(), _protocol(args.duration_s))  # once, into the cache
     fmt = lambda x: "-" if x is None else f"{x:.2f}"  # noqa: E731
-    print("| variant | swing 1 | swing 2 | swing 3 | stop (s) | friction | loss factor | impacts | welds | remainder (J) |")
+    print("| variant | swing 1 | swing 2 | swing 3 | stop (s) | friction | loss factor | impacts | welds "
+          "| remainder (J) |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     rows = []
     with ProcessPoolExecutor(args.workers) as pool:

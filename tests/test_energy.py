@@ -65,9 +65,9 @@ def test_hinge_damping_is_the_loss_under_a_conservative_integrator():
 # Nothing dissipates (friction 0, restitution 1, loss factor 0, no air): the spring is a Hamiltonian system and
 # what its mechanical energy loses after release is numerical. The issue's acceptance: 99 % left after 1 s in free
 # space, and the run at half the step within 2 points of it. Measured on the mini at 0.5 turn, 1 s: 1.0002 at the
-# default step and at half of it (extremes 0.9986-1.0013), with the subtree's welds nearly rigid where nothing
-# dissipates and nothing touches (`backends.subtree.WELD_IMPEDANCE_FREE`); at MuJoCo's default weld impedance it was 0.973 / 0.9905, the welds'
-# dampers taking the difference. `discrete` lost 15.5 % in the same 1 s, all of it unnamed.
+# default step (extremes 0.9993-1.0007) and 1.0001 at half of it, with the subtree's welds nearly rigid where
+# nothing dissipates and nothing touches (`backends.subtree.WELD_IMPEDANCE_FREE`); at MuJoCo's default weld
+# impedance it was 0.973 / 0.9905 at 1.27e-4 / 6.33e-5 s, the welds' dampers taking the difference. `discrete` lost 15.5 % in the same 1 s, all of it unnamed.
 FREE_SPACE_ENERGY_KEPT = 0.99
 HALF_STEP_POINTS = 0.02
 # Where almost nothing is lost the budget's shares of the loss are noise, so its lines (welds, remainder, the
