@@ -32,7 +32,7 @@ import numpy as np
 
 from slinky_mj.model import contact as contact_lib, generator
 from slinky_mj.sim import cache, energy as energy_lib, recording, settling
-from slinky_mj import __version__, stopping
+from slinky_mj import __version__, engine_versions, stopping
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.generator import BuiltModel
 from slinky_mj.model.helix import marker_vertex_indices
@@ -614,7 +614,8 @@ def _summary(built, protocol, frames, prepared, steps_after, wall_after, truncat
     summary.update({
         "protocol": protocol.name, "truncated": truncated, "bodies": int(m.nbody - 1), "dofs": int(m.nv),
         "segments": int(built.helix.num_segments), "backend": built.options.backend,
-        "mujoco_version": mujoco.__version__, "timestep_s": float(m.opt.timestep),
+        "mujoco_version": mujoco.__version__, "physics_stack": engine_versions.physics_stack(),
+        "timestep_s": float(m.opt.timestep),
         "integrator": built.step.integrator_name, "step_choice": built.step.as_dict(),
         "us_per_step": 1e6 * wall_after / steps_after if steps_after else None,
         "sim_seconds_per_wall_second": steps_after * m.opt.timestep / wall_after if wall_after > 0 else None,

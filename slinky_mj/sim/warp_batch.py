@@ -36,7 +36,7 @@ from typing import Optional, Sequence
 import mujoco
 import numpy as np
 
-from slinky_mj import stopping
+from slinky_mj import engine_versions, stopping
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions
 from slinky_mj.sim import simulate
@@ -69,6 +69,8 @@ def check_engine(engine: str) -> None:
         raise SlinkyInputError(f"unknown engine {engine!r}; choose one of {', '.join(ENGINES)}")
     if engine == "warp" and not available():
         raise SlinkyInputError(MISSING)
+    if engine == "warp":
+        engine_versions.check_warp_pair()
 
 
 def buffer_sizes(m: mujoco.MjModel) -> tuple[int, int]:
@@ -135,7 +137,9 @@ def check_model(m: mujoco.MjModel) -> None:
 
 
 def _modules():
-    """(mujoco_warp, warp), Warp told to be quiet before it starts (it prints its devices otherwise)."""
+    """(mujoco_warp, warp), Warp told to be quiet before it starts (it prints its devices otherwise).
+    A MuJoCo Warp of another MuJoCo minor version is refused before it is imported."""
+    engine_versions.check_warp_pair()
     try:
         import warp as wp
 

@@ -35,7 +35,7 @@ from typing import Optional
 import mujoco
 import numpy as np
 
-from slinky_mj import __version__, atomic
+from slinky_mj import __version__, atomic, engine_versions
 from slinky_mj.model import generator, presets
 from slinky_mj.sim import simulate
 from slinky_mj.model.params import MAX_CHAIN_SEGMENTS, ModelOptions, Slinky
@@ -146,7 +146,8 @@ def run(*, backends=("subtree", "chain"), quick: bool = False, steps: Optional[i
         repeats: int = 5, scaling_turns=SCALING_TURNS, progress=None, dance: Optional[bool] = None,
         stairs: bool = False, demo: Optional[simulate.TwistRelease] = None) -> dict:
     """The report (`markdown`). `demo`: the demo's protocol, to time the demo under it (`demo_timings`), or
-    None."""
+    None. Refuses a MuJoCo Warp of another MuJoCo minor version: its figures would not be the stack's."""
+    engine_versions.check_warp_pair()
     steps = steps or (20 if quick else 100)
     results = []
     all_cases = cases(backends=backends, quick=quick)
@@ -181,6 +182,7 @@ def run(*, backends=("subtree", "chain"), quick: bool = False, steps: Optional[i
             progress("the demo on a fresh cache, its stages side by side and one after the other", "subtree")
         demo_row = demo_timings(protocol=demo)
     return {"slinky_mj_version": __version__, "mujoco_version": mujoco.__version__,
+            "physics_stack": engine_versions.physics_stack(),
             "machine": platform.platform(), "processor": platform.processor(), "cpus": os.cpu_count(),
             "load_average": list(os.getloadavg()), "steps": steps, "repeats": repeats,
             "cases": [r.as_dict() for r in results], "scaling": scaling, "ratios_vs_chain": _ratios(results),
@@ -344,6 +346,8 @@ def markdown(report: dict) -> str:
             lines.append(f"| {r['segments_per_turn']} | {r['dofs']} | {r['timestep_s']:.3g} | {r['wall_s']:.0f} | "
                          f"{r['us_per_step']:.0f} | {r['sim_seconds_per_wall_second']:.3g} | "
                          f"{r['wall_s'] / walks[0]['wall_s']:.2f} | {r['walking']} | {r['steps_descended']} | {period} |")
+    if report.get("physics_stack"):
+        lines += ["", f"Physics stack: {engine_versions.stack_text(report['physics_stack'])}."]
     return "\n".join(lines) + "\n"
 
 

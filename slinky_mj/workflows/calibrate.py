@@ -48,7 +48,7 @@ import mujoco
 import numpy as np
 import scipy.optimize
 
-from slinky_mj import __version__, atomic
+from slinky_mj import __version__, atomic, engine_versions
 from slinky_mj.sim import batch, simulate, warp_batch
 from slinky_mj.analysis import measures
 from slinky_mj.analysis.continuum import fitting
@@ -420,6 +420,7 @@ def write(calibration: Calibration, slinky: Slinky, options: ModelOptions, out_d
         "units": {"damping": "1/s (gamma of seed eq. 19)", "friction": "Coulomb coefficient", "young": "Pa",
                   "swings_rad": "rad", "time": "s"},
         "versions": {"slinky_mj": __version__, "mujoco": mujoco.__version__, "python": platform.python_version()},
+        "physics_stack": engine_versions.physics_stack(),
     }
     png = _overlay_png(calibration)
     atomic.write_bytes(out / "overlay.png", png)

@@ -35,7 +35,7 @@ from typing import Optional
 import mujoco
 import numpy as np
 
-from slinky_mj import __version__, atomic
+from slinky_mj import __version__, atomic, engine_versions
 from slinky_mj.analysis import claims as claims_lib
 from slinky_mj.analysis.continuum import seed as seed_data
 from slinky_mj.errors import SlinkyInputError
@@ -235,7 +235,8 @@ def write(result: dict, slinky: Slinky, options: ModelOptions, out_dir) -> pathl
            "model": {"slinky": simulate.slinky_dict(slinky), "options": dataclasses.asdict(options)},
            "units": {"young_pa": "Pa", "friction": "Coulomb coefficient", "restitution": "1 (rebound over approach speed)",
                      "speeds_m_s": "m/s", "swings": "turns"},
-           "versions": {"slinky_mj": __version__, "mujoco": mujoco.__version__, "python": platform.python_version()}}
+           "versions": {"slinky_mj": __version__, "mujoco": mujoco.__version__, "python": platform.python_version()},
+           "physics_stack": engine_versions.physics_stack()}
     atomic.write_text(out / "joint.md", markdown(result))
     path = out / "joint.json"
     atomic.write_text(path, json.dumps(doc, indent=2) + "\n")

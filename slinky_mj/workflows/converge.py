@@ -30,7 +30,7 @@ from typing import Optional
 import mujoco
 import numpy as np
 
-from slinky_mj import __version__, atomic
+from slinky_mj import __version__, atomic, engine_versions
 from slinky_mj.sim import batch, simulate
 from slinky_mj.analysis import measures
 from slinky_mj.errors import SlinkyInputError
@@ -167,6 +167,7 @@ def _study(slinky, options, protocol, dt, tau, n, results) -> dict:
     duration = float(min(r["time_s"][-1] for r in results.values()))
     return {
         "format": "slinky_mj.convergence/1", "slinky_mj_version": __version__, "mujoco_version": mujoco.__version__,
+        "physics_stack": engine_versions.physics_stack(),
         "slinky": simulate.slinky_dict(slinky), "options": dataclasses.asdict(options),
         "protocol": {"name": protocol.name, **dataclasses.asdict(protocol)},
         "levels": {"step_s": [dt, dt / 2.0, dt / 4.0], "segments_per_turn": [n // 2, n, 2 * n],

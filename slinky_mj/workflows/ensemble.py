@@ -32,7 +32,7 @@ from typing import Optional
 import mujoco
 import numpy as np
 
-from slinky_mj import __version__, atomic
+from slinky_mj import __version__, atomic, engine_versions
 from slinky_mj.sim import batch, resume as resume_lib, simulate, warp_batch
 from slinky_mj.analysis import measures
 from slinky_mj.errors import SlinkyInputError
@@ -209,6 +209,7 @@ def summarise(slinky, options, protocol, perturb, seed, factors, results) -> dic
     finite = [h for h in horizons if h is not None]
     return {
         "format": "slinky_mj.ensemble/1", "slinky_mj_version": __version__, "mujoco_version": mujoco.__version__,
+        "physics_stack": engine_versions.physics_stack(),
         "slinky": simulate.slinky_dict(slinky), "options": dataclasses.asdict(options),
         "protocol": {"name": protocol.name, **dataclasses.asdict(protocol)},
         "members_n": len(rows), "seed": seed, "perturb_relative_sigma": perturb, "shared_preparation": True,
