@@ -201,6 +201,93 @@ def test_free_joints_under_a_moving_body_are_refused_unchanged():
     assert spec.compile().body(chain.base_body).parentid == spec.compile().body("arm").id
 
 
+# Where the unnamed elements go: off the origin and turned a quarter turn about z, so a spring put anywhere
+# else (the origin, another frame) or left unturned lands centimetres away.
+UNNAMED_POS_M = (0.3, 0.2, 0.1)
+UNNAMED_QUAT = (np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4))
+# The base body's place is a few products and sums of numbers of order 0.1 m: round-off is about 1e-16 m.
+# 1e-9 m leaves room for that and is far below the centimetres a misplaced spring would be off.
+POSITION_TOLERANCE_M = 1e-9
+# A scene's <size memory>: its own compile needs no arena, the spring's inertia needs about 5 kB (MuJoCo says
+# so in its error), so MuJoCo rejects the scene only once the spring is attached, on the copy.
+SMALL_MEMORY_BYTES = 1000
+
+
+def _unnamed_frame(spec):
+    return spec.worldbody.add_frame(pos=list(UNNAMED_POS_M), quat=list(UNNAMED_QUAT))
+
+
+def _unnamed_site(spec):
+    return spec.worldbody.add_site(pos=list(UNNAMED_POS_M), quat=list(UNNAMED_QUAT))
+
+
+def _unnamed_body(spec):
+    return spec.worldbody.add_body(pos=list(UNNAMED_POS_M), quat=list(UNNAMED_QUAT))
+
+
+@pytest.mark.parametrize("make, options", [
+    (_unnamed_frame, OPTIONS),
+    (_unnamed_site, OPTIONS),
+    # A body that is not the world cannot hold the subtree backend's free joints.
+    (_unnamed_body, dataclasses.replace(OPTIONS, backend="chain")),
+])
+def test_an_unnamed_frame_site_or_body_holds_the_spring_where_it_is(make, options):
+    spec = _scene()
+    element = make(spec)
+    result = attachment.attach(spec, SLINKY, options, frame=element)
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    lone = generator.build(SLINKY, options, scene=False)
+    alone = mujoco.MjData(lone.model)
+    mujoco.mj_forward(lone.model, alone)
+    lone_base_m = alone.xpos[mujoco.mj_name2id(lone.model, mujoco.mjtObj.mjOBJ_BODY,
+                                               result.base_body.removeprefix(result.prefix))]
+    rotation = np.empty(9)
+    mujoco.mju_quat2Mat(rotation, np.asarray(UNNAMED_QUAT))
+    expected_m = np.asarray(UNNAMED_POS_M) + rotation.reshape(3, 3) @ lone_base_m
+    base = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, result.base_body)
+    np.testing.assert_allclose(data.xpos[base], expected_m, rtol=0.0, atol=POSITION_TOLERANCE_M)
+    assert element.name == ""  # attach names nothing of the scene's
+
+
+def _unnamed_frame_in_a_moving_body(spec):
+    arm = spec.worldbody.add_body(name="arm")
+    arm.add_joint(type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
+    arm.add_geom(size=[0.01, 0, 0])
+    return arm.add_frame(pos=list(UNNAMED_POS_M))
+
+
+def _unnamed_frame_in_a_small_arena(spec):
+    spec.memory = SMALL_MEMORY_BYTES
+    return _unnamed_frame(spec)
+
+
+@pytest.mark.parametrize("make, fragment", [
+    (_unnamed_frame_in_a_moving_body, "an unnamed frame is in body 'arm'"),  # refused before the copy
+    (_unnamed_frame_in_a_small_arena, "MuJoCo rejects the scene with the spring attached"),  # by the copy
+])
+def test_a_failed_attach_to_an_unnamed_frame_leaves_the_scene_unchanged(make, fragment):
+    spec = _scene()
+    frame = make(spec)
+    before = _fingerprint(spec)
+    with pytest.raises(SlinkyInputError) as err:
+        attachment.attach(spec, SLINKY, OPTIONS, frame=frame)
+    assert fragment in str(err.value) and "\n" not in str(err.value)
+    assert _fingerprint(spec) == before and frame.name == ""
+
+
+def test_a_frame_of_another_spec_is_refused_in_one_line():
+    spec = _scene()
+    copy = spec.copy()  # kept alive: its elements are freed with it
+    before = _fingerprint(spec)
+    for frame in (copy.frame("left"), _unnamed_frame(copy), copy.worldbody):
+        with pytest.raises(SlinkyInputError) as err:
+            attachment.attach(spec, SLINKY, OPTIONS, frame=frame)
+        assert "is not in the scene" in str(err.value) and "\n" not in str(err.value)
+    assert _fingerprint(spec) == before
+
+
 SCENE_XML = """<mujoco model="table">
   <worldbody>
     <geom name="floor" type="plane" size="1 1 0.1"/>

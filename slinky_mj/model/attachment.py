@@ -154,8 +154,9 @@ def attach(parent: mujoco.MjSpec, slinky: Slinky, options: ModelOptions, *, fram
     Args:
       parent: the user's scene; it must compile as it is.
       slinky, options: the spring, as for `generator.build`.
-      frame: where the spring's world frame goes: None (a new frame at the scene's origin), or the name (or
-        element) of a frame, body or site of the scene. The subtree backend's pieces have free joints,
+      frame: where the spring's world frame goes: None (a new frame at the scene's origin), the name of a
+        frame, body or site of the scene, or such an element itself, named or not (e.g. the result of
+        `parent.worldbody.add_frame(pos=...)`). The subtree backend's pieces have free joints,
         which MuJoCo allows only in bodies of the world: attach it under the world, or use backend="chain".
       prefix: put before every name of the spring; must not make a name the scene already has.
       set_options: set the scene's timestep and integrator where the spring cannot run under them
@@ -164,8 +165,8 @@ def attach(parent: mujoco.MjSpec, slinky: Slinky, options: ModelOptions, *, fram
 
     Raises:
       SlinkyInputError (one line), with the scene unchanged, for a scene that does not compile, a frame
-      that does not exist, a prefix already used, options the spring cannot run under with
-      `set_options=False`, or an attachment MuJoCo rejects.
+      that does not exist or is not in the scene, a prefix already used, options the spring cannot run
+      under with `set_options=False`, or an attachment MuJoCo rejects.
     """
     if not isinstance(parent, mujoco.MjSpec):
         raise SlinkyInputError(f"the scene must be a mujoco.MjSpec (got {type(parent).__name__}); "
@@ -176,10 +177,10 @@ def attach(parent: mujoco.MjSpec, slinky: Slinky, options: ModelOptions, *, fram
         raise SlinkyInputError("air damping is MuJoCo's global viscosity and would drag every body of the scene; "
                                "attach with air_damping_per_s=0 (material damping is the spring's own)")
     _compile(parent, "the scene does not compile")
-    target_name, kind = _resolve_frame(parent, frame)
+    target = _resolve_frame(parent, frame)
     child, layout, step = _spring(slinky, options)
     _check_names(parent, child, prefix)
-    _check_free_joints(parent, child, target_name, kind)
+    _check_free_joints(parent, child, target)
     choices = choose_options(parent.option.timestep, parent.option.integrator, step)
     if not set_options:
         refused = [c for c in choices if c.action == "set"]
@@ -191,11 +192,11 @@ def attach(parent: mujoco.MjSpec, slinky: Slinky, options: ModelOptions, *, fram
                   "or let the spring set them (set_options=True; in the CLI, drop --keep-scene-options)")
     # The whole attachment on a copy first: whatever MuJoCo rejects leaves `parent` as it was.
     trial = parent.copy()
-    _apply(trial, child, target_name, kind, prefix, choices, step, set_contact, options.friction)
+    _apply(trial, child, target, prefix, choices, step, set_contact, options.friction)
     warnings = _compile(trial, "MuJoCo rejects the scene with the spring attached")
     child, layout, step = _spring(slinky, options)
     names = _names(child, layout, prefix)
-    touched = _apply(parent, child, target_name, kind, prefix, choices, step, set_contact, options.friction)
+    touched = _apply(parent, child, target, prefix, choices, step, set_contact, options.friction)
     result = _result(parent, prefix, names, choices, touched, step, options, warnings)
     for line in result.describe():
         log.info(line)
@@ -267,23 +268,81 @@ def _spring(slinky: Slinky, options: ModelOptions):
     return spec, layout, step
 
 
-def _resolve_frame(parent: mujoco.MjSpec, frame: Frame) -> tuple:
-    """(name, kind) of where the spring goes; kind is "world", "frame", "body" or "site"."""
+@dataclasses.dataclass(frozen=True)
+class _Target:
+    """Where the spring goes, by its place in the scene's tree rather than its name, so that the same element
+    is found in a copy of the scene, named or not (`MjSpec.copy` keeps every body's children in order).
+
+    Attributes:
+      kind: "body" (the world's is the empty path), "frame" or "site".
+      body_path: indices into `.bodies`, from the world body down to the body that is, or holds, the target.
+      index: the target's index in that body's `.frames` or `.sites`; None for a body.
+      label: the target in messages ("frame 'left'", "an unnamed frame").
+    """
+
+    kind: str
+    body_path: tuple
+    index: Union[None, int]
+    label: str
+
+
+ELEMENT_KINDS = {mujoco.MjsFrame: "frame", mujoco.MjsBody: "body", mujoco.MjsSite: "site"}
+
+
+def _resolve_frame(parent: mujoco.MjSpec, frame: Frame) -> _Target:
+    """`frame` (None, a name, or an element of `parent`, named or not) as a `_Target` in `parent`."""
     if frame is None:
-        return "world", "world"
-    name = frame if isinstance(frame, str) else getattr(frame, "name", None)
-    if not isinstance(name, str):
+        return _Target("body", (), None, "the world")
+    if isinstance(frame, str):
+        found = (parent.frame(frame), parent.body(frame), parent.site(frame))
+        element = next((e for e in found if e is not None), None)
+        if element is None:
+            raise SlinkyInputError(f"the scene has no frame, body or site named {frame!r}; pass one it has, or "
+                                   "leave frame unset to attach the spring at the scene's origin")
+    elif type(frame) in ELEMENT_KINDS:
+        element = frame
+    else:
         raise SlinkyInputError(f"frame must be a name or a frame, body or site of the scene (got "
-                               f"{type(frame).__name__}); pass its name")
-    if not name:
-        raise SlinkyInputError("the frame given has no name; name it (frame.name = ...) or pass a named one")
-    if name == "world":
-        return "world", "world"
-    for kind in ("frame", "body", "site"):
-        if getattr(parent, kind)(name) is not None:
-            return name, kind
-    raise SlinkyInputError(f"the scene has no frame, body or site named {name!r}; pass one it has, or leave "
-                           "frame unset to attach the spring at the scene's origin")
+                               f"{type(frame).__name__}); pass its name or the element")
+    kind = ELEMENT_KINDS[type(element)]
+    body = element if kind == "body" else element.parent
+    path = _body_path(parent, body)
+    if path is None:
+        raise SlinkyInputError(f"the {kind} given is not in the scene (it belongs to another MjSpec, or to a copy "
+                               "of the scene); pass an element of the scene itself, or its name")
+    if element is parent.worldbody:
+        return _Target("body", (), None, "the world")
+    label = f"{kind} {element.name!r}" if element.name else f"an unnamed {kind}"
+    if kind == "body":
+        return _Target(kind, path, None, label)
+    index = next(i for i, e in enumerate(getattr(body, f"{kind}s")) if e is element)
+    return _Target(kind, path, index, label)
+
+
+def _body_path(parent: mujoco.MjSpec, body) -> Union[None, tuple]:
+    """Indices into `.bodies` from `parent`'s world body down to `body`; None where `body` is not in `parent`."""
+    path = []
+    while body is not parent.worldbody:
+        up = body.parent
+        if up is None:  # another spec's world body
+            return None
+        path.append(next(i for i, b in enumerate(up.bodies) if b is body))
+        body = up
+    return tuple(reversed(path))
+
+
+def _body_of(spec: mujoco.MjSpec, target: _Target):
+    """The body of `spec` that is, or holds, `target`."""
+    body = spec.worldbody
+    for i in target.body_path:
+        body = body.bodies[i]
+    return body
+
+
+def _element(spec: mujoco.MjSpec, target: _Target):
+    """`target` in `spec` (the scene it was resolved in, or a copy of it)."""
+    body = _body_of(spec, target)
+    return body if target.index is None else getattr(body, f"{target.kind}s")[target.index]
 
 
 def _check_names(parent: mujoco.MjSpec, child: mujoco.MjSpec, prefix: str) -> None:
@@ -298,27 +357,20 @@ def _check_names(parent: mujoco.MjSpec, child: mujoco.MjSpec, prefix: str) -> No
                                    "pass another prefix")
 
 
-def _body_of(parent: mujoco.MjSpec, name: str, kind: str):
-    if kind == "world":
-        return parent.worldbody
-    if kind == "body":
-        return parent.body(name)
-    return getattr(parent, kind)(name).parent
-
-
-def _check_free_joints(parent: mujoco.MjSpec, child: mujoco.MjSpec, name: str, kind: str) -> None:
-    body = _body_of(parent, name, kind)
-    if body.name == "world":
+def _check_free_joints(parent: mujoco.MjSpec, child: mujoco.MjSpec, target: _Target) -> None:
+    body = _body_of(parent, target)
+    if body is parent.worldbody:
         return
     if any(j.type == mujoco.mjtJoint.mjJNT_FREE for j in child.joints):
-        where = "is not the world" if kind == "body" else f"is in body {body.name!r}"
+        where = ("is not the world" if target.kind == "body"
+                 else f"is in body {body.name!r}" if body.name else "is in an unnamed body")
         raise SlinkyInputError(
             f"the spring has free joints (its subtree pieces or free base), which MuJoCo allows only in bodies "
-            f"of the world, and {kind} {name!r} {where}; attach it to a frame of the world (welding its base "
+            f"of the world, and {target.label} {where}; attach it to a frame of the world (welding its base "
             "body to what should hold it), or build it with backend='chain'")
 
 
-def _apply(spec: mujoco.MjSpec, child: mujoco.MjSpec, name: str, kind: str, prefix: str, choices: tuple,
+def _apply(spec: mujoco.MjSpec, child: mujoco.MjSpec, target: _Target, prefix: str, choices: tuple,
            step: StepChoice, set_contact: bool, friction: float) -> tuple:
     """Makes the attachment on `spec`; returns `_set_contact`'s (set, left alone, rougher) geom names."""
     timestep, integrator = choices
@@ -329,11 +381,11 @@ def _apply(spec: mujoco.MjSpec, child: mujoco.MjSpec, name: str, kind: str, pref
     child.option.timestep = spec.option.timestep
     child.option.integrator = spec.option.integrator
     touched = _set_contact(spec, step, set_contact, friction)
-    if kind == "site":
-        spec.attach(child, site=spec.site(name), prefix=prefix)
+    if target.kind == "site":
+        spec.attach(child, site=_element(spec, target), prefix=prefix)
     else:
-        mount = (spec.frame(name) if kind == "frame"
-                 else _body_of(spec, name, kind).add_frame(name=f"{prefix}frame"))
+        mount = (_element(spec, target) if target.kind == "frame"
+                 else _body_of(spec, target).add_frame(name=f"{prefix}frame"))
         spec.attach(child, frame=mount, prefix=prefix)
     return touched
 
