@@ -1,7 +1,7 @@
 """The computed start (`--start equilibrium`): its pose against seed eqs. 1-4, its mapping onto both backends'
 joints, and the state it settles to against the simulated twist (`--start twist`).
 
-The long study (the mini slinky at 24 a turn, 1-4 turns, the first swing) is `scripts/start_agreement.py`.
+The long study (the mini slinky at 24 a turn, 1-4 turns, the first swing) is `studies/start_agreement.py`.
 """
 
 import dataclasses

@@ -81,7 +81,7 @@ BUCKLED_TORQUE_FRACTION = 0.8
 # servo at the twist rate from rest, as the seed's experiment does, and then settles (the reference). On the
 # mini slinky at 24 a turn, 1-4 turns, the two agree on the first swing within 0.17 %, on the radius at release
 # within 0.05 % and the length within 0.32 %, and the computed start prepares 2.4-9x faster
-# (scripts/start_agreement.py).
+# (studies/start_agreement.py).
 STARTS = ("equilibrium", "twist")
 EQUILIBRIUM_START_MAX_TURNS = 4.0
 """The default start is the computed one up to this twist, the range where it was checked against the
