@@ -1,11 +1,11 @@
-"""The README's gallery, regenerated from the demo: stills of the dance, the kymograph beside the models,
-and the top angle.
+"""The pictures of README.md's Gallery, regenerated from the demo: dance stills, kymograph, top angle, replay.
 
-    python scripts/gallery.py                      # runs `slinky-mj demo --out renders/demo` first if needed
-    python scripts/gallery.py --demo renders/demo  # from an existing demo folder
-    python scripts/gallery.py --stairs renders/stairs/walk   # also the stairs strip, from a stairs run
+    python examples/gallery.py                      # runs `slinky-mj demo --out renders/demo` first if needed
+    python examples/gallery.py --demo renders/demo  # from an existing demo folder
+    python examples/gallery.py --stairs renders/stairs/walk   # also the stairs strip, from a stairs run
 
-Writes a few compressed PNGs into renders/gallery/ (kept in git, unlike the rest of renders/):
+Writes a few compressed PNGs into renders/gallery/ (kept in git, unlike the rest of renders/), the pictures
+of README.md's "Gallery" and "Walking down stairs":
 
 * dance_side.png: the side camera at six moments of the first second after release, in one strip;
 * kymograph.png: theta(x, t) of the simulation and of each continuum model (compare's figure);
@@ -15,6 +15,9 @@ Writes a few compressed PNGs into renders/gallery/ (kept in git, unlike the rest
 * stairs_walk.png (with --stairs): the side camera at moments of a walk down the stairs, and
   stairs_<name>.png for every regime map `<name>.png` (from `slinky-mj sweep --regime-map`) in the stairs
   run's parent folder.
+
+About half a minute on 2 shared cores from an existing demo folder (six rendered stills, a page screenshot);
+the demo it runs when the folder is missing takes about 3.5 minutes more (BENCHMARKS.md, "The demo").
 """
 
 import argparse
@@ -79,7 +82,7 @@ def replay_still(page_path: pathlib.Path, time_s: float = REPLAY_TIME_S) -> Imag
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--demo", type=pathlib.Path, default=ROOT / "renders" / "demo",
                         help="a `slinky-mj demo --out` folder (made if missing)")
     parser.add_argument("--out", type=pathlib.Path, default=ROOT / "renders" / "gallery")

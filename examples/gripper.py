@@ -6,7 +6,11 @@ top_body`): it turns about the spring's axis by `TWIST_TURNS`, holds, lets go (t
 lifts away, and the released spring dances. Renders a short video with the project's renderer and, with
 --still, the gallery picture. Prints the wall time of the simulation and of the rendering.
 
-Run from the repository root: MUJOCO_GL=egl python scripts/example_gripper.py [--still]
+Makes renders/gripper/gripper.mp4 and, with --still, renders/gallery/gripper.png, the picture in README.md's
+"The spring in your own scene". About half a minute on 2 shared cores: 1 s simulated in about 41,000 steps
+of a 3-turn spring at 12 segments a turn, then 60 frames rendered.
+
+Run from the repository root: MUJOCO_GL=egl python examples/gripper.py [--still]
 """
 
 import argparse
@@ -69,7 +73,7 @@ def hand_pose(time_s: float, start_pos: np.ndarray, start_quat: np.ndarray, axis
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--still", action="store_true",
                         help=f"also write {STILL}: at rest, twisted in the hand, released")
     args = parser.parse_args()

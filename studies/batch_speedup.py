@@ -1,8 +1,15 @@
-"""Batch speed-up on this machine: the same 4 runs serially and on a process pool, alternated, in one run.
+"""BENCHMARKS.md's "Batches" speed-up: the same 4 runs serially and on a process pool, alternated, in one run.
 
-Run from the repository root: python scripts/batch_speedup.py
+Four twist runs (the mini at 3 turns, 12 segments a turn, free space, 4 s at 100 fps, twists of 0.1-0.4
+turn), each prepared afresh (the cache of prepared springs is off), one after another and on
+`batch.run_many`'s pool of 2 workers, each way twice; prints the wall times and the best serial over the best
+pooled. About 1.5 minutes, using both of the 2 cores (78 s in all when BENCHMARKS.md's figures were
+measured, under the 0.1.0 defaults).
+
+Run from the repository root: python studies/batch_speedup.py
 """
 
+import argparse
 import dataclasses
 import os
 import time
@@ -13,6 +20,7 @@ from slinky_mj.model.params import ModelOptions
 
 
 def main() -> None:
+    argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter).parse_args()
     slinky = dataclasses.replace(presets.preset("mini"), turns=3)
     options = ModelOptions(segments_per_turn=12, gravity=False, contact=False)
     jobs = [batch.Job(slinky, options, simulate.TwistRelease(twist_turns=n, duration_s=4.0, fps=100))

@@ -1,6 +1,6 @@
-"""Axial symmetry and the wavelength ratio of ensembles' members, read again from their run.h5.
+"""VALIDATION.md's "Axial symmetry" table: coil centres and wavelength ratios of ensembles' members, from run.h5.
 
-    python scripts/coil_centres_table.py ENSEMBLE_OUT [ENSEMBLE_OUT ...]
+    python studies/coil_centres_table.py ENSEMBLE_OUT [ENSEMBLE_OUT ...]
 
 For each `slinky-mj ensemble` output folder: the members' mean, standard deviation and range of the coil
 centres' rms and 95th-percentile offset from the axis over R, the free part's largest axial extent over its
@@ -8,6 +8,9 @@ length at release (`extract.axisymmetry`), and the top-to-bottom wavelength rati
 rotation about its own coil centre and, as before, about the fixed axis (`measures.checked_wavelength_ratio`
 over the motion before the stop). Members recorded before summary.json carried `axisymmetry` are measured
 the same way. Prints Markdown.
+
+It reads recorded runs and simulates nothing: about a second or two a member on 2 shared cores, so under a
+minute for the table's three ensembles (32 members). The ensembles themselves are `slinky-mj ensemble` runs.
 """
 
 import argparse
@@ -43,7 +46,7 @@ def member_row(run_dir: pathlib.Path) -> list:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("ensembles", nargs="+", type=pathlib.Path)
     args = parser.parse_args(argv)
     print("| ensemble | members | " + " | ".join(COLUMNS) + " |")

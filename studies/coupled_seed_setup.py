@@ -1,16 +1,20 @@
-"""The seed setup at several twists, simulated and compared, for the coupled models' table.
+"""VALIDATION.md's "The coupled axial-torsional models in the seed setup" table: the seed setup at several twists.
 
-    python scripts/coupled_seed_setup.py 1 2 3 4
+    python studies/coupled_seed_setup.py 1 2 3 4
 
 Each twist: `simulate` at the default options (2 s after release, 120 fps) into /tmp/coupled_seed/, then
 `compare`; prints one JSON line per twist with the simulation's axial-length range and, for the linear,
 nonlinear, fe3d, seed_coupled and coupled models, the top-angle RMS over the twist and the axial length's
 RMS, R^2 and range. Two processes with different twists share 2 cores well.
+
+About 4 minutes a twist on 2 shared cores at the current defaults (2 s after release at about 0.01 simulated
+seconds a wall second, BENCHMARKS.md, then the preparation and `compare`): about a quarter of an hour for
+1 2 3 4. The table was measured under the 0.1.0 defaults.
 """
 
+import argparse
 import json
 import pathlib
-import sys
 import time
 
 from slinky_mj.model import presets
@@ -39,4 +43,7 @@ def main(twists) -> None:
 
 
 if __name__ == "__main__":
-    main([float(a) for a in sys.argv[1:]] or [1.0, 2.0, 3.0, 4.0])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("twists", nargs="*", type=float, default=[1.0, 2.0, 3.0, 4.0],
+                        help="twists in turns (default 1 2 3 4)")
+    main(parser.parse_args().twists)

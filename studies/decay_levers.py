@@ -1,4 +1,6 @@
-"""The 1080 degree release (the seed's 5.7.1 record: 3 turns on the mini) with one dissipation changed at a time:
+"""VALIDATION.md's "Restitution and the loss factor: one draw each" table: the 1080 degree release, one lever each.
+
+The 1080 degree release (the seed's 5.7.1 record: 3 turns on the mini) with one dissipation changed at a time:
 the coils' restitution and the wire's loss factor, the levers the friction ensembles did not vary. One member
 each, all released from one prepared state (both are release options), so the rows differ only in the lever.
 Past the first swing these are draws, not predictions (VALIDATION.md): read them as where each lever can take
@@ -6,8 +8,11 @@ the later swings, not as their values.
 
 Prints one row per variant: the swings (turns), the stopping time and where the energy went (J).
 
+About 6 minutes on 2 shared cores with the default 2 workers: six releases of 1.2 s, each about 1.5-2.5
+minutes at the defaults' 0.01 simulated seconds a wall second (BENCHMARKS.md), three rounds of two.
+
 Run from the repository root:
-    python scripts/decay_levers.py [--duration-s 1.2] [--workers 2] [--json out.json]
+    python studies/decay_levers.py [--duration-s 1.2] [--workers 2] [--json out.json]
 """
 
 import argparse
@@ -55,7 +60,7 @@ def run_variant(name: str, duration_s: float) -> dict:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--duration-s", type=float, default=1.2)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--json", help="also write the rows here")

@@ -1,10 +1,14 @@
-"""What the physical dissipation costs: the seed's dance released from one preparation under the defaults
-(implicitfast, contacts with a restitution, the wire's loss factor) and under the physics before them
-(`discrete`, critically damped contacts, no loss factor), alternated in one process; medians over the
-repeats of microseconds per step and simulated seconds per wall second. Compare the ratios, not the
-absolute times (a shared machine).
+"""BENCHMARKS.md's "The cost of physical dissipation" table: the seed's dance under the defaults and before them.
 
-Run from the repository root: python scripts/dissipation_cost.py [--twist-turns 3] [--release-s 0.05] [--repeats 3]
+The seed's dance released from one preparation under the defaults (implicitfast, contacts with a
+restitution, the wire's loss factor) and under the physics before them (`discrete`, critically damped
+contacts, no loss factor), alternated in one process; medians over the repeats of microseconds per step and
+simulated seconds per wall second. Compare the ratios, not the absolute times (a shared machine).
+
+About half a minute on 2 shared cores at the defaults: one preparation (about 10 s), then 3 x 2 releases
+of 0.05 s (about 4 s each under the defaults, 1 s under the physics before them).
+
+Run from the repository root: python studies/dissipation_cost.py [--twist-turns 3] [--release-s 0.05] [--repeats 3]
 """
 
 import argparse
@@ -24,7 +28,7 @@ CASES = {
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--twist-turns", type=float, default=3.0)
     parser.add_argument("--release-s", type=float, default=0.05)
     parser.add_argument("--repeats", type=int, default=3)

@@ -1,12 +1,17 @@
-"""What re-twisting a shared preparation saves an ensemble, against preparing every member.
+"""BENCHMARKS.md's re-twist saving: an ensemble from one shared preparation against one preparation a member.
 
-    python scripts/ensemble_retwist_cost.py [--members 4] [--duration-s 0.5]
+    python studies/ensemble_retwist_cost.py [--members 4] [--duration-s 0.5]
 
-The seed's default experiment (mini slinky, 3 turns, the model's defaults) with `ensemble`'s default
-perturbation draws (seed 0). In one process, one after the other: every member prepared from rest and
-released (`simulate.run`, as `ensemble` did before it re-twisted), then one shared preparation and every member
+What re-twisting a shared preparation saves an ensemble, against preparing every member. The seed's default
+experiment (mini slinky, 3 turns, the model's defaults) with `ensemble`'s default perturbation draws
+(seed 0). In one process, one after the other: every member prepared from rest and released
+(`simulate.run`, as `ensemble` did before it re-twisted), then one shared preparation and every member
 re-twisted from it and released (`simulate.retwist`, `simulate.run_from`). Prints the wall times and, per
 member, the first swing both ways.
+
+About 8 minutes on 2 shared cores at the defaults: 5 preparations and 8 releases of 0.5 s, each about
+50 s at the defaults' 0.01 simulated seconds a wall second. BENCHMARKS.md's 92 + 173 s were measured under
+the 0.1.0 defaults, whose step cost less a simulated second.
 """
 
 import argparse
@@ -21,7 +26,7 @@ from slinky_mj.workflows import ensemble
 
 
 def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--members", type=int, default=4)
     parser.add_argument("--duration-s", type=float, default=0.5)
     args = parser.parse_args(argv)

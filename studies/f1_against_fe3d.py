@@ -1,16 +1,19 @@
-"""Free-space f1 and front against the 3D frame model at several segment counts.
+"""VALIDATION.md's "Free-space f1 and front against the 3D frame model" table, one row per segment count.
 
-    python scripts/f1_against_fe3d.py 8,12,16,24
+    python studies/f1_against_fe3d.py 8,12,16,24
 
 A 10-turn mini slinky in free space (no gravity, no contact, dt 2e-4 s), twisted 0.1 turn and released
 for 1 s at 250 fps, once per segment count; `compare` gives the simulation's spectral f1 and tracked front
 and fe3d's (24 elements a turn). Prints one JSON line per segment count.
+
+About 2 minutes on 2 shared cores for 8,12,16,24: each count's 5,000 free-space steps take seconds; most
+of the time goes to each run's preparation and to `compare` (the continuum models, fe3d among them).
 """
 
+import argparse
 import dataclasses
 import json
 import pathlib
-import sys
 import tempfile
 
 from slinky_mj.model import presets
@@ -36,4 +39,7 @@ def main(segments: str) -> None:
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "8,12,16,24")
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("segments", nargs="?", default="8,12,16,24",
+                        help="comma-separated segments per turn (default 8,12,16,24)")
+    main(parser.parse_args().segments)

@@ -1,7 +1,8 @@
-"""The cost of the seed's default dance, where it goes, and what each lever buys at what accuracy.
+"""BENCHMARKS.md's "Where a step of the seed's dance goes" and VALIDATION.md's first swing against the segments.
 
-    python scripts/speed_levers.py [--after-s 0.45] [--out renders/speed_levers.json]
+    python studies/speed_levers.py [--after-s 0.45] [--out renders/speed_levers.json]
 
+The cost of the seed's default dance, where it goes, and what each lever buys at what accuracy.
 The seed's default experiment (mini slinky, gravity and coil contact, 3 turns, released) is prepared once
 per segment count and released under each variant for `--after-s` simulated seconds, one after the other
 in this one process (so the ratios share the machine's load). For each variant: us per step (the mean over the
@@ -12,6 +13,9 @@ model at half the step.
 
 Solver variants (tolerance, iteration cap) set `mjModel.opt` after the model is built; they are not
 ModelOptions because none of them passed the accuracy budget (see BENCHMARKS.md).
+
+About 4 minutes on 2 shared cores at the defaults (4 preparations, then 5 releases of 0.45 s, one of them
+at half the step); `--solver` adds four releases at 24 a turn, about 3 minutes more.
 """
 
 import argparse
@@ -94,7 +98,7 @@ def run_variant(prepared, options, *, after_s: float, opt: dict) -> dict:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--after-s", type=float, default=0.45)
     parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("renders/speed_levers.json"))
     parser.add_argument("--segments", default="24,16,12,8", help="segments per turn to prepare")

@@ -1,6 +1,6 @@
-"""Does the walk survive a smaller step, finer segments and a tiny perturbation?
+"""VALIDATION.md's stairs table: does the walk survive a smaller step, finer segments and a tiny perturbation?
 
-    python scripts/stairs_convergence.py [--preset plastic] [--only NAME,...] [--out renders/stairs/convergence.json]
+    python studies/stairs_convergence.py [--preset plastic] [--only NAME,...] [--out renders/stairs/convergence.json]
 
 The stairs protocol at its defaults (60 x 100 mm, three steps) on one preset, run at 6 segments a turn and
 the step the model chooses (the reference), at half that step, at 8 and at 12 segments a turn, and with
@@ -10,6 +10,9 @@ as a Markdown table. The runs go one after the other in this process (the wall t
 only on a machine that is otherwise as busy throughout). `--only` runs some of them (by the start of
 their names: reference, dt, 8, 12, reach); results already in `--out` are kept and the table printed is
 the merged one.
+
+About 25 minutes on 2 shared cores for all five runs: the reference and the reach's about 3 minutes each
+(BENCHMARKS.md, "The walk down stairs": 188 s), half the step about 6, 8 a turn about 5, 12 a turn about 10.
 """
 
 import argparse
@@ -45,7 +48,7 @@ def _step(slinky, options, protocol) -> float:
 
 
 def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--preset", default="plastic")
     parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("renders/stairs/convergence.json"))
     parser.add_argument("--only", help="comma-separated starts of the variants' names to run (default: all)")

@@ -1,16 +1,20 @@
-"""The computed start against the simulated twist: for each twist, the spring prepared both ways (`--start
-equilibrium` and `--start twist`), then released under the run's own options; the first swing (the first
-extremum of the top angle after release, `measures.dance`) and the radius and length at release, with their
-relative differences, and each preparation's wall time (medians over `--repeats` preparations, the two
-starts alternated so that a shared machine's load falls on both alike).
+"""VALIDATION.md's "Computed start" table: the computed start against the simulated twist, twist by twist.
+
+For each twist, the spring prepared both ways (`--start equilibrium` and `--start twist`), then released
+under the run's own options; the first swing (the first extremum of the top angle after release,
+`measures.dance`) and the radius and length at release, with their relative differences, and each
+preparation's wall time (medians over `--repeats` preparations, the two starts alternated so that a shared
+machine's load falls on both alike).
+
+About 10 minutes on 2 shared cores for `--twists 1,2,3,4` (the preparations in VALIDATION.md's table add
+up to about 6 minutes, then 8 releases of 0.35 s); `--twists 3 --repeats 3 --prepare-only` about 5 minutes.
 
 Run from the repository root:
-    python scripts/start_agreement.py [--preset mini] [--twists 1,2,3,4] [--segments-per-turn 24]
+    python studies/start_agreement.py [--preset mini] [--twists 1,2,3,4] [--segments-per-turn 24]
                                       [--release-s 0.35] [--repeats 1] [--prepare-only] [--json out.json]
 """
 
 import argparse
-import dataclasses
 import json
 import statistics
 
@@ -80,7 +84,7 @@ def table(rows: dict, *, preset: str, segments_per_turn: int, repeats: int) -> s
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--preset", default="mini")
     parser.add_argument("--twists", default="1,2,3,4", help="comma-separated twists, in turns")
     parser.add_argument("--segments-per-turn", type=int, default=ModelOptions.segments_per_turn)

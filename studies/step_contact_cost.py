@@ -1,10 +1,13 @@
-"""What reading every step's contacts costs: the same model stepped 300 steps with
-mj_step(nstep=300), one step at a time, and one at a time reading the step's largest penetration, alternated
-in one process; medians of 9. Compare the ratios, not the absolute times (a shared machine).
+"""BENCHMARKS.md's "Reading every step's contacts": what reading each step's contacts costs a step.
 
-Run from the repository root: python scripts/step_contact_cost.py
+The same model stepped 300 steps with mj_step(nstep=300), one step at a time, and one at a time reading the
+step's largest penetration, alternated in one process; medians of 9. Compare the ratios, not the absolute
+times (a shared machine). About 15 s on 2 shared cores: 8,300 steps of the mini at 12 segments a turn.
+
+Run from the repository root: python studies/step_contact_cost.py
 """
 
+import argparse
 import time
 
 import mujoco
@@ -18,6 +21,7 @@ STEPS, REPEATS = 300, 9
 
 
 def main() -> None:
+    argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter).parse_args()
     session = simulate._Session(presets.preset("mini"), ModelOptions(segments_per_turn=12),
                                 simulate.TwistRelease(twist_turns=2.0, duration_s=0.1, fps=120))
     m, d = session.m, session.d

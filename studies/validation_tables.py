@@ -1,11 +1,16 @@
-"""Combined tables for VALIDATION.md from `slinky-mj converge` and `slinky-mj ensemble` output folders.
+"""VALIDATION.md's convergence tables, from `slinky-mj converge` and `slinky-mj ensemble` output folders.
 
-    python scripts/validation_tables.py --converge OUT_1 OUT_2 ... [--ensemble ENSEMBLE_OUT]
+    python studies/validation_tables.py --converge OUT_1 OUT_2 ... [--ensemble ENSEMBLE_OUT]
 
 The front speed is measured again from each run's run.h5 with the current definition (studies made before
-the front's definitions were unified read it from the coil markers). Prints Markdown: for each twist, every quantity's values along the three axes (step, resolution,
-contact) with the spread and, where the values shrink geometrically, the observed order; then the
-predictability horizons; then the ensemble's swings against the seed's 1080 degree record.
+the front's definitions were unified read it from the coil markers). Prints Markdown: for each twist, every
+quantity's values along the three axes (step, resolution, contact) with the spread and, where the values
+shrink geometrically, the observed order; then the predictability horizons; then the ensemble's swings
+against the seed's 1080 degree record (VALIDATION.md, "Convergence in the step, the segments and the
+contact" and "The predictability horizon").
+
+It reads recorded runs and simulates nothing: about a second a run read again, so under a minute for four
+converge folders. The converge runs themselves take 5-20 minutes each (VALIDATION.md).
 """
 
 import argparse
@@ -109,7 +114,7 @@ def ensemble_table(path):
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--converge", nargs="*", default=[], help="output folders of slinky-mj converge")
     parser.add_argument("--ensemble", help="output folder of slinky-mj ensemble")
     args = parser.parse_args(argv)

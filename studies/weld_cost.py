@@ -1,10 +1,12 @@
-"""Cost per step of the subtree's cut welds at MuJoCo's default impedance against the nearly rigid one
+"""BENCHMARKS.md's cut-weld cost (its opening section): the subtree's welds at two impedances, a step each.
+
+Cost per step of the subtree's cut welds at MuJoCo's default impedance against the nearly rigid one
 (`backends.subtree.WELD_IMPEDANCE_EXPLICIT` and `WELD_IMPEDANCE_FREE`): the mini slinky in free space with nothing
 dissipating, 1,000 steps from a small random velocity, the two alternated `--repeats` times; medians and their
-ratio, measured in the same run.
+ratio, measured in the same run. About 15 s on 2 shared cores at the defaults: 10,000 steps of the mini.
 
 Run from the repository root:
-    python scripts/weld_cost.py [--repeats 5] [--steps 1000]
+    python studies/weld_cost.py [--repeats 5] [--steps 1000]
 """
 
 import argparse
@@ -22,7 +24,7 @@ IMPEDANCES = {"default 0.9-0.95": subtree.WELD_IMPEDANCE_EXPLICIT, "nearly rigid
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--steps", type=int, default=1000)
     args = parser.parse_args()
