@@ -64,6 +64,23 @@ def test_a_spring_that_does_not_buckle_settles_exactly_as_before():
     assert _run(list(zip(t, *cases[1], [False] * t.size)))[1] == settling.TIMED_OUT
 
 
+def test_the_residual_shown_is_the_larger_of_the_kinetic_and_the_periods_change_and_ends_below_the_ratio():
+    """What the progress shows (`SettleTest.residual`): the kinetic part alone in the first period, then the
+    larger of the two parts; below the ratio at the reading that settles."""
+    t = _times(6.0)
+    stored, kinetic = 1.0 + np.exp(-t / 0.3), 0.5 * np.exp(-t / 0.05)
+    test = settling.SettleTest(kinetic_ratio=RATIO, period_s=PERIOD_S, max_settle_s=MAX_SETTLE_S, start_s=0.0)
+    for i, (a, e, k) in enumerate(zip(t, stored, kinetic)):
+        outcome = test.check(a, elastic_j=e, kinetic_j=k, buckled=False)
+        past = np.flatnonzero(t < a - PERIOD_S)
+        assert test.residual_has_change == (past.size > 0)
+        change = abs(e - stored[past[-1]]) if past.size else 0.0
+        assert test.residual == pytest.approx(max(k, change) / e, rel=1e-12)
+        if outcome is not None:
+            break
+    assert outcome == settling.SETTLED and test.residual < RATIO
+
+
 def test_a_buckled_stack_is_released_a_period_after_it_is_still():
     """The 5-turn twist's story: buckled at once, the kink collapsing (kinetic energy high) for 0.9 s, then
     still but creeping for seconds (the stored energy's drift never below the ratio)."""

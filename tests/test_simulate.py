@@ -107,6 +107,31 @@ def test_same_run_twice_gives_identical_outputs():
         np.testing.assert_array_equal(a.frames[name], b.frames[name])
 
 
+def test_progress_names_the_preparations_stages_before_the_release_bar_and_is_quiet_when_off(capfd):
+    """Twisted by the servo (a drive stage), then settled: each stage's line and bar come before the release
+    bar; the same run again says it was read from the cache; with progress off nothing is printed."""
+    slinky = dataclasses.replace(presets.preset("mini"), turns=2)
+    options = ModelOptions(segments_per_turn=8, **FREE)
+    # Totals told apart on the bars: the drive 0.15 s, the settling's limit 5 s, the release 0.05 s.
+    protocol = simulate.TwistRelease(twist_turns=0.3, duration_s=0.05, fps=200, start="twist")
+    simulate.run(slinky, options, protocol, progress=True)
+    err = capfd.readouterr().err.replace("\r", "\n")
+    order = [err.find(text) for text in (
+        "preparing: twisting 0.3 turns", "twisting 0.3 turns at 2 turns/s:", "/0.15 sim s",
+        "preparing: settling the 0.3-turn twist", "/5.00 sim s", "residual", "preparing: settled after",
+        "/0.05 sim s")]
+    assert -1 not in order and order == sorted(order), err
+
+    simulate.run(slinky, options, protocol, progress=True)  # the preparation is now in the cache
+    err = capfd.readouterr().err.replace("\r", "\n")
+    assert "twisting" not in err and "settling" not in err, err
+    assert -1 < err.find("preparing: loaded from the cache") < err.find("/0.05 sim s"), err
+
+    simulate.run(slinky, options, protocol, use_cache=False)
+    simulate.prepare(slinky, options, protocol, use_cache=False)
+    assert capfd.readouterr() == ("", "")
+
+
 def test_interrupted_run_leaves_a_valid_truncated_recording(tmp_path):
     slinky = dataclasses.replace(presets.preset("mini"), turns=2)
     options = ModelOptions(segments_per_turn=8, **FREE)

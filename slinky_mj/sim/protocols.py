@@ -15,6 +15,8 @@ this order, without knowing which protocol it runs:
 8. `release(model, data, fixture)`: what t = 0 switches off;
 9. `observables(built, run, after)`: what `summary.json` measures on the record.
 
+Its `drive_label` and `settle_label` name the preparation's two stages in the progress (`progress`).
+
 Twist-and-release (seed §5.2-5.3): a top clamp, like the seed's servo, is welded to the top segment. It
 can slide freely along the spring axis (twisting changes the length, seed eq. 4) and a stiff position
 servo turns it about the axis by n turns at a set rate, or (the default start) the spring is put straight into
@@ -154,6 +156,17 @@ class TwistRelease:
         """How long the servo turns the top before settling starts (none from the computed start)."""
         return 0.0 if self.start == "equilibrium" else abs(self.twist_turns) / self.twist_rate_turns_s
 
+    @property
+    def drive_label(self) -> str:
+        """The drive's stage, as the progress names it."""
+        return f"twisting {self.twist_turns:g} turns at {self.twist_rate_turns_s:g} turns/s"
+
+    @property
+    def settle_label(self) -> str:
+        """The settling stage, as the progress names it."""
+        placed = " from its computed equilibrium" if self.start == "equilibrium" else ""
+        return f"settling the {self.twist_turns:g}-turn twist{placed}"
+
     def model_options(self, options: ModelOptions, slinky: Slinky) -> ModelOptions:
         if options.closing_speed_m_s is not None:
             return options
@@ -260,6 +273,8 @@ class HangDrop:
     settles = True
     twist_rad = 0.0
     drive_s = 0.0
+    drive_label = None  # nothing is driven
+    settle_label = "settling the hung spring"
 
     def __post_init__(self):
         _check_common(self)
@@ -362,6 +377,14 @@ class StairsWalk:
         step's height)."""
         return self.tip_angle_deg / self.tip_rate_deg_s + (
             (self.step_height_m + 0.1) / PLACE_SPEED_M_S if self.place else 0.0)
+
+    @property
+    def drive_label(self) -> str:
+        """The drive's stage, as the progress names it."""
+        return f"tipping the top coils over by {self.tip_angle_deg:g} degrees" + (
+            " and setting them on the next step" if self.place else "")
+
+    settle_label = "holding the coils before letting go"
 
     def stairs(self, slinky: Slinky) -> stairs_lib.Stairs:
         """The flight for this spring (checked against it)."""

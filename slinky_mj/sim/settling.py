@@ -50,6 +50,10 @@ class SettleTest:
         start_s: when the drive stopped (s, simulated time).
         buckled: whether the protocol has reported the stack buckled, a period or more after the drive
             stopped (it stays so once reported).
+        residual: at the latest reading, the larger of the kinetic energy and the stored energy's change
+            over the last period, as fractions of the stored energy (inf while nothing is stored; the
+            change counts once a period of readings is in, `residual_has_change`): settled needs it below
+            `kinetic_ratio`. For the progress; the test itself does not read it.
     """
 
     kinetic_ratio: float
@@ -57,9 +61,15 @@ class SettleTest:
     max_settle_s: float
     start_s: float
     buckled: bool = False
+    residual: float = math.inf
     _history: collections.deque = dataclasses.field(default_factory=collections.deque)
     _past_j: float = math.inf
     _quiet_since_s: Optional[float] = None
+
+    @property
+    def residual_has_change(self) -> bool:
+        """Whether `residual` counts the stored energy's change (a period of readings is in)."""
+        return math.isfinite(self._past_j)
 
     def check(self, time_s: float, *, elastic_j: float, kinetic_j: float, buckled: bool) -> Optional[str]:
         """One reading: the outcome (`SETTLED`, `BUCKLED`, `TIMED_OUT`) when the preparation ends here, else
@@ -68,6 +78,8 @@ class SettleTest:
         while self._history and self._history[0][0] < time_s - self.period_s:
             self._past_j = self._history.popleft()[1]
         calm = elastic_j > 0 and kinetic_j < self.kinetic_ratio * elastic_j
+        change_j = abs(elastic_j - self._past_j) if math.isfinite(self._past_j) else 0.0
+        self.residual = max(kinetic_j, change_j) / elastic_j if elastic_j > 0 else math.inf
         if (calm and time_s - self.start_s >= self.period_s
                 and abs(elastic_j - self._past_j) < self.kinetic_ratio * elastic_j):
             return SETTLED

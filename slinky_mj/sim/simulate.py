@@ -9,6 +9,10 @@ The drive is commanded at every step and the test runs every `SETTLE_TEST_INTERV
 so the frame rate does not change the run. At t = 0 the protocol's fixture lets go and the run goes on
 for `duration_s`.
 
+With `progress`, the preparation names its stages and shows how far each has got (the drive's time, the
+settling's time against its limit and its residual against the threshold), then the run its time after
+release, on stderr (`progress`).
+
 A preparation is kept in the cache of prepared springs (`cache`) and a later run with the same key starts
 at the release, bit for bit the run it would have been (`_Session.prepare_or_load`).
 
@@ -31,7 +35,7 @@ import mujoco
 import numpy as np
 
 from slinky_mj.model import contact as contact_lib, generator
-from slinky_mj.sim import cache, energy as energy_lib, recording, settling
+from slinky_mj.sim import cache, energy as energy_lib, progress as progress_lib, recording, settling
 from slinky_mj import __version__, engine_versions, stopping
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.generator import BuiltModel
@@ -161,11 +165,11 @@ def prepare(slinky: Slinky, options: ModelOptions, protocol: Protocol, *, progre
     """Twists (or hangs) and settles the spring, and returns the state at the moment of release (from the
     cache of prepared springs when it holds it, as `run`)."""
     session = _Session(slinky, options, protocol)
-    bar = _progress(progress, protocol.drive_s)
+    shown = progress_lib.Preparation(progress)
     try:
-        session.prepare_or_load(bar, use_cache=use_cache)
+        session.prepare_or_load(shown, use_cache=use_cache)
     finally:
-        bar.close()
+        shown.close()
     return session.snapshot()
 
 
@@ -183,11 +187,7 @@ def retwist(prepared: Prepared, twist_turns: float) -> Prepared:
     for frame in session.restored_frames:
         session._append(frame)
     session.restored_frames = None
-    bar = _progress(False, 0.0)
-    try:
-        session.prepare(bar)
-    finally:
-        bar.close()
+    session.prepare(progress_lib.Preparation(False))
     session.prep_wall_s += prepared.wall_s
     return session.snapshot()
 
@@ -339,8 +339,9 @@ class _Session:
         stopping.check()
 
     # -- phases ----------------------------------------------------------------------------------------
-    def prepare(self, bar) -> None:
-        """Twist (or hang) with extra damping, then settle; fills `observables`."""
+    def prepare(self, shown: progress_lib.Preparation) -> None:
+        """Twist (or hang) with extra damping, then settle; fills `observables`. `shown` is told each stage
+        as it starts and, at every settling test's interval, how far it has got."""
         m, d, protocol = self.m, self.d, self.protocol
         t0 = time.perf_counter()
         m.dof_damping[:] = self.prep_damping
@@ -352,6 +353,9 @@ class _Session:
             # of simulated time, counted from the start of preparation: neither depends on the tracking
             # chunk (--fps), so neither does the moment of release.
             settle_steps = max(1, int(round(SETTLE_TEST_INTERVAL_S / self.dt)))
+            drive_start_s = d.time
+            if protocol.drive_s > 0:
+                shown.stage(protocol.drive_label, total_s=protocol.drive_s)
 
             def drive() -> None:
                 nonlocal settle_start
@@ -360,29 +364,36 @@ class _Session:
 
             while True:
                 n = min(self.track_steps - steps % self.track_steps, settle_steps - steps % settle_steps)
-                driving = settle_start is None
                 self._step(n, drive=drive)
                 steps += n
                 if steps % self.frame_steps == 0:
                     self.record()
-                    bar.update(min(self.frame_steps * self.dt, max(0.0, protocol.drive_s - bar.n)) if driving else 0.0)
-                if settle_start is None or steps % settle_steps:
+                if steps % settle_steps:
+                    continue
+                if settle_start is None:
+                    shown.advance(d.time - drive_start_s)
                     continue
                 # Settled, or buckled and still (`settling`), or waited `max_settle_s`.
-                test = test or settling.SettleTest(kinetic_ratio=protocol.settle_kinetic_ratio, period_s=period_s,
-                                                   max_settle_s=protocol.max_settle_s, start_s=settle_start)
+                if test is None:
+                    test = settling.SettleTest(kinetic_ratio=protocol.settle_kinetic_ratio, period_s=period_s,
+                                               max_settle_s=protocol.max_settle_s, start_s=settle_start)
+                    shown.stage(protocol.settle_label, total_s=protocol.max_settle_s,
+                                detail=progress_lib.settle_detail(test))
                 outcome = test.check(d.time, elastic_j=self.obs.elastic_energy_j(d),
                                      kinetic_j=self.obs.kinetic_energy_j(d),
                                      buckled=protocol.buckled(self.prep_built, d, self.fixture))
+                shown.advance(d.time - settle_start, test=test)
                 if outcome is not None:
                     break
         finally:
             m.dof_damping[:] = self.base_damping
             self.prep_wall_s = time.perf_counter() - t0
+            shown.close()
         # Everything derived at the prepared state itself (the last step left it at the state before): what
         # a restored preparation has (`restore`), so that the release reads the same in both.
         mujoco.mj_forward(m, d)
         settled_s = d.time - settle_start
+        shown.say(progress_lib.settle_outcome(outcome, test, settled_s, self.prep_wall_s))
         obs, unwrap = self.obs, self.unwrap
         pts = obs.wire_points_m(d)
         self.observables = {
@@ -397,7 +408,7 @@ class _Session:
         }
         self.observables.update(protocol.prepared_observables(m, d, self.fixture))
 
-    def prepare_or_load(self, bar, *, use_cache: bool) -> None:
+    def prepare_or_load(self, shown: progress_lib.Preparation, *, use_cache: bool) -> None:
         """`prepare`, or the same preparation read from the cache (then its frames are appended as recorded);
         a preparation made here is stored there. `prep_wall_s` is the time either took."""
         t0 = time.perf_counter()
@@ -416,9 +427,9 @@ class _Session:
                 self._append(frame)
             self.restored_frames = None
             self.from_cache = True
-            bar.update(min(self.protocol.drive_s, bar.total or 0.0))
+            shown.say(f"loaded from the cache of prepared springs ({cache.entry_path(key)})")
         else:
-            self.prepare(bar)
+            self.prepare(shown)
             if key is not None:
                 cache.store(key, self.snapshot())
         self.prep_wall_s = time.perf_counter() - t0
@@ -489,7 +500,7 @@ class _Session:
         protocol = self.protocol
         prepared = self.restored_frames is not None
         truncated, steps_after, wall_after = False, 0, 0.0
-        bar = _progress(progress, protocol.duration_s + (0.0 if prepared else protocol.drive_s))
+        shown, bar = progress_lib.Preparation(progress), None
         t0 = time.perf_counter()
         try:
             if writer_factory is not None:
@@ -498,8 +509,9 @@ class _Session:
                 for frame in self.restored_frames:
                     self._append(frame)
             else:
-                self.prepare_or_load(bar, use_cache=use_cache)
+                self.prepare_or_load(shown, use_cache=use_cache)
             self.release()
+            bar = progress_lib.release_bar(progress, protocol.duration_s)
             dt = self.dt
             n_after = int(round(protocol.duration_s / dt))
             t0 = time.perf_counter()
@@ -522,7 +534,9 @@ class _Session:
                 self.writer.abort()
             raise
         finally:
-            bar.close()
+            shown.close()
+            if bar is not None:
+                bar.close()
             self.m.dof_damping[:] = self.base_damping
         return self.finish(steps_after, wall_after, truncated)
 
@@ -634,13 +648,6 @@ def _summary(built, protocol, frames, prepared, steps_after, wall_after, truncat
                                   attrs={"step_json": json.dumps(built.step.as_dict())})
         summary.update(protocol.observables(built, run, after))
     return summary
-
-
-def _progress(enabled: bool, total_s: float):
-    from tqdm import tqdm
-
-    return tqdm(total=round(total_s, 3), unit="sim s", disable=not enabled, bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} sim s "
-                "[{elapsed}<{remaining}]", leave=False)
 
 
 def run_to_dir(slinky: Slinky, options: ModelOptions, protocol: Protocol, out_dir, *,
