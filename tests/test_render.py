@@ -27,6 +27,14 @@ CHANGE_LEVEL = 40
 TILE_MEAN_DIFF = 1.0
 # Frame-rate goal of the project: a 10 s 30 fps 720p side video in under a minute on 2 cores.
 GOAL_FPS = 5.0
+# The speed label's corner (`render.speed_label`, bottom left): "4x slow motion" in MuJoCo's big font with
+# its backdrop covers rows 113-154 and columns 5-209 of a 240 x 160 image (measured).
+LABEL_BOX = (slice(HEIGHT - 50, HEIGHT), slice(0, 215))
+# Text is drawn white (255); the floor in that corner is at most 49 (measured), the sky black.
+TEXT_LEVEL = 200
+# The label's glyphs cover 7.8 % of the box (measured); a quarter of that is still far more than a stray
+# highlight, and the unlabelled corner has none.
+MIN_LABEL_FRACTION = 0.02
 
 
 @pytest.fixture(scope="module")
@@ -97,6 +105,37 @@ def test_slow_motion_draws_each_recorded_frame_once(run, backend):
     images = list(frames)
     assert len(images) == len(render.output_times_s(run["time_s"], fps=30, slowmo=4.0))
     assert frames.rendered == len(np.unique(frames.frame_indices)) < len(images)
+
+
+def test_slow_motion_is_labelled_with_its_factor(run, backend):
+    """A video at slowmo != 1 says so on every frame, in the bottom left corner; real time and chosen times
+    do not, and nothing else in the image changes."""
+    assert [render.speed_label(s) for s in (8.0, 1.0, 0.5)] == ["8x slow motion", "", "2x fast motion"]
+    real, slow = (_frames(run, fps=30, slowmo=s) for s in (1.0, 4.0))
+    assert real.label == "" and slow.label == "4x slow motion"
+    assert _frames(run, slowmo=4.0, times_s=[run["time_s"][0]]).label == ""
+    assert _frames(run, slowmo=4.0, overlay=False).label == ""
+    plain, labelled = next(iter(real)), next(iter(slow))  # both show the first recorded frame
+    text = (labelled[LABEL_BOX].min(axis=2) > TEXT_LEVEL).mean()
+    assert text > MIN_LABEL_FRACTION and (plain[LABEL_BOX].min(axis=2) > TEXT_LEVEL).mean() == 0.0
+    outside = np.ones(plain.shape[:2], dtype=bool)
+    outside[LABEL_BOX] = False
+    assert np.array_equal(plain[outside], labelled[outside])
+
+
+def test_render_command_takes_slowmo_and_refuses_a_non_positive_one(run, backend, visible_run_dir, tmp_path, capsys):
+    from slinky_mj import cli
+
+    out = tmp_path / "slow.gif"
+    assert cli.main(["render", str(visible_run_dir), "--out", str(out), "--width", "64", "--height", "48",
+                     "--slowmo", "2"]) == 0
+    assert out.stat().st_size > 0
+    capsys.readouterr()
+    for bad in ("0", "-2", "nan"):
+        assert cli.main(["render", str(visible_run_dir), "--out", str(tmp_path / "bad.mp4"), "--slowmo", bad]) == 2
+        err = capsys.readouterr().err.strip()
+        assert err.startswith("slinky-mj render: error: slowmo must be a finite number > 0") and "\n" not in err
+    assert not (tmp_path / "bad.mp4").exists()
 
 
 def test_ghost_markers_are_drawn(run, backend):

@@ -215,8 +215,9 @@ class _Offscreen:
         self._rect = mujoco.MjrRect(0, 0, width, height)
 
     def render(self, data: mujoco.MjData, *, camera_id: int, text_left: str = "", text_right: str = "",
-               ghosts: Sequence[tuple] = ()) -> np.ndarray:
-        """(height, width, 3) uint8 image from a fixed camera; `ghosts` are (pos (3,), radius_m, rgba (4,))."""
+               text_bottom: str = "", ghosts: Sequence[tuple] = ()) -> np.ndarray:
+        """(height, width, 3) uint8 image from a fixed camera; `ghosts` are (pos (3,), radius_m, rgba (4,)).
+        The texts go in the top left, top right and bottom left corners (MuJoCo's own overlay font)."""
         self.camera.fixedcamid = camera_id
         mujoco.mjv_updateScene(self.model, data, self.option, None, self.camera, mujoco.mjtCatBit.mjCAT_ALL.value,
                                self.scene)
@@ -234,6 +235,9 @@ class _Offscreen:
         if text_right:
             mujoco.mjr_overlay(mujoco.mjtFont.mjFONT_NORMAL, mujoco.mjtGridPos.mjGRID_TOPRIGHT, self._rect,
                                text_right, "", self._con)
+        if text_bottom:
+            mujoco.mjr_overlay(mujoco.mjtFont.mjFONT_BIG, mujoco.mjtGridPos.mjGRID_BOTTOMLEFT, self._rect,
+                               text_bottom, "", self._con)
         image = np.empty((self.height, self.width, 3), dtype=np.uint8)
         mujoco.mjr_readPixels(image, None, self._rect, self._con)
         # OpenGL's rows run bottom-up.
@@ -263,6 +267,14 @@ def output_times_s(recorded_times_s: np.ndarray, *, fps: float, slowmo: float) -
     return t0 + step * np.arange(int(math.floor((t1 - t0) / step + 1e-9)) + 1)
 
 
+def speed_label(slowmo: float) -> str:
+    """What a video at `slowmo` video seconds per simulated second says on its frames: "8x slow motion",
+    "2x fast motion", or "" at real time."""
+    if slowmo == 1.0:
+        return ""
+    return f"{slowmo:.3g}x slow motion" if slowmo > 1.0 else f"{1.0 / slowmo:.3g}x fast motion"
+
+
 def nearest_frame_indices(recorded_times_s: np.ndarray, times_s: np.ndarray) -> np.ndarray:
     """(n,) index of the recorded frame nearest each time; `recorded_times_s` (nframes,) nondecreasing."""
     t = np.asarray(recorded_times_s, dtype=float)
@@ -289,6 +301,11 @@ def _check_size(model: mujoco.MjModel, width: int, height: int) -> None:
     if width > max_w or height > max_h:
         raise SlinkyInputError(f"{width}x{height} is larger than the model's offscreen framebuffer "
                                f"{max_w}x{max_h}; pass --width <= {max_w} and --height <= {max_h}")
+
+
+def check_slowmo(slowmo: float) -> float:
+    """`slowmo` (video seconds per simulated second) as a float; SlinkyInputError unless finite and > 0."""
+    return _positive("slowmo", slowmo)
 
 
 def _positive(name: str, value: float) -> float:
@@ -357,6 +374,8 @@ class Frames:
       frame_indices: (nout,) recorded frame shown by each output frame.
       fps: output frame rate, 1 / s.
       views, width, height: what is rendered; the image is the views side by side, each width x height.
+      label: the playback speed written in the bottom left corner of the first view ("8x slow motion"),
+        or "" (real time, chosen times, or no overlay).
       backend: the OpenGL backend that renders.
       quality: the `Quality` it renders with.
       setup_s, render_s: wall time of the last iteration spent creating the GL and MuJoCo render
@@ -368,9 +387,10 @@ class Frames:
 
     def __init__(self, run: runfile.Run, *, views: tuple, width: int, height: int, fps: float,
                  times_s: np.ndarray, overlay: bool, ghost: Optional[GhostSource], progress: bool, backend: str,
-                 quality: Quality):
+                 quality: Quality, label: str = ""):
         self._run = run
         self.views, self.width, self.height, self.fps = views, width, height, fps
+        self.label = label
         self.times_s = times_s
         self.frame_indices = nearest_frame_indices(run["time_s"], times_s)
         self.backend = backend
@@ -410,7 +430,8 @@ class Frames:
                     mujoco.mj_camlight(model, data)
                     tiles = [gl.render(data, camera_id=cam, text_left=caption(i),
                                        text_right=view if len(self.views) > 1 and self._overlay else "",
-                                       ghosts=ghosts(i)) for cam, view in zip(cameras, self.views)]
+                                       text_bottom=self.label if k == 0 else "", ghosts=ghosts(i))
+                             for k, (cam, view) in enumerate(zip(cameras, self.views))]
                     image = tiles[0] if len(tiles) == 1 else np.concatenate(tiles, axis=1)
                     self.render_s += time.perf_counter() - t0
                     self.rendered += 1
@@ -437,10 +458,12 @@ def render_frames(run: runfile.Run, *, views: Union[str, Sequence[str]] = ("side
       views: camera names (`VIEWS`) or "all"; several are tiled left to right in one image.
       width, height: pixels of each view, at most the model's offscreen framebuffer (1920x1080).
       fps: output frames per second of video (default `DEFAULT_FPS`).
-      slowmo: slow-motion factor; video seconds per simulated second.
+      slowmo: slow-motion factor; video seconds per simulated second. Above the record's frame rate over
+        `fps` a recorded frame is shown in several output frames in a row (the nearest one, not blended).
       times_s: (nout,) simulation times to show instead (0 at release); the nearest recorded frame is
         drawn for each. Overrides `slowmo`.
-      overlay: draw the time since release, the twist and the phase (and the view name when tiled).
+      overlay: draw the time since release, the twist and the phase (and the view name when tiled), and,
+        at a `slowmo` other than 1, the playback speed (`speed_label`) in the bottom left corner.
       ghost_marker_pos_m: predicted marker positions drawn as translucent spheres in each marker's colour:
         an array (nframes, ncoil, 3) in m, one row per recorded frame, or a function of the recorded time
         in s returning (ncoil, 3); NaN rows are not drawn.
@@ -459,12 +482,13 @@ def render_frames(run: runfile.Run, *, views: Union[str, Sequence[str]] = ("side
     _check_size(model, width, height)
     _ghost_source(run, ghost_marker_pos_m, model)
     fps = _positive("fps", DEFAULT_FPS if fps is None else fps)
-    slowmo = _positive("slowmo", slowmo)
+    slowmo = check_slowmo(slowmo)
     times = (output_times_s(recorded, fps=fps, slowmo=slowmo) if times_s is None
              else _check_times(recorded, times_s))
     backend = select_backend(candidates=backends)
+    label = speed_label(slowmo) if overlay and times_s is None else ""
     return Frames(run, views=views, width=int(width), height=int(height), fps=fps, times_s=times, overlay=overlay,
-                  ghost=ghost_marker_pos_m, progress=progress, backend=backend, quality=quality)
+                  ghost=ghost_marker_pos_m, progress=progress, backend=backend, quality=quality, label=label)
 
 
 def check_output_path(path: os.PathLike, *, suffixes: Sequence[str]) -> pathlib.Path:
