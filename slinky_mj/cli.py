@@ -80,6 +80,12 @@ def add_model_arguments(parser: argparse.ArgumentParser) -> None:
 # 0.82 s (`stopping_time_s`); 1.2 s shows it at rest as well. The protocol's 2 s cost 4.5 min of the demo's
 # 5.4 (simulating at the contact's 1.4e-5 s step), most of it spent on a spring at rest.
 DEMO_DURATION_S = 1.2
+# The demo's record rate: its video is 8x slow motion at 30 fps (`demo.SLOWMO`, `render.DEFAULT_FPS`), which
+# needs 240 recorded frames a second for each video frame to show one of its own (the twist protocol's 60 fps
+# would show each 4 times over); VALIDATION.md also reads the first swing at 240 fps or more. Against 60 fps
+# it costs a run file 4 times larger and 4 times the frames drawn; the simulation steps the same.
+# A number here, not an import, so that the parser loads no MuJoCo; test_demo checks the product.
+DEMO_FPS = 240.0
 
 def _mutually_exclusive(args, first: str, others: Sequence[str]) -> None:
     if getattr(args, first) is not None and any(getattr(args, o) is not None for o in others):
@@ -344,8 +350,9 @@ def _cmd_demo(args) -> int:
     """The main job: simulate the default slinky, render a side video, write the comparison report."""
     from slinky_mj.workflows import demo
 
+    slowmo = {} if args.slowmo is None else {"slowmo": args.slowmo}
     paths = demo.demo(slinky_from_args(args), options_from_args(args), protocol_from_args(args), args.out,
-                      progress=True, say=lambda line: print(line, file=sys.stderr, flush=True))
+                      progress=True, say=lambda line: print(line, file=sys.stderr, flush=True), **slowmo)
     for path in paths:
         print(path)
     return 0
@@ -636,7 +643,8 @@ def build_parser() -> argparse.ArgumentParser:
     add_model_arguments(demo)
     add_protocol_arguments(demo)
     demo.add_argument("--out", default="renders/demo", help="output folder (default: renders/demo)")
-    demo.set_defaults(func=_cmd_demo, duration_s=DEMO_DURATION_S)
+    demo.add_argument("--slowmo", type=float, help="slow-motion factor of the side video (default 8; 1: real time)")
+    demo.set_defaults(func=_cmd_demo, duration_s=DEMO_DURATION_S, fps=DEMO_FPS)
     rep = sub.add_parser("reproduce", help="the seed's programme in simulation: Table 1, experiments 1-3, the "
                                            "1080 degree run, lubrication, damping, limits, smallest visible twist")
     rep.add_argument("--out", required=True)

@@ -18,6 +18,7 @@ Either error is raised here, as the sequential path raises it.
 import multiprocessing
 import multiprocessing.pool
 import pathlib
+import signal
 from typing import Callable, Optional
 
 from slinky_mj import runfile, stopping
@@ -29,6 +30,11 @@ from slinky_mj.workflows import compare
 RUN_DIR = "run"
 VIDEO_FILE = "side.mp4"
 REPORT_DIR = "report"
+SLOWMO = 8.0
+"""The side video's slow-motion factor: the default dance stops 0.82 s after release, 1.6 s of real-time video
+with its preparation, over before a person has seen it; at 8x it is 13 s, long enough to follow the front
+down the coils and the top's swings. The CLI records the demo at 8 x 30 = 240 fps (`cli.DEMO_FPS`), so every
+frame of the 30 fps video shows a frame of its own."""
 
 
 def outputs(out_dir) -> list[pathlib.Path]:
@@ -39,15 +45,19 @@ def outputs(out_dir) -> list[pathlib.Path]:
 
 
 def demo(slinky: Slinky, options: ModelOptions, protocol: simulate.Protocol, out_dir, *, progress: bool = False,
-         parallel: bool = True, say: Optional[Callable[[str], None]] = None) -> list[pathlib.Path]:
-    """Simulates into `out_dir/run`, renders `out_dir/side.mp4` and writes `out_dir/report`; returns
-    `outputs(out_dir)`. `say` gets one line as each stage starts; `parallel=False` runs the render and
-    the comparison one after the other (the reference the parallel path must equal, file for file).
+         parallel: bool = True, say: Optional[Callable[[str], None]] = None,
+         slowmo: float = SLOWMO) -> list[pathlib.Path]:
+    """Simulates into `out_dir/run`, renders `out_dir/side.mp4` (`slowmo` times slower than real time, and
+    labelled so) and writes `out_dir/report`; returns `outputs(out_dir)`. `say` gets one line as each stage
+    starts; `parallel=False` runs the render and the comparison one after the other (the reference the
+    parallel path must equal, file for file).
 
     Raises:
-        SlinkyInputError: bad input, or a run the comparison cannot use (module docstring).
+        SlinkyInputError: bad input (a `slowmo` that is not a positive number before anything is simulated),
+            or a run the comparison cannot use (module docstring).
         KeyboardInterrupt: Ctrl-C or SIGTERM; the truncated recording is kept, nothing else is written.
     """
+    render.check_slowmo(slowmo)
     say = say or (lambda text: None)
     out = pathlib.Path(out_dir)
     run_dir = out / RUN_DIR
@@ -62,47 +72,56 @@ def demo(slinky: Slinky, options: ModelOptions, protocol: simulate.Protocol, out
             pool.terminate()
             pool.join()
         raise
-    render_and_compare(out, progress=progress, parallel=parallel, say=say, pool=pool)
+    render_and_compare(out, progress=progress, parallel=parallel, say=say, pool=pool, slowmo=slowmo)
     return outputs(out)
+
 
 
 def comparer() -> multiprocessing.pool.Pool:
     """The process the comparison runs in (`render_and_compare`): a pool of one, started by "spawn" (a fresh
     interpreter: nothing GL- or thread-related is inherited, as in `batch.executor`). It records Ctrl-C
-    instead of raising it (`stopping.install_in_worker`): the demo's own process decides."""
+    instead of raising it (`stopping.install_in_worker`): the demo's own process decides. SIGTERM kills it,
+    as `Pool.terminate` expects: the comparison is computed in memory, so nothing is lost."""
     return multiprocessing.get_context("spawn").Pool(1, initializer=_start_comparer)
 
 
 def _start_comparer() -> None:
     # Unpickling this function imports this module, and with it the comparison's (the pool's warm-up).
     stopping.install_in_worker()
+    # `Pool.terminate` holds the task queue's lock and stops its workers with SIGTERM: a worker that only
+    # recorded it and came back for its next task waited for that lock for ever, and so did the demo (after
+    # a failed comparison).
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
 def render_and_compare(out_dir, *, progress: bool = False, parallel: bool = True,
                        say: Optional[Callable[[str], None]] = None,
-                       pool: Optional[multiprocessing.pool.Pool] = None) -> dict:
-    """The demo's stages 2 and 3 on the recording in `out_dir/run`: the video and the report, side by side
-    (`parallel`, the comparison in `pool`, by default a `comparer` started here; the pool is closed when
-    done) or one after the other. Returns the comparison's metrics."""
+                       pool: Optional[multiprocessing.pool.Pool] = None, slowmo: float = SLOWMO) -> dict:
+    """The demo's stages 2 and 3 on the recording in `out_dir/run`: the video (at `slowmo`) and the report,
+    side by side (`parallel`, the comparison in `pool`, by default a `comparer` started here; the pool is
+    closed when done) or one after the other. Returns the comparison's metrics."""
+    slowmo = render.check_slowmo(slowmo)
     say = say or (lambda text: None)
     out = pathlib.Path(out_dir)
     run_dir, video, report_dir = out / RUN_DIR, out / VIDEO_FILE, out / REPORT_DIR
     if parallel:
-        computed = _render_beside_compare(run_dir, video, report_dir, pool or comparer(), progress=progress, say=say)
+        computed = _render_beside_compare(run_dir, video, report_dir, pool or comparer(), progress=progress, say=say,
+                                          slowmo=slowmo)
     else:
-        say("2/3 rendering the side view")
-        _render(run_dir, video, progress=progress)
+        say(f"2/3 rendering the side view ({render.speed_label(slowmo) or 'real time'})")
+        _render(run_dir, video, progress=progress, slowmo=slowmo)
         say("3/3 comparing with the continuum models")
         computed = compare.report(run_dir, report_dir, video=video)
     compare.write(computed, report_dir)
     return computed.metrics
 
 
-def _render(run_dir: pathlib.Path, video: pathlib.Path, *, progress: bool) -> None:
-    render.render_video(runfile.Run(run_dir), path=video, views="side", progress=progress)
+def _render(run_dir: pathlib.Path, video: pathlib.Path, *, progress: bool, slowmo: float) -> None:
+    render.render_video(runfile.Run(run_dir), path=video, views="side", progress=progress, slowmo=slowmo)
 
 
-def _render_beside_compare(run_dir, video, report_dir, pool, *, progress: bool, say) -> compare.Report:
+def _render_beside_compare(run_dir, video, report_dir, pool, *, progress: bool, say,
+                           slowmo: float) -> compare.Report:
     """Renders here while `pool` (a `comparer`) computes the comparison; returns the comparison.
 
     On any error or interrupt here the worker is terminated at once; it has written nothing, since the
@@ -110,8 +129,9 @@ def _render_beside_compare(run_dir, video, report_dir, pool, *, progress: bool, 
     """
     try:
         pending = pool.apply_async(compare.report, (str(run_dir), str(report_dir)), {"video": str(video)})
-        say("2/3 rendering the side view (the comparison with the continuum models runs beside it)")
-        _render(run_dir, video, progress=progress)
+        say(f"2/3 rendering the side view ({render.speed_label(slowmo) or 'real time'}; the comparison with the "
+            "continuum models runs beside it)")
+        _render(run_dir, video, progress=progress, slowmo=slowmo)
         say("3/3 comparing with the continuum models (begun beside the render)")
         computed = pending.get()
         pool.close()
