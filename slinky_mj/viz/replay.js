@@ -7,6 +7,7 @@ const canvas = document.getElementById("replay-canvas");
 const slider = document.getElementById("replay-slider");
 const play = document.getElementById("replay-play");
 const label = document.getElementById("replay-time");
+const rate = document.getElementById("replay-rate");
 
 function bytesOf(id) {
   return Uint8Array.from(atob(document.getElementById(id).textContent.trim()), (c) => c.charCodeAt(0));
@@ -110,27 +111,33 @@ async function main() {
     label.value = `t = ${t >= 0 ? "+" : ""}${t.toFixed(3)} s ${data.released[frame] ? "after" : "before"} release`;
   }
 
-  let frame = 0, playing = false, last = null;
-  const frameSeconds = (data.time_s[data.frames - 1] - data.time_s[0]) / Math.max(1, data.frames - 1);
+  // Playback follows the clock: the simulated time shown is the time at the last anchor (play, a rate
+  // change) plus the wall time since, times the rate, so a record of any frame rate plays at the chosen
+  // speed (one frame per screen refresh would play a 240 fps record at a quarter of real time).
+  let frame = 0, playing = false, anchor = null;
   function show(k) {
     frame = Math.max(0, Math.min(data.frames - 1, k));
     slider.value = String(frame);
     draw(frame);
   }
-  slider.addEventListener("input", () => { show(Number(slider.value)); });
+  function reanchor(now) {
+    anchor = playing ? { wall: now, time: data.time_s[frame] } : null;
+  }
+  slider.addEventListener("input", () => { show(Number(slider.value)); reanchor(performance.now()); });
+  rate.addEventListener("change", () => { reanchor(performance.now()); });
   play.addEventListener("click", () => {
     playing = !playing;
     play.textContent = playing ? "Pause" : "Play";
     if (playing && frame === data.frames - 1) show(0);
-    last = null;
+    reanchor(performance.now());
   });
   renderer.setAnimationLoop((now) => {
-    if (playing) {
-      if (last !== null && now - last >= 1000 * frameSeconds) {
-        show(frame + 1);
-        last = now;
-        if (frame === data.frames - 1) { playing = false; play.textContent = "Play"; }
-      } else if (last === null) last = now;
+    if (playing && anchor !== null) {
+      const target = anchor.time + Math.max(0, now - anchor.wall) / 1000 * Number(rate.value);
+      let k = frame;
+      while (k < data.frames - 1 && data.time_s[k + 1] <= target) k++;
+      if (k !== frame) show(k);
+      if (frame === data.frames - 1) { playing = false; play.textContent = "Play"; anchor = null; }
     }
     controls.update();
     renderer.render(scene, camera);

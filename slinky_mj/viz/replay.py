@@ -43,6 +43,11 @@ MAX_FRAMES = 600
 POINTS_KEY = "points_int16_delta_gzip_base64"
 QUANTUM_LEVELS = 65535
 """int16 levels across the bounding box's largest side."""
+PLAYBACK_RATES = (1.0, 0.5, 0.25, 0.125)
+"""Simulated seconds per second of playback the replay offers: real time to eight times slower."""
+DEFAULT_PLAYBACK_RATE = 0.125
+"""Slow by default, as the demo's side video is (8x slow motion): at real time the default dance is over in
+0.8 s, before a person has followed the front down the coils."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -136,9 +141,12 @@ def html(payload: dict) -> str:
     """The replay's HTML: a canvas with play/pause and a time slider, the data, three.js and the script.
 
     Self-contained (no network, no other file); the controls carry ids the page's test drives:
-    `replay-canvas`, `replay-play`, `replay-slider`, `replay-time`.
+    `replay-canvas`, `replay-play`, `replay-slider`, `replay-time`, and `replay-rate`, the playback speed
+    (`PLAYBACK_RATES`, `DEFAULT_PLAYBACK_RATE` selected).
     """
     meta = {key: value for key, value in payload.items() if key != POINTS_KEY}
+    rates = "".join(f'<option value="{r:g}"{" selected" if r == DEFAULT_PLAYBACK_RATE else ""}>{_rate_name(r)}</option>'
+                    for r in PLAYBACK_RATES)
     data = json.dumps(meta, separators=(",", ":")).replace("</", "<\\/")
     return "\n".join([
         '<figure class="replay">',
@@ -149,10 +157,12 @@ def html(payload: dict) -> str:
         f'<input id="replay-slider" type="range" min="0" max="{payload["frames"] - 1}" value="0" step="1" '
         'aria-label="frame">',
         '<output id="replay-time"></output>',
+        f'<label>speed <select id="replay-rate" aria-label="playback speed">{rates}</select></label>',
         "</div>",
         f"<figcaption>The wire's centreline at {payload['frames']} recorded frames ({payload['title']}), "
         "drawn as tubes of the wire's thickness; drag to orbit, wheel to zoom, right-drag to pan. "
-        "Blue while preparing (twisting, settling), orange after release.</figcaption>",
+        "Blue while preparing (twisting, settling), orange after release. Play runs at the speed chosen "
+        f"(simulated time per second; 1/{1.0 / DEFAULT_PLAYBACK_RATE:g}x, slow motion, unless changed).</figcaption>",
         "</figure>",
         f'<script type="application/json" id="replay-data">{data}</script>',
         f'<script type="application/octet-stream" id="replay-data-points">{payload[POINTS_KEY]}</script>',
@@ -161,6 +171,11 @@ def html(payload: dict) -> str:
         f"{_gzip_base64(ORBIT_CONTROLS_FILE.read_bytes())}</script>",
         f'<script type="module">\n{SCRIPT_FILE.read_text()}</script>',
     ])
+
+
+def _rate_name(rate: float) -> str:
+    """"1x" for real time, "1/8x" for eight times slower."""
+    return f"{rate:g}x" if rate >= 1.0 else f"1/{1.0 / rate:g}x"
 
 
 def _gzip_base64(data: bytes) -> str:
