@@ -1,6 +1,7 @@
 """report.html: the replay's data against the run file, the page against report.md, and the page in a real
 browser (headless Chromium): no console errors, every figure decodes, the video's length is the run's,
-the 3D replay draws, and its slider and orbit change what it draws.
+the 3D replay draws, its slider and orbit change what it draws, it plays slow by default, and the page opens
+with the table of the seed against the run.
 
 One short real run (3 turns at 8 segments a turn, gravity and contact as in the demo, half a turn
 released) is simulated, rendered small and compared once for the module.
@@ -18,7 +19,7 @@ from slinky_mj.model import helix
 from slinky_mj.model.params import ModelOptions
 from slinky_mj.sim import recording, simulate
 from slinky_mj.viz import browser, render, replay
-from slinky_mj.workflows import compare
+from slinky_mj.workflows import compare, compare_markdown
 
 OPTIONS = ModelOptions(segments_per_turn=8, backend="subtree", integrator="discrete")
 PROTOCOL = simulate.TwistRelease(twist_turns=0.5, duration_s=0.3, fps=120)
@@ -40,6 +41,9 @@ COLOUR_ATOL = 40
 """Shading spreads a tube's colour by lighting; the preparing blue and the released orange stay apart."""
 BEFORE_RGB = (0x3B, 0x6F, 0xB6)
 AFTER_RGB = (0xE0, 0x70, 0x20)
+PLAY_WALL_MS = 600
+"""Wall time the replay plays at its default speed in the test: at 1/8 it shows 75 ms of the record, 9 of
+its 120 fps frames."""
 
 
 @pytest.fixture(scope="module")
@@ -95,7 +99,9 @@ def test_page_carries_the_markdown_report(report):
     text = _Text()
     text.feed(page)
     sections = [line[3:].strip() for line in markdown.splitlines() if line.startswith("## ")]
-    assert text.h2 == ["Replay in 3D", "Side view", *sections]
+    # The seed against the run first (report.md's opening table), then the replay and the video.
+    assert sections[0] == compare_markdown.SEED_SECTION
+    assert text.h2 == [sections[0], "Replay in 3D", "Side view", *sections[1:]]
     flat = " ".join("".join(text.parts).split())
     for line in report["metrics"]["verdict"]["text"]:
         assert " ".join(line.replace("`", "").replace("**", "").split()) in flat
@@ -149,5 +155,34 @@ def test_page_in_a_browser(report):
         assert 1.0 - _fraction_near(zoomed, BACKGROUND_RGB) > drawn
         page.click("#replay-play")
         assert page.text_content("#replay-play") == "Pause"
+        page.click("#replay-play")
+
+        # The page opens with the seed against the run: its first heading and first table, above the replay.
+        first_h2 = page.locator("h2").first
+        assert first_h2.text_content() == compare_markdown.SEED_SECTION
+        table = page.locator("table").first
+        assert table.locator("th").first.text_content() == "quantity (seed §)"
+        rows = table.locator("tbody tr")
+        assert rows.count() == len(report["metrics"]["against_seed"]["rows"])
+        assert table.bounding_box()["y"] < page.locator("#replay-canvas").bounding_box()["y"]
+        assert first_h2.bounding_box()["y"] < page.locator("h2", has_text="Replay in 3D").bounding_box()["y"]
+
+        # Playback speed: slow by default, and the clock, not the screen's refresh, sets how far it gets.
+        assert page.input_value("#replay-rate") == f"{replay.DEFAULT_PLAYBACK_RATE:g}"
+        assert page.locator("#replay-rate option").all_text_contents() == ["1x", "1/2x", "1/4x", "1/8x"]
+        page.fill("#replay-slider", "0")
+        played = page.evaluate("""async (ms) => {
+            const times = JSON.parse(document.getElementById("replay-data").textContent).time_s;
+            const slider = document.getElementById("replay-slider"), play = document.getElementById("replay-play");
+            const start = performance.now();
+            play.click();
+            await new Promise(r => setTimeout(r, ms));
+            play.click();
+            return {shown_s: times[Number(slider.value)] - times[0], wall_s: (performance.now() - start) / 1000};
+        }""", PLAY_WALL_MS)
+        frame_s = 1.0 / PROTOCOL.fps
+        assert 0.0 < played["shown_s"] <= replay.DEFAULT_PLAYBACK_RATE * played["wall_s"] + frame_s, played
+        page.select_option("#replay-rate", "1")
+        assert page.input_value("#replay-rate") == "1"
     errors = [text for kind, text in messages if kind in ("error", "pageerror")]
     assert errors == []

@@ -22,8 +22,8 @@ from slinky_mj.formats import num
 from slinky_mj.analysis import extract as exporters
 from slinky_mj.model import generator, presets, surface as coil_surface
 from slinky_mj.sim import recording, simulate
-from slinky_mj.analysis import comparison, decay, measures, silhouette
-from slinky_mj.workflows import compare
+from slinky_mj.analysis import against_seed, comparison, decay, measures, silhouette
+from slinky_mj.workflows import compare, compare_markdown
 from slinky_mj.analysis.continuum import linear
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions
@@ -355,13 +355,48 @@ def test_taped_base_turns_are_not_part_of_the_spring(small_report, tmp_path_fact
 
 
 def test_seed_model_error_is_reported(small_report):
-    """Not asserted small: eq. 22 divides a wire speed by the axial length (PHYSICS.md §3)."""
-    _, metrics = small_report
+    """Not asserted small: eq. 22 divides a wire speed by the axial length (PHYSICS.md §3). On the stacked
+    spring (S / L = 2 pi R / d) the report says so instead of printing the front's and f1's errors."""
+    out, metrics = small_report
     seed = metrics["seed"]
     for key in ("c_wire_m_s", "front_speed_axial_m_s", "f1_hz"):
         assert math.isfinite(seed["relative_error"][key])
     assert seed["top_angle_rms_rad"] > 0
-    assert any("seed" in line for line in metrics["verdict"]["text"])
+    mixed = seed["coordinates_mixed"]
+    ratio = metrics["run"]["wire_length_m"] / metrics["run"]["axial_length_at_release_m"]
+    assert mixed["wire_over_axial_length"] == pytest.approx(ratio) and ratio > comparison.COORDINATES_MIXED_MIN_RATIO
+    assert mixed["text"] in metrics["verdict"]["text"]
+    assert metrics["verdict"]["closest"]["front_speed_axial_m_s"] != "seed"
+    markdown = (out / compare.REPORT_FILE).read_text()
+    row = next(line for line in markdown.splitlines() if line.startswith("| seed |"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[4:6] == ["-", "-"]  # f1 error, front error: not results
+    assert mixed["text"] in markdown and "%" not in row
+    assert metrics["against_seed"]["seed_model_note"] == mixed["text"]
+
+
+def test_report_opens_with_the_seed_against_the_run(small_report):
+    """report.md's first section is the table of the seed's numbers beside the run's, each row with a verdict;
+    this run (3 free turns in free space, half a turn) is not the seed's experiment, and says why."""
+    out, metrics = small_report
+    lines = (out / compare.REPORT_FILE).read_text().splitlines()
+    assert lines[0].startswith("# ") and lines[1] == ""
+    assert lines[2] == f"## {compare_markdown.SEED_SECTION}" and lines[3] == ""
+    assert lines[4].startswith("| quantity (seed §) | seed, measured | seed's model | this run | verdict |")
+    assert [line for line in lines if line.startswith("## ")][:2] == [lines[2], "## Run"]
+    entry = metrics["against_seed"]
+    table = lines[6:6 + len(entry["rows"])]
+    assert all(line.startswith("| ") for line in table) and not lines[6 + len(entry["rows"])].startswith("|")
+    assert [r["verdict"] for r in entry["rows"]][:4] == [against_seed.NOT_COMPARED] * 4  # swings and speed
+    assert any("not the seed's mini slinky" in d for d in entry["setup_differences"])
+    assert any("no gravity and no contact" in d for d in entry["setup_differences"])
+    # The small twist's waves are too long to give a ratio (`measures.checked_wavelength_ratio`): the row says so.
+    ratio = next(r for r in entry["rows"] if r["quantity"].startswith("wavelength"))
+    assert metrics["simulation"]["wavelength_ratio_top_to_bottom"] is None and ratio["run_value"] is None
+    assert ratio["verdict"] == against_seed.NOT_COMPARED
+    assert ratio["why"] == metrics["simulation"]["wavelength_ratio_note"]
+    for row, line in zip(entry["rows"], table):
+        assert f"**{row['verdict']}**" in line and row["seed"] in line
 
 
 def test_large_twist_nonlinear_model_beats_linear(large_report):

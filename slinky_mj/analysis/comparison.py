@@ -78,11 +78,18 @@ SEED_WAVELENGTH_RATIO = (1.38, 0.12)
 BUCKLED_RADIUS_FRACTION = 0.5
 """A vertex this close to the axis (as a fraction of R0) means the helix has buckled: twisting changes
 the radius by n / N0 (seed eq. 3), a few tens of per cent at most in the runs these models describe."""
+MIXED_COORDINATE_KEYS = ("front_speed_axial_m_s", "f1_hz")
+"""What the seed's mixed coordinates make no prediction of (`seed_coordinates_mixed`)."""
 SIDE_VIEW_FRAMES = 6
 """Panels of the side-view figure, spread over the first linear period."""
 TOP_ANGLE_EXPLAINED_MAX = 0.25
 """The verdict names a model closest on the top angle only if its RMS error is at most a quarter of the
 twist; above that it says no model explains the top angle (the demo's best was 46 %)."""
+COORDINATES_MIXED_MIN_RATIO = 1.05
+"""The seed's eqs. 11 and 22 put eq. 9's speed along the wire on the axial length L, so its front on the axis
+and its f1 are S / L times what that speed gives (PHYSICS.md §3). Where S / L exceeds 1.05, the mix alone
+moves them by more than the seed's own stated accuracy (5 %, §9.1), and the report gives them as a defect of
+the formulas, not as errors of a prediction (on the stacked mini slinky S / L is 2 pi R / d = 79)."""
 AXIAL_EXPLAINED_MIN_R2 = 0.75
 """A coupled model explains the vertical motion if its axial length accounts for at least 75 % of the
 variance of the simulated one (R^2 = 1 - MSE / variance). Not an RMS against the range: on the demo the
@@ -287,6 +294,20 @@ def _model_entry(
     return entry
 
 
+def seed_coordinates_mixed(geometry: extract.RunGeometry, seed_entry: dict) -> Optional[dict]:
+    """Where the seed's printed model cannot predict this run's front on the axis nor its f1
+    (`COORDINATES_MIXED_MIN_RATIO`): {wire_over_axial_length (S / L), text (one line: what and why)}; else
+    None. `seed_entry` is the seed model's entry of the metrics (`_model_entry`)."""
+    ratio = geometry.wire_length_m / geometry.axial_length_m
+    if not ratio > COORDINATES_MIXED_MIN_RATIO or seed_entry.get("front_speed_axial_m_s") is None:
+        return None
+    return {"wire_over_axial_length": ratio, "text": (
+        f"The seed's model as printed puts the front at {seed_entry['front_speed_axial_m_s']:.4g} m/s on the axis "
+        f"and f1 at {num(seed_entry['f1_hz'], '.4g')} Hz: not predictions, since its eqs. 11 and 22 take eq. 9's "
+        f"speed along the wire as the speed along the axis, and this wire is S / L = {ratio:.3g} times the "
+        "spring's axial length (PHYSICS.md §3); its errors against the simulation are therefore not given.")}
+
+
 def _material_prediction(geometry: extract.RunGeometry, damping: dict) -> dict:
     """What the material predicts for eq. 20's c and gamma.
 
@@ -337,6 +358,8 @@ def _eq20_entry(fit: Optional[fitting.DampedWaveFit], material: dict) -> dict:
 def _closest(entries: dict, key: str, *, absolute: bool) -> Optional[str]:
     scores = {}
     for name in extract.MODEL_NAMES:
+        if key in MIXED_COORDINATE_KEYS and entries[name].get("coordinates_mixed"):
+            continue
         value = entries[name]["relative_error"].get(key) if not absolute else entries[name].get(key)
         if value is not None and math.isfinite(value):
             scores[name] = abs(value)
@@ -371,7 +394,9 @@ def _verdict(entries: dict, simulation: dict) -> dict:
                 f"Closest on {labels[key]}: {name} ({entry[key]:.4g} vs simulated {simulation[key]:.4g}, "
                 f"{100 * entry['relative_error'][key]:+.1f} %).")
     seed = entries["seed"]["relative_error"].get("f1_hz")
-    if seed is not None:
+    if entries["seed"].get("coordinates_mixed"):
+        lines.append(entries["seed"]["coordinates_mixed"]["text"])
+    elif seed is not None:
         lines.append(
             f"The seed's eq. 22 puts f1 {100 * seed:+.0f} % off the simulation: it divides a speed along the "
             "wire (eq. 9, with G where E belongs) by the axial length.")
@@ -471,6 +496,7 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
         run, geometry, side_view_frames(top.time_s, geometry.linear_period_s))
     simulation["silhouette"] = silhouette_entry(silhouettes, geometry, predictions["nonlinear"])
     entries = {name: _model_entry(p, simulation, geometry, profile, top) for name, p in predictions.items()}
+    entries["seed"]["coordinates_mixed"] = seed_coordinates_mixed(geometry, entries["seed"])
     entries["seed"]["decay"]["gamma_source"] = seed_source
     entries["seed"]["decay"]["envelope_eq21"] = {"damping_per_s": seed_gamma, "time_constant_s": (
         2.0 / seed_gamma if seed_gamma > 0 else None)}

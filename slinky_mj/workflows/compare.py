@@ -1,7 +1,8 @@
 """`slinky-mj compare`: a twist-and-release run against the continuum models, as metrics.json, figures,
 report.md and report.html (the same report as one page, with a 3D replay of the run).
 
-The analysis is :mod:`slinky_mj.analysis.comparison` (what is measured, and how each model is judged),
+The analysis is :mod:`slinky_mj.analysis.comparison` (what is measured, and how each model is judged) and
+:mod:`slinky_mj.analysis.against_seed` (the seed's numbers beside the run's, the table the report opens with),
 the figures :mod:`slinky_mj.viz.compare_figures`, the text :mod:`slinky_mj.workflows.compare_markdown`,
 the page :mod:`slinky_mj.workflows.html_report` (from that text) and :mod:`slinky_mj.viz.replay`; this module runs them and writes the files.
 """
@@ -13,6 +14,7 @@ import json
 import pathlib
 
 from slinky_mj import atomic, runfile
+from slinky_mj.analysis import against_seed
 from slinky_mj.analysis.comparison import analyse, predictability_entry
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.viz.compare_figures import FIGURES
@@ -75,12 +77,14 @@ def report(run_dir, out_dir, *, integrator_damping: bool = True, ensemble_dir=No
     run = runfile.Run(run_dir)
     comparison = analyse(run, integrator_damping=integrator_damping)
     comparison.metrics["predictability"] = predictability_entry(run, ensemble_dir)
+    comparison.metrics["against_seed"] = against_seed.table(comparison.metrics)
     figures = {key: png(draw(comparison)) for key, draw in FIGURES.items()}
     markdown = render_markdown(comparison.metrics, FIGURE_FILES)
     page = html_report.render_html(
         markdown, figures={FIGURE_FILES[key]: data for key, data in figures.items()},
         video_src=None if video is None else html_report.relative_link(video, page_dir=out),
-        video_caption="The run from the side camera", replay_html=replay.html(replay.pack(replay.from_run(run))))
+        video_caption="The run from the side camera", replay_html=replay.html(replay.pack(replay.from_run(run))),
+        lead_sections=1)
     metrics_text = json.dumps(comparison.metrics, indent=2, sort_keys=False) + "\n"
     files = {FIGURE_FILES[key]: data for key, data in figures.items()}
     files.update({METRICS_FILE: metrics_text.encode(), REPORT_FILE: markdown.encode(), HTML_FILE: page.encode()})

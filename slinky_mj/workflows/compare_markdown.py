@@ -3,15 +3,22 @@
 from __future__ import annotations
 
 from slinky_mj.analysis import coils, extract
-from slinky_mj.analysis.comparison import SEED_WAVELENGTH_RATIO
+from slinky_mj.analysis.comparison import MIXED_COORDINATE_KEYS, SEED_WAVELENGTH_RATIO
 from slinky_mj.formats import num, pct
 
 
+SEED_SECTION = "The seed against this run"
+
+
 def render_markdown(metrics: dict, figures: dict) -> str:
-    """report.md from the metrics and {figure key: file name}."""
+    """report.md from the metrics and {figure key: file name}: the seed against the run first
+    (`against_seed`, where `compare` put it), then the run, the verdict and the details."""
     run, sim = metrics["run"], metrics["simulation"]
     lines = [
         "# Dancing slinky: simulation against continuum theory",
+        "",
+        *(_seed_markdown(metrics["against_seed"]) if metrics.get("against_seed") else []),
+        "## Run",
         "",
         f"Run `{run['dir']}`: spring `{run['spring']}`, {run['free_turns']:g} free turns, R0 = "
         f"{1e3 * run['mean_radius_m']:.4g} mm, {run['section']}, {run['material']['name']} "
@@ -51,13 +58,20 @@ def render_markdown(metrics: dict, figures: dict) -> str:
     ]
     for name in extract.MODEL_NAMES:
         m = metrics[name]
-        err = m["relative_error"]
+        # Not a prediction where the seed's coordinates are mixed: the line after the table says why.
+        err = dict(m["relative_error"], **({key: None for key in MIXED_COORDINATE_KEYS}
+                                           if m.get("coordinates_mixed") else {}))
         lines.append(
             f"| {name} | {num(m['c_wire_m_s'])} | {num(m['front_speed_axial_m_s'])} | {num(m['f1_hz'])} "
             f"| {pct(err['f1_hz'])} | {pct(err['front_speed_axial_m_s'])} "
             f"| {num(m['front_speed_axial_tracked_m_s'])} | {num(m['f1_spectral_hz'])} "
             f"| {num(m['top_angle_rms_rad'], '.3g')} | {num(m['top_angle_rms_over_twist'], '.3g')} "
             f"| {num(m['wavelength_ratio_top_to_bottom'], '.3g')} |")
+    mixed = [(name, metrics[name]["coordinates_mixed"]) for name in extract.MODEL_NAMES
+             if metrics[name].get("coordinates_mixed")]
+    lines += ["", *(f"The {name} row gives no front or f1 error: its formulas take the speed along the wire as the "
+                    f"speed along the axis, and S / L = {m['wire_over_axial_length']:.3g} here (PHYSICS.md §3; the "
+                    "first section)." for name, m in mixed)]
     lines += [
         "",
         f"Wavelength ratio: lambda_top / lambda_bottom from the RMS strain of the upper and lower third "
@@ -151,6 +165,23 @@ def render_markdown(metrics: dict, figures: dict) -> str:
         lines += [f"- {name}: {note}" for name, note in model_notes]
         lines.append("")
     return "\n".join(lines)
+
+
+def _seed_markdown(entry: dict) -> list:
+    """The opening section: one row per number the seed measured, its model's and this run's beside it."""
+    lines = [f"## {SEED_SECTION}", "",
+             "| quantity (seed §) | seed, measured | seed's model | this run | verdict | tolerance |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    for r in entry["rows"]:
+        verdict = f"**{r['verdict']}**" + (f": {r['why']}" if r["why"] else "")
+        lines.append(f"| {r['quantity']} (§{r['section']}) | {r['seed']} | {r['seed_model']} | {r['run']} "
+                     f"| {verdict} | {r['tolerance']} |")
+    differences = entry["setup_differences"]
+    lines += ["", "This run is the seed's experiment (its mini slinky standing on a table, base fixed)." if not differences
+              else f"This run is not the seed's experiment: {'; '.join(differences)}."]
+    if entry["seed_model_note"]:
+        lines += ["", entry["seed_model_note"]]
+    return lines + [""]
 
 
 def _contact_energy_markdown(metrics: dict) -> list:

@@ -41,7 +41,7 @@ def relative_link(target: os.PathLike, *, page_dir: os.PathLike) -> str:
 
 
 def render_html(markdown_text: str, *, figures: dict, video_src: Optional[str] = None,
-                video_caption: str = "", replay_html: Optional[str] = None) -> str:
+                video_caption: str = "", replay_html: Optional[str] = None, lead_sections: int = 0) -> str:
     """The page.
 
     Args:
@@ -50,8 +50,8 @@ def render_html(markdown_text: str, *, figures: dict, video_src: Optional[str] =
         video_src: the video's URL relative to the page, or None for no video section.
         video_caption: what the video shows.
         replay_html: `slinky_mj.viz.replay.html(...)`, or None for no replay section.
-
-    The video and the replay go in before the Markdown's first `##` section.
+        lead_sections: `##` sections of the Markdown that come before the video and the replay (the
+            comparison's opening table); 0 puts them before the first.
     """
     md = MarkdownIt("commonmark").enable("table")
     tokens = md.parse(markdown_text)
@@ -70,7 +70,11 @@ def render_html(markdown_text: str, *, figures: dict, video_src: Optional[str] =
                   f'<video id="side-video" controls preload="metadata" src="{html.escape(video_src)}"></video>',
                   f"<figcaption>{html.escape(video_caption)} (<code>{html.escape(video_src)}</code>)</figcaption>",
                   "</figure>"]
-    cut = body.find("<h2>")
+    cut = -1
+    for _ in range(lead_sections + 1):
+        cut = body.find("<h2>", cut + 1)
+        if cut < 0:
+            break
     cut = len(body) if cut < 0 else cut
     return "\n".join([
         "<!DOCTYPE html>", '<html lang="en">', "<head>", '<meta charset="utf-8">',

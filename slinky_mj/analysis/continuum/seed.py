@@ -54,6 +54,7 @@ __all__ = [
     "TABLE1_EXPERIMENTAL_SPEED_M_S",
     "SWINGS_1080_TURNS",
     "PEAK_SPEEDS_1080_M_S",
+    "WAVELENGTH_RATIO_MODEL",
     "SEED_CAMERA_FPS",
     "SEED_PIXEL_M",
     "Table1Fit",
@@ -100,6 +101,9 @@ SWINGS_1080_TURNS = (5.0, 3.75, 2.5)
 """Seed §5.7.1: released from 1080 degrees (3 turns), the top swung about 5 turns, then 3.75, then 2.5."""
 PEAK_SPEEDS_1080_M_S = (0.42857, 0.66667, 0.76190)
 """Seed §5.7.1: speeds of the first three side-view peaks of the 1080 degree run (m/s)."""
+WAVELENGTH_RATIO_MODEL = 1.4
+"""Seed §9.2: its model's top-to-bottom wavelength ratio, "approximately 1.4:1" (the observed ratio, 1.38 +- 0.12,
+is `comparison.SEED_WAVELENGTH_RATIO`)."""
 SEED_CAMERA_FPS = 120.0
 """The seed's camera, a Sony FX30 (§5.2, "high-speed"), gave the 3840 x 2160 frames it measured on (§5.4.2);
 the FX30's highest frame rate at that size is 120 fps. The seed states no frame rate; this is the one its
