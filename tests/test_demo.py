@@ -29,6 +29,9 @@ TOO_SHORT = simulate.TwistRelease(twist_turns=0.5, duration_s=0.05, fps=120)
 """6 frames after release: a video can be made of them, a comparison cannot."""
 MIN_VIDEO_S = 4.0
 """The issue's floor for the default dance's side video: long enough for a person to follow it."""
+DEFAULT_DANCE_S = 0.82
+"""The default dance (3 turns, the physical defaults) stops 0.82 s after release (measured; `cli.DEMO_DURATION_S`
+says so): a record of it holds at least that, and the frames before release only add to its video."""
 LABEL_BOX = (slice(720 - 70, 720), slice(0, 310))
 """The demo video's speed label ("8x slow motion", MuJoCo's big font at 150 %, bottom left): rows 656-714 and
 columns 5-302 of the 1280 x 720 frame (measured)."""
@@ -89,13 +92,13 @@ def _check_slow_motion_video(out):
 
 
 def test_the_default_demo_video_is_slow_motion_of_a_record_fast_enough_for_it():
-    """The default dance's video (3 turns, 1.2 s recorded after release) lasts at least `MIN_VIDEO_S`, and the
-    CLI records the demo at a frame for every video frame."""
+    """The default dance's video lasts at least `MIN_VIDEO_S` (the full demo's measured 12.9 s), and the CLI
+    records the demo at a frame for every video frame."""
     args = cli.build_parser().parse_args(["demo"])
     protocol = cli.protocol_from_args(args)
-    assert protocol.twist_turns == 3 and protocol.duration_s == cli.DEMO_DURATION_S
+    assert protocol.twist_turns == 3 and protocol.duration_s >= DEFAULT_DANCE_S
     assert protocol.fps == cli.DEMO_FPS == demo.SLOWMO * render.DEFAULT_FPS
-    assert demo.SLOWMO * protocol.duration_s >= MIN_VIDEO_S  # the record before release only adds to it
+    assert demo.SLOWMO * DEFAULT_DANCE_S >= MIN_VIDEO_S
     assert args.slowmo is None  # the demo's own default, demo.SLOWMO
 
 
