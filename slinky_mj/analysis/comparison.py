@@ -39,10 +39,15 @@ so model and simulation are compared with one yardstick; the models' own closed-
 headline entries, with the measured ones beside them.  The frame model (fe3d) has no closed-form front:
 its headline front is the one tracked on its own theta(x, t), and its f1 its dominant mode.
 
-Damping given to the models: the run's own absolute damping gamma (``air_damping_per_s``) and
-Kelvin-Voigt time (``material_damping_s``), plus, by default, the Kelvin-Voigt time equivalent to the
-integrator's numerical damping (:func:`slinky_mj.analysis.extract.integrator_kelvin_voigt_time_s`); the seed
-model instead takes the gamma fitted to the simulation's envelope, as the seed calibrates it (§7.3).
+Damping given to the models (:func:`model_damping`, ``damping_given`` of each model in ``metrics.json``):
+the models with a Kelvin-Voigt term (:data:`KELVIN_VOIGT_MODELS`) take the run's hinge damping, the tau that
+gives the wire's loss factor at the spring's fundamental plus ``material_damping_s``, the two added as the
+hinges add them (:func:`slinky_mj.model.backends.common.hinge_damping`), and by default the Kelvin-Voigt
+time equivalent to the integrator's numerical damping
+(:func:`slinky_mj.analysis.extract.integrator_kelvin_voigt_time_s`), with the run's absolute damping gamma
+(``air_damping_per_s``). The seed model instead takes the gamma fitted
+to the simulation's envelope, as the seed calibrates it (§7.3): its eq. 19 has no Kelvin-Voigt term; the
+coupled models have no damping term at all.
 """
 
 from __future__ import annotations
@@ -60,6 +65,7 @@ from slinky_mj.analysis.decay import decay_fits, fit_eq20, stopping
 from slinky_mj.analysis.silhouette import silhouette_entry, silhouette_frames
 from slinky_mj.analysis.continuum import fitting
 from slinky_mj.errors import SlinkyInputError
+from slinky_mj.model.backends.common import hinge_damping
 from slinky_mj.analysis.measures import (F1_MIN_PERIODS, FRONT_THRESHOLD_FRACTION, checked_wavelength_ratio,
                                          fundamental_hz, motion_window, relative_error, tracked_front)
 
@@ -90,6 +96,13 @@ COORDINATES_MIXED_MIN_RATIO = 1.05
 and its f1 are S / L times what that speed gives (PHYSICS.md §3). Where S / L exceeds 1.05, the mix alone
 moves them by more than the seed's own stated accuracy (5 %, §9.1), and the report gives them as a defect of
 the formulas, not as errors of a prediction (on the stacked mini slinky S / L is 2 pi R / d = 79)."""
+KELVIN_VOIGT_MODELS = ("linear", "nonlinear", "fe3d")
+"""The models with a Kelvin-Voigt term, given the run's hinge damping (:func:`model_damping`). The same tau,
+not the loss factor at each model's own modes: the run's hinges are viscous (`slinky_mj.model.dissipation`),
+so its k-th rotational mode loses (2k - 1) eta per radian, and a model that lost eta at every mode would be
+damped less than the run it is compared with."""
+UNDAMPED_MODELS = ("seed_coupled", "coupled")
+"""The models with no damping term: they cannot take the run's loss and run undamped."""
 AXIAL_EXPLAINED_MIN_R2 = 0.75
 """A coupled model explains the vertical motion if its axial length accounts for at least 75 % of the
 variance of the simulated one (R^2 = 1 - MSE / variance). Not an RMS against the range: on the demo the
@@ -313,10 +326,11 @@ def _material_prediction(geometry: extract.RunGeometry, damping: dict) -> dict:
 
     c: the linear front on the axis, c_wire L / S.  gamma: the seed eq. 19 coefficient that gives mode 1
     the decay of the model's damping, gamma_air + tau omega_1^2 (Kelvin-Voigt tau), from the physical
-    damping alone and with the integrator's equivalent tau added.
+    damping alone (the hinges', `hinge_damping`) and with the integrator's equivalent tau added.
     """
     omega1 = 2.0 * math.pi * geometry.wire_wave_speed_m_s / (4.0 * geometry.wire_length_m)
-    physical = geometry.options.air_damping_per_s + geometry.options.material_damping_s * omega1**2
+    tau_hinges = hinge_damping(geometry.slinky, geometry.options).kelvin_voigt_time_s
+    physical = geometry.options.air_damping_per_s + tau_hinges * omega1**2
     with_integrator = damping["damping_per_s"] + damping["kelvin_voigt_time_s"] * omega1**2
     return {
         "wave_speed_axial_m_s": geometry.wire_wave_speed_m_s * geometry.axial_length_m / geometry.wire_length_m,
@@ -460,11 +474,8 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
                          centred=extract.rotation_profile(run, points="wire_about_centres", geometry=geometry),
                          axisymmetry=extract.axisymmetry(run, geometry=geometry))
 
+    damping = model_damping(geometry, integrator_damping=integrator_damping)
     tau_integrator = extract.integrator_kelvin_voigt_time_s(geometry) if integrator_damping else 0.0
-    damping = {
-        "damping_per_s": geometry.options.air_damping_per_s,
-        "kelvin_voigt_time_s": geometry.options.material_damping_s + tau_integrator,
-    }
     decay = simulation["decay"]
     seed_gamma, seed_source = 0.0, "none (no envelope could be fitted)"
     if decay["exponential"] is not None and decay["exponential"]["damping_per_s"] > 0:
@@ -498,6 +509,8 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
     entries = {name: _model_entry(p, simulation, geometry, profile, top) for name, p in predictions.items()}
     entries["seed"]["coordinates_mixed"] = seed_coordinates_mixed(geometry, entries["seed"])
     entries["seed"]["decay"]["gamma_source"] = seed_source
+    for name, prediction in predictions.items():
+        entries[name]["damping_given"] = _damping_given(name, prediction, damping, seed_source)
     entries["seed"]["decay"]["envelope_eq21"] = {"damping_per_s": seed_gamma, "time_constant_s": (
         2.0 / seed_gamma if seed_gamma > 0 else None)}
 
@@ -537,6 +550,53 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
         metrics=json_ready(metrics), geometry=geometry, profile=profile, side=side, top=top,
         predictions=predictions, decay=decay, silhouettes=silhouettes,
     )
+
+
+def model_damping(geometry: extract.RunGeometry, *, integrator_damping: bool = True) -> dict:
+    """The damping of the models with a Kelvin-Voigt term (`KELVIN_VOIGT_MODELS`), as the keywords
+    ``damping_per_s`` and ``kelvin_voigt_time_s`` of `extract.predict_linear` and its kin: the run's air gamma
+    (1/s), and its hinges' Kelvin-Voigt time (`hinge_damping`: the loss factor's at the fundamental plus
+    ``material_damping_s``) plus, with ``integrator_damping``, the integrator's equivalent
+    (`extract.integrator_kelvin_voigt_time_s`), in s. Each is a damper k tau on the same strain rate, so
+    their times add.
+    """
+    tau_integrator = extract.integrator_kelvin_voigt_time_s(geometry) if integrator_damping else 0.0
+    return {
+        "damping_per_s": geometry.options.air_damping_per_s,
+        "kelvin_voigt_time_s": hinge_damping(geometry.slinky, geometry.options).kelvin_voigt_time_s + tau_integrator,
+    }
+
+
+def _hinge_entry(geometry: extract.RunGeometry) -> dict:
+    """The run's hinge damping (`hinge_damping`) and what it is made of, for ``metrics.json``."""
+    hinge = hinge_damping(geometry.slinky, geometry.options)
+    return {
+        "loss_factor": hinge.loss_factor,
+        "fundamental_hz": hinge.fundamental_rad_s / (2.0 * math.pi),
+        "loss_kelvin_voigt_time_s": hinge.loss_time_s,
+        "material_damping_s": hinge.material_damping_s,
+        "kelvin_voigt_time_s": hinge.kelvin_voigt_time_s,
+    }
+
+
+def _damping_given(name: str, prediction: extract.ModelPrediction, damping: dict, seed_source: str) -> dict:
+    """What a model was damped with (``damping_given`` in ``metrics.json``): ``kind`` (``kelvin_voigt``,
+    ``absolute`` or ``none``), ``takes_loss_factor``, and the numbers. A Kelvin-Voigt model's tau is the one
+    it ran with, which the nonlinear solver may have raised to carry a shock (its notes say so); its loss
+    factor at its own fundamental is 2 pi f1 tau (the small-oscillation f1 for the nonlinear model)."""
+    if name in KELVIN_VOIGT_MODELS:
+        tau = prediction.damping.get("kelvin_voigt_time_s", damping["kelvin_voigt_time_s"])
+        f1 = prediction.extra.get("f1_small_oscillation_hz", prediction.f1_hz)
+        return {
+            "kind": "kelvin_voigt", "takes_loss_factor": True,
+            "kelvin_voigt_time_s": tau, "kelvin_voigt_time_given_s": damping["kelvin_voigt_time_s"],
+            "damping_per_s": prediction.damping.get("damping_per_s", damping["damping_per_s"]),
+            "model_f1_hz": f1, "loss_factor_at_model_f1": None if f1 is None else 2.0 * math.pi * f1 * tau,
+        }
+    if name in UNDAMPED_MODELS:
+        return {"kind": "none", "takes_loss_factor": False}
+    return {"kind": "absolute", "takes_loss_factor": False,
+            "damping_per_s": prediction.damping.get("damping_per_s", 0.0), "source": seed_source}
 
 
 def _contact_entry(run, geometry) -> dict:
@@ -580,6 +640,7 @@ def _run_entry(run, geometry, top, integrator_damping, tau_integrator) -> dict:
         "integrator": geometry.integrator,
         "integrator_damping_in_models": integrator_damping,
         "integrator_kelvin_voigt_time_s": tau_integrator,
+        "hinge_damping": _hinge_entry(geometry),
         "frames_after_release": int(top.time_s.size),
         "duration_after_release_s": float(top.time_s[-1]),
         "linear_period_s": geometry.linear_period_s,

@@ -15,7 +15,9 @@ eta(w1) = eta at the spring's rotational fundamental w1 = 2 pi c_wire / (4 S) (P
   wire would ring a little longer;
 - a mode below w1 (the slow sag of a hanging spring) loses less than the material says.
 
-`ModelOptions.material_damping_s` adds a Kelvin-Voigt time of its own on top (the user's, not a handbook's).
+`ModelOptions.material_damping_s` adds a Kelvin-Voigt time of its own on top (the user's, not a handbook's):
+both are dampers c = k tau on the same hinge, so their times add (`HingeDamping`). The continuum models of
+`compare` take that same tau (`slinky_mj.analysis.comparison`), so that they are damped as the run is.
 
 Restitution. A coefficient of restitution e is the ratio of rebound to approach speed in a normal impact.
 The contact is a linear spring-damper x'' = -w^2 x - 2 zeta w x' (MuJoCo's direct `solref` form, which is
@@ -29,6 +31,7 @@ at w h = 0.1. `damping_ratio_for_restitution` inverts it; e below `restitution_f
 (0.048) is given the largest damping the explicit step allows.
 """
 
+import dataclasses
 import math
 
 import scipy.optimize
@@ -39,6 +42,31 @@ from slinky_mj.errors import SlinkyInputError
 def retardation_time_s(loss_factor: float, fundamental_rad_s: float) -> float:
     """Kelvin-Voigt retardation time tau with loss factor eta at the fundamental: tau = eta / w1."""
     return loss_factor / fundamental_rad_s
+
+
+@dataclasses.dataclass(frozen=True)
+class HingeDamping:
+    """The Kelvin-Voigt damping c = k tau of every hinge, and what its tau is made of.
+
+    Attributes:
+        loss_factor: the wire's eta (`ModelOptions.loss_factor_of`).
+        fundamental_rad_s: w1 (rad/s), where eta is matched (`retardation_time_s`).
+        material_damping_s: the user's own retardation time (`ModelOptions.material_damping_s`).
+    """
+
+    loss_factor: float
+    fundamental_rad_s: float
+    material_damping_s: float
+
+    @property
+    def loss_time_s(self) -> float:
+        """tau of the loss factor alone, eta / w1 (s)."""
+        return retardation_time_s(self.loss_factor, self.fundamental_rad_s)
+
+    @property
+    def kelvin_voigt_time_s(self) -> float:
+        """The hinge's whole tau (s): two dampers k tau_a and k tau_b on one hinge are one of k (tau_a + tau_b)."""
+        return self.material_damping_s + self.loss_time_s
 
 
 # The largest contact damping ratio: the damper 2 zeta w is integrated with the step's start velocity, stable

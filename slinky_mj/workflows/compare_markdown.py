@@ -31,13 +31,7 @@ def render_markdown(metrics: dict, figures: dict) -> str:
         f"`{run['options']['backend']}`, integrator `{run['integrator']}`, step {num(run['timestep_s'])} s; "
         f"gravity {run['options']['gravity']}, contact {run['options']['contact']}.",
         "",
-        "Damping given to the linear, nonlinear and fe3d models: gamma = "
-        f"{run['options']['air_damping_per_s']:.4g} 1/s, "
-        f"Kelvin-Voigt tau = {run['options']['material_damping_s']:.4g} s (material)"
-        + (f" + {run['integrator_kelvin_voigt_time_s']:.3g} s (the integrator's numerical damping)."
-           if run["integrator_damping_in_models"] and run["integrator_kelvin_voigt_time_s"] else ".")
-        + f" The seed model: gamma = {metrics['seed']['decay']['model_damping'].get('damping_per_s', 0.0):.4g} 1/s "
-        f"({metrics['seed']['decay']['gamma_source']}).",
+        *_damping_markdown(metrics),
         "",
         "## Verdict",
         "",
@@ -165,6 +159,44 @@ def render_markdown(metrics: dict, figures: dict) -> str:
         lines += [f"- {name}: {note}" for name, note in model_notes]
         lines.append("")
     return "\n".join(lines)
+
+
+def _ms(seconds: float) -> str:
+    return f"{1e3 * seconds:.3g} ms"
+
+
+def damping_line(name: str, given: dict, run: dict) -> str:
+    """One line of what a model was damped with (its ``damping_given``, `comparison._damping_given`)."""
+    if given["kind"] == "none":
+        return f"{name}: undamped; the model has no damping term, so it cannot take the run's loss."
+    if given["kind"] == "absolute":
+        return (f"{name}: absolute gamma = {given['damping_per_s']:.4g} 1/s, {given['source']}; its eq. 19 has no "
+                "Kelvin-Voigt term, so it cannot take the run's loss factor.")
+    hinge, tau = run["hinge_damping"], given["kelvin_voigt_time_s"]
+    loss = (f"eta {hinge['loss_factor']:.3g} at f1 = {hinge['fundamental_hz']:.3g} Hz, the run's hinges' loss "
+            "factor")
+    parts = [(hinge["loss_kelvin_voigt_time_s"], loss)]
+    if hinge["material_damping_s"]:
+        parts.append((hinge["material_damping_s"], "material damping"))
+    if run["integrator_damping_in_models"] and run["integrator_kelvin_voigt_time_s"]:
+        parts.append((run["integrator_kelvin_voigt_time_s"], "the integrator's numerical damping"))
+    made_of = (f" ({loss})" if len(parts) == 1 else
+               " = " + " + ".join(f"{_ms(value)} ({what})" for value, what in parts))
+    the_runs = f"{_ms(given['kelvin_voigt_time_given_s'])}{made_of}"
+    tau_text = (the_runs if tau == given["kelvin_voigt_time_given_s"] else
+                f"{_ms(tau)}, raised to carry a shock (its notes) from the run's {the_runs}")
+    own = ("" if given["loss_factor_at_model_f1"] is None else
+           f"; eta {given['loss_factor_at_model_f1']:.3g} at the model's own f1 = {given['model_f1_hz']:.3g} Hz")
+    return f"{name}: Kelvin-Voigt tau = {tau_text}, air gamma = {given['damping_per_s']:.4g} 1/s{own}."
+
+
+def _damping_markdown(metrics: dict) -> list:
+    """What each model was damped with, one line each (`damping_line`)."""
+    return ["Damping given to each model (a model with a Kelvin-Voigt term takes the run's own hinge damping tau: "
+            "the loss factor's, the material damping's and the integrator's equivalent add, as dampers k tau on "
+            "one strain rate do):", "",
+            *(f"- {damping_line(name, metrics[name]['damping_given'], metrics['run'])}"
+              for name in extract.MODEL_NAMES)]
 
 
 def _seed_markdown(entry: dict) -> list:

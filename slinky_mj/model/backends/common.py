@@ -23,6 +23,14 @@ def joint_name(i: int, k: int) -> str:
     return f"{segment_name(i)}_{JOINT_SUFFIXES[k]}"
 
 
+def hinge_damping(slinky: Slinky, options: ModelOptions) -> dissipation.HingeDamping:
+    """The Kelvin-Voigt damping of every hinge: the user's retardation time plus the one that gives the wire's
+    loss factor at the whole spring's rotational fundamental (`timestep.fundamental_rad_s`)."""
+    return dissipation.HingeDamping(loss_factor=options.loss_factor_of(slinky),
+                                    fundamental_rad_s=timestep.fundamental_rad_s(slinky),
+                                    material_damping_s=options.material_damping_s)
+
+
 @dataclasses.dataclass(frozen=True)
 class SegmentProperties:
     """Mass, inertia and the three hinge stiffnesses of one segment.
@@ -58,9 +66,7 @@ class SegmentProperties:
         l = helix.arc_length_m
         stiffness = np.array([mat.shear_pa * j, mat.young_pa * i_out, mat.young_pa * i_in]) / l
         area = section.area_m2
-        # Kelvin-Voigt: the user's retardation time plus the one with the wire's loss factor at the fundamental.
-        retardation_s = options.material_damping_s + dissipation.retardation_time_s(
-            options.loss_factor_of(slinky), timestep.fundamental_rad_s(slinky))
+        retardation_s = hinge_damping(slinky, options).kelvin_voigt_time_s
         return cls(slinky=slinky, mass_kg=mat.density_kg_m3 * area * l, stiffness_n_m_per_rad=stiffness,
                    damping_n_m_s_per_rad=stiffness * retardation_s,
                    rod_inertia_factors_m2=np.array([(i_in + i_out) / area, i_out / area, i_in / area]),
