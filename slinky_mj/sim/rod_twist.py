@@ -1,0 +1,150 @@
+"""The dancing slinky on MuJoCo's rod (`slinky_mj.model.rod`): base pinned, the hub turns the top
+`twist_turns` at `twist_rate_turns_s`, the spring settles under the discrete integrator's own damping, the
+hub's hold (`rod.HOLD_NAMES`) is switched off, and the top vertex's unwrapped azimuth is recorded.
+
+It is the rod's own twist-and-release, beside `protocols.TwistRelease` and `simulate.run` rather than
+through them: the run loop reads a chain of bodies (`observe.SpringObserver`), and a flex has none. Its
+frames carry the keys `measures.dance` reads, so the first swing is measured by the one definition the
+chain's runs use.
+"""
+
+import dataclasses
+import math
+import time
+
+import mujoco
+import numpy as np
+
+from slinky_mj.analysis import measures
+from slinky_mj.errors import SlinkyInputError
+from slinky_mj.model import rod
+from slinky_mj.model.params import ModelOptions, Slinky
+
+
+@dataclasses.dataclass(frozen=True)
+class RodTwistRelease:
+    """The protocol's numbers: twist (turns, signed), drive rate (turns/s), settling and recorded times (s)
+    and frame rate (1/s). The step is the model's (`rod.build`)."""
+
+    twist_turns: float = 2.0
+    twist_rate_turns_s: float = 2.0
+    settle_s: float = 0.5
+    duration_s: float = 0.4
+    fps: float = 480.0
+
+    def __post_init__(self):
+        for name in ("twist_rate_turns_s", "settle_s", "duration_s", "fps"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise SlinkyInputError(f"{name} must be a positive number (got {value!r})")
+        if not math.isfinite(self.twist_turns):
+            raise SlinkyInputError(f"twist_turns must be a finite number (got {self.twist_turns!r})")
+
+    @property
+    def twist_rad(self) -> float:
+        return 2.0 * math.pi * self.twist_turns
+
+    @property
+    def drive_s(self) -> float:
+        return abs(self.twist_turns) / self.twist_rate_turns_s
+
+
+@dataclasses.dataclass(frozen=True)
+class RodRun:
+    """A finished rod run.
+
+    Attributes:
+      frames: {time_s, top_angle_rad, released, energy_elastic_j, energy_kinetic_j, energy_gravity_j}, each
+        (nframe,), time from release (negative before it), the top vertex's azimuth unwrapped from its rest
+        azimuth; the keys `measures.dance` reads.
+      summary: top_angle_after_twist_rad, elastic_energy_at_release_j, kinetic_energy_at_release_j,
+        hub_torque_at_release_n_m, wall_s_per_sim_s_prepare, wall_s_per_sim_s_release, timestep_s,
+        segments_per_turn, young_pa.
+    """
+
+    frames: dict
+    summary: dict
+
+    def dance(self) -> dict:
+        return measures.dance(self.frames, self.summary)
+
+
+class _Reader:
+    """The rod's readings: its top azimuth, unwrapped step by step, and its energies."""
+
+    def __init__(self, model: mujoco.MjModel):
+        self.model = model
+        self.top = model.nflexvert - 1
+        self.unwrapped_rad = 0.0
+        self._last_rad = 0.0
+
+    def step(self, data: mujoco.MjData) -> None:
+        x, y = data.flexvert_xpos[self.top, :2]
+        azimuth = math.atan2(y, x)
+        self.unwrapped_rad += (azimuth - self._last_rad + math.pi) % (2.0 * math.pi) - math.pi
+        self._last_rad = azimuth
+
+    def gravity_j(self, data: mujoco.MjData) -> float:
+        return -float(np.sum(self.model.body_mass[:, None] * data.xipos * self.model.opt.gravity))
+
+    def energies_j(self, data: mujoco.MjData) -> tuple:
+        """(elastic, kinetic, gravity): MuJoCo's potential (the rod's bending and torsion and gravity, under
+        `mjENBL_ENERGY`) less gravity, its kinetic energy, and gravity."""
+        gravity = self.gravity_j(data)
+        return float(data.energy[0]) - gravity, float(data.energy[1]), gravity
+
+
+def run(slinky: Slinky, options: ModelOptions, protocol: RodTwistRelease) -> RodRun:
+    """Twist, settle, release and record the rod (module docstring)."""
+    built = rod.build(slinky, options)
+    model = built.compile()
+    dt = built.timestep_s
+    model.opt.enableflags |= mujoco.mjtEnableBit.mjENBL_ENERGY
+    data = mujoco.MjData(model)
+    reader = _Reader(model)
+    servo = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, rod.HUB_SERVO)
+    connects = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, name) for name in rod.HOLD_NAMES]
+    mujoco.mj_forward(model, data)
+    reader.step(data)
+
+    frames = {key: [] for key in ("time_s", "top_angle_rad", "released", "energy_elastic_j", "energy_kinetic_j",
+                                  "energy_gravity_j")}
+    frame_every = max(1, round(1.0 / (protocol.fps * dt)))
+
+    def record(t_from_release: float, released: bool) -> None:
+        elastic, kinetic, gravity = reader.energies_j(data)
+        for key, value in zip(frames, (t_from_release, reader.unwrapped_rad, released, elastic, kinetic, gravity)):
+            frames[key].append(value)
+
+    prepare_s = protocol.drive_s + protocol.settle_s
+    n_prepare = int(math.ceil(prepare_s / dt))
+    start = time.perf_counter()
+    for _ in range(n_prepare):
+        data.ctrl[servo] = protocol.twist_rad * min(data.time / protocol.drive_s, 1.0)
+        mujoco.mj_step(model, data)
+        reader.step(data)
+    wall_prepare = time.perf_counter() - start
+
+    mujoco.mj_forward(model, data)
+    reader.step(data)
+    elastic, kinetic, _ = reader.energies_j(data)
+    summary = {"top_angle_after_twist_rad": reader.unwrapped_rad, "elastic_energy_at_release_j": elastic,
+               "kinetic_energy_at_release_j": kinetic,
+               "hub_torque_at_release_n_m": float(data.actuator_force[servo]),
+               "timestep_s": dt, "segments_per_turn": options.segments_per_turn,
+               "young_pa": built.young_pa}
+    data.eq_active[connects] = 0
+    t_release = data.time
+    record(0.0, True)
+    n_release = int(math.ceil(protocol.duration_s / dt))
+    start = time.perf_counter()
+    for k in range(1, n_release + 1):
+        mujoco.mj_step(model, data)
+        # mj_step leaves the kinematics and energies of the state it stepped from, one step back.
+        reader.step(data)
+        if k % frame_every == 0:
+            record(data.time - dt - t_release, True)
+    wall_release = time.perf_counter() - start
+    summary["wall_s_per_sim_s_prepare"] = wall_prepare / (n_prepare * dt)
+    summary["wall_s_per_sim_s_release"] = wall_release / (n_release * dt)
+    return RodRun(frames={key: np.asarray(value) for key, value in frames.items()}, summary=summary)
