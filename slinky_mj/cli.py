@@ -76,9 +76,11 @@ def add_model_arguments(parser: argparse.ArgumentParser) -> None:
                    help="the wire's loss factor eta (tan delta), >= 0; 0 turns it off (default: the material's)")
 
 
-# What the demo records after release. Under the physical defaults its dance (3 turns, friction 0.3) stops at
-# 0.82 s (`stopping_time_s`); 1.2 s shows it at rest as well. The protocol's 2 s cost 4.5 min of the demo's
-# 5.4 (simulating at the contact's 1.4e-5 s step), most of it spent on a spring at rest.
+# The demo's longest record after release. Under the physical defaults its dance (3 turns, friction 0.3) stops at
+# 0.82 s (`stopping_time_s`), and the record ends once the top has been still for the stopping rule's half
+# period and the margin (`protocols.DEFAULT_STOP_MARGIN_S`), before this; a fixed --duration-s records that
+# long. 1.2 s shows the default dance at rest as well. The protocol's 2 s cost 4.5 min of the demo's 5.4
+# (simulating at the contact's 1.4e-5 s step), most of it spent on a spring at rest.
 DEMO_DURATION_S = 1.2
 # The demo's record rate: its video is 8x slow motion at 30 fps (`demo.SLOWMO`, `render.DEFAULT_FPS`), which
 # needs 240 recorded frames a second for each video frame to show one of its own (the twist protocol's 60 fps
@@ -180,8 +182,11 @@ def _cmd_generate(args) -> int:
     return 0
 
 
-def add_protocol_arguments(parser: argparse.ArgumentParser) -> None:
-    from slinky_mj.sim import simulate
+def add_protocol_arguments(parser: argparse.ArgumentParser, *, ends_when_still: bool = False) -> None:
+    """The experiment's options. `ends_when_still`: the command ends a twist's record once the top has stopped
+    (`protocols.DEFAULT_STOP_MARGIN_S` after it) unless a --duration-s alone asks for a fixed record; else
+    it records the whole duration unless --stop-margin-s is given (`protocol_from_args`)."""
+    from slinky_mj.sim import protocols, simulate
 
     g = parser.add_argument_group("experiment")
     g.add_argument("--protocol", default="twist",
@@ -195,7 +200,19 @@ def add_protocol_arguments(parser: argparse.ArgumentParser) -> None:
                         "eqs. 3-4) and settles, twist turns the top from rest at the twist rate (default: "
                         f"equilibrium up to {simulate.EQUILIBRIUM_START_MAX_TURNS:g} turns, twist beyond, where the "
                         "servo's twist buckles)")
-    g.add_argument("--duration-s", type=float, help="time recorded after release (default: protocol's)")
+    g.add_argument("--duration-s", type=float,
+                   help="time recorded after release, or the longest with --stop-margin-s (default: protocol's)"
+                        + ("; given alone, a fixed record of that length" if ends_when_still else ""))
+    from slinky_mj.analysis import measures
+
+    stop_rule = (f"the top below {100 * measures.STOP_SPEED_FRACTION:g} %% of its release rate for "
+                 f"{measures.STOP_MIN_STILL_PERIODS:g} linear periods, as summary.json's stopping_time_s")
+    g.add_argument("--stop-margin-s", type=float, metavar="S",
+                   help=f"twist: end the record S seconds after the top has stopped ({stop_rule}), --duration-s "
+                        "being the longest record; summary.json's record_ended says how it ended (default: "
+                        + (f"{protocols.DEFAULT_STOP_MARGIN_S:g} s, unless a --duration-s alone asks for a fixed "
+                           "record)" if ends_when_still else "none, the whole --duration-s is recorded)"))
+    parser.set_defaults(ends_when_still=ends_when_still)
     g.add_argument("--fps", type=float, help="recorded frames per second (default: protocol's)")
     g.add_argument("--settle-kinetic-ratio", type=float, help="settled when kinetic < ratio x elastic energy")
     walk = simulate.StairsWalk
@@ -220,15 +237,33 @@ def protocol_from_args(args):
     if args.protocol not in simulate.PROTOCOLS:
         raise SlinkyInputError(f"unknown protocol {args.protocol!r}; choose one of {', '.join(simulate.PROTOCOLS)}")
     cls = simulate.PROTOCOLS[args.protocol]
-    kwargs = {k: v for k, v in (("duration_s", args.duration_s), ("fps", args.fps),
+    duration = args.duration_s if args.duration_s is not None else getattr(args, "longest_record_s", None)
+    kwargs = {k: v for k, v in (("duration_s", duration), ("fps", args.fps),
                                 ("settle_kinetic_ratio", args.settle_kinetic_ratio)) if v is not None}
     if cls is simulate.TwistRelease:
-        kwargs.update(twist_turns=args.twist_turns, twist_rate_turns_s=args.twist_rate_turns_s, start=args.start)
+        kwargs.update(twist_turns=args.twist_turns, twist_rate_turns_s=args.twist_rate_turns_s, start=args.start,
+                      stop_margin_s=stop_margin_from_args(args))
+    elif args.stop_margin_s is not None:
+        raise SlinkyInputError(f"--stop-margin-s ends a twist's record when its top stops; the {args.protocol} "
+                               "protocol records its whole --duration-s: drop --stop-margin-s")
     if cls is simulate.StairsWalk:
         kwargs.update(step_height_m=1e-3 * args.step_height_mm, step_depth_m=1e-3 * args.step_depth_mm,
                       steps=args.steps, tip_angle_deg=args.tip_angle_deg, place=args.place,
                       reach=args.reach)
     return cls(**kwargs)
+
+
+def stop_margin_from_args(args) -> Optional[float]:
+    """The twist's early-stop margin: --stop-margin-s where given (checked: `protocols.check_stop_margin_s`);
+    else, for a command that ends when still (`add_protocol_arguments`), `protocols.DEFAULT_STOP_MARGIN_S`
+    unless a --duration-s given alone asks for a fixed record; else None (the whole duration)."""
+    from slinky_mj.sim import protocols
+
+    if args.stop_margin_s is not None:
+        return protocols.check_stop_margin_s(args.stop_margin_s)
+    if getattr(args, "ends_when_still", False) and args.duration_s is None:
+        return protocols.DEFAULT_STOP_MARGIN_S
+    return None
 
 
 def _cmd_simulate(args) -> int:
@@ -258,7 +293,7 @@ def _print_summary(summary: dict) -> None:
     keys = ("radius_after_twist_m", "length_after_twist_m", "top_angle_after_twist_rad", "f1_hz",
             "front_speed_axial_m_s", "bottom_onset_s", "collapse_time_s", "hanging_length_m", "steps_descended",
             "walking", "failure", "step_period_s", "step_period_std_s", "max_penetration_m",
-            "penetration_fraction", "prepare_wall_s", "prepared_from_cache", "us_per_step",
+            "penetration_fraction", "record_ended", "record_s", "prepare_wall_s", "prepared_from_cache", "us_per_step",
             "sim_seconds_per_wall_second", "bodies", "timestep_s")
     for key in keys:
         value = summary.get(key)
@@ -269,14 +304,15 @@ def _print_summary(summary: dict) -> None:
 def _cmd_bench(args) -> int:
     import pathlib
 
-    from slinky_mj.sim import simulate
+    from slinky_mj.sim import protocols, simulate
     from slinky_mj.workflows import bench
 
     out = pathlib.Path(args.out)
     if not out.is_dir():
         raise SlinkyInputError(f"output folder {str(out)!r} does not exist; create it or pass another --out")
     turns = tuple(int(t) for t in args.scaling_turns.split(","))
-    demo = simulate.TwistRelease(duration_s=DEMO_DURATION_S) if args.demo else None
+    demo = (simulate.TwistRelease(duration_s=DEMO_DURATION_S, stop_margin_s=protocols.DEFAULT_STOP_MARGIN_S)
+            if args.demo else None)
     report = bench.run(backends=tuple(args.backends.split(",")), quick=args.quick, steps=args.steps,
                        repeats=args.repeats, scaling_turns=turns, dance=args.dance, stairs=args.stairs, demo=demo,
                        progress=lambda label, be: print(f"timing {be}: {label}", file=sys.stderr, flush=True))
@@ -362,7 +398,8 @@ def _cmd_reproduce(args) -> int:
     from slinky_mj.workflows import reproduce
 
     plan = reproduce.Plan.quick(args.material) if args.quick else reproduce.Plan(material=args.material)
-    plan = dataclasses.replace(plan, workers=args.workers)
+    plan = dataclasses.replace(plan, workers=args.workers,
+                               **({} if args.stop_margin_s is None else {"stop_margin_s": args.stop_margin_s}))
     reproduce.run(plan, args.out, progress=True, resume=args.resume)
     print(f"{args.out}/reproduce.md")
     print(f"{args.out}/reproduce.html")
@@ -376,13 +413,17 @@ def _cmd_calibrate(args) -> int:
     warp_batch.check_engine(args.engine)
     if (args.data is None) == (args.example is None):
         raise SlinkyInputError("give a DATA.csv record or --example NAME (one of them)")
+    margin = stop_margin_from_args(args)
+    if args.stop_margin_s is not None and args.example in calibrate_speeds.EXAMPLES:
+        raise SlinkyInputError(f"--example {args.example} reads front speeds from a fixed "
+                               f"{calibrate_speeds.RECORD_S:g} s record; drop --stop-margin-s")
     for flag in ("young_factors", "frictions", "restitutions", "members"):
         if getattr(args, flag) is not None and args.example != JOINT_EXAMPLE:
             raise SlinkyInputError(f"--{flag.replace('_', '-')} sets the grid of --example {JOINT_EXAMPLE} only; drop it")
     if args.example in calibrate_speeds.EXAMPLES:
         return _calibrate_speeds(args, calibrate_speeds.EXAMPLES[args.example]())
     if args.example == JOINT_EXAMPLE:
-        return _calibrate_joint(args)
+        return _calibrate_joint(args, margin)
     if args.fit is None:
         args.fit = "damping,friction"
     if args.example is not None:
@@ -397,7 +438,7 @@ def _cmd_calibrate(args) -> int:
     slinky, options = slinky_from_args(args), options_from_args(args)
     result = calibrate.calibrate(slinky, options, target, [n.strip() for n in args.fit.split(",") if n.strip()],
                                  max_iterations=args.max_iterations, workers=args.workers, progress=True,
-                                 engine=args.engine)
+                                 engine=args.engine, stop_margin_s=margin)
     path = calibrate.write(result, slinky, options, out)
     if not result.improved:
         print("warning: no step improved on the start (a rough, stick-slip misfit); the values are the start "
@@ -431,7 +472,7 @@ def _calibration_folder(args):
     return out
 
 
-def _calibrate_joint(args) -> int:
+def _calibrate_joint(args, stop_margin_s: Optional[float]) -> int:
     from slinky_mj.workflows import calibrate_joint
 
     if args.fit not in (None, "young,friction", "friction,young"):
@@ -444,7 +485,7 @@ def _calibrate_joint(args) -> int:
     calibrate_joint.check_grid(**grid)
     out = _calibration_folder(args)
     result = calibrate_joint.calibrate(slinky, options, out / "cells", workers=args.workers, progress=True,
-                                       engine=args.engine, **grid)
+                                       engine=args.engine, stop_margin_s=stop_margin_s, **grid)
     path = calibrate_joint.write(result, slinky, options, out)
     b = result["best"]
     print(f"young = {b['young_pa']:.4g} Pa ({b['young_pa_range'][0]:.3g}-{b['young_pa_range'][1]:.3g}), "
@@ -544,7 +585,7 @@ def add_engine_argument(parser: argparse.ArgumentParser, runs: str) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from slinky_mj.sim import cache
+    from slinky_mj.sim import cache, protocols
 
     parser = _Parser(prog="slinky-mj", description=__doc__, epilog=(
         "A spring's preparation (twisted or hung, and settled) is kept in the cache of prepared springs, "
@@ -594,7 +635,7 @@ def build_parser() -> argparse.ArgumentParser:
     ens = sub.add_parser("ensemble", help="N runs under seeded perturbations, and the statistics of their swings, "
                          "stopping time, decay law and front speed (ensemble.json, members.csv)")
     add_model_arguments(ens)
-    add_protocol_arguments(ens)
+    add_protocol_arguments(ens, ends_when_still=True)
     ens.add_argument("--members", type=int, default=16, help="ensemble size (default: 16)")
     ens.add_argument("--perturb", default="twist=1e-3,friction=0.02",
                      help="relative standard deviations, KEY=SIGMA,... with KEY twist, friction, air_damping, "
@@ -641,10 +682,12 @@ def build_parser() -> argparse.ArgumentParser:
     com.set_defaults(func=_cmd_compare)
     demo = sub.add_parser("demo", help="the main job: simulate, render a video, write a comparison report")
     add_model_arguments(demo)
-    add_protocol_arguments(demo)
+    add_protocol_arguments(demo, ends_when_still=True)
     demo.add_argument("--out", default="renders/demo", help="output folder (default: renders/demo)")
     demo.add_argument("--slowmo", type=float, help="slow-motion factor of the side video (default 8; 1: real time)")
-    demo.set_defaults(func=_cmd_demo, duration_s=DEMO_DURATION_S, fps=DEMO_FPS)
+    # The longest record is the demo's own where --duration-s is not given; --duration-s stays None then, so
+    # that a given one can ask for a fixed record (`stop_margin_from_args`).
+    demo.set_defaults(func=_cmd_demo, longest_record_s=DEMO_DURATION_S, fps=DEMO_FPS)
     rep = sub.add_parser("reproduce", help="the seed's programme in simulation: Table 1, experiments 1-3, the "
                                            "1080 degree run, lubrication, damping, limits, smallest visible twist")
     rep.add_argument("--out", required=True)
@@ -654,6 +697,10 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("--resume", action="store_true",
                      help="reuse the finished recordings in --out that are this plan's runs (same parameters, "
                           "complete, same MuJoCo) and simulate only the rest; every measure and report is made again")
+    rep.add_argument("--stop-margin-s", type=float, metavar="S",
+                     help="end each ensemble member's record S seconds after its top has stopped, the plan's "
+                          f"duration being the longest (default {protocols.DEFAULT_STOP_MARGIN_S:g} s); the single "
+                          "runs record their whole durations, which their time series and fits need")
     rep.set_defaults(func=_cmd_reproduce)
     cal = sub.add_parser("calibrate", help="fit damping and friction (and optionally E) to a measured top-angle record")
     cal.add_argument("data", nargs="?", help="CSV with a time (s) column and an angle column (Appendix E style)")
@@ -666,7 +713,13 @@ def build_parser() -> argparse.ArgumentParser:
                      help="unit of the angle column unless its name ends in _deg or _rad (default deg)")
     cal.add_argument("--angle-column", help="which column holds the angle (default: the first that is not time)")
     cal.add_argument("--twist-turns", type=float, help="the twist at release (default: the record's first angle)")
-    cal.add_argument("--duration-s", type=float, help="for --example: seconds simulated after release")
+    cal.add_argument("--duration-s", type=float,
+                     help="for --example: seconds simulated after release, or the longest with --stop-margin-s; "
+                          "given alone, a fixed record of that length")
+    cal.add_argument("--stop-margin-s", type=float, metavar="S",
+                     help="end each run S seconds after its top has stopped (the swings are over by then; default "
+                          f"{protocols.DEFAULT_STOP_MARGIN_S:g} s unless a --duration-s alone asks for a fixed record; "
+                          "not for seed-table1, whose front speeds are read from a fixed 0.4 s)")
     cal.add_argument("--max-iterations", type=int, default=8, help="residual evaluations of the least squares")
     cal.add_argument("--workers", type=int, help="processes for the Jacobian's runs (default 1)")
     cal.add_argument("--out", required=True, help="folder for calibration.json, overlay.png, calibration.md")
@@ -679,7 +732,7 @@ def build_parser() -> argparse.ArgumentParser:
     cal.add_argument("--members", type=int, help="--example seed-joint: members of each cell's 1080 degree ensemble "
                                                  "(default 3)")
     add_model_arguments(cal)
-    cal.set_defaults(func=_cmd_calibrate)
+    cal.set_defaults(func=_cmd_calibrate, ends_when_still=True)
     ben = sub.add_parser("bench", help="time each backend; writes bench.json and bench.md")
     ben.add_argument("--out", default=".", help="folder for bench.json and bench.md (default: .)")
     ben.add_argument("--backends", default="subtree,chain")

@@ -87,6 +87,9 @@ def test_a_hung_spring_is_cached_too():
 def test_another_protocol_setting_or_spring_is_another_entry():
     _run()
     _run(dataclasses.replace(TWIST, duration_s=0.05))  # the duration is not part of the preparation
+    # Nor is when the record may end (`stop_margin_s`): a run that ends when its top stops is released from
+    # the same preparation.
+    assert _run(dataclasses.replace(TWIST, stop_margin_s=0.05)).summary["prepared_from_cache"]
     assert len(cache.entries()) == 1
     assert not _run(dataclasses.replace(TWIST, twist_turns=0.4)).summary["prepared_from_cache"]
     assert len(cache.entries()) == 2

@@ -112,3 +112,38 @@ def test_bad_records_are_one_line_errors(tmp_path, capsys, make, message):
 def test_a_target_without_times_cannot_fix_young(tmp_path, capsys):
     assert cli.main(["calibrate", "--example", "seed-1080", "--fit", "damping,young", "--out", str(tmp_path)]) == 2
     assert "cannot fix E" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("extra, margin, duration", [
+    ([], "default", 2.0),
+    (["--duration-s", "1.5"], None, 1.5),
+    (["--duration-s", "1.5", "--stop-margin-s", "0.3"], 0.3, 1.5),
+    (["--stop-margin-s", "0"], 0.0, 2.0),
+])
+def test_calibrate_ends_its_runs_when_the_top_stops_unless_a_duration_alone_asks_for_a_fixed_record(
+        tmp_path, monkeypatch, extra, margin, duration):
+    """The fit reads the swings, which are over once the top has stopped; a --duration-s alone asks for
+    fixed records, and with --stop-margin-s it is the longest. The joint fit's 1080 degree members alike."""
+    from slinky_mj.sim import protocols
+    from slinky_mj.workflows import calibrate_joint
+
+    asked = []
+
+    def stop_here(*args, **kwargs):
+        asked.append((args, kwargs))
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(calibrate, "calibrate", stop_here)
+    monkeypatch.setattr(calibrate_joint, "calibrate", stop_here)
+    expected = protocols.DEFAULT_STOP_MARGIN_S if margin == "default" else margin
+    assert cli.main(["calibrate", "--example", "seed-1080", *extra, "--out", str(tmp_path / "a")]) == 130
+    (_, _, target, _), kwargs = asked[-1]
+    assert kwargs["stop_margin_s"] == expected and target.duration_s == duration
+    assert cli.main(["calibrate", "--example", "seed-joint", *extra, "--out", str(tmp_path / "b")]) == 130
+    assert asked[-1][1]["stop_margin_s"] == expected
+
+
+def test_a_calibration_run_with_a_margin_ends_when_its_top_stops():
+    problem = calibrate._Problem(presets.preset("mini"), ModelOptions(), calibrate.seed_1080(), ["friction"],
+                                 workers=1, progress=None, stop_margin_s=0.2)
+    assert problem.protocol.stop_margin_s == 0.2 and problem.protocol.duration_s == 2.0

@@ -78,3 +78,49 @@ def test_simulate_refuses_a_restitution_outside_0_1_and_writes_nothing(tmp_path)
     result = _run("simulate", "--restitution", "2", "--duration-s", "0.01", "--out", str(out))
     assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1
     assert "restitution" in result.stderr and not out.exists()
+
+
+@pytest.mark.parametrize("command", [["simulate"], ["demo"], ["ensemble"], ["reproduce", "--quick"],
+                                     ["calibrate", "--example", "seed-1080"], ["calibrate", "--example", "seed-joint"]],
+                         ids=lambda c: " ".join(c))
+@pytest.mark.parametrize("margin", ["-0.1", "nan", "inf"])
+def test_a_bad_early_stop_margin_is_one_line_exit_2_and_nothing_written(tmp_path, capsys, command, margin):
+    out = tmp_path / "out"
+    assert cli.main([*command, "--stop-margin-s", margin, "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"slinky-mj {command[0]}: error: the early-stop margin must be a finite number")
+    assert "--stop-margin-s" in err and "\n" not in err
+    assert not out.exists()
+
+
+def test_a_margin_is_refused_where_nothing_ends_early(tmp_path, capsys):
+    for command in (["simulate", "--protocol", "drop"], ["calibrate", "--example", "seed-table1"]):
+        assert cli.main([*command, "--stop-margin-s", "0.1", "--out", str(tmp_path / "out")]) == 2
+        err = capsys.readouterr().err.strip()
+        assert "--stop-margin-s" in err and "\n" not in err
+    assert not list(tmp_path.iterdir())
+
+
+def test_which_commands_end_a_record_when_the_top_stops():
+    """demo and ensemble end when still by default (`protocols.DEFAULT_STOP_MARGIN_S`); a --duration-s alone
+    asks for a fixed record, and with --stop-margin-s it is the longest; simulate, sweep and converge record
+    the whole duration unless --stop-margin-s is given. The demo's longest record is its own."""
+    from slinky_mj.sim import protocols
+
+    parse = cli.build_parser().parse_args
+
+    def protocol(*argv):
+        return cli.protocol_from_args(parse([*argv, "--out", "x"] if argv[0] != "sweep" else
+                                            [*argv, "--grid", "friction=0.3", "--out", "x.csv"]))
+
+    for command in ("demo", "ensemble"):
+        assert protocol(command).stop_margin_s == protocols.DEFAULT_STOP_MARGIN_S
+        fixed = protocol(command, "--duration-s", "2")
+        assert (fixed.duration_s, fixed.stop_margin_s) == (2.0, None)
+        capped = protocol(command, "--duration-s", "2", "--stop-margin-s", "0.3")
+        assert (capped.duration_s, capped.stop_margin_s) == (2.0, 0.3)
+    assert protocol("demo").duration_s == protocol("demo", "--stop-margin-s", "0").duration_s == cli.DEMO_DURATION_S
+    assert protocol("ensemble").duration_s == protocols.TwistRelease.duration_s
+    for command in ("simulate", "sweep", "converge"):
+        assert protocol(command).stop_margin_s is None
+        assert protocol(command, "--stop-margin-s", "0.25").stop_margin_s == 0.25

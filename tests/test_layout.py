@@ -92,9 +92,10 @@ def test_the_run_loop_names_no_protocol():
 
 def test_every_protocol_has_the_behaviour_the_loop_calls():
     calls = ("model_options", "add_fixture", "fixture_ids", "initial_state", "drive", "prepared_observables",
-             "release", "observables")
+             "release", "record_end_reason", "observables")
     for cls in protocols.PROTOCOLS.values():
         protocol = cls()
         assert all(callable(getattr(protocol, c)) for c in calls), cls
+        assert protocol.stop_margin_s is None, cls  # by default every record runs its whole duration
         assert protocol.drive_s >= 0.0 and isinstance(protocol.twist_rad, float)
         assert isinstance(protocol.settles, bool), cls

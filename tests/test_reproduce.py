@@ -13,7 +13,7 @@ import pytest
 from slinky_mj import cli, runfile
 from slinky_mj.model import derived, presets
 from slinky_mj.analysis import programme
-from slinky_mj.sim import resume
+from slinky_mj.sim import protocols, resume
 from slinky_mj.viz import browser, replay
 from slinky_mj.workflows import reproduce
 from slinky_mj.errors import SlinkyInputError
@@ -367,11 +367,42 @@ def test_the_camera_takes_the_recorded_frames_nearest_its_own():
     assert programme.camera_frames(coarse, 120.0).tolist() == list(range(coarse.size))
 
 
+def test_only_the_ensembles_end_their_records_when_the_top_stops(quick, tmp_path, monkeypatch):
+    """The ensembles' members end `Plan.stop_margin_s` after their top has stopped, `long_duration_s` at most;
+    the single runs record their whole durations (`reproduce._long_protocol` says why). --stop-margin-s sets
+    the plan's margin."""
+    plan = reproduce.Plan()
+    assert plan.stop_margin_s == reproduce.Plan.quick().stop_margin_s == protocols.DEFAULT_STOP_MARGIN_S
+    assert reproduce._long_protocol(plan).stop_margin_s == plan.stop_margin_s
+    _, tasks = reproduce.plan_tasks(plan, tmp_path)
+    assert all(task[0].protocol.stop_margin_s is None for task in tasks)
+    out, numbers = quick
+    members = sorted(out.glob("ensemble_*/members/*/summary.json"))
+    assert members
+    quick_plan = reproduce.Plan.quick()
+    for path in members:
+        summary = json.loads(path.read_text())
+        assert summary["stop_margin_s"] == quick_plan.stop_margin_s
+        assert summary["record_longest_s"] == quick_plan.long_duration_s
+        assert summary["record_ended"] in ("top stopped", "duration")
+        if summary["record_ended"] == "top stopped":
+            ends_s = summary["stopping_time_s"] + quick_plan.stop_margin_s
+            assert ends_s <= summary["record_s"] < quick_plan.long_duration_s
+    for row in numbers["friction"]:
+        summary = json.loads((out / row["run"] / "run" / "summary.json").read_text())
+        assert summary["record_ended"] == "duration" and summary["stop_margin_s"] is None
+    planned = []
+    monkeypatch.setattr(reproduce, "run", lambda plan, out, **kwargs: planned.append(plan))
+    assert cli.main(["reproduce", "--quick", "--stop-margin-s", "0.3", "--out", str(tmp_path / "r")]) == 0
+    assert planned[0].stop_margin_s == 0.3 and planned[0].long_duration_s == quick_plan.long_duration_s
+
+
 def test_unknown_material_is_an_input_error(tmp_path):
     assert cli.main(["reproduce", "--quick", "--material", "unobtainium", "--out", str(tmp_path)]) == 2
 
 
 def test_bad_plans_are_input_errors(tmp_path):
-    for bad in (dict(frictions=(-0.1,)), dict(twists=()), dict(visible_min_s=5.0), dict(workers=0)):
+    for bad in (dict(frictions=(-0.1,)), dict(twists=()), dict(visible_min_s=5.0), dict(workers=0),
+                dict(stop_margin_s=-0.1), dict(stop_margin_s=math.nan)):
         with pytest.raises(SlinkyInputError):
             reproduce.run(dataclasses.replace(reproduce.Plan.quick(), **bad), tmp_path)

@@ -9,7 +9,7 @@ import pytest
 
 from slinky_mj import stopping
 from slinky_mj.model import presets
-from slinky_mj.sim import recording, simulate
+from slinky_mj.sim import protocols, recording, simulate
 from slinky_mj.analysis.continuum import fe3d, section as continuum_section
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions
@@ -335,3 +335,93 @@ def test_a_dropped_interrupt_is_not_printed_and_is_raised_again_at_the_next_chec
         sys.unraisablehook = hook
         signal.signal(signal.SIGTERM, handlers[0])
         signal.signal(signal.SIGINT, handlers[1])
+
+
+STOPPING_TURNS = 2
+STOPPING_TWIST = simulate.TwistRelease(twist_turns=1.0, duration_s=1.2, fps=240)
+"""A short spring with contact and coil friction (the defaults, 8 segments a turn) given a turn: its top stops
+at 0.66 s and stays still to 1.5 s (measured); the rule's stillness is half its 0.08 s linear period."""
+EARLY_MARGIN_S = protocols.DEFAULT_STOP_MARGIN_S
+ENERGY_BUDGET_RTOL = 1e-4
+"""The energy budget is summed to the end of the record, and the spring at rest after the stop still loses a
+little: from 0.85 to 1.0 s, 7e-7 of the loss, moving the shares by up to 4e-6 of themselves (measured)."""
+RUN_SPEED_KEYS = ("us_per_step", "sim_seconds_per_wall_second", "prepare_wall_s", "prepared_from_cache")
+"""Summary entries that say how fast the run went, not what it measured."""
+RECORD_KEYS = ("frames", "record_ended", "record_s", "stop_margin_s", "energy_budget")
+"""Summary entries that say how long the record is (the energy budget is summed over it)."""
+
+
+def test_a_record_that_ends_when_the_top_stops_measures_what_the_whole_record_measures(tmp_path):
+    from slinky_mj.analysis import extract, measures
+    from slinky_mj.sim import resume
+
+    slinky = dataclasses.replace(presets.preset("mini"), turns=STOPPING_TURNS)
+    options = ModelOptions(segments_per_turn=8)
+    early_twist = dataclasses.replace(STOPPING_TWIST, stop_margin_s=EARLY_MARGIN_S)
+    full = simulate.run_to_dir(slinky, options, STOPPING_TWIST, tmp_path / "full")
+    early = simulate.run_to_dir(slinky, options, early_twist, tmp_path / "early")
+    assert early.summary["prepared_from_cache"]  # the margin is no part of the preparation (nor of its key)
+    f, e = full.summary, early.summary
+    frame_s = 1.0 / STOPPING_TWIST.fps
+    assert f["record_ended"] == "duration" and f["stop_margin_s"] is None
+    assert f["record_s"] == pytest.approx(STOPPING_TWIST.duration_s, abs=frame_s)
+    assert e["record_ended"] == "top stopped" and e["stop_margin_s"] == EARLY_MARGIN_S
+    assert e["record_longest_s"] == f["record_longest_s"] == STOPPING_TWIST.duration_s
+    # It ended at the first check after the top had been still for the rule's stillness and the margin.
+    geometry = extract.run_geometry(recording.Run(tmp_path / "early"))
+    still_s = measures.stop_still_s(wave_speed_wire_m_s=geometry.wire_wave_speed_m_s,
+                                    wire_length_m=geometry.wire_length_m)
+    ends_at_s = e["stopping_time_s"] + still_s + EARLY_MARGIN_S
+    assert ends_at_s <= e["record_s"] <= ends_at_s + simulate.RECORD_END_CHECK_S + frame_s
+    assert e["record_s"] < f["record_s"] - 0.3  # 0.85 s against 1.2 s (measured)
+    # The same steps: its frames are the first of the whole record's, bit for bit.
+    n = e["frames"]
+    assert n == len(early.frames["time_s"]) < f["frames"]
+    for name in recording.FRAME_FIELDS:
+        np.testing.assert_array_equal(early.frames[name], full.frames[name][:n], err_msg=name)
+    # And the same measures: everything the summary measures, and what ensembles and converge read.
+    for key in set(f) | set(e):
+        if key not in RUN_SPEED_KEYS + RECORD_KEYS:
+            assert e[key] == f[key], key
+    for key, value in f["energy_budget"].items():
+        if not key.endswith("_end_j"):  # a reading at the record's last frame
+            assert e["energy_budget"][key] == pytest.approx(value, rel=ENERGY_BUDGET_RTOL), key
+    assert measures.dance(early.frames, e) == measures.dance(full.frames, f)
+    # The run file and summary.json say the same: a complete recording of those frames, and how it ended.
+    run = recording.Run(tmp_path / "early")
+    assert run.attrs["complete"] and not run.attrs["truncated"] and run.attrs["record_ended"] == "top stopped"
+    assert len(run["time_s"]) == n and run["time_s"][-1] == e["record_s"]
+    assert run.summary["record_ended"] == "top stopped" and run.summary["record_s"] == e["record_s"]
+    # --resume reuses each recording for the protocol that made it, and not for the other.
+    assert resume.recorded(tmp_path / "early", slinky, options, early_twist) is not None
+    assert resume.recorded(tmp_path / "early", slinky, options, STOPPING_TWIST) is None
+    other_margin = dataclasses.replace(early_twist, stop_margin_s=2 * EARLY_MARGIN_S)
+    assert resume.recorded(tmp_path / "early", slinky, options, other_margin) is None
+    assert resume.recorded(tmp_path / "full", slinky, options, STOPPING_TWIST) is not None
+    assert resume.recorded(tmp_path / "full", slinky, options, early_twist) is None
+
+
+def test_a_recording_older_than_the_early_end_is_reused_as_a_whole_record(tmp_path):
+    """A run file written before `stop_margin_s` existed has no such field in its protocol: it ran its whole
+    duration, as `stop_margin_s=None` does, and `--resume` reuses it for that."""
+    import h5py
+    import json
+
+    from slinky_mj.sim import resume
+
+    slinky = dataclasses.replace(presets.preset("mini"), turns=2)
+    options = ModelOptions(segments_per_turn=8, **FREE)
+    protocol = simulate.TwistRelease(twist_turns=0.3, duration_s=0.05, fps=200)
+    simulate.run_to_dir(slinky, options, protocol, tmp_path)
+    with h5py.File(tmp_path / recording.RUN_FILE, "r+") as f:
+        params = json.loads(f.attrs["params_json"])
+        del params["protocol"]["stop_margin_s"]
+        f.attrs["params_json"] = json.dumps(params)
+    assert resume.recorded(tmp_path, slinky, options, protocol) is not None
+    assert resume.recorded(tmp_path, slinky, options, dataclasses.replace(protocol, stop_margin_s=0.1)) is None
+
+
+@pytest.mark.parametrize("margin", [-0.1, float("nan"), float("inf"), "0.1"])
+def test_a_bad_early_stop_margin_is_refused(margin):
+    with pytest.raises(SlinkyInputError, match="early-stop margin.*--stop-margin-s"):
+        simulate.TwistRelease(stop_margin_s=margin)

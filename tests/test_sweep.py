@@ -193,3 +193,19 @@ def test_ctrl_c_on_the_command_line_keeps_finished_runs_and_a_rerun_does_the_res
     assert rerun.returncode == 0, rerun.stderr
     assert len(_read_csv(out)) == 4
     assert all((runs / name).read_text() == text for name, text in finished.items())
+
+
+def test_a_twist_that_records_its_whole_duration_keeps_the_id_it_had_before_early_ends():
+    """A sweep resumed after `stop_margin_s` was added finds its finished rows: a twist without a margin
+    hashes as the protocol did without the field; one with a margin is another run."""
+    import hashlib
+
+    point = {"twist_turns": 0.1}
+    protocol = BASE["base_protocol"]
+    fields = {k: v for k, v in dataclasses.asdict(protocol).items() if k != "stop_margin_s"}
+    doc = {"point": point, "slinky": dataclasses.asdict(BASE["base_slinky"]),
+           "options": dataclasses.asdict(BASE["base_options"]), "protocol": {"name": protocol.name, **fields}}
+    before = hashlib.sha256(json.dumps(doc, sort_keys=True, default=str).encode()).hexdigest()[:16]
+    assert sweep.run_id(point, **BASE) == before
+    early = dict(BASE, base_protocol=dataclasses.replace(protocol, stop_margin_s=0.1))
+    assert sweep.run_id(point, **early) != before

@@ -206,3 +206,26 @@ def test_a_warp_sweep_agrees_with_the_c_sweep_on_the_first_extremum(tmp_path):
         assert abs(swing_w - swing_c) < FIRST_SWING_TOLERANCE * abs(swing_c), (rc["friction"], swing_c, swing_w)
     swing_0, swing_1 = (r["first_swing_extremum_turns"] - 1.0 for r in c)
     assert abs(swing_1 - swing_0) > FIRST_SWING_TOLERANCE * abs(swing_0)
+
+
+@needs_warp
+def test_a_world_whose_record_may_end_is_recorded_no_further_while_the_batch_goes_on(tmp_path, monkeypatch):
+    """Members of one batch end their records each when its protocol says so (`warp_batch._step_all`): here
+    the first once 0.1 s is recorded (the protocol's question stubbed), the second at its duration."""
+    end_s = 0.1
+
+    def record_end_reason(self, built, time_s, top_angle_rad):
+        return "top stopped" if self.stop_margin_s is not None and time_s[-1] >= end_s else None
+
+    monkeypatch.setattr(simulate.TwistRelease, "record_end_reason", record_end_reason)
+    prepared = simulate.prepare(SPRING, OPTIONS, TWIST)
+    early = dataclasses.replace(prepared, protocol=dataclasses.replace(TWIST, stop_margin_s=0.0))
+    runs = warp_batch.release_all([early, prepared], [None, None], [tmp_path / "0", tmp_path / "1"])
+    short, whole = (r.summary for r in runs)
+    assert short["record_ended"] == "top stopped" and whole["record_ended"] == "duration"
+    assert end_s <= short["record_s"] <= end_s + simulate.RECORD_END_CHECK_S + 1.0 / TWIST.fps
+    assert whole["record_s"] == pytest.approx(DURATION_S, abs=1.0 / TWIST.fps)
+    n = short["frames"]
+    np.testing.assert_array_equal(runs[0].frames["time_s"], runs[1].frames["time_s"][:n])
+    saved = json.loads((tmp_path / "0" / "summary.json").read_text())
+    assert saved["record_ended"] == "top stopped" and saved["frames"] == n

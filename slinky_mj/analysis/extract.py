@@ -36,7 +36,7 @@ import numpy as np
 import scipy.interpolate
 
 from slinky_mj.model import derived, helix as helix_lib
-from slinky_mj.analysis import coils
+from slinky_mj.analysis import coils, measures
 from slinky_mj.analysis.continuum import coupled, fe3d, fitting, linear, nonlinear, seed
 from slinky_mj.analysis.continuum import section as section_lib
 from slinky_mj.analysis.continuum._modal import released_mode_response
@@ -223,13 +223,13 @@ def run_geometry(run) -> RunGeometry:
     first = int(np.flatnonzero(released)[0])
     heights = run["wire_height_m"][first]
     num_segments = heights.size - 1
-    num_fixed = int(round(options.fixed_base_turns / slinky.turns * num_segments))
+    num_fixed = fixed_segments(slinky, fixed_base_turns=options.fixed_base_turns, num_segments=num_segments)
     free_turns = slinky.turns * (num_segments - num_fixed) / num_segments
     step = _step_choice(run)
     timestep = step.get("timestep_s", run.summary.get("timestep_s"))
     return RunGeometry(
         slinky=slinky, options=options, free_turns=free_turns,
-        wire_length_m=slinky.wire_length_m * (num_segments - num_fixed) / num_segments,
+        wire_length_m=free_wire_length_m(slinky, fixed_base_turns=options.fixed_base_turns, num_segments=num_segments),
         axial_length_m=float(heights[-1] - heights[num_fixed]),
         twist_rad=float(run["top_angle_rad"][first]),
         twist_turns_commanded=float(protocol.get("twist_turns", float("nan"))),
@@ -238,6 +238,18 @@ def run_geometry(run) -> RunGeometry:
         timestep_s=None if timestep is None else float(timestep),
         integrator=step.get("integrator", run.summary.get("integrator")),
     )
+
+
+def fixed_segments(slinky: Slinky, *, fixed_base_turns: float, num_segments: int) -> int:
+    """The chain's segments in the taped base turns (`ModelOptions.fixed_base_turns`), below the free part."""
+    return int(round(fixed_base_turns / slinky.turns * num_segments))
+
+
+def free_wire_length_m(slinky: Slinky, *, fixed_base_turns: float, num_segments: int) -> float:
+    """S of the free part (m): the wire above the taped base turns, on a chain of `num_segments` segments
+    (`RunGeometry.wire_length_m`; the live run's early end reads the same, `protocols.TwistRelease`)."""
+    fixed = fixed_segments(slinky, fixed_base_turns=fixed_base_turns, num_segments=num_segments)
+    return slinky.wire_length_m * (num_segments - fixed) / num_segments
 
 
 def _step_choice(run) -> dict:
@@ -353,11 +365,19 @@ def rest_azimuth_rad(geometry: RunGeometry) -> np.ndarray:
 
 
 def axisymmetry(run, *, geometry: Optional[RunGeometry] = None) -> dict:
-    """`coils.axisymmetry` of a run after release: its free coils' centres against the mean coil radius
-    at rest, and the free part's largest axial extent (its highest vertex above the base vertex) against
-    its length at release."""
+    """`coils.axisymmetry` of a run's dance: its free coils' centres against the mean coil radius at rest, and
+    the free part's largest axial extent (its highest vertex above the base vertex) against its length at
+    release, over the frames from release to the top's stop (`measures.motion_window`: all of them where it
+    never stops). Over the whole record the rms and the 95th percentile would weigh in the spring at rest
+    after the stop, and so change with the record's length (a record that ends when the top stops,
+    `protocols.TwistRelease.stop_margin_s`, would read otherwise than a longer one)."""
     geometry = geometry or run_geometry(run)
-    wire = wire_points_m(run, geometry=geometry)
+    top = top_angle(run)
+    stop = measures.stopping_time_for_s(top.time_s, top.angle_rad, twist_rad=geometry.twist_rad,
+                                        wave_speed_wire_m_s=geometry.wire_wave_speed_m_s,
+                                        wire_length_m=geometry.wire_length_m)
+    dance = measures.motion_window(top.time_s, stop)
+    wire = wire_points_m(run, geometry=geometry)[dance]
     free = wire[:, geometry.base_vertex:]
     centres = coils.coil_centres_m(wire, geometry.segments_per_turn)[:, geometry.base_vertex:]
     extent = free[..., 2].max(axis=1) - wire[0, geometry.base_vertex, 2]

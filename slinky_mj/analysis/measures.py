@@ -9,12 +9,14 @@ Definitions (turns are 2 pi rad; time 0 is the release):
   are refined between frames (`refine_extremum`).
 * **f1**: `fundamental_hz`, the top angle's spectral peak over the motion before the stop, given only
   where the top swings through `F1_MIN_PERIODS` periods.
-* **Stopping time**: `stopping_time_for_s` (summary.json's, the same as the comparison report's).
+* **Stopping time**: `stopping_time_for_s` (summary.json's, the same as the comparison report's); a record
+  may end once it says so (`stopped_for_s`).
 * **Decay law**: `swing_envelope`, the better of the exponential and linear envelope of the
   half swings, with its R^2.
 * **Energy lost by t**: the fraction of the mechanical energy at release that is gone at time t.
 * **Axial symmetry**: the coil centres' offset from the axis over R and the largest axial extent over
-  the length at release (:mod:`slinky_mj.analysis.coils`, summary.json's ``axisymmetry``).
+  the length at release, over the dance (from release to the stop, `motion_window`;
+  :mod:`slinky_mj.analysis.coils`, summary.json's ``axisymmetry``).
 * **Energy budget**: `energy_budget`, the J each mechanism took by the end of the record and its share.
 * **Predictability horizon** between two runs: the first time their top angles differ by more than
   `HORIZON_TURNS`; None when they never do within the shorter record (no finite horizon).
@@ -357,8 +359,32 @@ def stopping_time_for_s(time_s, top_angle_rad, *, twist_rad: float, wave_speed_w
     threshold = STOP_SPEED_FRACTION * abs(twist_rad) * wave_speed_wire_m_s / wire_length_m
     if not threshold > 0 or len(time_s) < 2:
         return None
+    still_s = stop_still_s(wave_speed_wire_m_s=wave_speed_wire_m_s, wire_length_m=wire_length_m)
+    return stopping_time_s(time_s, top_angle_rad, threshold_rad_s=threshold, min_still_s=still_s)
+
+
+def stop_still_s(*, wave_speed_wire_m_s: float, wire_length_m: float) -> float:
+    """How long the top must stay still before `stopping_time_for_s` calls it stopped (s):
+    `STOP_MIN_STILL_PERIODS` linear periods 4 S / c_wire."""
     period = 1.0 / derived.rotational_frequency_hz(wire_wave_speed_m_s=wave_speed_wire_m_s, wire_length_m=wire_length_m)
-    return stopping_time_s(time_s, top_angle_rad, threshold_rad_s=threshold, min_still_s=STOP_MIN_STILL_PERIODS * period)
+    return STOP_MIN_STILL_PERIODS * period
+
+
+def stopped_for_s(time_s, top_angle_rad, *, twist_rad: float, wave_speed_wire_m_s: float,
+                  wire_length_m: float) -> Optional[float]:
+    """How long the record has gone on since `stopping_time_for_s` first says, on it, that the top has stopped
+    (s): the record's end less the stop and the stillness the rule needs (`stop_still_s`); None while it does
+    not say so. A record that ends some time after that moment holds the stop a longer one holds, unless the
+    top moves again later (`protocols.TwistRelease.stop_margin_s`).
+
+    Args:
+        time_s, top_angle_rad: shape (nt,), release-relative times (s) and the unwrapped top angle (rad).
+    """
+    stop = stopping_time_for_s(time_s, top_angle_rad, twist_rad=twist_rad, wave_speed_wire_m_s=wave_speed_wire_m_s,
+                               wire_length_m=wire_length_m)
+    if stop is None:
+        return None
+    return float(time_s[-1]) - stop - stop_still_s(wave_speed_wire_m_s=wave_speed_wire_m_s, wire_length_m=wire_length_m)
 
 
 def linear_envelope_zero_s(linear_envelope: Optional[dict]) -> Optional[float]:

@@ -13,9 +13,12 @@ this order, without knowing which protocol it runs:
    settle (`settling`; the preparation then ends once its motion has died away);
 7. `prepared_observables(model, data, fixture)`: what is measured at the end of preparation;
 8. `release(model, data, fixture)`: what t = 0 switches off;
-9. `observables(built, run, after)`: what `summary.json` measures on the record.
+9. `record_end_reason(built, time_s, top_angle_rad)`: after release, every `simulate.RECORD_END_CHECK_S`
+   of simulated time, whether the record may end before `duration_s` (why, or None to go on);
+10. `observables(built, run, after)`: what `summary.json` measures on the record.
 
-Its `drive_label` and `settle_label` name the preparation's two stages in the progress (`progress`).
+Its `drive_label` and `settle_label` name the preparation's two stages in the progress (`progress`), and its
+`stop_margin_s` says how it may end early (None: it records the whole `duration_s`).
 
 Twist-and-release (seed §5.2-5.3): a top clamp, like the seed's servo, is welded to the top segment. It
 can slide freely along the spring axis (twisting changes the length, seed eq. 4) and a stiff position
@@ -94,6 +97,19 @@ and length 85 against 47 mm), a state the computed pose does not reach, so the d
 def default_start(twist_turns: float) -> str:
     """`equilibrium` up to `EQUILIBRIUM_START_MAX_TURNS` of twist either way, `twist` beyond."""
     return "equilibrium" if abs(twist_turns) <= EQUILIBRIUM_START_MAX_TURNS else "twist"
+
+
+DEFAULT_STOP_MARGIN_S = 0.1
+"""The twist's early-stop margin where a command ends its records once the top has stopped (`demo`, `ensemble`,
+`reproduce`'s ensembles, `calibrate`; `TwistRelease.stop_margin_s`). A top held by coil friction can stick for
+about the stopping rule's half period and slip again: in 11 stopping runs of 2- and 3-turn springs (8 segments a
+turn, 1 and 2 turns of twist, friction 0.15, 0.3 and 0.6, 1.5 s recorded) the rule said "stopped" twice before
+the real stop, both on the 2-turn spring (half period 40 ms), whose top stuck for 44 and 48 ms and moved again 4
+and 8 ms after the rule spoke. No top moved again later, to the end of its record (0.2-1.3 s after the rule
+spoke; the 10-turn mini at 3 turns, 8 a turn, friction 0.3 and 0.15, stopped once each, at 2.03 and 0.96 s, and
+stayed still to 2.5 s). 0.1 s is 12 times the latest of those and 2.5 of the short spring's half periods; on the
+mini it adds half of its 0.2 s half period. The default demo's video then shows the spring at rest for at least
+0.3 s (2.4 s at 8x)."""
 # Drop: the bottom has started to move when it is this many wire thicknesses from where it hung.
 DROP_ONSET_THICKNESSES = 0.5
 # Drop: the collapse (the top has caught up with the bottom) is the first minimum of the axial extent
@@ -116,11 +132,23 @@ def _check_common(p) -> None:
         raise SlinkyInputError("settling needs a positive kinetic-energy ratio and a positive longest wait")
 
 
+def check_stop_margin_s(margin_s: Optional[float]) -> Optional[float]:
+    """The early-stop margin (`TwistRelease.stop_margin_s`) if it is None or a finite number of seconds >= 0,
+    else a one-line SlinkyInputError; for callers that check it before anything runs."""
+    if margin_s is not None and not (isinstance(margin_s, (int, float)) and math.isfinite(margin_s) and margin_s >= 0):
+        raise SlinkyInputError(f"the early-stop margin must be a finite number of seconds >= 0 (got {margin_s!r}); "
+                               "fix --stop-margin-s")
+    return margin_s
+
+
 @dataclasses.dataclass(frozen=True)
 class TwistRelease:
     """The dancing slinky: base fixed, top twisted `twist_turns` (any real), settled, released. `start`: put in
     its computed twisted equilibrium (`equilibrium`), or turned from rest by the servo at `twist_rate_turns_s`
-    (`twist`, the seed's way and the reference; `STARTS`); None chooses by the twist (`default_start`)."""
+    (`twist`, the seed's way and the reference; `STARTS`); None chooses by the twist (`default_start`).
+    `stop_margin_s`: None records the whole `duration_s`; a number of seconds ends the record that long after
+    the top has stopped by `measures.stopping_time_for_s`'s rule (`record_end_reason`), `duration_s` then
+    being the longest record."""
 
     twist_turns: float = 3.0
     twist_rate_turns_s: float = 2.0
@@ -130,6 +158,7 @@ class TwistRelease:
     max_settle_s: float = 5.0
     settle_damping_s: Optional[float] = None
     start: Optional[str] = None
+    stop_margin_s: Optional[float] = None
 
     name = "twist"
     settles = True
@@ -145,6 +174,7 @@ class TwistRelease:
             object.__setattr__(self, "start", default_start(self.twist_turns))
         if self.start not in STARTS:
             raise SlinkyInputError(f"unknown start {self.start!r}; choose one of {', '.join(STARTS)} (fix --start)")
+        check_stop_margin_s(self.stop_margin_s)
 
     @property
     def twist_rad(self) -> float:
@@ -237,6 +267,27 @@ class TwistRelease:
         data.qvel[fixture["clamp_dofs"]] = 0.0
         data.ctrl[fixture["servo"]] = data.qpos[fixture["clamp_turn_qpos"]]
 
+    def record_end_reason(self, built: BuiltModel, time_s: np.ndarray, top_angle_rad: np.ndarray) -> Optional[str]:
+        """Why the record may end: "top stopped", once it has gone on `stop_margin_s` past the moment
+        `measures.stopping_time_for_s` first says the top has stopped (`measures.stopped_for_s`, read on the
+        frames as `observables` reads the recorded run: the twist at release, the free part's wire); None
+        before, and always without a margin.
+
+        Args:
+            time_s, top_angle_rad: shape (nt,), the frames after release: times from the release (s) and the
+                unwrapped top angle (rad).
+        """
+        if self.stop_margin_s is None or len(time_s) < 2:
+            return None
+        from slinky_mj.analysis import extract, measures
+
+        slinky = built.slinky
+        still_s = measures.stopped_for_s(
+            time_s, top_angle_rad, twist_rad=float(top_angle_rad[0]), wave_speed_wire_m_s=slinky.wire_wave_speed_m_s,
+            wire_length_m=extract.free_wire_length_m(slinky, fixed_base_turns=built.options.fixed_base_turns,
+                                                     num_segments=built.helix.num_segments))
+        return "top stopped" if still_s is not None and still_s >= self.stop_margin_s else None
+
     def observables(self, built: BuiltModel, run, after: np.ndarray) -> dict:
         """f1, front speed, stopping time and axial symmetry, measured exactly as `compare` measures the recorded run
         (the same reading of the frames, `extract`, and the same definitions, `measures`)."""
@@ -272,6 +323,7 @@ class HangDrop:
     name = "drop"
     settles = True
     twist_rad = 0.0
+    stop_margin_s = None  # the record runs its whole duration
     drive_s = 0.0
     drive_label = None  # nothing is driven
     settle_label = "settling the hung spring"
@@ -322,6 +374,10 @@ class HangDrop:
         """The hanger lets go."""
         data.eq_active[fixture["equality"]] = 0
 
+    def record_end_reason(self, built: BuiltModel, time_s: np.ndarray, top_angle_rad: np.ndarray) -> Optional[str]:
+        """The fall is recorded for its whole duration."""
+        return None
+
     def observables(self, built: BuiltModel, run, after: np.ndarray) -> dict:
         """The bottom's onset, the collapse time, the hanging length and the free fall of the centre of mass."""
         return _drop_observables(built, run.arrays, after)
@@ -357,6 +413,7 @@ class StairsWalk:
 
     name = "stairs"
     twist_rad = 0.0
+    stop_margin_s = None  # the record runs its whole duration
     settles = False  # the hand lets go without waiting for the spring to come to rest
     DEFAULTS_REASON = "chosen so that the metal and the plastic presets walk: see BENCHMARKS.md's regime map"
 
@@ -478,6 +535,10 @@ class StairsWalk:
     def release(self, model: mujoco.MjModel, data: mujoco.MjData, fixture: dict) -> None:
         """The hand lets go."""
         data.eq_active[fixture["equality"]] = 0
+
+    def record_end_reason(self, built: BuiltModel, time_s: np.ndarray, top_angle_rad: np.ndarray) -> Optional[str]:
+        """The walk is recorded for its whole duration."""
+        return None
 
     def observables(self, built: BuiltModel, run, after: np.ndarray) -> dict:
         """Steps descended, landing times, step period, walking or how it failed, and the energy per step

@@ -3,6 +3,7 @@
 import json
 import os
 import pathlib
+from typing import Optional
 
 import h5py
 import mujoco
@@ -56,13 +57,19 @@ class RunWriter:
         self._file.close()
         self.partial.unlink(missing_ok=True)
 
-    def close(self, *, truncated: bool = False, time_offset_s: float = 0.0) -> pathlib.Path:
-        """Marks the file complete or truncated, shifts time so that 0 is the release, and renames it."""
+    def close(self, *, truncated: bool = False, time_offset_s: float = 0.0,
+              record_ended: Optional[str] = None) -> pathlib.Path:
+        """Marks the file complete or truncated, shifts time so that 0 is the release, and renames it.
+        `record_ended` says how the record after release ended (summary.json's `record_ended`): a record that
+        ended when its protocol allowed it (a twist's top had stopped) is as complete as one that ran its
+        duration."""
         if self.frames:
             self._datasets["time_s"][:] = self._datasets["time_s"][:] - time_offset_s
         self._file.attrs["release_time_in_model_s"] = time_offset_s
         self._file.attrs["truncated"] = truncated
         self._file.attrs["complete"] = not truncated
+        if record_ended is not None:
+            self._file.attrs["record_ended"] = record_ended
         self._file.close()
         os.replace(self.partial, self.path)
         return self.path

@@ -7,7 +7,9 @@ fraction over the last period of the fundamental, or, for a twisted stack that h
 settle, once its motion has died away (`settling`; the summary's `settle_outcome` and `settle_buckled`).
 The drive is commanded at every step and the test runs every `SETTLE_TEST_INTERVAL_S` of simulated time,
 so the frame rate does not change the run. At t = 0 the protocol's fixture lets go and the run goes on
-for `duration_s`.
+for `duration_s`, or until the protocol says the record may end (`Protocol.record_end_reason`, asked every
+`RECORD_END_CHECK_S` of simulated time at a frame; a twist with a `stop_margin_s` ends once its top has
+stopped). The summary and the run file say how the record ended (`record_ended`), the summary how long it is.
 
 With `progress`, the preparation names its stages and shows how far each has got (the drive's time, the
 settling's time against its limit and its residual against the threshold), then the run its time after
@@ -60,6 +62,16 @@ RADIUS_END_COILS = 1
 SETTLE_TEST_INTERVAL_S = 2e-3
 # Which engine stepped a run after release, as recorded in its summary and run file (`warp_batch` sets its own).
 C_ENGINE = {"name": "mujoco", "device": "cpu"}
+# After release the protocol is asked whether the record may end (`Protocol.record_end_reason`) at the first
+# frame past every this many seconds of simulated time. The twist's question reads the top angle of every frame
+# so far (0.2-0.6 ms for 300-1,000 frames, measured), against the 3,600 steps of 0.05 s at the physical defaults'
+# contact step (1.4e-5 s, about 2.5 ms a step on the mini slinky), and the record ends at most this much later
+# than it might (a sixteenth of the default dance's 0.82 s).
+RECORD_END_CHECK_S = 0.05
+# How a record ended (summary.json's and run.h5's `record_ended`): the protocol's reason where it said the
+# record may end (a twist's "top stopped"), "duration" where it ran its whole duration, or "interrupted"
+# (Ctrl-C, SIGTERM: the recording is truncated).
+RECORD_RAN_ITS_DURATION, RECORD_INTERRUPTED = "duration", "interrupted"
 
 @dataclasses.dataclass
 class RunResult:
@@ -125,6 +137,10 @@ class Prepared:
     penetration_since_frame_m: float = 0.0
     from_cache: bool = False
 
+
+# Protocol fields that say only how long the record after release is (its duration, and when it may end
+# early): no part of a preparation, nor of its key in the cache.
+RECORD_LENGTH_FIELDS = ("duration_s", "stop_margin_s")
 
 # ModelOptions that may differ between a preparation and its release (they leave the model's structure
 # and the prepared state valid); anything else needs its own preparation.
@@ -263,6 +279,10 @@ class _Session:
         self.restored_frames = None  # the preparation's frames, when restored from a `Prepared`
         self._qvel_before = np.zeros(m.nv)
         self.penetration_since_frame = 0.0  # the largest penetration of any step since the last frame (m)
+        self.record_ended = None  # why the record ended before its duration (`record_end_reason`), if it did
+        # Steps after release between the protocol's questions, and the steps at which it is next asked (`may_end`;
+        # both set at release, from the run's step).
+        self._end_check_steps, self._next_end_check = 1, 1
 
     def _chunks(self, dt: float) -> tuple[int, int]:
         """(steps per tracking chunk, steps per frame while preparing) at step dt: a chunk turns the top by
@@ -436,11 +456,12 @@ class _Session:
 
     def cache_key(self) -> dict:
         """What the prepared state depends on (`cache`): the spring, the preparation's model options and the
-        step chosen from them (`preparation_options`: one entry serves runs released under other integrators), the protocol but its duration (its frame rate sets the preparation's record), the compiled
-        model as prepared (with what `initial_state` set), and the versions."""
+        step chosen from them (`preparation_options`: one entry serves runs released under other integrators),
+        the protocol but how long its record is (`RECORD_LENGTH_FIELDS`; its frame rate sets the preparation's
+        record), the compiled model as prepared (with what `initial_state` set), and the versions."""
         mjb = np.zeros(mujoco.mj_sizeModel(self.m), dtype=np.uint8)
         mujoco.mj_saveModel(self.m, None, mjb)
-        protocol = {k: v for k, v in dataclasses.asdict(self.protocol).items() if k != "duration_s"}
+        protocol = {k: v for k, v in dataclasses.asdict(self.protocol).items() if k not in RECORD_LENGTH_FIELDS}
         return {"format": cache.FORMAT, "slinky_mj_version": __version__, "mujoco_version": mujoco.__version__,
                 "slinky": slinky_dict(self.slinky), "options": dataclasses.asdict(self.prep_built.options),
                 "step": self.prep_built.step.as_dict(), "protocol": {"name": self.protocol.name, **protocol},
@@ -492,11 +513,26 @@ class _Session:
         self.released, self.t_release = True, d.time
         self.energy0 = None
         self.budget.reset()
+        self._end_check_steps = max(1, int(round(RECORD_END_CHECK_S / self.dt)))
+        self._next_end_check = self._end_check_steps
         self.record()
 
+    def may_end(self, steps_after: int) -> bool:
+        """At a frame `steps_after` steps after release: whether the record ends here. The protocol is asked
+        (`record_end_reason`, on the frames after release) at the first frame past every `RECORD_END_CHECK_S`;
+        its reason is kept as `record_ended`."""
+        if steps_after < self._next_end_check:
+            return False
+        self._next_end_check = (steps_after // self._end_check_steps + 1) * self._end_check_steps
+        after = np.asarray(self.frames["released"], dtype=bool)
+        time_s = np.asarray(self.frames["time_s"])[after] - self.t_release
+        self.record_ended = self.protocol.record_end_reason(self.built, time_s,
+                                                            np.asarray(self.frames["top_angle_rad"])[after])
+        return self.record_ended is not None
+
     def execute(self, *, writer_factory=None, progress: bool = False, use_cache: bool = True) -> RunResult:
-        """Prepares (unless restored; `prepare_or_load`), releases, runs the protocol's duration; returns the
-        result."""
+        """Prepares (unless restored; `prepare_or_load`), releases, runs the protocol's duration or until its
+        record may end (`may_end`); returns the result."""
         protocol = self.protocol
         prepared = self.restored_frames is not None
         truncated, steps_after, wall_after = False, 0, 0.0
@@ -525,6 +561,8 @@ class _Session:
                     self.record()
                     bar.update(min((steps_after - recorded) * dt, max(0.0, bar.total - bar.n)))
                     frame, recorded = frame + 1, steps_after
+                    if self.may_end(steps_after):
+                        break
             wall_after = time.perf_counter() - t0
         except KeyboardInterrupt:
             truncated = True
@@ -548,10 +586,14 @@ class _Session:
         t_release = self.t_release if self.released else self.d.time
         arrays["time_s"] = arrays["time_s"] - t_release
         summary = _summary(self.built, protocol, arrays, self.observables, steps_after, wall_after, truncated)
+        ended = RECORD_INTERRUPTED if truncated else (self.record_ended or RECORD_RAN_ITS_DURATION)
+        after = arrays["released"].astype(bool)
         summary.update(prepare_wall_s=self.prep_wall_s, prepared_from_cache=self.from_cache,
-                       engine=dict(C_ENGINE if engine is None else engine))
+                       engine=dict(C_ENGINE if engine is None else engine), record_ended=ended,
+                       record_s=float(arrays["time_s"][after][-1]) if after.any() else None,
+                       record_longest_s=protocol.duration_s, stop_margin_s=protocol.stop_margin_s)
         if self.writer is not None:
-            self.writer.close(truncated=truncated, time_offset_s=t_release)
+            self.writer.close(truncated=truncated, time_offset_s=t_release, record_ended=ended)
         return RunResult(summary=summary, frames=arrays, built=self.built, truncated=truncated)
 
 

@@ -258,8 +258,8 @@ def release_groups(prepared: Sequence[simulate.Prepared], options: Sequence[Opti
                         sessions[i].writer = None
                     results[i] = exc
                 continue
-            for i, s in zip(members, group):
-                result = s.finish(steps_after, wall, truncated, engine=engine)
+            for i, s, steps in zip(members, group, steps_after):
+                result = s.finish(steps, wall, truncated, engine=engine)
                 s.writer = None  # closed by `finish`
                 result.summary["batch_worlds"] = len(group)
                 if s.out_dir is not None:
@@ -327,15 +327,18 @@ def _run_batch(mjw, wp, engine: dict, sessions: Sequence[simulate._Session]) -> 
 
 def _step_all(mjw, wp, mw, dw, sessions) -> tuple:
     """Steps the batch through the protocol's duration, recording every member's frames as
-    `simulate._Session.execute` does. Returns (truncated, steps after release, wall time)."""
+    `simulate._Session.execute` does: a member whose record may end (`simulate._Session.may_end`) is recorded
+    no further, and the batch ends when every member's record has. Returns (truncated, each member's steps
+    after release, wall time)."""
     s0 = sessions[0]
     dt, n_after = s0.dt, int(round(s0.protocol.duration_s / s0.dt))
     # The members' twists differ: each chunk is short enough for the fastest top's unwrapping.
     track_steps = min(s.track_steps for s in sessions)
     steps_after, frame, recorded, truncated = 0, 1, 0, False
+    ended = [None] * len(sessions)  # the steps after release at which each member's record ended
     t0 = time.perf_counter()
     try:
-        while steps_after < n_after:
+        while steps_after < n_after and None in ended:
             boundary = max(recorded + 1, int(round(frame * s0.frame_dt / dt)))
             n = min(track_steps, boundary - steps_after, n_after - steps_after)
             for _ in range(n):
@@ -344,6 +347,8 @@ def _step_all(mjw, wp, mw, dw, sessions) -> tuple:
             _check_overflow(mjw, dw, steps_after * dt)
             qpos, qvel, act, t = dw.qpos.numpy(), dw.qvel.numpy(), dw.act.numpy(), dw.time.numpy()
             for w, s in enumerate(sessions):
+                if ended[w] is not None:
+                    continue
                 s.d.qpos[:], s.d.qvel[:], s.d.time = qpos[w], qvel[w], float(t[w])
                 if s.d.act.size:
                     s.d.act[:] = act[w]
@@ -360,12 +365,14 @@ def _step_all(mjw, wp, mw, dw, sessions) -> tuple:
                 s.unwrap.update(s.obs.wire_azimuth_rad(s.d))
                 if steps_after == boundary:
                     s.record()
+                    if s.may_end(steps_after):
+                        ended[w] = steps_after
             if steps_after == boundary:
                 frame, recorded = frame + 1, steps_after
             stopping.check()
     except KeyboardInterrupt:
         truncated = True
-    return truncated, steps_after, time.perf_counter() - t0
+    return truncated, [steps_after if e is None else e for e in ended], time.perf_counter() - t0
 
 
 def _check_overflow(mjw, dw, t_s: float) -> None:

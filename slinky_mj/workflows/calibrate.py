@@ -284,14 +284,17 @@ class Calibration:
 class _Problem:
     """Residuals and their Jacobian, each point one simulation; remembers every run it made."""
 
-    def __init__(self, slinky, options, target: Target, names, *, workers: int, progress, engine: str = "mujoco"):
+    def __init__(self, slinky, options, target: Target, names, *, workers: int, progress, engine: str = "mujoco",
+                 stop_margin_s: Optional[float] = None):
         self.slinky, self.options, self.target, self.names = slinky, options, target, list(names)
         self.workers, self.progress, self.engine = workers, progress, engine
         self.runs = 0
         self.cache = {}
         self.twist_rad = 2.0 * math.pi * target.twist_turns
+        # A run may end once its top has stopped: the swings, all the fit reads, are over (a stopped dance's
+        # missing swings are 0, `residuals_of`, whatever the record's length).
         self.protocol = simulate.TwistRelease(twist_turns=target.twist_turns, duration_s=target.duration_s,
-                                              fps=target.fps)
+                                              fps=target.fps, stop_margin_s=stop_margin_s)
         tt = target.turning_time_s
         self.half_period_s = float(np.mean(np.diff(np.concatenate([[0.0], tt])))) if tt is not None and len(tt) else None
 
@@ -342,10 +345,11 @@ class _Problem:
 
 def calibrate(slinky: Slinky, options: ModelOptions, target: Target, names: Sequence[str], *,
               max_iterations: int = 8, workers: Optional[int] = None, progress: bool = False,
-              engine: str = "mujoco") -> Calibration:
+              engine: str = "mujoco", stop_margin_s: Optional[float] = None) -> Calibration:
     """Fits the named parameters (keys of PARAMETERS) to the target, starting from the slinky's and
     options' own values. At most `max_iterations` residual evaluations, each followed by a Jacobian
-    (one run per parameter, in parallel).
+    (one run per parameter, in parallel). Each run records `target.duration_s`, or with `stop_margin_s`
+    ends that long after its top has stopped (`simulate.TwistRelease.stop_margin_s`).
 
     `engine` "warp": the runs of an evaluation (a Jacobian's steps) are released on MuJoCo Warp
     (`batch.run_many`): those that differ in damping and friction only as the worlds of one batch, a step of
@@ -369,7 +373,8 @@ def calibrate(slinky: Slinky, options: ModelOptions, target: Target, names: Sequ
     if progress:
         from tqdm.auto import tqdm
         bar = tqdm(total=max_iterations * (1 + len(names)), unit="run", desc="calibrate", leave=False)
-    problem = _Problem(slinky, options, target, names, workers=workers or 1, progress=bar, engine=engine)
+    problem = _Problem(slinky, options, target, names, workers=workers or 1, progress=bar, engine=engine,
+                       stop_margin_s=stop_margin_s)
     try:
         res = scipy.optimize.least_squares(problem.fun, x0, jac=problem.jac, bounds=(lower, upper),
                                            x_scale=np.maximum(np.abs(x0), floors), max_nfev=max_iterations,

@@ -40,7 +40,7 @@ from slinky_mj.analysis import claims as claims_lib
 from slinky_mj.analysis.continuum import seed as seed_data
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions, Slinky
-from slinky_mj.sim import simulate, warp_batch
+from slinky_mj.sim import protocols, simulate, warp_batch
 from slinky_mj.workflows import calibrate_speeds, ensemble as ensemble_lib
 
 E_FACTORS = (1.0, 1.5, 2.25)
@@ -175,15 +175,19 @@ def check_grid(young_factors, frictions, members, restitutions=None) -> None:
 
 def calibrate(slinky: Slinky, options: ModelOptions, out_dir, *, workers: Optional[int] = None,
               progress: bool = False, young_factors=E_FACTORS, frictions=FRICTIONS, members: int = MEMBERS,
-              engine: str = "mujoco", restitutions=None) -> dict:
+              engine: str = "mujoco", restitutions=None, stop_margin_s: Optional[float] = None) -> dict:
     """The grid (module docstring; `young_factors` x the start's E, by `frictions`, `members` a cell's
-    ensemble) into `out_dir` (one ensemble folder per cell); returns the result.
+    ensemble) into `out_dir` (one ensemble folder per cell); returns the result. The 1080 degree members record
+    `DURATION_S`, or with `stop_margin_s` end that long after their top has stopped: their swings are over
+    (`simulate.TwistRelease.stop_margin_s`). The Table 1 runs read the front from a fixed record
+    (`calibrate_speeds.RECORD_S`).
 
     Every cell's Table 1 runs go to the pool (or MuJoCo Warp, `engine`) together. Under warp the cells of one
     E share a model at each twist (friction is set per world), so each (E, twist) is one batch of the
     frictions; each cell's 1080 degree ensemble is one batch of its members (`ensemble`)."""
     check_grid(young_factors, frictions, members, restitutions)
     warp_batch.check_engine(engine)
+    protocols.check_stop_margin_s(stop_margin_s)
     out = pathlib.Path(out_dir)
     table = calibrate_speeds.seed_table1()
     swings_seed = tuple(seed_data.SWINGS_1080_TURNS)
@@ -202,7 +206,7 @@ def calibrate(slinky: Slinky, options: ModelOptions, out_dir, *, workers: Option
     cells = []
     for (factor, stiffer, mu, e), cell_speeds in zip(grid, speeds):
         protocol = simulate.TwistRelease(twist_turns=claims_lib.SEED_1080_TWIST_TURNS, duration_s=DURATION_S,
-                                         fps=seed_data.SEED_CAMERA_FPS)
+                                         fps=seed_data.SEED_CAMERA_FPS, stop_margin_s=stop_margin_s)
         ens = ensemble_lib.ensemble(stiffer, cell_options(mu, e), protocol,
                                     out / (f"E{factor:g}_mu{mu:g}" + ("" if e is None else f"_e{e:g}")),
                                     members=members, workers=workers, progress=progress, engine=engine)

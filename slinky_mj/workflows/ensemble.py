@@ -14,6 +14,10 @@ A member with a perturbed twist first turns the shared preparation on to its own
 servo and settles again (`simulate.retwist`, at least a fundamental period), which costs a fraction of
 a preparation: the twist of 1.5 s at 2 turns/s is not repeated.
 
+A member's record runs the protocol's `duration_s`, or, with its `stop_margin_s` (the CLI's default), ends
+that long after its top has stopped: the quantities below are those of the longer record, unless the top
+moves again after that (`protocols.DEFAULT_STOP_MARGIN_S`).
+
 Statistics per quantity (`measures.dance`): members with a value (n), mean, standard deviation (ddof 1),
 and the 5 and 95 % quantiles (numpy's linear interpolation). Quantities: the first three swing extrema
 and swings, the stopping time, the decay law's R^2, the front speed, f1, the energy lost by 0.25 s and
@@ -235,6 +239,14 @@ def _fmt(v, spec=".4g") -> str:
     return "-" if v is None else format(v, spec)
 
 
+def _record_text(protocol: dict) -> str:
+    margin = protocol.get("stop_margin_s")
+    if margin is None:
+        return f"each member recorded {protocol['duration_s']:g} s after release"
+    return (f"each member's record ends {margin:g} s after its top has stopped, at most {protocol['duration_s']:g} s "
+            "after release")
+
+
 def _engine_text(engine: Optional[dict]) -> str:
     engine = engine or simulate.C_ENGINE
     return f"{engine['name']} on {engine['device']}"
@@ -246,8 +258,9 @@ def markdown(summary: dict) -> str:
     lines = [f"# Ensemble: {summary['slinky']['name']}, {p['twist_turns']:g} turns, {summary['members_n']} members",
              "",
              f"Perturbations (relative sigma): {', '.join(f'{k} {v:g}' for k, v in summary['perturb_relative_sigma'].items()) or 'none'}; "
-             f"seed {summary['seed']}; shared preparation: {'yes' if summary['shared_preparation'] else 'no'}. "
-             f"MuJoCo {summary['mujoco_version']}; engine {_engine_text(summary.get('engine'))}.", "",
+             f"seed {summary['seed']}; shared preparation: {'yes' if summary['shared_preparation'] else 'no'}; "
+             f"{_record_text(p)}. MuJoCo {summary['mujoco_version']}; "
+             f"engine {_engine_text(summary.get('engine'))}.", "",
              "| quantity | n | mean | std | 5 % | 95 % |", "| --- | --- | --- | --- | --- | --- |"]
     for q, s in summary["statistics"].items():
         lines.append(f"| {q} | {s['n']} | {_fmt(s['mean'])} | {_fmt(s['std'])} | {_fmt(s['p05'])} | {_fmt(s['p95'])} |")

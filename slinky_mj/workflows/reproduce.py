@@ -48,7 +48,7 @@ from typing import Optional
 
 
 from slinky_mj import atomic, runfile
-from slinky_mj.sim import batch, resume, simulate
+from slinky_mj.sim import batch, protocols, resume, simulate
 from slinky_mj.workflows import compare, ensemble as ensemble_lib, html_report
 from slinky_mj.analysis import claims as claims_lib, programme
 from slinky_mj.analysis.continuum import seed as seed_data
@@ -90,6 +90,9 @@ class Plan:
         friction_members: members of each friction's ensemble in the lubrication sweep (the same
             perturbations; the default friction's is the 1080 degree run's ensemble): the stopping time past the
             horizon is a distribution, and §5.6 is judged on it.
+        stop_margin_s: each ensemble member's record ends this long after its top has stopped
+            (`protocols.TwistRelease.stop_margin_s`), `long_duration_s` being the longest; None records it
+            whole. The single runs always record their whole durations (`_long_protocol`).
         workers: processes for the runs (None: every core).
     """
 
@@ -108,6 +111,7 @@ class Plan:
     ensemble_members: int = 8
     ensemble_perturb: tuple = (("twist", 1e-3), ("friction", 0.02))
     friction_members: int = 4
+    stop_margin_s: Optional[float] = protocols.DEFAULT_STOP_MARGIN_S
     workers: Optional[int] = None
 
     @classmethod
@@ -147,6 +151,7 @@ def check_plan(plan: Plan) -> None:
             raise SlinkyInputError(f"plan {name} must be an integer >= 2 (got {members!r})")
     if plan.workers is not None and plan.workers < 1:
         raise SlinkyInputError(f"workers must be >= 1 (got {plan.workers!r})")
+    protocols.check_stop_margin_s(plan.stop_margin_s)
 
 
 # ----------------------------------------------------------------------------------------------------
@@ -245,8 +250,9 @@ def preparation_of(job: batch.Job, base: ModelOptions) -> batch.Job:
 
 
 def _same_preparation(job: batch.Job) -> tuple:
-    # The duration after release is no part of a preparation (nor of its key in the cache).
-    return job.slinky, job.options, dataclasses.replace(job.protocol, duration_s=1.0)
+    # How long the record after release is, and when it may end, are no part of a preparation (nor of its key
+    # in the cache).
+    return job.slinky, job.options, dataclasses.replace(job.protocol, duration_s=1.0, stop_margin_s=None)
 
 
 def run_jobs(tasks: list, workers: Optional[int], *, progress: bool = False,
@@ -341,8 +347,19 @@ def run(plan: Plan, out_dir, *, progress: bool = False, resume: bool = False) ->
 
 
 def _long_protocol(plan: Plan) -> simulate.TwistRelease:
+    """The ensembles' protocol: the 1080 degree twist, each member's record ending `Plan.stop_margin_s` after
+    its top has stopped. What the ensembles measure of a member (`measures.dance`: swings, stopping time, the
+    decay law of the swings, front speed, f1, energy lost by 0.25 s, penetration, axial symmetry over the
+    dance) is read up to the stop and is the same on a longer record (tests/test_simulate.py), and the
+    members spend most of a 4 s record at rest (the friction ensembles stop within about 1.1 s).
+
+    The single runs (`plan_tasks`) are not cut short: the Table 1 runs' amplitude and wavelength against
+    time (experiments 1 and 2) and the damping table's damped-sine and models' envelopes are fitted over the
+    whole record (`compare`), the visible grid asks whether any marker moves for `visible_min_s` (the
+    coils can move below a top that has stopped), and the 1080 degree run's crest speeds are lines through a
+    crest's whole tracked life, which can go on while the spring rests (`programme.peak_speeds_m_s`)."""
     return simulate.TwistRelease(twist_turns=float(plan.long_twist_turns), duration_s=plan.long_duration_s,
-                                 fps=plan.fps)
+                                 fps=plan.fps, stop_margin_s=plan.stop_margin_s)
 
 
 def run_ensemble(plan: Plan, out: pathlib.Path, *, progress: bool = False, resume: bool = False) -> dict:

@@ -152,8 +152,11 @@ def run_id(point: Point, *, base_slinky: Slinky, base_options: ModelOptions, bas
            engine: str = "mujoco") -> str:
     """Stable hash (16 hex digits) of the point, the base it applies to and the engine (the C engine's ids
     are those from before there was a choice): same inputs, same id."""
+    protocol = {"name": base_protocol.name, **dataclasses.asdict(base_protocol)}
+    if protocol.get("stop_margin_s", 0.0) is None:
+        del protocol["stop_margin_s"]  # a record of the whole duration keeps the id it had before early ends
     doc = {"point": point, "slinky": dataclasses.asdict(base_slinky), "options": dataclasses.asdict(base_options),
-           "protocol": {"name": base_protocol.name, **dataclasses.asdict(base_protocol)}}
+           "protocol": protocol}
     if engine != "mujoco":
         doc["engine"] = engine
     text = json.dumps(doc, sort_keys=True, default=str)
