@@ -311,8 +311,9 @@ def _cmd_bench(args) -> int:
     if not out.is_dir():
         raise SlinkyInputError(f"output folder {str(out)!r} does not exist; create it or pass another --out")
     turns = tuple(int(t) for t in args.scaling_turns.split(","))
-    demo = (simulate.TwistRelease(duration_s=DEMO_DURATION_S, stop_margin_s=protocols.DEFAULT_STOP_MARGIN_S)
-            if args.demo else None)
+    # The demo as `slinky-mj demo` runs it: its record rate (for the 8x video) and its end when the top stops.
+    demo = (simulate.TwistRelease(duration_s=DEMO_DURATION_S, fps=DEMO_FPS,
+                                  stop_margin_s=protocols.DEFAULT_STOP_MARGIN_S) if args.demo else None)
     report = bench.run(backends=tuple(args.backends.split(",")), quick=args.quick, steps=args.steps,
                        repeats=args.repeats, scaling_turns=turns, dance=args.dance, stairs=args.stairs, demo=demo,
                        progress=lambda label, be: print(f"timing {be}: {label}", file=sys.stderr, flush=True))
