@@ -55,8 +55,8 @@ class RodRun:
 
     Attributes:
       frames: {time_s, top_angle_rad, released, energy_elastic_j, energy_kinetic_j, energy_gravity_j}, each
-        (nframe,), time from release (negative before it), the top vertex's azimuth unwrapped from its rest
-        azimuth; the keys `measures.dance` reads.
+        (nframe,), from the release on at `fps` (time from release), the top vertex's azimuth unwrapped from
+        its rest azimuth; the keys `measures.dance` reads.
       summary: top_angle_after_twist_rad, elastic_energy_at_release_j, kinetic_energy_at_release_j,
         hub_torque_at_release_n_m, wall_s_per_sim_s_prepare, wall_s_per_sim_s_release, timestep_s,
         segments_per_turn, young_pa.
@@ -103,7 +103,7 @@ def run(slinky: Slinky, options: ModelOptions, protocol: RodTwistRelease) -> Rod
     data = mujoco.MjData(model)
     reader = _Reader(model)
     servo = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, rod.HUB_SERVO)
-    connects = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, name) for name in rod.HOLD_NAMES]
+    holds = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, name) for name in rod.HOLD_NAMES]
     mujoco.mj_forward(model, data)
     reader.step(data)
 
@@ -133,17 +133,16 @@ def run(slinky: Slinky, options: ModelOptions, protocol: RodTwistRelease) -> Rod
                "hub_torque_at_release_n_m": float(data.actuator_force[servo]),
                "timestep_s": dt, "segments_per_turn": options.segments_per_turn,
                "young_pa": built.young_pa}
-    data.eq_active[connects] = 0
-    t_release = data.time
+    data.eq_active[holds] = 0
     record(0.0, True)
     n_release = int(math.ceil(protocol.duration_s / dt))
     start = time.perf_counter()
     for k in range(1, n_release + 1):
         mujoco.mj_step(model, data)
-        # mj_step leaves the kinematics and energies of the state it stepped from, one step back.
+        # mj_step leaves the kinematics and energies of the state it stepped from: step k - 1's.
         reader.step(data)
-        if k % frame_every == 0:
-            record(data.time - dt - t_release, True)
+        if (k - 1) % frame_every == 0 and k > 1:
+            record((k - 1) * dt, True)
     wall_release = time.perf_counter() - start
     summary["wall_s_per_sim_s_prepare"] = wall_prepare / (n_prepare * dt)
     summary["wall_s_per_sim_s_release"] = wall_release / (n_release * dt)
