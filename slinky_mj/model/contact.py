@@ -60,7 +60,11 @@ DEFAULT_IMPACT_SPEED_M_S = 2.0
 # worst penetration x over the run, v = e x / tau): mini slinky at 3 turns (rim 6.9 m/s), 24 per turn, tau
 # 0.2 / 0.4 / 0.8 ms: v = 3.5 / 2.7 / 1.8 m/s, 0.26-0.5 of the rim speed; at 2 turns, 12 per turn: 0.47;
 # a 6-turn PP-like ribbon (5 x 1.4 mm) at 1 turn, 12 per turn: 0.75 (box corners catch). Half the rim
-# speed with the 5 % design penetration predicts 2.6-7.5 % on these, under the 10 % limit.
+# speed with the 5 % design penetration predicts 2.6-7.5 % on these, under the 10 % limit. Those readings
+# came from frames under the previous defaults (`discrete`, v = e x / tau). Read from every step at the
+# current defaults (VALIDATION.md, "Closing speeds"; `studies/closing_speeds.py`), the impacts reach at least
+# 0.02-0.05 of the rim speed on round wire at 1-4 turns and 0.13-0.15 on ribbons, so this fraction is 3 to 25
+# times what they need; a lower one waits on the frictionless and fully elastic runs' own closing speed.
 RIM_SPEED_FRACTION = 0.5
 # Below one turn of twist the rim speed of one turn is used: contact still has to hold the stack.
 MIN_RIM_TWIST_TURNS = 1.0

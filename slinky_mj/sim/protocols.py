@@ -68,7 +68,9 @@ PLACE_CLEARANCE_RADII = 0.2
 # Stairs: the end that flips over lands faster than it would fall from the stack's top (the arch's tension
 # whips it over). Measured on the plastic preset at 6 a turn (worst penetration x at the contact's time
 # constant tau, v = e x / tau, against the free fall): 1.9 times it on 60 x 100 mm steps, 2.1 times on
-# 80 x 120 mm; the closing speed the stairs give the contact is twice it.
+# 80 x 120 mm; the closing speed the stairs give the contact is twice it. Read from every step at the
+# current defaults, the free walk's worst implies at least 0.29 times the free fall (VALIDATION.md, "Closing
+# speeds"): the factor is about 7 times what the walk needs.
 STAIRS_IMPACT_FACTOR = 2.0
 # Stairs: the resolution the CLI uses when the user names none. The walk's landings agree at 6 and 8 a
 # turn (VALIDATION.md, stairs), and 6 keeps a 3-step walk of a preset to minutes (24 would take hours).
@@ -119,7 +121,9 @@ DROP_ONSET_THICKNESSES = 0.5
 COLLAPSE_STRETCH_FRACTION = 0.5
 # Drop: the collapsing stack hits the next coil faster than the ideal slinky's mean collapse speed. Measured
 # (worst penetration x at the contact's time constant tau, v = e x / tau): 1.9 times it on a 4-turn plastic
-# ribbon, 1.55 times on the mini slinky; the closing speed the drop gives the contact is twice it.
+# ribbon, 1.55 times on the mini slinky; the closing speed the drop gives the contact is twice it. Read from
+# every step at the current defaults, the worst implies at least 0.17 (mini) and 0.24 (plastic ribbon) times
+# the collapse speed (VALIDATION.md, "Closing speeds").
 DROP_IMPACT_FACTOR = 2.0
 
 
