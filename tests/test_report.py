@@ -593,9 +593,12 @@ SEED_ONE_TURN = simulate.TwistRelease(twist_turns=1.0, duration_s=2.0, fps=60)
 SEED_THREE_TURNS = simulate.TwistRelease(twist_turns=3.0, duration_s=2.0, fps=60)
 """Issue 5's large twist: 3 turns on the mini slinky's 10, released standing on the table as in the seed.
 In free space the same twist buckles the helix and the coils pass through each other."""
-NONLINEAR_RMS_MARGIN = 0.10
-"""The nonlinear model's first-period top-angle RMS error must be at least 10 % below the linear one's.
-Measured at 3 turns: 20 % below with SEED_OPTIONS since the contact is in SI units (6.65 against
+NONLINEAR_RMS_MARGIN = 0.05
+"""The nonlinear model's first-period top-angle RMS error must be at least 5 % below the linear one's.
+Measured at 3 turns on the physical defaults, with both models damped like the run (the loss factor's
+Kelvin-Voigt time, since 0.3.0): 8.4 % below (5.25 against 5.73 rad); the same run against the undamped
+models gave 11.5 % (5.99 against 6.77): the damping brings both closer to the run, the linear one more.
+Under the previous defaults: 20 % below with SEED_OPTIONS since the contact is in SI units (6.65 against
 8.35 rad); before it, 18.8 % at a fixed 2e-4 s, 17-18 % in the three variants named there; with
 SEED_OPTIONS at 2 and 4 turns 14 % (1.97 against 2.30 rad) and 28 % (10.3 against 14.2).  Over the whole
 2 s record the nonlinear model is not reliably the better one (10.6 against 9.5 rad here, 13.4 against
