@@ -19,6 +19,7 @@ from slinky_mj.analysis import measures
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model import rod
 from slinky_mj.model.params import ModelOptions, Slinky
+from slinky_mj.sim.observe import AngleUnwrapper
 
 
 @dataclasses.dataclass(frozen=True)
@@ -75,14 +76,19 @@ class _Reader:
     def __init__(self, model: mujoco.MjModel):
         self.model = model
         self.top = model.nflexvert - 1
-        self.unwrapped_rad = 0.0
-        self._last_rad = 0.0
+        self._unwrap = None  # from the first reading on (`step`)
 
     def step(self, data: mujoco.MjData) -> None:
         x, y = data.flexvert_xpos[self.top, :2]
-        azimuth = math.atan2(y, x)
-        self.unwrapped_rad += (azimuth - self._last_rad + math.pi) % (2.0 * math.pi) - math.pi
-        self._last_rad = azimuth
+        azimuth = np.array([math.atan2(y, x)])
+        if self._unwrap is None:
+            self._unwrap = AngleUnwrapper(azimuth, np.zeros(1))
+        else:
+            self._unwrap.update(azimuth)
+
+    @property
+    def unwrapped_rad(self) -> float:
+        return float(self._unwrap.value[0])
 
     def gravity_j(self, data: mujoco.MjData) -> float:
         return -float(np.sum(self.model.body_mass[:, None] * data.xipos * self.model.opt.gravity))
