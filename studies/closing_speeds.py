@@ -24,7 +24,7 @@ runs each protocol case at the current defaults and reads, from the motion after
   the wire's own forces sinks with no speed at all; the release-frame and median columns say how much of the
   worst that can be);
 - v_eff / v_design (the worst over the design penetration) and v_eff over the protocol's base speed: the twist's
-  rim speed R c theta / S (`contact.twist_impact_speed_m_s` over `RIM_SPEED_FRACTION`), the drop's ideal collapse
+  rim speed R c theta / S (`contact.rim_speed_m_s`), the drop's ideal collapse
   speed, the stairs' free fall from the stack's top (each protocol's v_design is a factor times it);
 - the design speed MARGIN v_eff that would keep the worst at 1 / MARGIN of the design penetration if the
   penetration scales with tau at fixed impact speeds, as a factor of the base speed, the step the model would
@@ -257,10 +257,10 @@ def _base_speed_m_s(slinky, protocol) -> float:
     from slinky_mj.sim import protocols
 
     if protocol.name == "twist":
-        return contact_lib.twist_impact_speed_m_s(slinky, protocol.twist_turns) / contact_lib.RIM_SPEED_FRACTION
+        return contact_lib.rim_speed_m_s(slinky, protocol.twist_turns)
     if protocol.name == "drop":
         return protocols.collapse_speed_m_s(slinky)
-    return protocols.stairs_impact_speed_m_s(slinky, protocol.step_height_m) / protocols.STAIRS_IMPACT_FACTOR
+    return protocols.stairs_free_fall_m_s(slinky, protocol.step_height_m)
 
 
 def _early_motion(result) -> dict:

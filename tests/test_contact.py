@@ -102,7 +102,7 @@ def _impact_xml(choice: contact.ContactChoice, slinky, dt: float, speed: float, 
 def test_an_impact_rebounds_with_the_restitution(restitution, speed, pair, step_fraction):
     slinky = presets.preset("mini")
     options = ModelOptions(restitution=restitution, friction=0.0,
-                           closing_speed_m_s=contact.twist_impact_speed_m_s(slinky, DESIGN_TURNS))
+                           closing_speed_m_s=contact.twist_impact_speed_m_s(slinky, DESIGN_TURNS, ModelOptions()))
     choice = contact.choose(slinky, options)
     dt = step_fraction * choice.max_step_s("implicitfast")
     m = mujoco.MjModel.from_xml_string(_impact_xml(choice, slinky, dt, speed, pair))
@@ -156,6 +156,38 @@ def test_the_step_is_capped_to_resolve_the_contact_and_a_users_step_that_cannot_
     assert "\n" not in str(info.value)
     # Without contact any step goes.
     generator.build(slinky, dataclasses.replace(stiff, timestep_s=1e-4, contact=False))
+
+
+def test_the_closing_speed_is_the_calibrated_fraction_by_section_and_the_earlier_rule_where_uncalibrated():
+    from slinky_mj.sim import protocols
+
+    mini, plastic = presets.preset("mini"), presets.preset("plastic")
+    twist = simulate.TwistRelease(twist_turns=3.0)
+    rim = contact.rim_speed_m_s(mini, 3.0)
+    # Round wire with friction and an inelastic impact: the calibrated 0.15; a box section: 0.35.
+    assert simulate.options_for(twist, ModelOptions(), mini).closing_speed_m_s == pytest.approx(
+        contact.RIM_SPEED_FRACTION_ROUND * rim)
+    assert simulate.options_for(twist, ModelOptions(), plastic).closing_speed_m_s == pytest.approx(
+        contact.RIM_SPEED_FRACTION_BOX * contact.rim_speed_m_s(plastic, 3.0))
+    # Frictionless or fully elastic: not what the calibration measured, so the earlier, stiffer rule.
+    for uncalibrated in (ModelOptions(friction=0.0), ModelOptions(restitution=1.0)):
+        assert not contact.closing_speed_calibrated(mini, uncalibrated)
+        assert simulate.options_for(twist, uncalibrated, mini).closing_speed_m_s == pytest.approx(
+            contact.UNCALIBRATED_RIM_SPEED_FRACTION * rim)
+    drop = simulate.HangDrop()
+    v = simulate.collapse_speed_m_s(plastic)
+    assert simulate.options_for(drop, ModelOptions(friction=0.0), plastic).closing_speed_m_s == pytest.approx(
+        protocols.UNCALIBRATED_DROP_IMPACT_FACTOR * v)
+    stairs = simulate.StairsWalk()
+    fall = protocols.stairs_free_fall_m_s(plastic, stairs.step_height_m)
+    assert protocols.stairs_impact_speed_m_s(plastic, stairs.step_height_m, ModelOptions()) == pytest.approx(
+        protocols.STAIRS_IMPACT_FACTOR * fall)
+    # The summary's record: the rule, its value, and whose value was used.
+    built = simulate.options_for(twist, ModelOptions(friction=0.0), mini)
+    record = protocols.closing_speed_record(twist, mini, built)
+    assert record["calibrated"] is False and record["source"] == "protocol" and "uncalibrated" in record["rule"]
+    users = protocols.closing_speed_record(twist, mini, ModelOptions(closing_speed_m_s=9.0))
+    assert users["source"] == "user" and users["rule_m_s"] == pytest.approx(contact.RIM_SPEED_FRACTION_ROUND * rim)
 
 
 def _penetration_run(slinky, options, twist_turns, duration_s):

@@ -342,9 +342,11 @@ STOPPING_TWIST = simulate.TwistRelease(twist_turns=1.0, duration_s=1.2, fps=240)
 """A short spring with contact and coil friction (the defaults, 8 segments a turn) given a turn: its top stops
 at 0.66 s and stays still to 1.5 s (measured); the rule's stillness is half its 0.08 s linear period."""
 EARLY_MARGIN_S = protocols.DEFAULT_STOP_MARGIN_S
-ENERGY_BUDGET_RTOL = 1e-4
+ENERGY_BUDGET_RTOL = 3e-4
 """The energy budget is summed to the end of the record, and the spring at rest after the stop still loses a
-little: from 0.85 to 1.0 s, 7e-7 of the loss, moving the shares by up to 4e-6 of themselves (measured)."""
+little: the coils creep on the contact's spring and friction takes it. At the calibrated closing speed (0.15 of
+the rim speed) the friction share of the full record was 1.08e-4 of itself above the early record's (measured;
+4e-6 at the earlier, three times stiffer contact); 3e-4 keeps a margin of about 3."""
 RUN_SPEED_KEYS = ("us_per_step", "sim_seconds_per_wall_second", "prepare_wall_s", "prepared_from_cache")
 """Summary entries that say how fast the run went, not what it measured."""
 RECORD_KEYS = ("frames", "record_ended", "record_s", "stop_margin_s", "energy_budget")

@@ -24,8 +24,8 @@ whose damping ratio zeta gives the restitution e (`dissipation.damping_ratio_for
   v t exp(-t / tau)), so tau = e PENETRATION_DESIGN_FRACTION h / v.
 
 v is the closing speed between coils, `ModelOptions.closing_speed_m_s`: the user's, or the protocol's (the
-drop: the ideal collapse speed; the twist: half the released top's rim speed, `twist_impact_speed_m_s`,
-measured below), or `DEFAULT_IMPACT_SPEED_M_S` for a bare model. `ModelOptions.contact_timeconst_s` and
+drop and the stairs: a calibrated fraction of the collapse speed or of the free fall; the twist: a calibrated
+fraction of the released top's rim speed, `twist_impact_speed_m_s`, measured below), or `DEFAULT_IMPACT_SPEED_M_S` for a bare model. `ModelOptions.contact_timeconst_s` and
 `contact_dampratio` override the rules. The values never depend on the step: it is the step that must
 resolve them (`max_step_s`), and `slinky_mj.model.timestep` caps the step to it (or refuses a user's step that
 would not resolve it).
@@ -43,7 +43,7 @@ import mujoco
 
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model import dissipation
-from slinky_mj.model.params import ModelOptions, Slinky
+from slinky_mj.model.params import CircularSection, ModelOptions, Slinky
 
 # The penetration an impact at the design speed may reach, as a fraction of the axial thickness: half the
 # 10 % acceptance limit (`PENETRATION_LIMIT_FRACTION`), the other half a margin for impacts faster than the
@@ -55,17 +55,21 @@ PENETRATION_LIMIT_FRACTION = 0.10
 # order of the twist protocol's at 1-2 turns on the mini slinky (below).
 DEFAULT_IMPACT_SPEED_M_S = 2.0
 # The twist protocol's closing speed, as a fraction of the top coil's rim speed R c_wire Theta / S (the
-# linear theory's constant top rate, PHYSICS §3): the released top coil slides over the one below at that
-# speed, over polygons of chords, and its contacts close at a good part of it. Measured (frames at 500 fps,
-# worst penetration x over the run, v = e x / tau): mini slinky at 3 turns (rim 6.9 m/s), 24 per turn, tau
-# 0.2 / 0.4 / 0.8 ms: v = 3.5 / 2.7 / 1.8 m/s, 0.26-0.5 of the rim speed; at 2 turns, 12 per turn: 0.47;
-# a 6-turn PP-like ribbon (5 x 1.4 mm) at 1 turn, 12 per turn: 0.75 (box corners catch). Half the rim
-# speed with the 5 % design penetration predicts 2.6-7.5 % on these, under the 10 % limit. Those readings
-# came from frames under the previous defaults (`discrete`, v = e x / tau). Read from every step at the
-# current defaults (VALIDATION.md, "Closing speeds"; `studies/closing_speeds.py`), the impacts reach at least
-# 0.02-0.05 of the rim speed on round wire at 1-4 turns and 0.13-0.15 on ribbons, so this fraction is 3 to 25
-# times what they need; a lower one waits on the frictionless and fully elastic runs' own closing speed.
-RIM_SPEED_FRACTION = 0.5
+# linear theory's constant top rate, PHYSICS §3): a calibrated bulk speed, not an impact speed anyone expects to
+# see. The rule stays "an undamped impact at v penetrates 5 % of h"; v is the fraction of the rim speed at which
+# the dance's worst penetration, read from every step, stays within half that design (a margin of 2 at least).
+# Measured at the fractions below (VALIDATION.md, "Closing speeds"; `studies/closing_speeds.py`): round wire, the
+# mini at 1-4 turns, 24 a turn, worst free penetration 0.56 / 0.54 / 1.32 / 2.13 % of h at 0.15, and 3.62 % at
+# 4 turns at 0.10; the first swing moved 0.2 % or less against 0.5 of the rim speed. Box sections close about
+# three times faster at equal twist (their corners catch): the 6-turn ribbon at 1 turn 1.57 % at 0.35, the
+# plastic preset at 3 turns 0.19 %, the metal preset at 3 turns 0.30 of the rim speed needed at 0.5.
+RIM_SPEED_FRACTION_ROUND = 0.15
+RIM_SPEED_FRACTION_BOX = 0.35
+# Runs the calibration above did not cover keep the earlier rule, half the rim speed: frictionless or fully
+# elastic contact, whose coils slide and rebound freely and hit harder (the 3-turn dance sank 3.2 % of h with
+# friction 0 at 0.5, where 0.15 would give about three times that; with friction 0 and e = 1 it sank 18.5 % at
+# 0.5 already). `closing_speed_calibrated` says which applies; every protocol's closing speed follows it.
+UNCALIBRATED_RIM_SPEED_FRACTION = 0.5
 # Below one turn of twist the rim speed of one turn is used: contact still has to hold the stack.
 MIN_RIM_TWIST_TURNS = 1.0
 # Impedance (solimp): MuJoCo's default shape, d from 0.9 to 0.95 over a width of 1 mm. Under d < 1 a
@@ -142,10 +146,28 @@ class ContactChoice:
                 "reason": self.reason}
 
 
-def twist_impact_speed_m_s(slinky: Slinky, twist_turns: float) -> float:
-    """The twist protocol's closing speed: `RIM_SPEED_FRACTION` of the released top's rim speed."""
+def closing_speed_calibrated(slinky: Slinky, options: ModelOptions) -> bool:
+    """Whether the protocols' calibrated closing speeds apply: friction above 0 and restitution below 1, the
+    runs they were measured on (`RIM_SPEED_FRACTION_ROUND`); otherwise each protocol keeps its earlier rule."""
+    return options.friction > 0 and options.restitution_of(slinky) < 1.0
+
+
+def rim_speed_fraction(slinky: Slinky, options: ModelOptions) -> float:
+    """The twist's closing speed over the top's rim speed: by section where calibrated, else the earlier 0.5."""
+    if not closing_speed_calibrated(slinky, options):
+        return UNCALIBRATED_RIM_SPEED_FRACTION
+    return RIM_SPEED_FRACTION_ROUND if isinstance(slinky.section, CircularSection) else RIM_SPEED_FRACTION_BOX
+
+
+def rim_speed_m_s(slinky: Slinky, twist_turns: float) -> float:
+    """The released top coil's rim speed R c_wire Theta / S (m/s), Theta at least `MIN_RIM_TWIST_TURNS` turns."""
     theta = 2.0 * math.pi * max(abs(twist_turns), MIN_RIM_TWIST_TURNS)
-    return RIM_SPEED_FRACTION * slinky.mean_radius_m * slinky.wire_wave_speed_m_s * theta / slinky.wire_length_m
+    return slinky.mean_radius_m * slinky.wire_wave_speed_m_s * theta / slinky.wire_length_m
+
+
+def twist_impact_speed_m_s(slinky: Slinky, twist_turns: float, options: ModelOptions) -> float:
+    """The twist protocol's closing speed: `rim_speed_fraction` of the released top's rim speed."""
+    return rim_speed_fraction(slinky, options) * rim_speed_m_s(slinky, twist_turns)
 
 
 def choose(slinky: Slinky, options: ModelOptions) -> ContactChoice:

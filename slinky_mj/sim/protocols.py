@@ -65,13 +65,14 @@ HANG_TWIST_SIGN = 1.0
 # its near rim this many coil radii past the step's edge.
 PLACE_SPEED_M_S = 0.3
 PLACE_CLEARANCE_RADII = 0.2
-# Stairs: the end that flips over lands faster than it would fall from the stack's top (the arch's tension
-# whips it over). Measured on the plastic preset at 6 a turn (worst penetration x at the contact's time
-# constant tau, v = e x / tau, against the free fall): 1.9 times it on 60 x 100 mm steps, 2.1 times on
-# 80 x 120 mm; the closing speed the stairs give the contact is twice it. Read from every step at the
-# current defaults, the free walk's worst implies at least 0.29 times the free fall (VALIDATION.md, "Closing
-# speeds"): the factor is about 7 times what the walk needs.
-STAIRS_IMPACT_FACTOR = 2.0
+# Stairs: the closing speed the contact is made for, as a factor of the free fall from the top of the stack to
+# the next step (a calibrated bulk speed, as `contact.RIM_SPEED_FRACTION_ROUND` is for the twist). Read from every
+# step (VALIDATION.md, "Closing speeds"): the free walk's worst implies at least 0.29 times the free fall; at 0.6
+# the walk sank 2.54 % of h, a margin of 1.97 on the 5 % design, so 0.7.
+STAIRS_IMPACT_FACTOR = 0.7
+# Where the calibration does not apply (`contact.closing_speed_calibrated`: friction 0 or restitution 1), the
+# earlier factor, twice the free fall (the flipped end was read landing at 1.9-2.1 times it).
+UNCALIBRATED_STAIRS_IMPACT_FACTOR = 2.0
 # Stairs: the resolution the CLI uses when the user names none. The walk's landings agree at 6 and 8 a
 # turn (VALIDATION.md, stairs), and 6 keeps a 3-step walk of a preset to minutes (24 would take hours).
 STAIRS_SEGMENTS_PER_TURN = 6
@@ -119,12 +120,13 @@ DROP_ONSET_THICKNESSES = 0.5
 # A threshold on the extent alone does not work: the 39-turn plastic spring's stack is still 2x its
 # stacked length when it rebounds (measured 0.12 m against 0.055 m at 0.28 s).
 COLLAPSE_STRETCH_FRACTION = 0.5
-# Drop: the collapsing stack hits the next coil faster than the ideal slinky's mean collapse speed. Measured
-# (worst penetration x at the contact's time constant tau, v = e x / tau): 1.9 times it on a 4-turn plastic
-# ribbon, 1.55 times on the mini slinky; the closing speed the drop gives the contact is twice it. Read from
-# every step at the current defaults, the worst implies at least 0.17 (mini) and 0.24 (plastic ribbon) times
-# the collapse speed (VALIDATION.md, "Closing speeds").
-DROP_IMPACT_FACTOR = 2.0
+# Drop: the closing speed the contact is made for, as a factor of the ideal slinky's mean collapse speed (a
+# calibrated bulk speed). Read from every step (VALIDATION.md, "Closing speeds"): the worst implies at least 0.17
+# (mini) and 0.24 (plastic ribbon) times the collapse speed; at 0.6 the plastic ribbon sank 2.18 % of h (2.62 %
+# at 0.5), the mini 2.05 % at 0.5.
+DROP_IMPACT_FACTOR = 0.6
+# Where the calibration does not apply (`contact.closing_speed_calibrated`), the earlier factor of 2.
+UNCALIBRATED_DROP_IMPACT_FACTOR = 2.0
 
 
 def _check_common(p) -> None:
@@ -206,7 +208,7 @@ class TwistRelease:
             return options
         # The released top slides over the coil below at its rim speed: contact must be stiff enough for it.
         return dataclasses.replace(options, closing_speed_m_s=contact_lib.twist_impact_speed_m_s(
-            slinky, self.twist_turns))
+            slinky, self.twist_turns, options))
 
     def add_fixture(self, spec: mujoco.MjSpec, built_parts: "FixtureParts") -> None:
         """The clamp: a body on the axis at the top vertex, sliding and turning, servoed, welded on."""
@@ -341,7 +343,7 @@ class HangDrop:
             raise SlinkyInputError("a drop needs gravity; remove --no-gravity")
         return dataclasses.replace(options, free_base=True, fixed_base_turns=0.0,
                                    closing_speed_m_s=options.closing_speed_m_s
-                                   or DROP_IMPACT_FACTOR * collapse_speed_m_s(slinky))
+                                   or drop_impact_speed_m_s(slinky, options))
 
     def add_fixture(self, spec: mujoco.MjSpec, built_parts: "FixtureParts") -> None:
         """The hanger: the top segment welded to the world; the floor out of reach and out of contact.
@@ -461,7 +463,7 @@ class StairsWalk:
         self.stairs(slinky)
         return dataclasses.replace(options, free_base=True, fixed_base_turns=0.0,
                                    closing_speed_m_s=options.closing_speed_m_s
-                                   or stairs_impact_speed_m_s(slinky, self.step_height_m))
+                                   or stairs_impact_speed_m_s(slinky, self.step_height_m, options))
 
     def add_fixture(self, spec: mujoco.MjSpec, built_parts: "FixtureParts") -> None:
         """The flight (the cameras aimed at it), and the hand: a mocap body welded to the top segment."""
@@ -580,10 +582,49 @@ def _about_y(angle: float) -> np.ndarray:
     return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
 
 
-def stairs_impact_speed_m_s(slinky: Slinky, step_height_m: float) -> float:
-    """The walking spring's closing speed on a step: `STAIRS_IMPACT_FACTOR` times the free fall from the top
-    of the stack to the next step, sqrt(2 g (stacked length + step height))."""
-    return STAIRS_IMPACT_FACTOR * math.sqrt(2.0 * generator.GRAVITY_M_S2 * (slinky.axial_length_m + step_height_m))
+def stairs_free_fall_m_s(slinky: Slinky, step_height_m: float) -> float:
+    """The free fall from the top of the stack to the next step, sqrt(2 g (stacked length + step height)) (m/s)."""
+    return math.sqrt(2.0 * generator.GRAVITY_M_S2 * (slinky.axial_length_m + step_height_m))
+
+
+def stairs_impact_speed_m_s(slinky: Slinky, step_height_m: float, options: ModelOptions) -> float:
+    """The walking spring's closing speed on a step: `STAIRS_IMPACT_FACTOR` times the free fall
+    (`UNCALIBRATED_STAIRS_IMPACT_FACTOR` where `contact.closing_speed_calibrated` is False)."""
+    calibrated = contact_lib.closing_speed_calibrated(slinky, options)
+    factor = STAIRS_IMPACT_FACTOR if calibrated else UNCALIBRATED_STAIRS_IMPACT_FACTOR
+    return factor * stairs_free_fall_m_s(slinky, step_height_m)
+
+
+def drop_impact_speed_m_s(slinky: Slinky, options: ModelOptions) -> float:
+    """The drop's closing speed: `DROP_IMPACT_FACTOR` times the ideal collapse speed
+    (`UNCALIBRATED_DROP_IMPACT_FACTOR` where `contact.closing_speed_calibrated` is False)."""
+    calibrated = contact_lib.closing_speed_calibrated(slinky, options)
+    return (DROP_IMPACT_FACTOR if calibrated else UNCALIBRATED_DROP_IMPACT_FACTOR) * collapse_speed_m_s(slinky)
+
+
+def closing_speed_record(protocol, slinky: Slinky, options: ModelOptions) -> dict:
+    """What summary.json says of the contact's closing speed: the value used (`options` are the built model's),
+    the protocol's rule and the value it gives, whether the calibrated rule applies
+    (`contact.closing_speed_calibrated`), and whether the value is the rule's or was set by the user."""
+    calibrated = contact_lib.closing_speed_calibrated(slinky, options)
+    if isinstance(protocol, TwistRelease):
+        fraction = contact_lib.rim_speed_fraction(slinky, options)
+        rule = f"{fraction:g} of the released top's rim speed"
+    elif isinstance(protocol, HangDrop):
+        rule = f"{DROP_IMPACT_FACTOR if calibrated else UNCALIBRATED_DROP_IMPACT_FACTOR:g} of the collapse speed"
+    elif isinstance(protocol, StairsWalk):
+        factor = STAIRS_IMPACT_FACTOR if calibrated else UNCALIBRATED_STAIRS_IMPACT_FACTOR
+        rule = f"{factor:g} of the free fall onto the next step"
+    else:
+        rule = None
+    ruled = protocol.model_options(dataclasses.replace(options, closing_speed_m_s=None), slinky).closing_speed_m_s
+    if rule is not None:
+        rule += ("" if calibrated else " (the uncalibrated rule: friction 0 or restitution 1, "
+                 "`contact.closing_speed_calibrated`)")
+    used = options.closing_speed_m_s
+    return {"closing_speed_m_s": used, "rule": rule, "rule_m_s": ruled, "calibrated": calibrated,
+            "source": "protocol" if used is not None and ruled is not None and math.isclose(used, ruled)
+            else "user"}
 
 
 def hang_prestretch(built: BuiltModel, d: mujoco.MjData, hanger: int) -> None:

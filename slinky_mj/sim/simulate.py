@@ -47,7 +47,7 @@ from slinky_mj.sim.observe import AngleUnwrapper, SpringObserver
 from slinky_mj.model.params import ModelOptions, Slinky
 from slinky_mj.sim.protocols import (  # noqa: F401  (the documented names simulate.TwistRelease, ...)
     DROP_IMPACT_FACTOR, EQUILIBRIUM_START_MAX_TURNS, PROTOCOLS, STARTS, FixtureParts, HangDrop, Protocol,
-    StairsWalk, TwistRelease, collapse_speed_m_s, hang_prestretch)
+    StairsWalk, TwistRelease, closing_speed_record, collapse_speed_m_s, hang_prestretch)
 
 # The protocol's observables are measured on records of at least this many frames after release (fewer
 # cannot hold a period of the fundamental at the default frame rates).
@@ -678,6 +678,7 @@ def _summary(built, protocol, frames, prepared, steps_after, wall_after, truncat
         "frames": int(len(frames["time_s"])),
     })
     summary["contact"] = built.step.contact.as_dict() if built.step.contact is not None else None
+    summary["closing_speed"] = closing_speed_record(protocol, built.slinky, built.options)
     summary["max_penetration_preparation_m"] = None
     if len(frames["time_s"]):
         # Every step is seen (`_Session._see_contacts`); the limit is judged from the release frame on.
