@@ -57,3 +57,7 @@ def test_the_demo_row_times_its_stages_on_a_fresh_cache_against_the_old_order(tm
     assert not cache.entries()  # the user's cache was not touched
     text = bench.markdown({"cases": [], "scaling": {}, "ratios_vs_chain": {}, "demo": row})
     assert "| preparing, second simulate (from the cache: True) |" in text
+    # The previous default's closing speed is timed in the same run: its own preparation, its own step.
+    assert row["previous_simulate_s"] > 0 and row["demo_previous_s"] == (
+        row["previous_simulate_s"] + row["render_and_compare_side_by_side_s"])
+    assert "| simulate, previous closing speed (reference;" in text and "| the demo, today, side by side |" in text

@@ -54,6 +54,10 @@ STAGE_REPEATS = 3
 """Timings of the demo's render and comparison each way, in alternating order (one after the other first,
 then side by side first, ...): the first in a process pays for starting the renderer and warming the
 file cache, which on one sample made the side-by-side stage, timed first, 1.26x the other."""
+PREVIOUS_RIM_SPEED_FRACTION = 0.5
+"""The twist's closing speed before it was calibrated (`contact.RIM_SPEED_FRACTION_ROUND`): half the top's rim
+speed. The dance and the demo are timed under it too, in the same run, so the calibration's speed-up is a ratio
+against the previous default with everything else the same (its contact is the one the code chose then)."""
 SECOND_SIMULATE_S = 0.05
 """s recorded after release by the demo's second simulation: the preparation is what it times (read from
 the cache; the key leaves out the duration), so its record is kept short."""
@@ -189,18 +193,34 @@ def run(*, backends=("subtree", "chain"), quick: bool = False, steps: Optional[i
             "dance": dance_rows, "stairs": stairs_rows, "demo": demo_row}
 
 
-def dance_timings(*, segments=(None, DANCE_COARSE_SEGMENTS), after_s: float = DANCE_AFTER_S) -> list:
-    """The seed's default dance after release at each segment count (None: the model default)."""
+def previous_contact(slinky: Slinky, protocol: simulate.TwistRelease, options: ModelOptions) -> ModelOptions:
+    """`options` with the closing speed of the previous default, `PREVIOUS_RIM_SPEED_FRACTION` of the rim speed."""
+    from slinky_mj.model import contact
+
+    return dataclasses.replace(options, closing_speed_m_s=PREVIOUS_RIM_SPEED_FRACTION * contact.rim_speed_m_s(
+        slinky, protocol.twist_turns))
+
+
+def dance_timings(*, segments=(None, DANCE_COARSE_SEGMENTS), after_s: float = DANCE_AFTER_S,
+                  previous: bool = True) -> list:
+    """The seed's default dance after release at each segment count (None: the model default), and with
+    `previous` the default under the previous closing speed (`previous_contact`)."""
     from slinky_mj.analysis import measures
 
     protocol = simulate.TwistRelease(twist_turns=DANCE_TWIST_TURNS, duration_s=after_s, fps=DANCE_FPS)
+    mini = presets.preset("mini")
+    variants = [(spt, "default") for spt in segments] + ([(None, "previous")] if previous else [])
     rows = []
-    for spt in segments:
+    for spt, rule in variants:
         options = ModelOptions() if spt is None else ModelOptions(segments_per_turn=spt)
-        result = simulate.run(presets.preset("mini"), options, protocol)
+        if rule == "previous":
+            options = previous_contact(mini, protocol, options)
+        result = simulate.run(mini, options, protocol)
         values = measures.dance(result.frames, result.summary)
         s = result.summary
-        rows.append({"segments_per_turn": options.segments_per_turn, "default": spt is None, "dofs": s["dofs"],
+        rows.append({"segments_per_turn": options.segments_per_turn, "default": spt is None and rule == "default",
+                     "closing_speed": rule, "closing_speed_m_s": s["closing_speed"]["closing_speed_m_s"],
+                     "dofs": s["dofs"],
                      "timestep_s": s["timestep_s"], "us_per_step": s["us_per_step"],
                      "sim_seconds_per_wall_second": s["sim_seconds_per_wall_second"],
                      "mean_contacts_after_release": float(np.mean(result.frames["contact_count"][
@@ -255,13 +275,22 @@ def demo_timings(*, protocol: simulate.TwistRelease, slinky: Optional[Slinky] = 
     the preparation of a second simulation of the same spring."""
     from slinky_mj.workflows import demo
 
+    from slinky_mj.analysis import measures
+
     slinky = slinky or presets.preset("mini")
     options = options or ModelOptions()
     with tempfile.TemporaryDirectory(prefix="slinky_mj_bench_") as tmp, _cache_at(pathlib.Path(tmp) / "cache"):
         out = pathlib.Path(tmp)
+        # The previous default's simulation first (its own contact, so its own preparation), then today's.
         t0 = time.perf_counter()
-        first = simulate.run_to_dir(slinky, options, protocol, out / "side" / demo.RUN_DIR).summary
+        previous = simulate.run_to_dir(slinky, previous_contact(slinky, protocol, options), protocol,
+                                       out / "previous" / demo.RUN_DIR)
+        previous_s = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        first_run = simulate.run_to_dir(slinky, options, protocol, out / "side" / demo.RUN_DIR)
         simulate_s = time.perf_counter() - t0
+        first = first_run.summary
+        swings = [measures.dance(r.frames, r.summary)["first_swing_extremum_turns"] for r in (previous, first_run)]
         (out / "apart").mkdir()
         os.symlink(out / "side" / demo.RUN_DIR, out / "apart" / demo.RUN_DIR)
         samples = {True: [], False: []}
@@ -277,6 +306,12 @@ def demo_timings(*, protocol: simulate.TwistRelease, slinky: Optional[Slinky] = 
         side_s, apart_s = statistics.median(samples[True]), statistics.median(samples[False])
         second = simulate.run(slinky, options, dataclasses.replace(protocol, duration_s=SECOND_SIMULATE_S)).summary
     return {"duration_s": protocol.duration_s, "simulate_s": simulate_s, "first_prepare_wall_s": first["prepare_wall_s"],
+            "record_s": first.get("record_s"), "timestep_s": first["timestep_s"],
+            "penetration_fraction": first["penetration_fraction"], "first_swing_turns": swings[1],
+            "previous_simulate_s": previous_s, "previous_prepare_wall_s": previous.summary["prepare_wall_s"],
+            "previous_record_s": previous.summary.get("record_s"), "previous_timestep_s": previous.summary["timestep_s"],
+            "previous_penetration_fraction": previous.summary["penetration_fraction"],
+            "previous_first_swing_turns": swings[0], "demo_previous_s": previous_s + side_s,
             "first_prepared_from_cache": first["prepared_from_cache"], "render_and_compare_side_by_side_s": side_s,
             "render_and_compare_one_after_the_other_s": apart_s, "stage_samples_s": {
                 "side_by_side": samples[True], "one_after_the_other": samples[False]}, "demo_s": simulate_s + side_s,
@@ -312,7 +347,9 @@ def markdown(report: dict) -> str:
                   "| penetration |",
                   "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
         for r in dance:
-            label = f"{r['segments_per_turn']}" + (" (default)" if r["default"] else "")
+            label = f"{r['segments_per_turn']}" + (" (default)" if r["default"] else "") + (
+                f", previous closing speed {r['closing_speed_m_s']:.3g} m/s" if r.get("closing_speed") == "previous"
+                else "")
             ratio = r["sim_seconds_per_wall_second"] / reference["sim_seconds_per_wall_second"]
             swing = ("-" if r["first_swing_turns"] is None
                      else f"{r['first_swing_turns']:.3f} at {r['first_swing_time_s']:.3f}")
@@ -332,6 +369,7 @@ def markdown(report: dict) -> str:
                   f"{row['render_and_compare_side_by_side_s'] / row['render_and_compare_one_after_the_other_s']:.2f} |",
                   f"| the demo, one after the other (reference) | {row['demo_before_s']:.1f} | 1 |",
                   f"| the demo, side by side | {row['demo_s']:.1f} | {row['demo_s'] / row['demo_before_s']:.2f} |",
+                  *_previous_demo_lines(row),
                   f"| preparing, first simulate (reference) | {row['first_prepare_wall_s']:.2f} | 1 |",
                   f"| preparing, second simulate (from the cache: {row['second_prepared_from_cache']}) | "
                   f"{row['second_prepare_wall_s']:.2f} | "
@@ -349,6 +387,22 @@ def markdown(report: dict) -> str:
     if report.get("physics_stack"):
         lines += ["", f"Physics stack: {engine_versions.stack_text(report['physics_stack'])}."]
     return "\n".join(lines) + "\n"
+
+
+def _previous_demo_lines(row: dict) -> list:
+    """The demo's simulation under the previous closing speed against today's (rows of the demo's table)."""
+    if row.get("previous_simulate_s") is None:
+        return []
+    swing = lambda v: "-" if v is None else f"{v:.3f}"  # noqa: E731
+    pen = lambda v: "-" if v is None else f"{100 * v:.2f} %"  # noqa: E731
+    return [f"| simulate, previous closing speed (reference; step {row['previous_timestep_s']:.3g} s, first swing "
+            f"{swing(row['previous_first_swing_turns'])} turns, penetration {pen(row['previous_penetration_fraction'])}) "
+            f"| {row['previous_simulate_s']:.1f} | 1 |",
+            f"| simulate, today (step {row['timestep_s']:.3g} s, first swing {swing(row['first_swing_turns'])} turns, "
+            f"penetration {pen(row['penetration_fraction'])}) | {row['simulate_s']:.1f} | "
+            f"{row['simulate_s'] / row['previous_simulate_s']:.2f} |",
+            f"| the demo, previous closing speed, side by side (reference) | {row['demo_previous_s']:.1f} | 1 |",
+            f"| the demo, today, side by side | {row['demo_s']:.1f} | {row['demo_s'] / row['demo_previous_s']:.2f} |"]
 
 
 def write(report: dict, json_path, md_path) -> None:
