@@ -9,8 +9,16 @@ itself and the floor. It lives beside the backends, not among them: a backend ad
 a spec (`backends.common.SpringLayout`), and a flex has neither.
 
 A hub on the axis at the top vertex (a free vertical slide and a turning hinge, servoed) holds the last
-two vertices by `connect` equalities; switching those off (`mjData.eq_active`) releases the top. The first
-two vertices are pinned to the world (the rod's first edge clamped), as the chain's base segment is.
+two vertices by `connect` equalities; switching those off (`mjData.eq_active`) releases the top. At the base
+a short pinned stub (`base_stub_vertex_m`) clamps the rod one edge before the helix's first vertex, so that
+the wire bends at that vertex as the chain's base segment does on its hinges to the world.
+
+The stiffness is corrected for three discretisation biases of the DER against the continuum, each
+measured on the 2-turn mini (`tests/test_rod.py`): the curvature measure's sec^4 (`curvature_correction`),
+the chord against the arc (`chord_correction`) and the base clamp (`base_stub_vertex_m`). A fourth is not
+corrected: the curvature measure 2 tan(phi / 2) is convex in the turning angle phi, so a twist that winds
+the coil tighter stores more than the linear rate says (+3.1 % at 2 turns of 10 at 12 a turn, +0.7 % at 24;
+`curvature_nonlinearity`), one that unwinds it less; no constant factor removes it, finer vertices do.
 
 Only a round wire: MuJoCo's IPC contact takes circular sections only, so a ribbon is refused, as is an
 option the rod cannot honour (`check`). The wire's loss factor is not modelled: the rod's only loss
@@ -37,6 +45,12 @@ TWIST_LOCK_NAME = "hub_twist_lock"
 HOLD_NAMES = CONNECT_NAMES + (TWIST_LOCK_NAME,)
 
 DEFAULT_TIMESTEP_S = 1e-3
+SEGMENTS_PER_TURN = 20
+"""The rod's resolution where none is asked for (the preview's): the coarsest at which its elastic energy at
+release is within 2 % of 1/2 k_t Theta^2 at 2 turns of the mini, with the linear biases corrected and the
+curvature measure's convexity left (`curvature_nonlinearity`; measured against the closed form at 2 turns:
++2.9 % at 12 a turn, +1.5 % at 16, +0.80 % at 20, +0.37 % at 24, where the chain at 12 a turn holds -0.19 %).
+A step costs about 1.6 times 12 a turn's, 24 a turn's 2.5 times."""
 # The edge equalities' time constant in steps: at about two steps they hold the wire's length without
 # adding stiffness of their own (the issue's trial).
 EDGE_SOLREF_STEPS = 2.0
@@ -81,21 +95,69 @@ def curvature_correction(segments_per_turn: int) -> float:
     return math.cos(math.pi / segments_per_turn) ** 4
 
 
+def chord_correction(slinky: Slinky, segments_per_turn: int) -> float:
+    """The factor chord / arc that `young` and `shear` are scaled by.
+
+    The DER's bending and twisting stiffnesses at a vertex are E I and G J over its Voronoi length, half
+    the two edges beside it, and the edges are the helix's chords; the wire a vertex stands for is the arc
+    between edge midpoints, longer by arc / chord = (pi / n) / sin(pi / n) for a flat coil: 1.0115, 1.0029,
+    1.0007 at 12, 24, 48 a turn (MuJoCo's `flex_bending` holds E I / (2 chord), measured). The mass stays the
+    arc's (`build`).
+    """
+    hx = helix_lib.discretise(slinky, segments_per_turn)
+    return float(hx.chord_lengths_m[0]) / hx.arc_length_m
+
+
+def base_stub_vertex_m(slinky: Slinky, helix: helix_lib.HelixDiscretisation) -> list:
+    """The base clamp's extra vertex: one chord's step of azimuth before the helix's vertex 0, at its radius
+    and height (flat, touching the floor as vertex 0 does). It and vertex 0 are pinned, so the clamp holds this
+    stub edge and the wire bends (and twists) at vertex 0, as the chain's segment 0 turns on its hinges to
+    the world there.
+
+    Clamping the helix's own first edge instead left the wire bending at nseg - 1 vertices whose Voronoi
+    lengths sum to S less one edge: the coil was stiffer by nseg / (nseg - 1), +0.84 % at 10 turns and 12 a
+    turn. The hub holds the top edge, as the chain's clamp holds its top segment. The stub's vertex is
+    pinned: its mass and any contact of it are the world's and do nothing.
+    """
+    step_rad = float(helix.azimuth_rad[1] - helix.azimuth_rad[0])
+    r = slinky.mean_radius_m
+    return [r * math.cos(-step_rad), r * math.sin(-step_rad), float(helix.vertices_m[0][2])]
+
+
+def curvature_nonlinearity(segments_per_turn: int, turns: float, twist_turns: float) -> float:
+    """The DER's elastic energy over the linear rate's for a uniform twist of `twist_turns` of a flat coil of
+    `turns` at `segments_per_turn`, after `curvature_correction`: (2 tan((phi0 + dphi) / 2) - 2 tan(phi0 / 2))^2
+    over (sec^2(phi0 / 2) dphi)^2, phi0 = 2 pi / n, dphi = 2 pi twist_turns / (n turns), the twist spread
+    evenly over the vertices. 1.031 at 2 turns of 10 at 12 a turn, 1.0074 at 24; below 1 for an unwinding
+    (negative) twist. It is not corrected (module docstring).
+    """
+    phi0 = 2.0 * math.pi / segments_per_turn
+    dphi = 2.0 * math.pi * twist_turns / (segments_per_turn * turns)
+    if dphi == 0.0:
+        return 1.0
+    exact = 2.0 * math.tan((phi0 + dphi) / 2.0) - 2.0 * math.tan(phi0 / 2.0)
+    return (exact * math.cos(phi0 / 2.0) ** 2 / dphi) ** 2
+
+
 @dataclasses.dataclass(frozen=True)
 class RodModel:
     """What `build` made.
 
     Attributes:
       xml: the MJCF text (reproducible: the same parameters give the same text).
-      num_vertices: nseg + 1 vertices on the helix; vertex 0 and 1 are pinned, the last two held by the hub.
+      num_vertices: nseg + 2: the base stub's vertex (`base_stub_vertex_m`) and the helix's nseg + 1; the first two are
+        pinned, the last two held by the hub.
       timestep_s: the step.
-      young_pa: the Young's modulus given to the rod, the material's times `curvature_correction`.
+      young_pa: the Young's modulus given to the rod, the material's times `curvature_correction` and
+      `chord_correction`.
+    shear_pa: the shear modulus given to the rod, the material's times `chord_correction`.
     """
 
     xml: str
     num_vertices: int
     timestep_s: float
     young_pa: float
+    shear_pa: float
 
     def compile(self) -> mujoco.MjModel:
         return mujoco.MjModel.from_xml_string(self.xml)
@@ -111,28 +173,33 @@ def check(slinky: Slinky, options: ModelOptions) -> None:
             raise SlinkyInputError(f"the rod backend cannot honour this option: {reason}")
 
 
-def build(slinky: Slinky, options: ModelOptions, *, curvature_corrected: bool = True) -> RodModel:
+def build(slinky: Slinky, options: ModelOptions, *, curvature_corrected: bool = True,
+          chord_corrected: bool = True) -> RodModel:
     """The spring as a DER rod with IPC contact, the hub at its top, a floor under it, at
     `options.timestep_s` (`DEFAULT_TIMESTEP_S` if None).
 
-    `curvature_corrected=False` gives the rod the material's own `young`, which makes the coil stiffer in
-    bending by 1 / `curvature_correction` (kept to measure that correction against).
+    `curvature_corrected=False` leaves out `curvature_correction`, which makes the coil stiffer in bending
+    by its inverse, and `chord_corrected=False` leaves out `chord_correction` (each kept to measure that
+    correction against).
     """
     check(slinky, options)
     timestep_s = DEFAULT_TIMESTEP_S if options.timestep_s is None else options.timestep_s
     hx = helix_lib.discretise(slinky, options.segments_per_turn)
-    nvert = len(hx.vertices_m)
+    vertices = [base_stub_vertex_m(slinky, hx), *hx.vertices_m]
+    nvert = len(vertices)
     mat, section = slinky.material, slinky.section
     # Every vertex carries one edge's mass rho A l (so the coil's m R^2 about the axis is the arc's).
     mass_per_vertex_kg = mat.density_kg_m3 * section.area_m2 * hx.arc_length_m
-    young = mat.young_pa * (curvature_correction(options.segments_per_turn) if curvature_corrected else 1.0)
+    chord = chord_correction(slinky, options.segments_per_turn) if chord_corrected else 1.0
+    young = mat.young_pa * chord * (curvature_correction(options.segments_per_turn) if curvature_corrected else 1.0)
+    shear = mat.shear_pa * chord
     top = hx.vertices_m[-1]
     m_hub = slinky.mass_kg * HUB_INERTIA_FRACTION
     i_hub = m_hub * slinky.mean_radius_m**2
     i_servo = i_hub + slinky.mass_kg * slinky.mean_radius_m**2
     kp = i_servo * HUB_SERVO_RATE_RAD_S**2
     kv = 2.0 * i_servo * HUB_SERVO_RATE_RAD_S
-    points = " ".join(f"{v:.9g}" for v in hx.vertices_m.ravel())
+    points = " ".join(f"{c:.9g}" for v in vertices for c in v)
     elements = " ".join(f"{i} {i + 1}" for i in range(nvert - 1))
     gravity = "0 0 -9.81" if options.gravity else "0 0 0"
     contype = 1 if options.contact else 0
@@ -158,7 +225,7 @@ def build(slinky: Slinky, options: ModelOptions, *, curvature_corrected: bool = 
               mass="{mass_per_vertex_kg * nvert:.9g}" point="{points}" element="{elements}">
       <pin id="0 1"/>
       <edge equality="true" solref="{EDGE_SOLREF_STEPS * timestep_s:.9g} 1" solimp="{HOLD_SOLIMP}"/>
-      <elasticity young="{young:.9g}" shear="{mat.shear_pa:.9g}"/>
+      <elasticity young="{young:.9g}" shear="{shear:.9g}"/>
       <contact ipc="true" selfcollide="{selfcollide}" contype="{contype}" conaffinity="{contype}" condim="3"
                friction="{options.friction:.9g} 0 0"/>
     </flexcomp>
@@ -171,4 +238,4 @@ def build(slinky: Slinky, options: ModelOptions, *, curvature_corrected: bool = 
   </actuator>
 </mujoco>
 """
-    return RodModel(xml=xml, num_vertices=nvert, timestep_s=timestep_s, young_pa=young)
+    return RodModel(xml=xml, num_vertices=nvert, timestep_s=timestep_s, young_pa=young, shear_pa=shear)

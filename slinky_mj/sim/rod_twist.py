@@ -19,7 +19,11 @@ from slinky_mj.analysis import measures
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model import rod
 from slinky_mj.model.params import ModelOptions, Slinky
+from slinky_mj.sim import progress as progress_lib
 from slinky_mj.sim.observe import AngleUnwrapper
+
+# The run loop reports its progress this often (steps): a clock reading's cost, never per step.
+PROGRESS_EVERY_STEPS = 20
 
 
 @dataclasses.dataclass(frozen=True)
@@ -57,10 +61,11 @@ class RodRun:
     Attributes:
       frames: {time_s, top_angle_rad, released, energy_elastic_j, energy_kinetic_j, energy_gravity_j}, each
         (nframe,), from the release on at `fps` (time from release), the top vertex's azimuth unwrapped from
-        its rest azimuth; the keys `measures.dance` reads.
+        its rest azimuth; the keys `measures.dance` reads. With `run(..., states=True)` also qpos (nframe, nq),
+        the model's generalised positions (the free vertices, the hub, the edges' twists), for drawing.
       summary: top_angle_after_twist_rad, elastic_energy_at_release_j, kinetic_energy_at_release_j,
         hub_torque_at_release_n_m, wall_s_per_sim_s_prepare, wall_s_per_sim_s_release, timestep_s,
-        segments_per_turn, young_pa.
+        segments_per_turn, young_pa, shear_pa (the moduli the rod was given, `rod.RodModel`).
     """
 
     frames: dict
@@ -100,8 +105,10 @@ class _Reader:
         return float(data.energy[0]) - gravity, float(data.energy[1]), gravity
 
 
-def run(slinky: Slinky, options: ModelOptions, protocol: RodTwistRelease) -> RodRun:
-    """Twist, settle, release and record the rod (module docstring)."""
+def run(slinky: Slinky, options: ModelOptions, protocol: RodTwistRelease, *, progress: bool = False,
+        states: bool = False) -> RodRun:
+    """Twist, settle, release and record the rod (module docstring). `progress`: the twist's and the settling's
+    stages and bars, then the release's, on stderr (`sim.progress`); `states`: record qpos at every frame."""
     built = rod.build(slinky, options)
     model = built.compile()
     dt = built.timestep_s
@@ -113,22 +120,34 @@ def run(slinky: Slinky, options: ModelOptions, protocol: RodTwistRelease) -> Rod
     mujoco.mj_forward(model, data)
     reader.step(data)
 
-    frames = {key: [] for key in ("time_s", "top_angle_rad", "released", "energy_elastic_j", "energy_kinetic_j",
-                                  "energy_gravity_j")}
+    keys = ("time_s", "top_angle_rad", "released", "energy_elastic_j", "energy_kinetic_j", "energy_gravity_j")
+    frames = {key: [] for key in keys + (("qpos",) if states else ())}
     frame_every = max(1, round(1.0 / (protocol.fps * dt)))
 
-    def record(t_from_release: float, released: bool) -> None:
+    def record(t_from_release: float, released: bool, qpos) -> None:
         elastic, kinetic, gravity = reader.energies_j(data)
-        for key, value in zip(frames, (t_from_release, reader.unwrapped_rad, released, elastic, kinetic, gravity)):
+        for key, value in zip(keys, (t_from_release, reader.unwrapped_rad, released, elastic, kinetic, gravity)):
             frames[key].append(value)
+        if states:
+            frames["qpos"].append(qpos.copy())
 
     prepare_s = protocol.drive_s + protocol.settle_s
     n_prepare = int(math.ceil(prepare_s / dt))
+    shown = progress_lib.Preparation(progress)
+    stages = ((f"twisting {protocol.twist_turns:g} turns at {protocol.twist_rate_turns_s:g} turns/s",
+               protocol.drive_s), (f"settling for {protocol.settle_s:g} s", prepare_s))
     start = time.perf_counter()
-    for _ in range(n_prepare):
+    stage, stage_start_s = -1, 0.0
+    for k in range(n_prepare):
+        if stage < len(stages) - 1 and (stage < 0 or data.time >= stages[stage][1]):
+            stage, stage_start_s = stage + 1, data.time
+            shown.stage(stages[stage][0], total_s=stages[stage][1] - stage_start_s)
         data.ctrl[servo] = protocol.twist_rad * min(data.time / protocol.drive_s, 1.0)
         mujoco.mj_step(model, data)
         reader.step(data)
+        if k % PROGRESS_EVERY_STEPS == 0:
+            shown.advance(data.time - stage_start_s)
+    shown.close()
     wall_prepare = time.perf_counter() - start
 
     mujoco.mj_forward(model, data)
@@ -138,17 +157,22 @@ def run(slinky: Slinky, options: ModelOptions, protocol: RodTwistRelease) -> Rod
                "kinetic_energy_at_release_j": kinetic,
                "hub_torque_at_release_n_m": float(data.actuator_force[servo]),
                "timestep_s": dt, "segments_per_turn": options.segments_per_turn,
-               "young_pa": built.young_pa}
+               "young_pa": built.young_pa, "shear_pa": built.shear_pa}
     data.eq_active[holds] = 0
-    record(0.0, True)
+    record(0.0, True, data.qpos)
     n_release = int(math.ceil(protocol.duration_s / dt))
     start = time.perf_counter()
-    for k in range(1, n_release + 1):
-        mujoco.mj_step(model, data)
-        # mj_step leaves the kinematics and energies of the state it stepped from: step k - 1's.
-        reader.step(data)
-        if (k - 1) % frame_every == 0 and k > 1:
-            record((k - 1) * dt, True)
+    with progress_lib.release_bar(progress, n_release * dt) as bar:
+        for k in range(1, n_release + 1):
+            due = (k - 1) % frame_every == 0 and k > 1
+            stepped_from = data.qpos.copy() if states and due else None
+            mujoco.mj_step(model, data)
+            # mj_step leaves the kinematics and energies of the state it stepped from: step k - 1's.
+            reader.step(data)
+            if due:
+                record((k - 1) * dt, True, stepped_from)
+            if k % PROGRESS_EVERY_STEPS == 0:
+                bar.update(round(PROGRESS_EVERY_STEPS * dt, 6))
     wall_release = time.perf_counter() - start
     summary["wall_s_per_sim_s_prepare"] = wall_prepare / (n_prepare * dt)
     summary["wall_s_per_sim_s_release"] = wall_release / (n_release * dt)
