@@ -250,7 +250,22 @@ def protocol_from_args(args):
         kwargs.update(step_height_m=1e-3 * args.step_height_mm, step_depth_m=1e-3 * args.step_depth_mm,
                       steps=args.steps, tip_angle_deg=args.tip_angle_deg, place=args.place,
                       reach=args.reach)
-    return cls(**kwargs)
+    protocol = cls(**kwargs)
+    _check_record_frames(protocol, given=args.duration_s is not None)
+    return protocol
+
+
+def _check_record_frames(protocol, *, given: bool) -> None:
+    """Refuses a record too short for anything to be measured on it: fewer than `simulate.MIN_RELEASED_FRAMES`
+    frames after release (the observables need them; a shorter run would simulate and then say nothing)."""
+    from slinky_mj.sim import simulate
+
+    frames = protocol.duration_s * protocol.fps
+    if given and frames < simulate.MIN_RELEASED_FRAMES:
+        need = simulate.MIN_RELEASED_FRAMES / protocol.fps
+        raise SlinkyInputError(f"--duration-s {protocol.duration_s:g} records {frames:.3g} frames after release at "
+                               f"{protocol.fps:g} fps, fewer than the {simulate.MIN_RELEASED_FRAMES} the measures "
+                               f"need; use --duration-s {need:.3g} or more (or raise --fps)")
 
 
 def stop_margin_from_args(args) -> Optional[float]:

@@ -157,7 +157,7 @@ def test_an_unwritable_cache_folder_warns_and_the_run_goes_on(tmp_path, monkeypa
 def test_no_cache_neither_reads_nor_writes(tmp_path):
     _run(use_cache=False)
     assert cache.entries() == []
-    args = ["--turns", "2", "--segments-per-turn", "8", "--twist-turns", "0.5", "--duration-s", "0.05"]
+    args = ["--turns", "2", "--segments-per-turn", "8", "--twist-turns", "0.5", "--duration-s", "0.05", "--fps", "240"]
     for no_cache in (["--no-cache", "simulate"], ["simulate", "--no-cache"]):
         assert cli.main([*no_cache, *args, "--out", str(tmp_path / "run")]) == 0
         assert cache.entries() == []

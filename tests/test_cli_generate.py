@@ -73,9 +73,20 @@ def test_a_model_beyond_the_size_guard_stops_at_once_with_the_estimate_and_the_o
     assert not list(tmp_path.iterdir())
 
 
+@pytest.mark.parametrize("command", ["simulate", "demo", "ensemble"])
+def test_a_record_too_short_to_measure_is_refused_in_one_line_before_anything_runs(command, tmp_path, capsys):
+    from slinky_mj import cli
+
+    out = tmp_path / "out"
+    assert cli.main([command, "--duration-s", "0.01", "--fps", "60", "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--duration-s 0.01" in err[0] and "0.133" in err[0]
+    assert not out.exists()
+
+
 def test_simulate_refuses_a_restitution_outside_0_1_and_writes_nothing(tmp_path):
     out = tmp_path / "run"
-    result = _run("simulate", "--restitution", "2", "--duration-s", "0.01", "--out", str(out))
+    result = _run("simulate", "--restitution", "2", "--duration-s", "0.5", "--out", str(out))
     assert result.returncode == 2 and len(result.stderr.strip().splitlines()) == 1
     assert "restitution" in result.stderr and not out.exists()
 

@@ -25,8 +25,9 @@ from slinky_mj.viz import render
 from slinky_mj.workflows import compare, demo
 
 PROTOCOL = simulate.TwistRelease(twist_turns=0.5, duration_s=0.3, fps=120)
-TOO_SHORT = simulate.TwistRelease(twist_turns=0.5, duration_s=0.05, fps=120)
-"""6 frames after release: a video can be made of them, a comparison cannot."""
+TOO_SHORT = simulate.TwistRelease(twist_turns=0.5, duration_s=0.09, fps=120)
+"""10 frames after release: enough for the CLI (`simulate.MIN_RELEASED_FRAMES`) and a video, not for a comparison
+(`comparison.MIN_RELEASED_FRAMES`)."""
 MIN_VIDEO_S = 4.0
 """The issue's floor for the default dance's side video: long enough for a person to follow it."""
 DEFAULT_DANCE_S = 0.82
