@@ -58,6 +58,16 @@ def test_output_times_are_real_time_and_stretched_by_slowmo():
     assert len(slow) == 4 * (len(real) - 1) + 1
 
 
+def test_a_span_cuts_the_slow_motion_to_its_times_on_the_same_grid():
+    slow = render.output_times_s(np.linspace(-0.4, 1.1, 361), fps=30, slowmo=8.0)
+    cut = render.cut_to_span(slow, (-0.1, 0.8))
+    assert cut[0] >= -0.1 - 1e-12 and cut[-1] <= 0.8 + 1e-12 and cut[0] - 1 / 240 < -0.1
+    np.testing.assert_allclose(np.diff(cut), 1 / 240)  # the grid of the whole video: the same frame times
+    assert len(cut) == int(0.9 * 240) + 1
+    np.testing.assert_array_equal(render.cut_to_span(slow, (None, None)), slow)
+    assert len(render.cut_to_span(slow, (5.0, None))) == 1  # nothing in the span: one frame, not none
+
+
 def test_nearest_frame_matches_brute_force():
     rng = np.random.default_rng(0)
     recorded = np.sort(rng.uniform(-1, 1, 50))

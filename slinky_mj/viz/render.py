@@ -267,6 +267,17 @@ def output_times_s(recorded_times_s: np.ndarray, *, fps: float, slowmo: float) -
     return t0 + step * np.arange(int(math.floor((t1 - t0) / step + 1e-9)) + 1)
 
 
+def cut_to_span(times_s: np.ndarray, span_s: tuple) -> np.ndarray:
+    """The output times within span_s = (start, end) (s; None leaves that side open), at least the first one."""
+    start, end = span_s
+    keep = np.ones(len(times_s), dtype=bool)
+    if start is not None:
+        keep &= times_s >= start - 1e-12
+    if end is not None:
+        keep &= times_s <= end + 1e-12
+    return times_s[keep] if keep.any() else times_s[:1]
+
+
 def speed_label(slowmo: float) -> str:
     """What a video at `slowmo` video seconds per simulated second says on its frames: "8x slow motion",
     "2x fast motion", or "" at real time."""
@@ -450,7 +461,8 @@ def render_frames(run: runfile.Run, *, views: Union[str, Sequence[str]] = ("side
                   height: int = 720, fps: Optional[float] = None, slowmo: float = 1.0,
                   times_s: Optional[Sequence[float]] = None, overlay: bool = True,
                   ghost_marker_pos_m: Optional[GhostSource] = None, progress: bool = False,
-                  backends: Optional[Sequence[str]] = None, quality: Quality = Quality()) -> Frames:
+                  backends: Optional[Sequence[str]] = None, quality: Quality = Quality(),
+                  span_s: Optional[tuple] = None) -> Frames:
     """Frames of `run` from the model's cameras, one output frame per 1 / fps s of video.
 
     Args:
@@ -470,6 +482,8 @@ def render_frames(run: runfile.Run, *, views: Union[str, Sequence[str]] = ("side
       progress: tqdm bar over output frames.
       backends: OpenGL backends to try, in order (default `default_backends()`).
       quality: tessellation, multisampling and reflection (`Quality`).
+      span_s: (start, end) simulation times (s, 0 at release; either may be None) to which the video at
+        `slowmo` is cut: the frames outside are not drawn. With `times_s` it does nothing.
 
     Returns:
       `Frames`, lazy: nothing is drawn until it is iterated. The inputs and the backend are checked here.
@@ -485,6 +499,8 @@ def render_frames(run: runfile.Run, *, views: Union[str, Sequence[str]] = ("side
     slowmo = check_slowmo(slowmo)
     times = (output_times_s(recorded, fps=fps, slowmo=slowmo) if times_s is None
              else _check_times(recorded, times_s))
+    if span_s is not None and times_s is None:
+        times = cut_to_span(times, span_s)
     backend = select_backend(candidates=backends)
     label = speed_label(slowmo) if overlay and times_s is None else ""
     return Frames(run, views=views, width=int(width), height=int(height), fps=fps, times_s=times, overlay=overlay,

@@ -35,6 +35,14 @@ SLOWMO = 8.0
 with its preparation, over before a person has seen it; at 8x it is 13 s, long enough to follow the front
 down the coils and the top's swings. The CLI records the demo at 8 x 30 = 240 fps (`cli.DEMO_FPS`), so every
 frame of the 30 fps video shows a frame of its own."""
+LEAD_IN_S = 0.1
+"""Simulated seconds of the twisted, settled stack the video shows before the release (0.8 s of video at 8x). The
+record holds more of the preparation (0.4 s at 240 fps), which the slow motion would stretch to 3.2 s of a
+spring standing still."""
+HOLD_S = 0.1
+"""Simulated seconds the video goes on after the top has stopped (summary.json's `stopping_time_s`). The record
+goes on for the stopping rule's stillness and its margin (`protocols.DEFAULT_STOP_MARGIN_S`), 0.3 s more of a
+still spring at 8x; without a stopping time the video runs to the record's end."""
 
 
 def outputs(out_dir) -> list[pathlib.Path]:
@@ -116,8 +124,16 @@ def render_and_compare(out_dir, *, progress: bool = False, parallel: bool = True
     return computed.metrics
 
 
+def video_span_s(run: runfile.Run) -> tuple:
+    """(start, end) of the demo's video in simulated time (0 at release): `LEAD_IN_S` before the release to
+    `HOLD_S` after the top has stopped (open-ended where the run has no stopping time)."""
+    stopped = run.summary.get("stopping_time_s")
+    return (-LEAD_IN_S, None if stopped is None else stopped + HOLD_S)
+
+
 def _render(run_dir: pathlib.Path, video: pathlib.Path, *, progress: bool, slowmo: float) -> None:
-    render.render_video(runfile.Run(run_dir), path=video, views="side", progress=progress, slowmo=slowmo)
+    run = runfile.Run(run_dir)
+    render.render_video(run, path=video, views="side", progress=progress, slowmo=slowmo, span_s=video_span_s(run))
 
 
 def _render_beside_compare(run_dir, video, report_dir, pool, *, progress: bool, say,
