@@ -128,3 +128,19 @@ def test_the_damped_models_follow_a_lossy_linear_run_closer_than_undamped_ones(l
         damped_rms = lossy.metrics[name]["top_angle_rms_rad"]
         print(f"{name}: top-angle RMS damped {damped_rms:.4g} rad, undamped {undamped_rms:.4g} rad")
         assert damped_rms < DAMPED_RMS_RATIO * undamped_rms
+
+
+def test_under_the_constant_loss_the_models_take_the_kelvin_voigt_tau_of_the_fundamental(lossy):
+    """The constant loss model's run loses eta at every mode (`slinky_mj.model.loss`); the models take one tau, so
+    they get the one with eta at the fundamental, and say so."""
+    geometry = lossy.geometry
+    constant = dataclasses.replace(geometry, options=dataclasses.replace(geometry.options, loss_model="constant"))
+    loss_tau = dissipation.retardation_time_s(LOSS_FACTOR, timestep.fundamental_rad_s(geometry.slinky))
+    damping = comparison.model_damping(constant, integrator_damping=False)
+    assert damping["kelvin_voigt_time_s"] == pytest.approx(loss_tau, rel=EXACT_RTOL)
+    np.testing.assert_array_equal(_hinge_times_s(geometry.slinky, constant.options), 0.0)  # the branches carry it
+    given = comparison._damping_given("linear", lossy.predictions["linear"], damping, "", loss_model="constant")
+    assert given["loss_model"] == "constant"
+    assert given["loss_equivalent"] == comparison.LOSS_EQUIVALENT["constant"]
+    assert comparison._hinge_entry(constant)["loss_model"] == "constant"
+    assert lossy.metrics["linear"]["damping_given"]["loss_model"] == "kelvin-voigt"

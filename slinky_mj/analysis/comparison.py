@@ -45,7 +45,10 @@ gives the wire's loss factor at the spring's fundamental plus ``material_damping
 hinges add them (:func:`slinky_mj.model.backends.common.hinge_damping`), and by default the Kelvin-Voigt
 time equivalent to the integrator's numerical damping
 (:func:`slinky_mj.analysis.extract.integrator_kelvin_voigt_time_s`), with the run's absolute damping gamma
-(``air_damping_per_s``). The seed model instead takes the gamma fitted
+(``air_damping_per_s``). Under the constant loss model (``loss_model`` "constant", `slinky_mj.model.loss`) the
+run's hinges lose eta at every mode; the models take one Kelvin-Voigt tau, not a loss factor per mode, so they
+get the tau that loses eta at the run's fundamental, as under the Kelvin-Voigt model, and their k-th mode
+loses (2k - 1) eta where the run's loses eta (``damping_given`` says which: ``loss_equivalent``). The seed model instead takes the gamma fitted
 to the simulation's envelope, as the seed calibrates it (§7.3): its eq. 19 has no Kelvin-Voigt term; the
 coupled models have no damping term at all.
 """
@@ -100,7 +103,15 @@ KELVIN_VOIGT_MODELS = ("linear", "nonlinear", "fe3d")
 """The models with a Kelvin-Voigt term, given the run's hinge damping (:func:`model_damping`). The same tau,
 not the loss factor at each model's own modes: the run's hinges are viscous (`slinky_mj.model.dissipation`),
 so its k-th rotational mode loses (2k - 1) eta per radian, and a model that lost eta at every mode would be
-damped less than the run it is compared with."""
+damped less than the run it is compared with. Under the constant loss model the same tau is the models' best
+(it matches the run at the fundamental, which the record is dominated by), and their higher modes are
+damped more than the run's (`LOSS_EQUIVALENT`)."""
+LOSS_EQUIVALENT = {
+    "kelvin-voigt": "the run's hinge tau",
+    "constant": "the Kelvin-Voigt tau with the run's loss factor at its fundamental (the run's constant loss "
+                "gives eta at every mode; the model takes one tau)",
+}
+"""What the Kelvin-Voigt models' tau stands for under each loss model (``damping_given.loss_equivalent``)."""
 UNDAMPED_MODELS = ("seed_coupled", "coupled")
 """The models with no damping term: they cannot take the run's loss and run undamped."""
 AXIAL_EXPLAINED_MIN_R2 = 0.75
@@ -510,7 +521,8 @@ def analyse(run, *, integrator_damping: bool = True) -> Comparison:
     entries["seed"]["coordinates_mixed"] = seed_coordinates_mixed(geometry, entries["seed"])
     entries["seed"]["decay"]["gamma_source"] = seed_source
     for name, prediction in predictions.items():
-        entries[name]["damping_given"] = _damping_given(name, prediction, damping, seed_source)
+        entries[name]["damping_given"] = _damping_given(name, prediction, damping, seed_source,
+                                                        loss_model=geometry.options.loss_model)
     entries["seed"]["decay"]["envelope_eq21"] = {"damping_per_s": seed_gamma, "time_constant_s": (
         2.0 / seed_gamma if seed_gamma > 0 else None)}
 
@@ -572,6 +584,7 @@ def _hinge_entry(geometry: extract.RunGeometry) -> dict:
     hinge = hinge_damping(geometry.slinky, geometry.options)
     return {
         "loss_factor": hinge.loss_factor,
+        "loss_model": hinge.loss_model,
         "fundamental_hz": hinge.fundamental_rad_s / (2.0 * math.pi),
         "loss_kelvin_voigt_time_s": hinge.loss_time_s,
         "material_damping_s": hinge.material_damping_s,
@@ -579,7 +592,8 @@ def _hinge_entry(geometry: extract.RunGeometry) -> dict:
     }
 
 
-def _damping_given(name: str, prediction: extract.ModelPrediction, damping: dict, seed_source: str) -> dict:
+def _damping_given(name: str, prediction: extract.ModelPrediction, damping: dict, seed_source: str, *,
+                   loss_model: str = "kelvin-voigt") -> dict:
     """What a model was damped with (``damping_given`` in ``metrics.json``): ``kind`` (``kelvin_voigt``,
     ``absolute`` or ``none``), ``takes_loss_factor``, and the numbers. A Kelvin-Voigt model's tau is the one
     it ran with, which the nonlinear solver may have raised to carry a shock (its notes say so); its loss
@@ -592,6 +606,7 @@ def _damping_given(name: str, prediction: extract.ModelPrediction, damping: dict
             "kelvin_voigt_time_s": tau, "kelvin_voigt_time_given_s": damping["kelvin_voigt_time_s"],
             "damping_per_s": prediction.damping.get("damping_per_s", damping["damping_per_s"]),
             "model_f1_hz": f1, "loss_factor_at_model_f1": None if f1 is None else 2.0 * math.pi * f1 * tau,
+            "loss_model": loss_model, "loss_equivalent": LOSS_EQUIVALENT[loss_model],
         }
     if name in UNDAMPED_MODELS:
         return {"kind": "none", "takes_loss_factor": False}

@@ -19,6 +19,10 @@ eta(w1) = eta at the spring's rotational fundamental w1 = 2 pi c_wire / (4 S) (P
 both are dampers c = k tau on the same hinge, so their times add (`HingeDamping`). The continuum models of
 `compare` take that same tau (`slinky_mj.analysis.comparison`), so that they are damped as the run is.
 
+`ModelOptions.loss_model` "constant" puts the loss factor on the hinges as a Prony series instead, flat in
+frequency from the fundamental to the segments' own modes (`slinky_mj.model.loss`); the hinges then have only
+`material_damping_s` as Kelvin-Voigt damping (`HingeDamping.hinge_kelvin_voigt_time_s`).
+
 Restitution. A coefficient of restitution e is the ratio of rebound to approach speed in a normal impact.
 The contact is a linear spring-damper x'' = -w^2 x - 2 zeta w x' (MuJoCo's direct `solref` form, which is
 in the contact's own acceleration space, so the same whatever masses meet) that can push and not pull: the
@@ -52,11 +56,15 @@ class HingeDamping:
         loss_factor: the wire's eta (`ModelOptions.loss_factor_of`).
         fundamental_rad_s: w1 (rad/s), where eta is matched (`retardation_time_s`).
         material_damping_s: the user's own retardation time (`ModelOptions.material_damping_s`).
+        loss_model: `ModelOptions.loss_model`: "kelvin-voigt" puts the loss factor on the hinges as the damper
+            k eta / w1, "constant" as Maxwell branches (`slinky_mj.model.loss`), leaving the dampers
+            `material_damping_s` alone.
     """
 
     loss_factor: float
     fundamental_rad_s: float
     material_damping_s: float
+    loss_model: str = "kelvin-voigt"
 
     @property
     def loss_time_s(self) -> float:
@@ -65,8 +73,17 @@ class HingeDamping:
 
     @property
     def kelvin_voigt_time_s(self) -> float:
-        """The hinge's whole tau (s): two dampers k tau_a and k tau_b on one hinge are one of k (tau_a + tau_b)."""
+        """The whole Kelvin-Voigt tau with the loss factor at the fundamental (s): two dampers k tau_a and k tau_b
+        on one hinge are one of k (tau_a + tau_b). Under the Kelvin-Voigt loss model the hinges' tau; under the
+        constant one, the tau that loses as much at the fundamental (what a model with a Kelvin-Voigt term alone
+        can take)."""
         return self.material_damping_s + self.loss_time_s
+
+    @property
+    def hinge_kelvin_voigt_time_s(self) -> float:
+        """The tau of the hinges' own dampers (s): `kelvin_voigt_time_s`, less the loss factor's share under the
+        constant loss model (its branches carry it)."""
+        return self.kelvin_voigt_time_s if self.loss_model == "kelvin-voigt" else self.material_damping_s
 
 
 # The largest contact damping ratio: the damper 2 zeta w is integrated with the step's start velocity, stable

@@ -10,7 +10,7 @@ import dataclasses
 import math
 from typing import Optional, Union
 
-from slinky_mj.model import derived, dissipation
+from slinky_mj.model import derived, dissipation, loss
 from slinky_mj.errors import SlinkyInputError
 
 # A segment that spans more than 1/6 of a turn no longer approximates the circle: its chord is 5 %
@@ -289,8 +289,11 @@ class ModelOptions:
       restitution: the coefficient of restitution of an impact between coils, in [0, 1]; None: the
         material's (`Material.restitution`). 1 is elastic, 0 plastic.
       loss_factor: the wire's loss factor eta (>= 0, 0 turns it off); None: the material's
-        (`Material.loss_factor`). Mapped onto the hinges as Kelvin-Voigt damping that has this loss factor
-        at the rotational fundamental (`slinky_mj.model.dissipation`).
+        (`Material.loss_factor`). How it reaches the hinges is `loss_model`.
+      loss_model: "kelvin-voigt" (the default): hinge damping with the loss factor at the rotational
+        fundamental, growing in proportion to the frequency above it (`slinky_mj.model.dissipation`);
+        "constant": a Prony series of Maxwell branches on every hinge, the loss factor flat within a few
+        percent from the fundamental to the segments' own modes (`slinky_mj.model.loss`).
       allow_large: build a model above the `MAX_SEGMENTS` size guard.
 
     Segments per turn: 24 by default. Each segment carries the mass distribution of the arc it stands for
@@ -319,6 +322,7 @@ class ModelOptions:
     contact_dampratio: Optional[float] = None
     restitution: Optional[float] = None
     loss_factor: Optional[float] = None
+    loss_model: str = "kelvin-voigt"
     allow_large: bool = False
 
     def __post_init__(self):
@@ -349,6 +353,7 @@ class ModelOptions:
             dissipation.check_restitution(self.restitution, "--restitution")
         if self.loss_factor is not None:
             dissipation.check_loss_factor(self.loss_factor, "--loss-factor")
+        loss.check_loss_model(self.loss_model, "--loss-model")
 
     def restitution_of(self, slinky: Slinky) -> float:
         """The restitution this model uses: the option's, else the material's."""

@@ -1,7 +1,7 @@
 """Where the energy goes after release: friction, impacts, damping, welds, and the integrator.
 
 The mechanical energy of the spring, E = elastic + kinetic + gravitational, can only fall after release
-(no actuator touches the spring then). `EnergyBudget.step` is called around every `mj_step` and adds each
+(no actuator but the wire's own loss branches touches the spring then). `EnergyBudget.step` is called around every `mj_step` and adds each
 mechanism's dissipated work over that step, -h f . (v + v+) / 2, with the force f that MuJoCo applied in
 the step and the mean of the velocities before (v) and after (v+) it. That is the exact discrete work:
 the step changes the momentum by M (v+ - v) = h F, so the kinetic energy by h F . (v + v+) / 2 (checked
@@ -11,7 +11,12 @@ in tests/test_energy.py on a sliding box, whose friction and normal work equal i
 - `friction`: the tangential part of the contact forces, times the tangential slip velocity;
 - `impact`: the normal part of the contact forces (the soft contact's spring-damper: the energy an
   impact takes; while coils rest on each other it is near zero);
-- `joint_damping`: the hinges' damping (Kelvin-Voigt material damping), -v+' D v+;
+- `joint_damping`: the wire's loss: the hinges' damping (Kelvin-Voigt material damping), -v+' D v+, and under
+  the constant loss model (`slinky_mj.model.loss`) what its Maxwell branches' dampers take: the work the hinges
+  do on the branches, -h f . (v + v+) / 2 with the branches' force f, less the change of the energy their
+  springs store, sum 1/2 k_i (theta - act)^2. That stored energy is elastic energy of the wire (the record's
+  `energy_elastic_j` includes it, `simulate`), so with every other loss off the energy lost is this term and
+  the integrator's remainder;
 - `air`: the absolute (viscous) drag on each segment, MuJoCo's fluid force;
 - `welds`: the equality rows (the subtree backend's cut welds and any fixed base), which should do no
   net work; a large value means they give way.
@@ -28,8 +33,12 @@ Only pyramidal (MuJoCo's default) and frictionless contacts are split into frict
 elliptic cone the whole contact work goes to `impact`.
 """
 
+from typing import Optional
+
 import mujoco
 import numpy as np
+
+from slinky_mj.model import loss
 
 # The mechanisms' names and their fields are part of the run file's format; the summary of a recorded
 # budget is a measure of the run (summary.json and the comparison report read the same one).
@@ -46,15 +55,21 @@ _EQUALITY = int(mujoco.mjtConstraint.mjCNSTR_EQUALITY)
 class EnergyBudget:
     """Cumulative work dissipated by each mechanism (J), summed over steps since `reset`."""
 
-    def __init__(self, model: mujoco.MjModel, spring_dofs: np.ndarray):
+    def __init__(self, model: mujoco.MjModel, spring_dofs: np.ndarray, *, branches: Optional[loss.Branches] = None):
         self._m = model
         self._dofs = np.asarray(spring_dofs, dtype=int)
         self._jv = np.zeros(0)
         self._v_mid = np.zeros(model.nv)
-        self.reset()
-
-    def reset(self) -> None:
+        self._branches = branches if branches else None
         self.work = dict.fromkeys(MECHANISMS, 0.0)
+        self._stored_j = 0.0
+
+    def reset(self, d: Optional[mujoco.MjData] = None) -> None:
+        """Zero every mechanism's work; `d`, the state the budget starts from (needed under the constant loss
+        model, whose branches' stored energy is counted from it; the budget starts at zero stored energy without)."""
+        self.work = dict.fromkeys(MECHANISMS, 0.0)
+        if self._branches is not None and d is not None:
+            self._stored_j = self._branches.stored_energy_j(d)
 
     def step(self, d: mujoco.MjData, qvel_before: np.ndarray) -> None:
         """Adds the step just taken: call right after `mj_step`, with the velocities from before it."""
@@ -88,6 +103,12 @@ class EnergyBudget:
         if m.opt.integrator != mujoco.mjtIntegrator.mjINT_DISCRETE:
             damping_end = m.dof_damping[dofs] * qvel_before[dofs]
         self.work["joint_damping"] += h * float(np.dot(damping_end, v[dofs]))
+        b = self._branches
+        if b is not None:
+            into = -h * float(np.dot(d.actuator_force[:b.count], v[b.dofs]))
+            stored = b.stored_energy_j(d)
+            self.work["joint_damping"] += into - (stored - self._stored_j)
+            self._stored_j = stored
         self.work["air"] -= h * float(np.dot(d.qfrc_fluid[dofs], v[dofs]))
 
     def frame(self, lost_j: float) -> dict:

@@ -7,9 +7,10 @@ recording is reused only when it is the run that would be made now:
 * `run.h5` is complete and not truncated (an interrupted run is simulated again);
 * it was made with the installed MuJoCo (`mujoco_version`);
 * its parameter record (`params_json`: the slinky, the model options with the contact's closing speed
-  resolved by the protocol, and the protocol) equals that of the run asked for. A protocol field the
-  recording predates counts as its default, which gives the run it made (a record made before
-  `stop_margin_s` ran its whole duration, as `stop_margin_s=None` does). So a record that ended when its
+  resolved by the protocol, and the protocol) equals that of the run asked for. A protocol field or a model
+  option the recording predates counts as its default, which gives the run it made (a record made before
+  `stop_margin_s` ran its whole duration, as `stop_margin_s=None` does; one made before `loss_model` had the
+  Kelvin-Voigt hinge damping that is its default). So a record that ended when its
   top stopped is reused by a plan that asks the same margin and longest duration, and not by one that asks
   a fixed record (or another margin), whose frames would go on.
 
@@ -66,13 +67,17 @@ def recorded(run_dir, slinky: Slinky, options: ModelOptions, protocol: simulate.
 
 
 def _with_defaults(params: dict, protocol: simulate.Protocol) -> dict:
-    """`params` with the protocol fields it lacks (a recording older than them) set to their defaults."""
-    recorded = params.get("protocol")
-    if not isinstance(recorded, dict):
-        return params
-    defaults = {f.name: f.default for f in dataclasses.fields(protocol) if f.default is not dataclasses.MISSING}
-    missing = {k: v for k, v in defaults.items() if k not in recorded}
-    return {**params, "protocol": {**recorded, **_plain(missing)}} if missing else params
+    """`params` with the protocol fields and model options it lacks (a recording older than them) set to their
+    defaults."""
+    for key, fields in (("protocol", dataclasses.fields(protocol)), ("options", dataclasses.fields(ModelOptions))):
+        recorded = params.get(key)
+        if not isinstance(recorded, dict):
+            continue
+        defaults = {f.name: f.default for f in fields if f.default is not dataclasses.MISSING}
+        missing = {k: v for k, v in defaults.items() if k not in recorded}
+        if missing:
+            params = {**params, key: {**recorded, **_plain(missing)}}
+    return params
 
 
 def refreshed_summary(run: recording.Run, protocol: simulate.Protocol) -> dict:

@@ -21,6 +21,12 @@ at the release, bit for bit the run it would have been (`_Session.prepare_or_loa
 While preparing, extra Kelvin-Voigt damping (`settle_damping_s`, default: critical for the fundamental)
 shortens the wait; it is removed at release, so the run after t = 0 has only the model's own damping.
 
+Under the constant loss model (`slinky_mj.model.loss`) every step is preceded by the branches' control, each
+branch's node relaxing towards its hinge's angle (`loss.Branches.follow`), in the preparation and after
+release alike; the start state has every branch at rest (act = theta), the prepared state keeps the branches'
+activations as the preparation left them (`mj_getState` with `mjSTATE_INTEGRATION` holds act and ctrl, so the
+cache and `retwist` carry them), and the elastic energy recorded includes the branches' springs.
+
 Angles about the axis are unwrapped every `track interval`, short enough that no point turns by more
 than pi/4 between two readings, even at the top's fastest spin (c_wire Theta / S, PHYSICS §3).
 """
@@ -36,7 +42,7 @@ from typing import Callable, Optional
 import mujoco
 import numpy as np
 
-from slinky_mj.model import contact as contact_lib, generator
+from slinky_mj.model import contact as contact_lib, generator, loss as loss_lib
 from slinky_mj.sim import cache, energy as energy_lib, progress as progress_lib, recording, settling
 from slinky_mj import __version__, engine_versions, stopping
 from slinky_mj.errors import SlinkyInputError
@@ -244,6 +250,8 @@ class _Session:
         m = self.m = self.prep_built.model
         d = self.d = mujoco.MjData(m)
         protocol.initial_state(self.prep_built, d, self.fixture)
+        self.branches = loss_lib.Branches(m)
+        self.branches.relax(d)
         mujoco.mj_forward(m, d)
         self.obs = SpringObserver(self.built)
         self.base_damping = m.dof_damping.copy()
@@ -254,7 +262,8 @@ class _Session:
         spring_dofs = _spring_dofs(m)
         self.prep_damping = self.base_damping.copy()
         self.prep_damping[spring_dofs] += _spring_stiffness_per_dof(m)[spring_dofs] * settle_tau
-        self.budget = energy_lib.EnergyBudget(self.built.model, self.obs.spring_dofs)
+        self.budget = energy_lib.EnergyBudget(self.built.model, self.obs.spring_dofs,
+                                              branches=loss_lib.Branches(self.built.model))
 
         self.frame_dt = 1.0 / protocol.fps
         self.dt = m.opt.timestep
@@ -297,7 +306,7 @@ class _Session:
         d, obs = self.d, self.obs
         theta = self.unwrap.value - obs.rest_azimuth_rad
         pts = obs.wire_points_m(d)
-        e_el, e_k, e_g = obs.elastic_energy_j(d), obs.kinetic_energy_j(d), obs.gravity_energy_j(d)
+        e_el, e_k, e_g = self._elastic_j(d), obs.kinetic_energy_j(d), obs.gravity_energy_j(d)
         if self.energy0 is None:
             self.energy0 = e_el + e_k + e_g
         lost = self.energy0 - (e_el + e_k + e_g)
@@ -330,17 +339,27 @@ class _Session:
         if self.d.ncon:
             self.penetration_since_frame = max(self.penetration_since_frame, self.obs.contact_stats(self.d)[1])
 
+    def _elastic_j(self, d: mujoco.MjData) -> float:
+        """The wire's elastic energy: its hinge springs' and, under the constant loss model, its branches'."""
+        return self.obs.elastic_energy_j(d) + self.branches.stored_energy_j(d)
+
     def _step(self, n: int, *, budget: bool = False, drive: Optional[Callable[[], None]] = None) -> None:
-        """Takes n steps; `drive()`, if given, is called before each (the preparation's commands)."""
+        """Takes n steps; `drive()`, if given, is called before each (the preparation's commands), and the loss
+        branches' control before that (`loss.Branches.follow`)."""
         m, d = self.m, self.d
+        follow = self.branches.follow if self.branches else None
         if drive is not None:
             for _ in range(n):
+                if follow is not None:
+                    follow(d)
                 drive()
                 mujoco.mj_step(m, d)
                 self._see_contacts()
         elif budget:
             before = self._qvel_before
             for _ in range(n):
+                if follow is not None:
+                    follow(d)
                 before[:] = d.qvel
                 mujoco.mj_step(m, d)
                 self.budget.step(d, before)
@@ -350,6 +369,8 @@ class _Session:
             # own instant, and an impact lasts a few contact time constants, far less than a frame (the
             # 4-turn seed run read 7.4 % of the thickness at 120 fps and 12.7 % at 2000 fps).
             for _ in range(n):
+                if follow is not None:
+                    follow(d)
                 mujoco.mj_step(m, d)
                 self._see_contacts()
         # mj_step leaves positions derived at the start of its last step; bring them to the new qpos.
@@ -399,7 +420,7 @@ class _Session:
                                                max_settle_s=protocol.max_settle_s, start_s=settle_start)
                     shown.stage(protocol.settle_label, total_s=protocol.max_settle_s,
                                 detail=progress_lib.settle_detail(test))
-                outcome = test.check(d.time, elastic_j=self.obs.elastic_energy_j(d),
+                outcome = test.check(d.time, elastic_j=self._elastic_j(d),
                                      kinetic_j=self.obs.kinetic_energy_j(d),
                                      buckled=protocol.buckled(self.prep_built, d, self.fixture))
                 shown.advance(d.time - settle_start, test=test)
@@ -424,7 +445,7 @@ class _Session:
             "settled": outcome == settling.SETTLED,
             "settle_outcome": outcome,
             "settle_buckled": test.buckled,
-            "elastic_energy_at_release_j": obs.elastic_energy_j(d),
+            "elastic_energy_at_release_j": self._elastic_j(d),
         }
         self.observables.update(protocol.prepared_observables(m, d, self.fixture))
 
@@ -506,13 +527,14 @@ class _Session:
             mujoco.mj_setState(self.m, self.d, state, spec)
             mujoco.mj_forward(self.m, self.d)
             self._qvel_before = np.zeros(self.m.nv)
+            self.branches = loss_lib.Branches(self.m)
         self.dt = self.m.opt.timestep
         self.track_steps = self._chunks(self.dt)[0]
         m, d = self.m, self.d
         self.protocol.release(m, d, self.fixture)
         self.released, self.t_release = True, d.time
         self.energy0 = None
-        self.budget.reset()
+        self.budget.reset(d)
         self._end_check_steps = max(1, int(round(RECORD_END_CHECK_S / self.dt)))
         self._next_end_check = self._end_check_steps
         self.record()

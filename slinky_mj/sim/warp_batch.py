@@ -38,6 +38,7 @@ import numpy as np
 
 from slinky_mj import engine_versions, stopping
 from slinky_mj.errors import SlinkyInputError
+from slinky_mj.model import loss
 from slinky_mj.model.params import ModelOptions
 from slinky_mj.sim import simulate
 
@@ -63,10 +64,20 @@ def available() -> bool:
 MISSING = "--engine warp needs MuJoCo Warp: pip install 'slinky_mj[warp]' (or use --engine mujoco)"
 
 
-def check_engine(engine: str) -> None:
-    """One-line errors for an unknown engine, or warp without MuJoCo Warp installed."""
+# The constant loss model's branches take their control from the hinges' angles before every step
+# (`slinky_mj.model.loss.Branches.follow`), which a batch stepped on the device does not do: left at the
+# release's control they would pull every hinge back towards its angle at release.
+CONSTANT_LOSS_ON_WARP = ("the constant loss model's branches need a control set before every step, which the Warp "
+                         "engine does not take; use --engine mujoco, or --loss-model kelvin-voigt with --engine warp")
+
+
+def check_engine(engine: str, *, loss_model: str = "kelvin-voigt") -> None:
+    """One-line errors for an unknown engine, warp without MuJoCo Warp installed, or warp with the constant
+    loss model (`CONSTANT_LOSS_ON_WARP`)."""
     if engine not in ENGINES:
         raise SlinkyInputError(f"unknown engine {engine!r}; choose one of {', '.join(ENGINES)}")
+    if engine == "warp" and loss_model == "constant":
+        raise SlinkyInputError(CONSTANT_LOSS_ON_WARP)
     if engine == "warp" and not available():
         raise SlinkyInputError(MISSING)
     if engine == "warp":
@@ -117,7 +128,10 @@ def buffer_sizes(m: mujoco.MjModel) -> tuple[int, int]:
 
 
 def check_model(m: mujoco.MjModel) -> None:
-    """Refuses, with the reason and the fix, models that MJWarp's float32 solver cannot step."""
+    """Refuses, with the reason and the fix, models that MJWarp's float32 solver cannot step, and models with the
+    constant loss model's branches (`CONSTANT_LOSS_ON_WARP`)."""
+    if loss.Branches(m):
+        raise SlinkyInputError(CONSTANT_LOSS_ON_WARP)
     for e in range(m.neq):
         if m.eq_type[e] != mujoco.mjtEq.mjEQ_WELD:
             continue

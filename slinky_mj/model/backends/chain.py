@@ -35,4 +35,5 @@ def add_spring(spec: mujoco.MjSpec, slinky: Slinky, options: ModelOptions,
                                           free=options.free_base and i == nfixed)
         bodies.append(body)
         parent, parent_pos, parent_rot = body, pos_w, rot_w
+    common.add_loss_branches(spec, seg)
     return common.SpringLayout(segment_bodies=bodies, num_fixed_segments=nfixed)

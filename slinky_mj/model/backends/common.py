@@ -7,7 +7,7 @@ from typing import Optional
 import mujoco
 import numpy as np
 
-from slinky_mj.model import dissipation, timestep
+from slinky_mj.model import dissipation, loss as loss_lib, timestep
 from slinky_mj.model.helix import HelixDiscretisation
 from slinky_mj.model.params import CircularSection, ModelOptions, Slinky
 
@@ -24,11 +24,22 @@ def joint_name(i: int, k: int) -> str:
 
 
 def hinge_damping(slinky: Slinky, options: ModelOptions) -> dissipation.HingeDamping:
-    """The Kelvin-Voigt damping of every hinge: the user's retardation time plus the one that gives the wire's
-    loss factor at the whole spring's rotational fundamental (`timestep.fundamental_rad_s`)."""
+    """The damping of every hinge: the user's retardation time, and the wire's loss factor as the loss model
+    puts it there (Kelvin-Voigt with it at the whole spring's rotational fundamental, `timestep.fundamental_rad_s`,
+    or the Prony series of `loss_series`)."""
     return dissipation.HingeDamping(loss_factor=options.loss_factor_of(slinky),
                                     fundamental_rad_s=timestep.fundamental_rad_s(slinky),
-                                    material_damping_s=options.material_damping_s)
+                                    material_damping_s=options.material_damping_s, loss_model=options.loss_model)
+
+
+def loss_series(slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) -> Optional[loss_lib.PronySeries]:
+    """The Prony series of every hinge under the constant loss model (None under Kelvin-Voigt, or with no loss
+    factor): eta flat from the fundamental to the stiffest local mode (`loss_lib.band_rad_s`)."""
+    eta = options.loss_factor_of(slinky)
+    if options.loss_model != "constant" or eta == 0.0:
+        return None
+    band = loss_lib.band_rad_s(timestep.fundamental_rad_s(slinky), timestep.stiffest_local_mode_rad_s(slinky, helix))
+    return loss_lib.fit(eta, *band)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -39,13 +50,17 @@ class SegmentProperties:
       mass_kg: rho A l.
       stiffness_n_m_per_rad: (3,) twist G J / l, out-of-plane bending E I_out / l, in-plane bending
         E I_inplane / l, about the segment axes x, y, z.
-      damping_n_m_s_per_rad: (3,) Kelvin-Voigt damping, stiffness times the retardation time (the wire's loss
-        factor at the fundamental, `slinky_mj.model.dissipation`, plus `ModelOptions.material_damping_s`).
+      damping_n_m_s_per_rad: (3,) Kelvin-Voigt damping, stiffness times the retardation time
+        (`ModelOptions.material_damping_s`, plus under the Kelvin-Voigt loss model the wire's loss factor at the
+        fundamental, `slinky_mj.model.dissipation`).
       armature_kg_m2: (3,) joint armature per family (see `slinky_mj.model.timestep`).
       rod_inertia_factors_m2: (3,) the wire section's own inertia about x, y, z divided by the mass (the
         polar and the two second moments over the area).
       arc_half_angle_rad, coil_radius_m: the segment stands for an arc of the coil, azimuth 2 x at radius R;
         its mass is distributed as that arc's (`inertial`), not as the straight chord's.
+      prony: the hinges' Prony series under the constant loss model (`loss_series`), else None. A hinge then
+        has the spring k0 = k `static_ratio` in parallel with its Maxwell branches (`add_loss_branches`), and
+        its storage stiffness at the fundamental is k.
     """
 
     slinky: Slinky
@@ -58,6 +73,7 @@ class SegmentProperties:
     armature_kg_m2: tuple = (0.0, 0.0, 0.0)
     arc_half_angle_rad: float = 0.0
     coil_radius_m: float = 0.0
+    prony: Optional[loss_lib.PronySeries] = None
 
     @classmethod
     def of(cls, slinky: Slinky, options: ModelOptions, helix: HelixDiscretisation) -> "SegmentProperties":
@@ -66,14 +82,19 @@ class SegmentProperties:
         l = helix.arc_length_m
         stiffness = np.array([mat.shear_pa * j, mat.young_pa * i_out, mat.young_pa * i_in]) / l
         area = section.area_m2
-        retardation_s = hinge_damping(slinky, options).kelvin_voigt_time_s
+        retardation_s = hinge_damping(slinky, options).hinge_kelvin_voigt_time_s
         return cls(slinky=slinky, mass_kg=mat.density_kg_m3 * area * l, stiffness_n_m_per_rad=stiffness,
                    damping_n_m_s_per_rad=stiffness * retardation_s,
                    rod_inertia_factors_m2=np.array([(i_in + i_out) / area, i_out / area, i_in / area]),
                    contact=options.contact, friction=options.friction,
                    armature_kg_m2=timestep.choose(slinky, options, helix).armature_kg_m2,
                    arc_half_angle_rad=math.pi * slinky.turns / helix.num_segments,
-                   coil_radius_m=slinky.mean_radius_m)
+                   coil_radius_m=slinky.mean_radius_m, prony=loss_series(slinky, options, helix))
+
+    @property
+    def spring_stiffness_n_m_per_rad(self) -> np.ndarray:
+        """(3,) the hinges' own springs: k, or k0 = k `static_ratio` beside the branches of the constant loss."""
+        return self.stiffness_n_m_per_rad * (1.0 if self.prony is None else self.prony.static_ratio)
 
     def inertial(self, chord_m: float) -> tuple[np.ndarray, np.ndarray]:
         """(centre of mass in the segment frame, (3,) principal moments about it, axes x, y, z).
@@ -147,11 +168,30 @@ def set_segment_inertial(body, seg: SegmentProperties, chord_m: float) -> None:
 
 
 def add_segment_joints(body, seg: SegmentProperties, i: int) -> None:
+    springs = seg.spring_stiffness_n_m_per_rad
     for k, axis in enumerate(np.eye(3)):
         body.add_joint(name=joint_name(i, k), type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis, pos=[0, 0, 0],
-                       stiffness=[float(seg.stiffness_n_m_per_rad[k]), 0, 0], springref=0.0,
+                       stiffness=[float(springs[k]), 0, 0], springref=0.0,
                        damping=[float(seg.damping_n_m_s_per_rad[k]), 0, 0],
                        armature=float(seg.armature_kg_m2[k]))
+
+
+def add_loss_branches(spec: mujoco.MjSpec, seg: SegmentProperties) -> None:
+    """The constant loss model's Maxwell branches on every hinge spring of the spring (`loss_lib.add_branches`), as
+    the model's first actuators: call once the backend has added every segment, before any fixture."""
+    if seg.prony is None:
+        return
+    family = {suffix: k for k, suffix in enumerate(JOINT_SUFFIXES)}
+    for joint in spec.joints:
+        if not joint.name.startswith("seg_") or joint.type != mujoco.mjtJoint.mjJNT_HINGE:
+            continue
+        k = family[_family_suffix(joint.name)]
+        loss_lib.add_branches(spec, joint.name, float(seg.stiffness_n_m_per_rad[k]), seg.prony)
+
+
+def _family_suffix(name: str) -> str:
+    """The hinge family of a joint named by `joint_name` ("twist", "bend_out" or "bend_in")."""
+    return next(suffix for suffix in JOINT_SUFFIXES if name.endswith("_" + suffix))
 
 
 def add_segment_geom(parent, seg: SegmentProperties, i: int, helix: HelixDiscretisation, *,
