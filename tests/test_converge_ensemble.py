@@ -117,8 +117,10 @@ def test_the_p_values_are_scipy_s_on_the_members_rows(study_dir):
         result = study["tests"]["segments_half"]["quantities"][q]
         assert (result["n_reference"], result["n_other"]) == (x.size, y.size)
         if min(x.size, y.size) < 2:
-            assert result["verdict"] == ce.TOO_FEW
+            assert result["verdict"] == ce.TOO_FEW and result["ks_p"] is None
             continue
+        # 3 against 3 cannot reach p < 0.05 (the smallest p is 2 / C(6, 3) = 0.1): no verdict either way.
+        assert result["smallest_p"] == pytest.approx(0.1) and result["verdict"] == ce.TOO_FEW
         # Every split enumerated (n_resamples=inf): the exact test, which ours is at these sizes.
         exact = sps.permutation_test((x, y), lambda a, b: np.mean(b) - np.mean(a), permutation_type="independent",
                                      n_resamples=np.inf)
@@ -171,6 +173,10 @@ def test_one_sample_against_itself_is_indistinguishable_and_two_apart_differ():
     assert apart["ks_p"] == pytest.approx(2.0 / math.comb(16, 8), rel=1e-9)
     assert apart["permutation_p"] == pytest.approx(2.0 / math.comb(16, 8), rel=1e-9)
     assert apart["verdict"] == ce.DIFFERS and apart["mean_difference"] > 5.0
+    # Three a side wholly apart still give p = 0.1: too few members for a verdict at 0.05.
+    small = ce.two_sample(a[:3], a[:3] + 10.0)
+    assert small["ks_p"] == pytest.approx(0.1) and small["permutation_p"] == pytest.approx(0.1)
+    assert small["verdict"] == ce.TOO_FEW
 
 
 def test_members_without_a_value_are_counted_and_left_out():

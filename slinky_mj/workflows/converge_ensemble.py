@@ -30,7 +30,10 @@ exact while the number of distinct splits is at most `PERMUTATION_RESAMPLES`: 12
 that many seeded resamples). A quantity "differs" where either p-value is below `ALPHA`, else it is
 "indistinguishable at p >= ALPHA". What "indistinguishable" can mean is bounded by the sample: the smallest
 difference of means the pair could detect (`min_detectable_difference`, from the pooled standard deviation)
-is given beside each verdict; a real difference smaller than that passes as "indistinguishable".
+is given beside each verdict; a real difference smaller than that passes as "indistinguishable". Where the
+samples are so small that no split could reach ALPHA (the smallest two-sided p-value of both exact tests is
+2 / C(n_a + n_b, n_a), the two samples wholly apart: 0.1 for 3 against 3, 1.6e-4 for 8 against 8), the verdict
+is "too few members", whatever the p-values.
 
 Convergence (`converged`): along each axis (`AXES`, coarse to fine) the adjacent pairs are compared (each
 pair holds `nominal`). A quantity is converged at level X when every pair from X to the finest level is
@@ -91,6 +94,7 @@ MARKDOWN_FILE = "convergence_ensemble.md"
 INDISTINGUISHABLE = f"indistinguishable at p >= {ALPHA:g}"
 DIFFERS = "differs"
 TOO_FEW = "too few members"
+"""The verdict where a side has fewer than 2 values, or where no outcome could reach ALPHA (`smallest_p`)."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -178,19 +182,26 @@ def _mean_difference(x, y, axis):
     return np.mean(y, axis=axis) - np.mean(x, axis=axis)
 
 
+def smallest_p(n_a: int, n_b: int) -> float:
+    """The smallest two-sided p-value the exact KS and permutation tests can give for samples of these sizes:
+    2 / C(n_a + n_b, n_a), the two samples wholly apart (the two of all splits that are)."""
+    return min(1.0, 2.0 / math.comb(n_a + n_b, n_a))
+
+
 def two_sample(reference, other) -> dict:
     """KS and permutation tests of `other` against `reference` (module docstring), over their finite values.
 
     Returns {n_reference, n_other, missing_reference, missing_other, mean_difference (other - reference),
-    pooled-std-based min_detectable_difference, ks_statistic, ks_p, permutation_p, verdict}; p-values None
-    and verdict `TOO_FEW` where a side has fewer than 2 values.
+    min_detectable_difference (from the pooled std), smallest_p, ks_statistic, ks_p, permutation_p, verdict};
+    p-values None where a side has fewer than 2 values, verdict `TOO_FEW` there and where `smallest_p` is not
+    below ALPHA.
     """
     reference, other = list(reference), list(other)
     x, y = _finite(reference), _finite(other)
     out = {"n_reference": int(x.size), "n_other": int(y.size), "missing_reference": len(reference) - int(x.size),
            "missing_other": len(other) - int(y.size), "mean_difference": None,
-           "min_detectable_difference": min_detectable_difference(x, y), "ks_statistic": None, "ks_p": None,
-           "permutation_p": None, "verdict": TOO_FEW}
+           "min_detectable_difference": min_detectable_difference(x, y), "smallest_p": None, "ks_statistic": None,
+           "ks_p": None, "permutation_p": None, "verdict": TOO_FEW}
     if x.size < 2 or y.size < 2:
         return out
     ks = sps.ks_2samp(x, y)
@@ -198,8 +209,9 @@ def two_sample(reference, other) -> dict:
                                 n_resamples=PERMUTATION_RESAMPLES, alternative="two-sided",
                                 rng=np.random.default_rng(PERMUTATION_SEED))
     out.update(mean_difference=float(y.mean() - x.mean()), ks_statistic=float(ks.statistic), ks_p=float(ks.pvalue),
-               permutation_p=float(perm.pvalue))
-    out["verdict"] = DIFFERS if min(out["ks_p"], out["permutation_p"]) < ALPHA else INDISTINGUISHABLE
+               permutation_p=float(perm.pvalue), smallest_p=smallest_p(x.size, y.size))
+    if out["smallest_p"] < ALPHA:
+        out["verdict"] = DIFFERS if min(out["ks_p"], out["permutation_p"]) < ALPHA else INDISTINGUISHABLE
     return out
 
 
@@ -298,7 +310,8 @@ def _study(slinky, options, protocol, members, perturb, seed, plan, models, resu
             "alpha": ALPHA, "power": POWER, "permutation_resamples": PERMUTATION_RESAMPLES,
             "permutation_seed": PERMUTATION_SEED, "tested": list(TESTED),
             "rule": f"differs where the KS or the permutation p-value is below {ALPHA:g}; each level against nominal, "
-                    "over the members of both that have the quantity",
+                    "over the members of both that have the quantity; too few members where no outcome could "
+                    f"reach {ALPHA:g}",
         },
         "units": UNITS,
         "levels": levels,
