@@ -78,6 +78,8 @@ _UNSUPPORTED = (
     (lambda o: o.air_damping_per_s != 0.0, "it has no air drag; drop --air-damping-per-s"),
     (lambda o: o.loss_factor not in (None, 0.0), "it has no loss factor (the discrete integrator's damping is its "
      "only loss); drop --loss-factor"),
+    (lambda o: getattr(o, "loss_model", "kelvin-voigt") != "kelvin-voigt",
+     "it has no loss factor to model (the discrete integrator's damping is its only loss); drop --loss-model"),
     (lambda o: o.restitution is not None, "IPC contact takes no restitution; drop --restitution"),
     (lambda o: (o.contact_timeconst_s, o.contact_dampratio, o.closing_speed_m_s) != (None, None, None),
      "IPC contact has no time constant; drop --contact-timeconst-s, --contact-dampratio and --closing-speed-m-s"),
