@@ -35,7 +35,7 @@ CHORD_RATIO_TOLERANCE = 0.003
 12 a turn, -0.02 % at 24 (the edges' and the hub's compliance do not scale with the moduli)."""
 SWING_TOLERANCE = 0.03
 """The rod's first swing (twist less the first extremum) against the chain's at 2 turns, the rod at
-`rod.SEGMENTS_PER_TURN`, the chain at 12 a turn: measured +1.6 % (3.483 against 3.427 turns; +2.5 % with the rod
+`rod.SEGMENTS_PER_TURN`, the chain at 12 a turn: measured +1.8 % (3.487 against 3.427 turns; +2.6 % with the rod
 at 12 a turn, +1.4 % at 24). The rod is released from its servo's twist, the chain from its computed
 equilibrium; the chain's hinges carry the wire's loss factor, the rod only the discrete integrator's damping."""
 ENERGY_TOLERANCE = 0.02
@@ -48,7 +48,7 @@ what the stack's weight and the twist's spread along it change."""
 FAST_TWIST_RATE_TURNS_S = 4.0
 FAST_SETTLE_S = 0.3
 """The acceptance run twists at twice the protocol's rate and settles for 0.3 s, not 0.5: at 20 a turn its
-energy at release is the same to 3e-6 and its first swing 0.15 % smaller than at the protocol's, its kinetic
+energy at release is the same to 3e-6 and its first swing within 0.2 % of the protocol's, its kinetic
 energy at release 1e-7 of the elastic (measured)."""
 KINETIC_AT_RELEASE_FRACTION = 1e-6
 """At release the spring is at rest: kinetic energy at most this fraction of the elastic (measured 1e-7)."""

@@ -6,11 +6,15 @@ It is the rod's own twist-and-release, beside `protocols.TwistRelease` and `simu
 through them: the run loop reads a chain of bodies (`observe.SpringObserver`), and a flex has none. Its
 frames carry the keys `measures.dance` reads, so the first swing is measured by the one definition the
 chain's runs use.
+
+`prepare` twists and settles, `release` lets go and records (as often as asked, from the same prepared
+state: the timings of `workflows.rod_bench`), `run` does both.
 """
 
 import dataclasses
 import math
 import time
+from typing import Optional
 
 import mujoco
 import numpy as np
@@ -78,16 +82,17 @@ class RodRun:
 class _Reader:
     """The rod's readings: its top azimuth, unwrapped step by step, and its energies."""
 
-    def __init__(self, model: mujoco.MjModel):
+    def __init__(self, model: mujoco.MjModel, start_rad: float = 0.0):
         self.model = model
         self.top = model.nflexvert - 1
+        self._start = np.array([start_rad])  # the first reading is unwrapped to the nearest of it
         self._unwrap = None  # from the first reading on (`step`)
 
     def step(self, data: mujoco.MjData) -> None:
         x, y = data.flexvert_xpos[self.top, :2]
         azimuth = np.array([math.atan2(y, x)])
         if self._unwrap is None:
-            self._unwrap = AngleUnwrapper(azimuth, np.zeros(1))
+            self._unwrap = AngleUnwrapper(azimuth, self._start)
         else:
             self._unwrap.update(azimuth)
 
@@ -105,20 +110,99 @@ class _Reader:
         return float(data.energy[0]) - gravity, float(data.energy[1]), gravity
 
 
-def run(slinky: Slinky, options: ModelOptions, protocol: RodTwistRelease, *, progress: bool = False,
-        states: bool = False) -> RodRun:
-    """Twist, settle, release and record the rod (module docstring). `progress`: the twist's and the settling's
-    stages and bars, then the release's, on stderr (`sim.progress`); `states`: record qpos at every frame."""
+@dataclasses.dataclass(frozen=True)
+class RodPrepared:
+    """The rod twisted and settled, still held by the hub: one preparation for one or many releases (`release`).
+
+    Attributes:
+      slinky, options, protocol: what was prepared.
+      state: the MuJoCo integration state at the moment of release (`mj_getState`, `STATE_SPEC`).
+      top_angle_rad: the top's unwrapped azimuth then (the unwrapping goes on from it after release).
+      summary: the prepared state's readings (`RodRun.summary` less the release's wall time).
+    """
+
+    slinky: Slinky
+    options: ModelOptions
+    protocol: RodTwistRelease
+    state: np.ndarray
+    top_angle_rad: float
+    summary: dict
+
+
+STATE_SPEC = mujoco.mjtState.mjSTATE_INTEGRATION
+"""What a preparation keeps: everything `mj_step` integrates and reads (positions, velocities, controls, the
+equalities' switches, the solver's warm start)."""
+
+
+def _compiled(slinky: Slinky, options: ModelOptions) -> tuple:
     built = rod.build(slinky, options)
     model = built.compile()
-    dt = built.timestep_s
     model.opt.enableflags |= mujoco.mjtEnableBit.mjENBL_ENERGY
+    return built, model
+
+
+def prepare(slinky: Slinky, options: ModelOptions, protocol: RodTwistRelease, *,
+            progress: bool = False) -> RodPrepared:
+    """Twist and settle the rod (module docstring); `progress`: the twist's and the settling's stages and bars
+    on stderr (`sim.progress`)."""
+    built, model = _compiled(slinky, options)
+    dt = built.timestep_s
     data = mujoco.MjData(model)
     reader = _Reader(model)
     servo = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, rod.HUB_SERVO)
-    holds = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, name) for name in rod.HOLD_NAMES]
     mujoco.mj_forward(model, data)
     reader.step(data)
+    prepare_s = protocol.drive_s + protocol.settle_s
+    n_prepare = int(math.ceil(prepare_s / dt))
+    shown = progress_lib.Preparation(progress)
+    stages = ((f"twisting {protocol.twist_turns:g} turns at {protocol.twist_rate_turns_s:g} turns/s",
+               protocol.drive_s), (f"settling for {protocol.settle_s:g} s", prepare_s))
+    start = time.perf_counter()
+    stage, stage_start_s = -1, 0.0
+    try:
+        for k in range(n_prepare):
+            if stage < len(stages) - 1 and (stage < 0 or data.time >= stages[stage][1]):
+                stage, stage_start_s = stage + 1, data.time
+                shown.stage(stages[stage][0], total_s=stages[stage][1] - stage_start_s)
+            data.ctrl[servo] = protocol.twist_rad * min(data.time / protocol.drive_s, 1.0)
+            mujoco.mj_step(model, data)
+            reader.step(data)
+            if k % PROGRESS_EVERY_STEPS == 0:
+                shown.advance(data.time - stage_start_s)
+    finally:
+        shown.close()
+    wall_prepare = time.perf_counter() - start
+
+    mujoco.mj_forward(model, data)
+    reader.step(data)
+    elastic, kinetic, _ = reader.energies_j(data)
+    summary = {"top_angle_after_twist_rad": reader.unwrapped_rad, "elastic_energy_at_release_j": elastic,
+               "kinetic_energy_at_release_j": kinetic,
+               "hub_torque_at_release_n_m": float(data.actuator_force[servo]),
+               "timestep_s": dt, "segments_per_turn": options.segments_per_turn,
+               "young_pa": built.young_pa, "shear_pa": built.shear_pa,
+               "wall_s_per_sim_s_prepare": wall_prepare / (n_prepare * dt)}
+    state = np.empty(mujoco.mj_stateSize(model, STATE_SPEC))
+    mujoco.mj_getState(model, data, state, STATE_SPEC)
+    return RodPrepared(slinky=slinky, options=options, protocol=protocol, state=state,
+                       top_angle_rad=reader.unwrapped_rad, summary=summary)
+
+
+def release(prepared: RodPrepared, *, duration_s: Optional[float] = None, progress: bool = False,
+            states: bool = False) -> RodRun:
+    """Switch the hub's hold off and record `duration_s` (default: the protocol's) of the dance (module
+    docstring); the prepared spring is left as it was, so it can be released again. `progress`: the
+    release's bar on stderr; `states`: record qpos at every frame."""
+    protocol = prepared.protocol
+    duration_s = protocol.duration_s if duration_s is None else duration_s
+    built, model = _compiled(prepared.slinky, prepared.options)
+    dt = built.timestep_s
+    data = mujoco.MjData(model)
+    mujoco.mj_setState(model, data, prepared.state, STATE_SPEC)
+    mujoco.mj_forward(model, data)
+    reader = _Reader(model, start_rad=prepared.top_angle_rad)
+    reader.step(data)
+    holds = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, name) for name in rod.HOLD_NAMES]
 
     keys = ("time_s", "top_angle_rad", "released", "energy_elastic_j", "energy_kinetic_j", "energy_gravity_j")
     frames = {key: [] for key in keys + (("qpos",) if states else ())}
@@ -131,36 +215,9 @@ def run(slinky: Slinky, options: ModelOptions, protocol: RodTwistRelease, *, pro
         if states:
             frames["qpos"].append(qpos.copy())
 
-    prepare_s = protocol.drive_s + protocol.settle_s
-    n_prepare = int(math.ceil(prepare_s / dt))
-    shown = progress_lib.Preparation(progress)
-    stages = ((f"twisting {protocol.twist_turns:g} turns at {protocol.twist_rate_turns_s:g} turns/s",
-               protocol.drive_s), (f"settling for {protocol.settle_s:g} s", prepare_s))
-    start = time.perf_counter()
-    stage, stage_start_s = -1, 0.0
-    for k in range(n_prepare):
-        if stage < len(stages) - 1 and (stage < 0 or data.time >= stages[stage][1]):
-            stage, stage_start_s = stage + 1, data.time
-            shown.stage(stages[stage][0], total_s=stages[stage][1] - stage_start_s)
-        data.ctrl[servo] = protocol.twist_rad * min(data.time / protocol.drive_s, 1.0)
-        mujoco.mj_step(model, data)
-        reader.step(data)
-        if k % PROGRESS_EVERY_STEPS == 0:
-            shown.advance(data.time - stage_start_s)
-    shown.close()
-    wall_prepare = time.perf_counter() - start
-
-    mujoco.mj_forward(model, data)
-    reader.step(data)
-    elastic, kinetic, _ = reader.energies_j(data)
-    summary = {"top_angle_after_twist_rad": reader.unwrapped_rad, "elastic_energy_at_release_j": elastic,
-               "kinetic_energy_at_release_j": kinetic,
-               "hub_torque_at_release_n_m": float(data.actuator_force[servo]),
-               "timestep_s": dt, "segments_per_turn": options.segments_per_turn,
-               "young_pa": built.young_pa, "shear_pa": built.shear_pa}
     data.eq_active[holds] = 0
     record(0.0, True, data.qpos)
-    n_release = int(math.ceil(protocol.duration_s / dt))
+    n_release = int(math.ceil(duration_s / dt))
     start = time.perf_counter()
     with progress_lib.release_bar(progress, n_release * dt) as bar:
         for k in range(1, n_release + 1):
@@ -174,6 +231,13 @@ def run(slinky: Slinky, options: ModelOptions, protocol: RodTwistRelease, *, pro
             if k % PROGRESS_EVERY_STEPS == 0:
                 bar.update(round(PROGRESS_EVERY_STEPS * dt, 6))
     wall_release = time.perf_counter() - start
-    summary["wall_s_per_sim_s_prepare"] = wall_prepare / (n_prepare * dt)
-    summary["wall_s_per_sim_s_release"] = wall_release / (n_release * dt)
+    summary = dict(prepared.summary, wall_s_per_sim_s_release=wall_release / (n_release * dt))
     return RodRun(frames={key: np.asarray(value) for key, value in frames.items()}, summary=summary)
+
+
+def run(slinky: Slinky, options: ModelOptions, protocol: RodTwistRelease, *, progress: bool = False,
+        states: bool = False) -> RodRun:
+    """Twist, settle, release and record the rod (module docstring): `release(prepare(...))`. `progress`: the
+    twist's and the settling's stages and bars, then the release's, on stderr (`sim.progress`); `states`:
+    record qpos at every frame."""
+    return release(prepare(slinky, options, protocol, progress=progress), progress=progress, states=states)

@@ -64,7 +64,7 @@ IS = ("MuJoCo's discrete elastic rod (a 1D flex) of the same spring with IPC con
       "(`measures.dance`)",
       "stiffness corrected for the rod's curvature measure (cos^4(pi/n)), its chords and its base clamp "
       "(`model/rod.py`): at 2 turns and 20 vertices a turn its elastic energy at release is +1.0 % and its first "
-      "swing +1.6 % of the chain's at 12 segments a turn (tests/test_rod.py)",
+      "swing +1.8 % of the chain's at 12 segments a turn (tests/test_rod.py)",
       "a few tens of seconds to run, against minutes for the chain's demo")
 IS_NOT = ("the reference model: that is the capsule chain, `slinky-mj demo`",
           "damped like the wire: it has no loss factor, only the discrete integrator's numerical damping "
