@@ -292,3 +292,12 @@ def test_the_cli_refuses_an_unknown_loss_model_with_exit_2(capsys):
         cli.main(["generate", "--preset", "mini", "--loss-model", "maxwell", "-o", "unused.xml"])
     assert exc.value.code == 2
     assert "--loss-model: invalid choice: 'maxwell'" in capsys.readouterr().err
+
+
+def test_a_recording_made_before_the_loss_model_is_reused_as_the_kelvin_voigt_run():
+    from slinky_mj.sim import resume
+
+    kelvin_voigt = resume.expected_params(SPRING, dataclasses.replace(OPTIONS, loss_model="kelvin-voigt"), PROTOCOL)
+    older = {**kelvin_voigt, "options": {k: v for k, v in kelvin_voigt["options"].items() if k != "loss_model"}}
+    assert resume._with_defaults(older, PROTOCOL) == kelvin_voigt
+    assert resume._with_defaults(older, PROTOCOL) != resume.expected_params(SPRING, OPTIONS, PROTOCOL)

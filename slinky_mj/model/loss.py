@@ -56,9 +56,13 @@ MuJoCo's `dcmotor` actuator with `input="none"` and an inductance is the same br
 its current obeys L i' = -R i - K theta', the force is K i, so K^2 / L = k_i and L / R = tau_i; the current is
 integrated exactly and its force taken from the step's new current, and a relaxed branch has i = 0, so neither
 a per-step copy nor a start state is needed, and a written MJCF file carries the whole model. It was not chosen
-because it costs more: measured on the 10-turn mini (720 hinges, 5 branches a hinge, 200 steps), its
-actuation and its velocity derivatives under `implicitfast` took 0.7 ms a step more than the filterexact
-branches' (1.6-1.7x the Kelvin-Voigt step against 1.15-1.25x; studies/loss_model.md).
+because it costs more: on the 10-turn mini's default model (720 hinges, 6 branches a hinge), its actuation and its
+velocity derivatives under `implicitfast` made a bare step 1.43-1.48x the Kelvin-Voigt one, against 1.15-1.19x for
+the filterexact branches (`studies/loss_model_cost.py --raw`, studies/loss_model.md).
+
+So the branches' control is slinky_mj's own loop's (`simulate`): a model written to MJCF and stepped elsewhere (a
+viewer, a dm_control loop) with ctrl left at 0 has every branch pulling its hinge towards the rest angle, a static
+stiffness of k0 + sum k_i (1.43 k on the mini) and not the loss it was fitted for.
 """
 
 import dataclasses
