@@ -216,3 +216,19 @@ def test_energy_terms_at_12_and_24_a_turn(segments_per_turn):
     twist = run.summary["top_angle_after_twist_rad"]
     expected = _closed_form_j(twist) * rod.curvature_nonlinearity(segments_per_turn, 10, twist / (2 * math.pi))
     assert run.summary["elastic_energy_at_release_j"] == pytest.approx(expected, rel=ENERGY_TERMS_TOLERANCE)
+
+
+def test_rod_bench_times_the_rod_and_the_chain_alternated():
+    """A tiny case of the bench's rod row (`workflows.rod_bench`): 3 turns given 1, 12 a turn, 10 ms twice."""
+    from slinky_mj.workflows import rod_bench
+
+    timings = rod_bench.rod_timings(slinky=_three_turns(), segments=(12,), twist_turns=1.0, window_s=0.01,
+                                    repeats=2)
+    (row,) = timings["rows"]
+    assert row["segments_per_turn"] == 12 and len(row["rod_samples"]) == len(row["chain_samples"]) == 2
+    assert all(t > 0 for t in row["rod_samples"] + row["chain_samples"])
+    assert row["chain_over_rod"] == pytest.approx(row["chain_wall_s_per_sim_s"] / row["rod_wall_s_per_sim_s"])
+    assert row["rod_timestep_s"] == rod.DEFAULT_TIMESTEP_S > row["chain_timestep_s"] > 0
+    assert row["rod_us_per_step"] > 0 and row["chain_us_per_step"] > 0
+    lines = rod_bench.markdown(timings)
+    assert len(lines) == 3 and lines[2].startswith("| 12 |")
