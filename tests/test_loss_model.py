@@ -294,6 +294,22 @@ def test_the_cli_refuses_an_unknown_loss_model_with_exit_2(capsys):
     assert "--loss-model: invalid choice: 'maxwell'" in capsys.readouterr().err
 
 
+def test_where_others_step_the_model_the_constant_loss_is_refused_in_one_line(tmp_path, capsys):
+    """A written MJCF, an attached spring and the dm_env task have no `Branches.follow` before each step."""
+    from slinky_mj import cli
+    from slinky_mj.model import attachment
+    from slinky_mj.sim import task
+
+    constant = dataclasses.replace(OPTIONS, loss_model="constant")
+    assert cli.main(["generate", "--preset", "mini", "--loss-model", "constant", "-o", str(tmp_path / "m.xml")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--loss-model kelvin-voigt" in err[0] and not list(tmp_path.iterdir())
+    for make in (lambda: attachment.attach(mujoco.MjSpec(), SPRING, constant),
+                 lambda: task.environment(SPRING, constant)):
+        with pytest.raises(SlinkyInputError, match="constant loss model"):
+            make()
+
+
 def test_a_recording_made_before_the_loss_model_is_reused_as_the_kelvin_voigt_run():
     from slinky_mj.sim import resume
 

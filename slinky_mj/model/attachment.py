@@ -168,6 +168,9 @@ def attach(parent: mujoco.MjSpec, slinky: Slinky, options: ModelOptions, *, fram
       that does not exist or is not in the scene, a prefix already used, options the spring cannot run
       under with `set_options=False`, or an attachment MuJoCo rejects.
     """
+    from slinky_mj.model import loss
+
+    loss.check_standalone(options, "a spring attached to a scene")
     if not isinstance(parent, mujoco.MjSpec):
         raise SlinkyInputError(f"the scene must be a mujoco.MjSpec (got {type(parent).__name__}); "
                                "load it with mujoco.MjSpec.from_file or slinky_mj.model.attachment.load_scene")

@@ -151,6 +151,9 @@ def write_mjcf(slinky: Slinky, options: ModelOptions, path: os.PathLike) -> list
 
     Returns the paths written.
     """
+    from slinky_mj.model import loss
+
+    loss.check_standalone(options, "a written MJCF")
     path = pathlib.Path(path)
     if path.suffix.lower() != ".xml":
         raise SlinkyInputError(f"output {str(path)!r} must end in .xml; pass -o NAME.xml")

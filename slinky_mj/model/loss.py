@@ -106,6 +106,15 @@ def check_loss_model(value, flag: str) -> None:
         raise SlinkyInputError(f"unknown loss model {value!r}; choose one of {', '.join(LOSS_MODELS)} ({flag})")
 
 
+def check_standalone(options, what: str) -> None:
+    """Refuses the constant loss model where the model leaves slinky_mj's own stepping (a written MJCF, a user's
+    scene, the dm_env task): its branches need their control set before every step (`Branches.follow`), and
+    without it each would pull its hinge towards rest, a stiffer and wrongly damped spring."""
+    if options.loss_model == "constant":
+        raise SlinkyInputError(f"{what} is stepped by others, and the constant loss model's branches need slinky_mj "
+                               "to set their control before every step; use --loss-model kelvin-voigt")
+
+
 @dataclasses.dataclass(frozen=True)
 class PronySeries:
     """A hinge's Prony series per unit of its stiffness k (all stiffnesses are fractions of k).

@@ -84,6 +84,9 @@ class DancingSlinky(base.Task):
 def environment(slinky: Slinky, options: ModelOptions = ModelOptions(), *, time_limit_s: float = 5.0,
                 control_timestep_s: float = 0.01) -> control.Environment:
     """A dm_env environment of the spring, with the twist clamp of `simulate.TwistRelease`."""
+    from slinky_mj.model import loss
+
+    loss.check_standalone(options, "the dm_env task")
     # dm_control needs the control step to be a whole number of physics steps: round the chosen step down.
     chosen = simulate.build_for(slinky, options, simulate.TwistRelease())[0].step.timestep_s
     substeps = math.ceil(control_timestep_s / chosen - 1e-9)
