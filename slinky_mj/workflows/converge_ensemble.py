@@ -14,7 +14,7 @@ Levels (`LEVELS`; n segments a turn, dt the model's step, tau the contact time c
   static equilibrium, so sharing it isolates the dance from the step, as in `converge`);
 * `tau_double`, `tau_half`: 2 tau and tau/2, each at the step that resolves it (`timestep_s=None`, as
   `converge`'s tau levels). The direct contact's stiffness goes as 1/tau^2 (x1/4 and x4), its design
-  penetration with it.
+  penetration as tau (x2 and x1/2: `ContactChoice.design_penetration_m`, recorded per level).
 
 Each level's members draw from their own seed (`level_seed`: from (seed, the level's index in `LEVELS`)),
 so the samples of two levels are independent, as the two-sample tests below assume, and a level keeps its
@@ -57,7 +57,6 @@ import numpy as np
 from scipy import stats as sps
 
 from slinky_mj import __version__, atomic, engine_versions
-from slinky_mj.analysis import measures
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import MIN_SEGMENTS_PER_TURN, ModelOptions, Slinky
 from slinky_mj.sim import simulate
@@ -132,7 +131,7 @@ def levels_for(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRe
         raise SlinkyInputError("converge --ensemble studies the dance with contact; remove --no-contact")
     dt, tau, n = built.step.timestep_s, built.step.contact.timeconst_s, options.segments_per_turn
     make = {
-        "nominal": lambda: Level("nominal", options, None, f"the defaults: {n} segments a turn, dt, tau"),
+        "nominal": lambda: Level("nominal", options, None, f"the options as given: {n} segments a turn, dt, tau"),
         "segments_half": lambda: Level("segments_half", dataclasses.replace(options, segments_per_turn=n // 2), None,
                                        f"{n // 2} segments a turn, at its own default step"),
         "segments_double": lambda: Level("segments_double", dataclasses.replace(options, segments_per_turn=2 * n),
@@ -229,8 +228,7 @@ def converged(axis_levels, verdicts: dict) -> dict:
     last = verdicts.get(pairs[-1])
     if last == DIFFERS:
         return {"converged_at": None, "verdict": f"not converged ({pairs[-1][0]} differs from {pairs[-1][1]})"}
-    return {"converged_at": None, "verdict": f"not tested ({pairs[-1][0]} against {pairs[-1][1]}: not run, or too few "
-                                             "members)"}
+    return {"converged_at": None, "verdict": f"not tested ({pairs[-1][0]} against {pairs[-1][1]})"}
 
 
 def converge_ensemble(slinky: Slinky, options: ModelOptions, protocol: simulate.TwistRelease, out_dir, *,
@@ -371,7 +369,8 @@ def markdown(study: dict) -> str:
                for name, lv in study["levels"].items() if lv["missing"]["swing_3_turns"]]
     lines += ["", "Members with no third swing (left out of swing 3's tests): " + (", ".join(missing) or "none") + ".",
               "", "**Converged?** (along each axis, coarse to fine: converged at X where every finer adjacent pair "
-              "from X on is indistinguishable)", "",
+              "from X on is indistinguishable; not tested where the finest pair was not run or had too few members)",
+              "",
               f"| axis (coarse to fine) | {' | '.join(TESTED)} |", "| --- |" + " --- |" * len(TESTED)]
     for axis, v in study["verdicts"].items():
         lines.append(f"| {axis} ({', '.join(v['levels'])}) | "
