@@ -61,10 +61,11 @@ DEFAULT_IMPACT_SPEED_M_S = 2.0
 # Measured at the fractions below (VALIDATION.md, "Closing speeds"; `studies/closing_speeds.py`): round wire, the
 # mini at 1-4 turns, 24 a turn, worst free penetration 0.56 / 0.54 / 1.32 / 2.13 % of h at 0.15, and 3.62 % at
 # 4 turns at 0.10; the first swing moved 0.2 % or less against 0.5 of the rim speed. Box sections close about
-# three times faster at equal twist (their corners catch): the 6-turn ribbon at 1 turn 1.57 % at 0.35, the
-# plastic preset at 3 turns 0.19 %, the metal preset at 3 turns 0.30 of the rim speed needed at 0.5.
+# three times faster at equal twist (their corners catch): at 0.35 the 6-turn ribbon at 1 turn sank 1.57 % and the
+# plastic preset at 3 turns 0.19 %, but the metal preset at 3 turns (8 a turn) 3.24 %, against 1.52 % at 0.5: as
+# tau^2 (a load, x 2.13 for tau x 1.43), so 0.45 puts it at about 2.0 %, inside the margin of 2.
 RIM_SPEED_FRACTION_ROUND = 0.15
-RIM_SPEED_FRACTION_BOX = 0.35
+RIM_SPEED_FRACTION_BOX = 0.45
 # Runs the calibration above did not cover keep the earlier rule, half the rim speed: frictionless or fully
 # elastic contact, whose coils slide and rebound freely and hit harder (the 3-turn dance sank 3.2 % of h with
 # friction 0 at 0.5, where 0.15 would give about three times that; with friction 0 and e = 1 it sank 18.5 % at
