@@ -74,6 +74,10 @@ def add_model_arguments(parser: argparse.ArgumentParser) -> None:
                         "material's, see slinky_mj/model/presets.py)")
     m.add_argument("--loss-factor", type=float, default=ModelOptions.loss_factor,
                    help="the wire's loss factor eta (tan delta), >= 0; 0 turns it off (default: the material's)")
+    m.add_argument("--loss-model", choices=("kelvin-voigt", "constant"), default=ModelOptions.loss_model,
+                   help="how the loss factor reaches the hinges: kelvin-voigt (default: hinge damping, eta at the "
+                        "fundamental, growing with frequency) or constant (Maxwell branches, eta flat from the "
+                        "fundamental to the segments' modes; slinky_mj/model/loss.py)")
 
 
 # The demo's longest record after release. Under the physical defaults its dance (3 turns, friction 0.3) stops at
@@ -160,7 +164,7 @@ def options_from_args(args) -> ModelOptions:
                         backend=args.backend, integrator=args.integrator, timestep_s=args.timestep_s,
                         closing_speed_m_s=args.closing_speed_m_s, contact_timeconst_s=args.contact_timeconst_s,
                         contact_dampratio=args.contact_dampratio, restitution=args.restitution,
-                        loss_factor=args.loss_factor, allow_large=args.allow_large)
+                        loss_factor=args.loss_factor, loss_model=args.loss_model, allow_large=args.allow_large)
 
 
 def _cmd_generate(args) -> int:
@@ -402,9 +406,40 @@ def _cmd_demo(args) -> int:
     """The main job: simulate the default slinky, render a side video, write the comparison report."""
     from slinky_mj.workflows import demo
 
+    if args.preview:
+        return _cmd_demo_preview(args)
     slowmo = {} if args.slowmo is None else {"slowmo": args.slowmo}
-    paths = demo.demo(slinky_from_args(args), options_from_args(args), protocol_from_args(args), args.out,
+    paths = demo.demo(slinky_from_args(args), options_from_args(args), protocol_from_args(args),
+                      args.out or "renders/demo",
                       progress=True, say=lambda line: print(line, file=sys.stderr, flush=True), **slowmo)
+    for path in paths:
+        print(path)
+    return 0
+
+
+def _cmd_demo_preview(args) -> int:
+    """`demo --preview`: the dance on MuJoCo's rod in seconds (`workflows.preview`); the reference stays the chain."""
+    import dataclasses
+
+    from slinky_mj.model import rod
+    from slinky_mj.sim import simulate
+    from slinky_mj.workflows import demo, preview
+
+    slinky = slinky_from_args(args)
+    # The rod's own resolution (`rod.SEGMENTS_PER_TURN`) unless one is asked for.
+    options = dataclasses.replace(options_from_args(args), segments_per_turn=args.segments_per_turn or
+                                  rod.SEGMENTS_PER_TURN)
+    preview.check(slinky, options, args.protocol, args.start)
+    if args.stop_margin_s is not None:
+        raise SlinkyInputError("the rod preview records a fixed --duration-s; drop --stop-margin-s")
+    # The chain's servo rate is the parser's default; the preview drives its rod at its own unless asked.
+    rate = args.twist_rate_turns_s
+    if rate == simulate.TwistRelease.twist_rate_turns_s:
+        rate = preview.TWIST_RATE_TURNS_S
+    paths = preview.preview(slinky, options, args.out or preview.OUT_DIR, twist_turns=args.twist_turns,
+                            twist_rate_turns_s=rate, duration_s=args.duration_s or DEMO_DURATION_S, fps=args.fps,
+                            slowmo=demo.SLOWMO if args.slowmo is None else args.slowmo, progress=True,
+                            say=lambda line: print(line, file=sys.stderr, flush=True))
     for path in paths:
         print(path)
     return 0
@@ -426,7 +461,7 @@ def _cmd_calibrate(args) -> int:
     from slinky_mj.sim import warp_batch
     from slinky_mj.workflows import calibrate, calibrate_speeds
 
-    warp_batch.check_engine(args.engine)
+    warp_batch.check_engine(args.engine, loss_model=args.loss_model)
     if (args.data is None) == (args.example is None):
         raise SlinkyInputError("give a DATA.csv record or --example NAME (one of them)")
     margin = stop_margin_from_args(args)
@@ -535,7 +570,7 @@ def _cmd_sweep(args) -> int:
     from slinky_mj.sim import warp_batch
     from slinky_mj.workflows import sweep
 
-    warp_batch.check_engine(args.engine)
+    warp_batch.check_engine(args.engine, loss_model=args.loss_model)
     grid = sweep.Grid.parse(args.grid)
     protocol = protocol_from_args(args)
     if args.regime_map:
@@ -568,6 +603,10 @@ def _twist_protocol(args):
 def _cmd_converge(args) -> int:
     from slinky_mj.workflows import converge as convergence
 
+    if args.ensemble is not None:
+        return _cmd_converge_ensemble(args)
+    if args.levels is not None or args.seed is not None or args.resume:
+        raise SlinkyInputError("--levels, --seed and --resume go with --ensemble N (the study of distributions)")
     study = convergence.converge(slinky_from_args(args), options_from_args(args), _twist_protocol(args), args.out,
                                  workers=args.workers, progress=True)
     hz = study["horizon"]
@@ -578,9 +617,26 @@ def _cmd_converge(args) -> int:
     return 0
 
 
+def _cmd_converge_ensemble(args) -> int:
+    from slinky_mj.workflows import converge_ensemble
+
+    # The ensembles end each member's record once its top has stopped, as `slinky-mj ensemble` does.
+    args.ends_when_still = True
+    levels = None if args.levels is None else args.levels.split(",")
+    study = converge_ensemble.converge_ensemble(
+        slinky_from_args(args), options_from_args(args), _twist_protocol(args), args.out, members=args.ensemble,
+        seed=args.seed or 0, workers=args.workers, progress=True, resume=args.resume, levels=levels)
+    for axis, v in study["verdicts"].items():
+        print(f"{axis}: " + "; ".join(f"{q} {r['verdict']}" for q, r in v["quantities"].items()))
+    print(f"{args.out}/{converge_ensemble.STUDY_FILE}")
+    return 0
+
+
 def _cmd_ensemble(args) -> int:
+    from slinky_mj.sim import warp_batch
     from slinky_mj.workflows import ensemble
 
+    warp_batch.check_engine(args.engine, loss_model=args.loss_model)
     perturb = ensemble.parse_perturb(args.perturb)
     summary = ensemble.ensemble(slinky_from_args(args), options_from_args(args), _twist_protocol(args), args.out,
                                 members=args.members, perturb=perturb, seed=args.seed, workers=args.workers,
@@ -647,6 +703,16 @@ def build_parser() -> argparse.ArgumentParser:
     add_protocol_arguments(cnv)
     cnv.add_argument("--out", required=True, help="output folder")
     cnv.add_argument("--workers", type=int, help="local processes (default: every core)")
+    cnv.add_argument("--ensemble", type=int, metavar="N",
+                     help="instead: an ensemble of N members (twist 1e-3, friction 0.02 relative sigma) at each level "
+                          "(n/2, 2n segments a turn, dt/2, 2 tau, tau/2), each record ending once its top has "
+                          "stopped, and two-sample tests of each level against the nominal "
+                          "(convergence_ensemble.json, .md)")
+    cnv.add_argument("--levels", metavar="A,B", help="--ensemble: only these levels (nominal, segments_half, "
+                     "segments_double, step_half, tau_double, tau_half; default all)")
+    cnv.add_argument("--seed", type=int, help="--ensemble: random seed, default 0 (each level draws its own from it)")
+    cnv.add_argument("--resume", action="store_true",
+                     help="--ensemble: reuse the members already recorded in --out that are this study's")
     cnv.set_defaults(func=_cmd_converge)
     ens = sub.add_parser("ensemble", help="N runs under seeded perturbations, and the statistics of their swings, "
                          "stopping time, decay law and front speed (ensemble.json, members.csv)")
@@ -699,7 +765,10 @@ def build_parser() -> argparse.ArgumentParser:
     demo = sub.add_parser("demo", help="the main job: simulate, render a video, write a comparison report")
     add_model_arguments(demo)
     add_protocol_arguments(demo, ends_when_still=True)
-    demo.add_argument("--out", default="renders/demo", help="output folder (default: renders/demo)")
+    demo.add_argument("--out", help="output folder (default: renders/demo; renders/preview with --preview)")
+    demo.add_argument("--preview", action="store_true",
+                      help="a preview in seconds: the dance on MuJoCo's rod (DER, IPC contact; a round wire only), "
+                           "its video and summary.json, not the reference chain nor its report")
     demo.add_argument("--slowmo", type=float, help="slow-motion factor of the side video (default 8; 1: real time)")
     # The longest record is the demo's own where --duration-s is not given; --duration-s stays None then, so
     # that a given one can ask for a fixed record (`stop_margin_from_args`).
