@@ -335,7 +335,7 @@ def _cmd_bench(args) -> int:
                                   stop_margin_s=protocols.DEFAULT_STOP_MARGIN_S) if args.demo else None)
     report = bench.run(backends=tuple(args.backends.split(",")), quick=args.quick, steps=args.steps,
                        repeats=args.repeats, scaling_turns=turns, dance=args.dance, stairs=args.stairs, demo=demo,
-                       progress=lambda label, be: print(f"timing {be}: {label}", file=sys.stderr, flush=True))
+                       rod=args.rod, progress=lambda label, be: print(f"timing {be}: {label}", file=sys.stderr, flush=True))
     bench.write(report, out / "bench.json", out / "bench.md")
     print(bench.markdown(report))
     return 0
@@ -835,6 +835,9 @@ def build_parser() -> argparse.ArgumentParser:
                      help="also time `slinky-mj demo` on a fresh cache: its render and comparison side by side "
                           "against one after the other, and a second simulate's preparation against the first's "
                           "(about five minutes)")
+    ben.add_argument("--rod", action="store_true",
+                     help="also time the dance on MuJoCo's rod against the chain at 12 and 24 segments a turn, "
+                          "alternated in this run (a few minutes)")
     ben.set_defaults(func=_cmd_bench)
     cac = sub.add_parser("cache", help=f"list or clear the cache of prepared springs ({cache.cache_dir()})")
     cac.add_argument("action", choices=("list", "clear"), help="list: entries, sizes, total and location; "

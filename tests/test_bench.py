@@ -61,3 +61,12 @@ def test_the_demo_row_times_its_stages_on_a_fresh_cache_against_the_old_order(tm
     assert row["previous_simulate_s"] > 0 and row["demo_previous_s"] == (
         row["previous_simulate_s"] + row["render_and_compare_side_by_side_s"])
     assert "| simulate, previous closing speed (reference;" in text and "| the demo, today, side by side |" in text
+
+
+def test_the_rod_rows_give_the_chain_against_the_rod_of_the_same_run():
+    row = {"segments_per_turn": 12, "rod_timestep_s": 1e-3, "rod_us_per_step": 5000.0, "rod_wall_s_per_sim_s": 5.0,
+           "chain_timestep_s": 4.7e-5, "chain_us_per_step": 1500.0, "chain_wall_s_per_sim_s": 32.0,
+           "chain_over_rod": 6.4}
+    text = bench.markdown({"cases": [], "scaling": {}, "ratios_vs_chain": {},
+                           "rod": {"twist_turns": 3.0, "window_s": 0.2, "repeats": 3, "rows": [row]}})
+    assert "| 12 | 0.001 | 5000 | 5 | 4.7e-05 | 1500 | 32 | 6.4 |" in text

@@ -148,7 +148,7 @@ def fit_exponent(turns, us_per_step) -> float:
 
 def run(*, backends=("subtree", "chain"), quick: bool = False, steps: Optional[int] = None,
         repeats: int = 5, scaling_turns=SCALING_TURNS, progress=None, dance: Optional[bool] = None,
-        stairs: bool = False, demo: Optional[simulate.TwistRelease] = None) -> dict:
+        stairs: bool = False, demo: Optional[simulate.TwistRelease] = None, rod: bool = False) -> dict:
     """The report (`markdown`). `demo`: the demo's protocol, to time the demo under it (`demo_timings`), or
     None. Refuses a MuJoCo Warp of another MuJoCo minor version: its figures would not be the stack's."""
     engine_versions.check_warp_pair()
@@ -180,6 +180,13 @@ def run(*, backends=("subtree", "chain"), quick: bool = False, steps: Optional[i
         if progress:
             progress("the plastic preset's walk down three steps", "subtree")
         stairs_rows = stairs_timings()
+    rod_rows = None
+    if rod:
+        from slinky_mj.workflows import rod_bench
+
+        if progress:
+            progress("the dance on MuJoCo's rod against the chain, alternated", "rod")
+        rod_rows = rod_bench.rod_timings()
     demo_row = None
     if demo is not None:
         if progress:
@@ -190,7 +197,7 @@ def run(*, backends=("subtree", "chain"), quick: bool = False, steps: Optional[i
             "machine": platform.platform(), "processor": platform.processor(), "cpus": os.cpu_count(),
             "load_average": list(os.getloadavg()), "steps": steps, "repeats": repeats,
             "cases": [r.as_dict() for r in results], "scaling": scaling, "ratios_vs_chain": _ratios(results),
-            "dance": dance_rows, "stairs": stairs_rows, "demo": demo_row}
+            "dance": dance_rows, "stairs": stairs_rows, "demo": demo_row, "rod": rod_rows}
 
 
 def previous_contact(slinky: Slinky, protocol: simulate.TwistRelease, options: ModelOptions) -> ModelOptions:
@@ -374,6 +381,10 @@ def markdown(report: dict) -> str:
                   f"| preparing, second simulate (from the cache: {row['second_prepared_from_cache']}) | "
                   f"{row['second_prepare_wall_s']:.2f} | "
                   f"{row['second_prepare_wall_s'] / row['first_prepare_wall_s']:.3f} |"]
+    if report.get("rod"):
+        from slinky_mj.workflows import rod_bench
+
+        lines += ["", *rod_bench.markdown(report["rod"])]
     walks = report.get("stairs") or []
     if walks:
         lines += ["", "| the plastic preset down three 60 x 100 mm steps: segments per turn | dofs | dt (s) | wall (s), "
