@@ -147,3 +147,169 @@ def test_a_calibration_run_with_a_margin_ends_when_its_top_stops():
     problem = calibrate._Problem(presets.preset("mini"), ModelOptions(), calibrate.seed_1080(), ["friction"],
                                  workers=1, progress=None, stop_margin_s=0.2)
     assert problem.protocol.stop_margin_s == 0.2 and problem.protocol.duration_s == 2.0
+
+
+# --- the joint fit's loss-factor axis (issue 34, item 4) ------------------------------------------------------
+
+# The tiny joint grid: the mini slinky cut to 3 turns at the coarsest resolution, one Table 1 twist of half a
+# turn and a 0.3-turn "1080 degree" release recorded 0.12 s (the module's constants patched), two members a
+# cell. 4 cells in about 7 s on a loaded 2-core machine. Measured on it: the first swing 0.58 turns at eta 0
+# and 0.49 at eta 0.2, each within 0.002 over the members; the Table 1 front 0.37 against 0.44 m/s.
+TINY_TWIST_TURNS = 0.3
+TINY_DURATION_S = 0.12
+TINY_RECORD_S = 0.1
+TINY_ETAS = (0.0, 0.2)
+# The loss factor's share of the first swing: 0.2 took 15 % of it off; 5 % is far outside the members' spread.
+ETA_SWING_LOSS_MIN = 0.05
+
+
+@pytest.fixture
+def tiny_joint_grid(monkeypatch):
+    """The joint grid's constants cut down (`TINY_*`); returns the spring and its options."""
+    from slinky_mj.analysis import claims
+    from slinky_mj.analysis.continuum import seed as seed_data
+    from slinky_mj.workflows import calibrate_joint, calibrate_speeds
+
+    monkeypatch.setattr(seed_data, "TABLE1_TWIST_TURNS", (0.5,))
+    monkeypatch.setattr(seed_data, "TABLE1_EXPERIMENTAL_SPEED_M_S", (0.39,))
+    monkeypatch.setattr(claims, "SEED_1080_TWIST_TURNS", TINY_TWIST_TURNS)
+    monkeypatch.setattr(calibrate_joint, "DURATION_S", TINY_DURATION_S)
+    monkeypatch.setattr(calibrate_speeds, "RECORD_S", TINY_RECORD_S)
+    return dataclasses.replace(presets.preset("mini"), turns=3), ModelOptions(segments_per_turn=6)
+
+
+def test_the_loss_factor_axis_reaches_every_run_of_its_cell(tmp_path, monkeypatch, tiny_joint_grid):
+    """Each cell's Table 1 runs and ensemble members run under its own eta: their recorded options say so, and
+    the wire's loss is in their energy budget exactly where eta > 0 (and takes a share of the first swing)."""
+    from slinky_mj import runfile
+    from slinky_mj.workflows import calibrate_joint, calibrate_speeds
+
+    slinky, options = tiny_joint_grid
+    table_runs = []
+    run_jobs = calibrate_speeds.run_jobs
+
+    def recorded(jobs, **kwargs):  # the real runs, kept to be read back
+        outcomes = run_jobs(jobs, **kwargs)
+        table_runs.extend(outcomes)
+        return outcomes
+
+    monkeypatch.setattr(calibrate_speeds, "run_jobs", recorded)
+    result = calibrate_joint.calibrate(slinky, options, tmp_path / "cells", young_factors=(1.0, 1.5), frictions=(0.3,),
+                                       members=2, loss_factors=TINY_ETAS, workers=1)
+    cells = result["cells"]
+    assert [(c["young_pa"] / slinky.material.young_pa, c["loss_factor"]) for c in cells] == [
+        (1.0, 0.0), (1.0, 0.2), (1.5, 0.0), (1.5, 0.2)]
+    assert len({c["folder"] for c in cells}) == 4  # cells differing only in eta never share a folder
+    for cell, table_run in zip(cells, table_runs):
+        eta = cell["loss_factor"]
+        assert table_run.job.options.loss_factor == eta
+        assert (table_run.summary["energy_budget"]["joint_damping_j"] > 0) == (eta > 0)
+        ens = json.loads((tmp_path / "cells" / cell["folder"] / "ensemble.json").read_text())
+        assert ens["options"]["loss_factor"] == eta
+        for member in sorted((tmp_path / "cells" / cell["folder"] / "members").iterdir()):
+            run = runfile.Run(member)
+            assert run.params["options"]["loss_factor"] == eta
+            assert (run.summary["energy_budget"]["joint_damping_j"] > 0) == (eta > 0)
+    for undamped, damped in ((cells[0], cells[1]), (cells[2], cells[3])):
+        assert abs(damped["swings_turns"][0][0]) < (1 - ETA_SWING_LOSS_MIN) * abs(undamped["swings_turns"][0][0])
+
+    b = result["best"]
+    assert b["fitted_axes"] == ["young_pa", "friction", "loss_factor"] and b["fitted_parameters"] == 3
+    assert b["held"] == {"restitution": slinky.material.restitution}
+    assert b["loss_factor"] in TINY_ETAS and b["loss_factor_range"][0] <= b["loss_factor"] <= b["loss_factor_range"][1]
+    assert b["dof"] == cells[0]["n"] - 3
+    assert result["grid"]["loss_factors"] == list(TINY_ETAS) and result["grid"]["restitutions"] is None
+    path = calibrate_joint.write(result, slinky, options, tmp_path / "out")
+    doc = json.loads(path.read_text())
+    assert doc["best"]["fitted_axes"][-1] == "loss_factor" and doc["units"]["loss_factor"]
+    assert all("loss_factor" in c for c in doc["cells"])
+    md = (tmp_path / "out" / "joint.md").read_text()
+    assert "Fitted: E, mu, eta (3 parameters" in md and "held at the model's own value: e = 0.6" in md
+    assert f"eta {b['loss_factor_range'][0]:.3g}-{b['loss_factor_range'][1]:.3g}" in md
+
+
+@pytest.mark.parametrize("k", [2, 3, 4])
+def test_the_one_sigma_step_is_the_chi_square_68_percent_point_of_the_fitted_parameters(k):
+    from scipy import stats
+
+    from slinky_mj.workflows import calibrate_joint
+
+    # The table is written to two decimals.
+    assert calibrate_joint.DELTA_CHI2_1SIGMA[k] == pytest.approx(stats.chi2.ppf(0.6827, k), abs=5e-3)
+
+
+def test_four_fitted_parameters_bound_the_region_at_4_72_with_a_range_of_each():
+    """E, mu, e and eta on the grid: the region is chi2 within 4.72 of the least, reported as a range of each of
+    the four, and the degrees of freedom are n - 4."""
+    from slinky_mj.workflows import calibrate_joint
+
+    rows = ((1e9, 0.3, 0.6, 0.05, 4.0),   # the best
+            (2e9, 0.3, 0.6, 0.02, 8.6),   # inside: 4.6 above (outside the three-parameter 3.53)
+            (2e9, 0.6, 0.9, 0.05, 8.8),   # outside: 4.8 above
+            (1e9, 0.15, 0.3, 0.1, 12.0))
+    cells = [{"young_pa": e, "friction": mu, "restitution": r, "loss_factor": eta, "chi2": chi2, "n": 9}
+             for e, mu, r, eta, chi2 in rows]
+    best = calibrate_joint.best_region(cells)
+    assert best["fitted_axes"] == ["young_pa", "friction", "restitution", "loss_factor"]
+    assert best["fitted_parameters"] == 4 and best["dof"] == 5 and best["chi2_per_dof"] == pytest.approx(0.8)
+    assert best["region_cells"] == 2 and best["held"] == {}
+    assert (best["young_pa_range"], best["friction_range"]) == ([1e9, 2e9], [0.3, 0.3])
+    assert (best["restitution_range"], best["loss_factor_range"]) == ([0.6, 0.6], [0.02, 0.05])
+    assert best["loss_factor_bracket"] == [0.02, 0.1]
+    # One eta on the grid: held, not fitted, and the region falls back to three parameters' 3.53.
+    held = calibrate_joint.best_region([dict(c, loss_factor=0.05) for c in cells])
+    assert held["fitted_parameters"] == 3 and held["held"] == {"loss_factor": 0.05} and "loss_factor_range" not in held
+    assert held["region_cells"] == 1
+    md = calibrate_joint.markdown({"best": best, "cells": [dict(c, speeds_m_s=[0.4], swings_turns=[(5.0, 0.1)] * 3,
+                                                                chi2_per_number=1.0, chi2_own_twists=c["chi2"],
+                                                                n_own_twists=9) for c in cells],
+                                   "table1_twists_scored": [1], "members": 3, "wall_s": 1.0,
+                                   "target": {"table1_m_s": [0.39], "swings_1080_turns": [5, 3.75, 2.5]}})
+    assert "E, coil friction, restitution and loss factor" in md and "Fitted: E, mu, e, eta (4 parameters" in md
+    assert "within 4.72" in md and "eta 0.02-0.05 (best eta = **0.05**)" in md and "E 1-2 GPa" in md
+
+
+@pytest.mark.parametrize("flag, message", [
+    ("--loss-factors=-0.1,0.05", "loss factor must be >= 0"),
+    ("--loss-factors=0.05,nan", "loss factor must be >= 0"),
+    ("--loss-factors=inf", "loss factor must be >= 0"),
+    ("--loss-factors=", "needs at least one loss factor"),
+    ("--loss-factors=,", "needs at least one loss factor"),
+    ("--loss-factors=0.02,x", "--loss-factors takes comma-separated numbers"),
+])
+def test_a_bad_loss_factor_axis_is_one_line_and_writes_nothing(tmp_path, capsys, flag, message):
+    out = tmp_path / "out"
+    assert cli.main(["calibrate", "--example", "seed-joint", flag, "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1 and "--loss-factors" in err
+    assert not out.exists()
+
+
+def test_the_loss_factor_axis_is_refused_outside_the_joint_grid_and_beside_a_loss_factor(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert cli.main(["calibrate", "--example", "seed-1080", "--loss-factors", "0.02,0.05", "--out", str(out)]) == 2
+    assert "--loss-factors sets the grid of --example seed-joint only" in capsys.readouterr().err
+    assert cli.main(["calibrate", "--example", "seed-joint", "--loss-factor", "0.05", "--loss-factors", "0.02,0.1",
+                     "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "--loss-factor and --loss-factors both given" in err and err.count("\n") == 1
+    assert not out.exists()
+
+
+def test_the_loss_factor_axis_reaches_the_joint_grid_from_the_cli(tmp_path, monkeypatch):
+    """--loss-factors is passed to the grid as numbers; without it the grid has no eta axis (the default)."""
+    from slinky_mj.workflows import calibrate_joint
+
+    asked = []
+
+    def stop_here(*args, **kwargs):
+        asked.append(kwargs)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(calibrate_joint, "calibrate", stop_here)
+    assert cli.main(["calibrate", "--example", "seed-joint", "--loss-factors", "0.02,0.05,0.1",
+                     "--out", str(tmp_path)]) == 130
+    assert asked[-1]["loss_factors"] == (0.02, 0.05, 0.1)
+    assert asked[-1]["young_factors"] == calibrate_joint.E_FACTORS and asked[-1]["frictions"] == calibrate_joint.FRICTIONS
+    assert cli.main(["calibrate", "--example", "seed-joint", "--out", str(tmp_path)]) == 130
+    assert asked[-1]["loss_factors"] is None and asked[-1]["restitutions"] is None

@@ -1,12 +1,15 @@
 """`slinky-mj calibrate --example seed-joint`: one (E, mu) for Table 1 and the 1080 degree record together,
-optionally with the coils' coefficient of restitution e as a third axis.
+optionally with the coils' coefficient of restitution e and the wire's loss factor eta as further axes.
 
 The seed reports two records of one spring: Table 1's front speeds (§9.1) and the swings of the top after
 a 1080 degree release (5, 3.75 and 2.5 turns, §5.7.1). E sets the speeds (and the swings' pace), the coil
-friction mu how fast the swings shrink. The question is whether one pair explains both.
+friction mu how fast the swings shrink, and so does the wire's loss factor eta (issue 34: the strongest lever
+on the later swings). The question is whether one set explains both.
 
-How. A grid: every E of `E_FACTORS` (times the start) and every mu of `FRICTIONS` (and, where restitutions
-are given, every e of them; else the material's own e, not fitted). At each cell the four
+How. A grid: every E of `E_FACTORS` (times the start) and every mu of `FRICTIONS`; where restitutions are
+given, every e of them (else the model's own e, not fitted); where loss factors are given, every eta of them
+(`ModelOptions.loss_factor`; else the model's own eta, not fitted). An axis of one value is held, not
+fitted; E and mu are always counted as fitted (`fitted_axes`). At each cell the four
 Table 1 twists are run (`calibrate_speeds.front_speeds`), and the 1080 degree release is run as an
 ensemble (`workflows.ensemble`, `MEMBERS` members with the default perturbations), because its later swings
 lie past the predictability horizon: the first swing is compared with the seed's directly, the later ones
@@ -19,9 +22,12 @@ with the seed's own stated accuracy (5 %, §9.1) as the measurement error of its
 members' standard deviation of swing k combined with that 5 % of the seed's value. The cells are compared
 on the Table 1 twists that all of them measured (`common_twists`). The best cell is the
 least chi2; the cells within `DELTA_CHI2_1SIGMA` of it (for the grid's number of fitted parameters) are the
-joint one-sigma region, reported as ranges of E and mu (and e) (a grid's honest uncertainty, not a
+joint one-sigma region, reported as ranges of every fitted parameter (a grid's honest uncertainty, not a
 curvature). One set explains both records when the least chi2 per degree of freedom (n less the fitted
 parameters) is at most `EXPLAINS_CHI2_PER_DOF`.
+
+Each cell's ensemble is written to a folder named by all its grid values (`cell_folder`), eta included, so
+that cells that differ only in eta never share (or overwrite) one.
 """
 
 import dataclasses
@@ -39,6 +45,7 @@ from slinky_mj import __version__, atomic, engine_versions
 from slinky_mj.analysis import claims as claims_lib
 from slinky_mj.analysis.continuum import seed as seed_data
 from slinky_mj.errors import SlinkyInputError
+from slinky_mj.model import dissipation
 from slinky_mj.model.params import ModelOptions, Slinky
 from slinky_mj.sim import protocols, simulate, warp_batch
 from slinky_mj.workflows import calibrate_speeds, ensemble as ensemble_lib
@@ -54,9 +61,14 @@ MEMBERS = 3
 freedom), at a third of the cost of the reproduce plan's eight."""
 DURATION_S = 2.0
 """The 1080 degree record after release: its three swings take about 1.2 s on the mini slinky."""
-DELTA_CHI2_1SIGMA = {2: 2.30, 3: 3.53}
-"""chi2 above its least by this much bounds the joint one-sigma region (68.3 %) of two and of three fitted
-parameters (the chi-square distribution's 68.3 % point with that many degrees of freedom)."""
+DELTA_CHI2_1SIGMA = {2: 2.30, 3: 3.53, 4: 4.72}
+"""chi2 above its least by this much bounds the joint one-sigma region (68.3 %) of two, three and four fitted
+parameters (the chi-square distribution's 68.3 % point with that many degrees of freedom,
+scipy.stats.chi2.ppf(0.6827, k): 2.296, 3.527, 4.720)."""
+AXES = (("young_pa", "E", "GPa", 1e9), ("friction", "mu", "", 1.0), ("restitution", "e", "", 1.0),
+        ("loss_factor", "eta", "", 1.0))
+"""The grid's parameters in the order they are reported: the cell's key, its symbol, the unit it is written in
+and that unit in SI."""
 EXPLAINS_CHI2_PER_DOF = 2.0
 """Least chi2 per degree of freedom at or below this: one (E, mu) explains both records within the seed's
 stated accuracy (about one sigma per number, with room for a grid cell's step)."""
@@ -114,9 +126,14 @@ def score(cells: list, target_speeds, target_swings) -> np.ndarray:
     return common
 
 
+def fitted_axes(cells: list) -> list:
+    """The fitted parameters' keys (`AXES`): E and mu, and e and eta where the grid has more than one of them."""
+    return ["young_pa", "friction"] + [k for k in ("restitution", "loss_factor") if len({c.get(k) for c in cells}) > 1]
+
+
 def fitted_parameters(cells: list) -> int:
-    """E and mu, and e where the grid has more than one restitution."""
-    return 3 if len({c.get("restitution") for c in cells}) > 1 else 2
+    """How many parameters the grid fits (`fitted_axes`)."""
+    return len(fitted_axes(cells))
 
 
 def best_region(cells: list) -> dict:
@@ -125,24 +142,19 @@ def best_region(cells: list) -> dict:
     if not ok:
         raise SlinkyInputError("no grid cell gave a misfit; every run failed")
     best = min(ok, key=lambda c: c["chi2"])
-    params = fitted_parameters(ok)
+    axes = fitted_axes(ok)
+    params = len(axes)
     region = [c for c in ok if c["chi2"] <= best["chi2"] + DELTA_CHI2_1SIGMA[params]]
     dof = best["n"] - params
     per_dof = best["chi2"] / dof if dof > 0 else None
-    restitution = {}
-    if params == 3:
-        restitution = {"restitution": best["restitution"],
-                       "restitution_range": [min(c["restitution"] for c in region), max(c["restitution"] for c in region)],
-                       "restitution_bracket": _bracket([c["restitution"] for c in ok], best["restitution"])}
-    return {**restitution, "fitted_parameters": params,
-            "young_pa": best["young_pa"], "friction": best["friction"], "chi2": best["chi2"], "dof": dof,
-            "chi2_per_dof": per_dof,
-            "young_pa_range": [min(c["young_pa"] for c in region), max(c["young_pa"] for c in region)],
-            "friction_range": [min(c["friction"] for c in region), max(c["friction"] for c in region)],
-            "region_cells": len(region),
-            # A region of one cell is narrower than the grid: the truth lies within the neighbouring values.
-            "young_pa_bracket": _bracket([c["young_pa"] for c in ok], best["young_pa"]),
-            "friction_bracket": _bracket([c["friction"] for c in ok], best["friction"]),
+    fitted = {}
+    for k in axes:
+        # A region of one cell is narrower than the grid: the truth lies within the neighbouring values.
+        fitted.update({k: best[k], f"{k}_range": [min(c[k] for c in region), max(c[k] for c in region)],
+                       f"{k}_bracket": _bracket([c[k] for c in ok], best[k])})
+    held = {k: best[k] for k in ("restitution", "loss_factor") if k not in axes and best.get(k) is not None}
+    return {**fitted, "fitted_parameters": params, "fitted_axes": axes, "held": held,
+            "chi2": best["chi2"], "dof": dof, "chi2_per_dof": per_dof, "region_cells": len(region),
             "explains_both": per_dof is not None and per_dof <= EXPLAINS_CHI2_PER_DOF}
 
 
@@ -159,10 +171,15 @@ def _between(bracket, scale=1.0, spec="g") -> str:
     return f"{lo or 'beyond the grid'}-{hi or 'beyond the grid'}"
 
 
-def check_grid(young_factors, frictions, members, restitutions=None) -> None:
+def check_grid(young_factors, frictions, members, restitutions=None, loss_factors=None) -> None:
     """Raises SlinkyInputError (one line) for a grid that cannot be run or judged."""
     if restitutions is not None and (not restitutions or not all(0.0 <= e <= 1.0 for e in restitutions)):
         raise SlinkyInputError(f"--restitutions must be numbers in [0, 1], e.g. 0.3,0.6,0.9 (got {restitutions!r})")
+    if loss_factors is not None:
+        if not loss_factors:
+            raise SlinkyInputError("--loss-factors needs at least one loss factor, e.g. 0.02,0.05,0.1 (got none)")
+        for eta in loss_factors:
+            dissipation.check_loss_factor(eta, "--loss-factors")
     if not young_factors or not all(math.isfinite(f) and f > 0 for f in young_factors):
         raise SlinkyInputError(f"--young-factors must be positive numbers, e.g. 1,1.5,2.25 (got {young_factors!r})")
     if not frictions or not all(math.isfinite(m) and m >= 0 for m in frictions):
@@ -173,11 +190,21 @@ def check_grid(young_factors, frictions, members, restitutions=None) -> None:
         raise SlinkyInputError(f"--members must be an integer >= 2 for a spread of the swings (got {members!r})")
 
 
+def cell_folder(factor: float, friction: float, restitution: Optional[float] = None,
+                loss_factor: Optional[float] = None) -> str:
+    """The folder of a cell's ensemble: every grid value that the cell was given (None: the axis is not on the
+    grid, the model's own value)."""
+    return (f"E{factor:g}_mu{friction:g}" + ("" if restitution is None else f"_e{restitution:g}")
+            + ("" if loss_factor is None else f"_eta{loss_factor:g}"))
+
+
 def calibrate(slinky: Slinky, options: ModelOptions, out_dir, *, workers: Optional[int] = None,
               progress: bool = False, young_factors=E_FACTORS, frictions=FRICTIONS, members: int = MEMBERS,
-              engine: str = "mujoco", restitutions=None, stop_margin_s: Optional[float] = None) -> dict:
-    """The grid (module docstring; `young_factors` x the start's E, by `frictions`, `members` a cell's
-    ensemble) into `out_dir` (one ensemble folder per cell); returns the result. The 1080 degree members record
+              engine: str = "mujoco", restitutions=None, loss_factors=None,
+              stop_margin_s: Optional[float] = None) -> dict:
+    """The grid (module docstring; `young_factors` x the start's E, by `frictions`, by `restitutions` and
+    `loss_factors` where given, `members` a cell's ensemble) into `out_dir` (one ensemble folder per cell,
+    `cell_folder`); returns the result. The 1080 degree members record
     `DURATION_S`, or with `stop_margin_s` end that long after their top has stopped: their swings are over
     (`simulate.TwistRelease.stop_margin_s`). The Table 1 runs read the front from a fixed record
     (`calibrate_speeds.RECORD_S`).
@@ -185,7 +212,7 @@ def calibrate(slinky: Slinky, options: ModelOptions, out_dir, *, workers: Option
     Every cell's Table 1 runs go to the pool (or MuJoCo Warp, `engine`) together. Under warp the cells of one
     E share a model at each twist (friction is set per world), so each (E, twist) is one batch of the
     frictions; each cell's 1080 degree ensemble is one batch of its members (`ensemble`)."""
-    check_grid(young_factors, frictions, members, restitutions)
+    check_grid(young_factors, frictions, members, restitutions, loss_factors)
     warp_batch.check_engine(engine)
     protocols.check_stop_margin_s(stop_margin_s)
     out = pathlib.Path(out_dir)
@@ -193,33 +220,38 @@ def calibrate(slinky: Slinky, options: ModelOptions, out_dir, *, workers: Option
     swings_seed = tuple(seed_data.SWINGS_1080_TURNS)
     start = slinky.material.young_pa
     t0 = time.perf_counter()
-    grid = [(factor, calibrate_speeds.with_young(slinky, start * factor), mu, e)
-            for factor in young_factors for mu in frictions for e in (restitutions or (None,))]
+    grid = [(factor, calibrate_speeds.with_young(slinky, start * factor), mu, e, eta)
+            for factor in young_factors for mu in frictions for e in (restitutions or (None,))
+            for eta in (loss_factors or (None,))]
 
-    def cell_options(mu, e):
-        return dataclasses.replace(options, friction=mu, **({} if e is None else {"restitution": e}))
+    def cell_options(mu, e, eta):
+        return dataclasses.replace(options, friction=mu, **({} if e is None else {"restitution": e}),
+                                   **({} if eta is None else {"loss_factor": eta}))
 
-    jobs = [job for _, stiffer, mu, e in grid for job in calibrate_speeds.front_speed_jobs(
-        stiffer, cell_options(mu, e), table.twist_turns)]
+    jobs = [job for _, stiffer, mu, e, eta in grid for job in calibrate_speeds.front_speed_jobs(
+        stiffer, cell_options(mu, e, eta), table.twist_turns)]
     speeds = calibrate_speeds.speeds_of(calibrate_speeds.run_jobs(jobs, workers=workers, progress=progress,
                                                                   engine=engine)).reshape(len(grid), -1)
     cells = []
-    for (factor, stiffer, mu, e), cell_speeds in zip(grid, speeds):
+    for (factor, stiffer, mu, e, eta), cell_speeds in zip(grid, speeds):
         protocol = simulate.TwistRelease(twist_turns=claims_lib.SEED_1080_TWIST_TURNS, duration_s=DURATION_S,
                                          fps=seed_data.SEED_CAMERA_FPS, stop_margin_s=stop_margin_s)
-        ens = ensemble_lib.ensemble(stiffer, cell_options(mu, e), protocol,
-                                    out / (f"E{factor:g}_mu{mu:g}" + ("" if e is None else f"_e{e:g}")),
+        own = cell_options(mu, e, eta)
+        folder = cell_folder(factor, mu, e, eta)
+        ens = ensemble_lib.ensemble(stiffer, own, protocol, out / folder,
                                     members=members, workers=workers, progress=progress, engine=engine)
         stats = [(ens["statistics"][f"swing_{k}_turns"].get("mean"), ens["statistics"][f"swing_{k}_turns"].get("std"))
                  for k in (1, 2, 3)]
-        cells.append({"young_pa": stiffer.material.young_pa, "friction": mu,
-                      "restitution": (stiffer.material.restitution if options.restitution is None
-                                      else options.restitution) if e is None else e,
+        cells.append({"young_pa": stiffer.material.young_pa, "friction": mu, "restitution": own.restitution_of(stiffer),
+                      "loss_factor": own.loss_factor_of(stiffer), "folder": folder,
                       "speeds_m_s": cell_speeds.tolist(), "swings_turns": stats})
     target = {"table1_m_s": list(table.speeds_m_s), "table1_twist_turns": list(table.twist_turns),
               "swings_1080_turns": list(swings_seed)}
-    return {**judge(cells, target), "start_young_pa": start, "members": members, "wall_s": time.perf_counter() - t0,
-            "engine": warp_batch.record_of(engine)}
+    asked = {"young_factors": list(young_factors), "frictions": list(frictions),
+             "restitutions": None if restitutions is None else list(restitutions),
+             "loss_factors": None if loss_factors is None else list(loss_factors)}
+    return {**judge(cells, target), "grid": asked, "start_young_pa": start, "members": members,
+            "wall_s": time.perf_counter() - t0, "engine": warp_batch.record_of(engine)}
 
 
 def judge(cells: list, target: dict) -> dict:
@@ -232,13 +264,14 @@ def judge(cells: list, target: dict) -> dict:
 
 
 def write(result: dict, slinky: Slinky, options: ModelOptions, out_dir) -> pathlib.Path:
-    """joint.json (every cell, the best, the model, versions) and joint.md in out_dir."""
+    """joint.json (every cell, the grid asked for, the best with its `fitted_axes` and `held` values, the model,
+    versions) and joint.md in out_dir."""
     out = pathlib.Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     doc = {"format": "slinky_mj joint calibration 1", **result,
            "model": {"slinky": simulate.slinky_dict(slinky), "options": dataclasses.asdict(options)},
            "units": {"young_pa": "Pa", "friction": "Coulomb coefficient", "restitution": "1 (rebound over approach speed)",
-                     "speeds_m_s": "m/s", "swings": "turns"},
+                     "loss_factor": "1 (tan delta)", "speeds_m_s": "m/s", "swings": "turns"},
            "versions": {"slinky_mj": __version__, "mujoco": mujoco.__version__, "python": platform.python_version()},
            "physics_stack": engine_versions.physics_stack()}
     atomic.write_text(out / "joint.md", markdown(result))
@@ -251,31 +284,54 @@ def _f(x, spec=".2f"):
     return "-" if x is None or (isinstance(x, float) and not math.isfinite(x)) else format(x, spec)
 
 
+_NAMES = {"young_pa": "E", "friction": "coil friction", "restitution": "restitution", "loss_factor": "loss factor"}
+_SYMBOLS = {key: symbol for key, symbol, _, _ in AXES}
+_SCALES = {key: scale for key, _, _, scale in AXES}
+
+
+def _range(key: str, lo_hi) -> str:
+    """`symbol lo-hi unit` of a region's range (`AXES`)."""
+    _, symbol, unit, scale = next(a for a in AXES if a[0] == key)
+    return f"{symbol} {lo_hi[0] / scale:.3g}-{lo_hi[1] / scale:.3g}" + (f" {unit}" if unit else "")
+
+
 def markdown(r: dict) -> str:
+    """joint.md: which axes were fitted and which held, the best cell, chi2 per degree of freedom, the
+    one-sigma region as a range of every fitted parameter, and every cell."""
     b = r["best"]
-    three = b.get("fitted_parameters") == 3
-    lines = ["# Joint calibration of E and coil friction" + (" and restitution" if three else "")
+    axes = b.get("fitted_axes") or ["young_pa", "friction"] + (["restitution"] if b.get("fitted_parameters") == 3
+                                                               else [])
+    names = [_NAMES[k] for k in axes]
+    held = b.get("held") or {}
+    extra = [k for k in axes if k not in ("young_pa", "friction")]
+    region = ", ".join(_range(k, b[f"{k}_range"]) + (f" (best {_SYMBOLS[k]} = **{b[k]:g}**)" if k in extra else "")
+                       for k in axes)
+    brackets = ", ".join(f"{_SYMBOLS[k]} {_between(b[f'{k}_bracket'], _SCALES[k], '.3g')}"
+                         + (" GPa" if k == "young_pa" else "") for k in axes)
+    lines = ["# Joint calibration of " + ", ".join(names[:-1]) + " and " + names[-1]
              + " to Table 1 and the 1080 degree record", "",
-             f"Best cell E = **{b['young_pa'] / 1e9:.3g} GPa**, mu = **{b['friction']:g}**: chi2 {b['chi2']:.1f} on "
-             f"{b['dof']} degrees of freedom ({_f(b['chi2_per_dof'])} per degree). One-sigma region of the grid "
-             f"({b['region_cells']} cells): E {b['young_pa_range'][0] / 1e9:.3g}-{b['young_pa_range'][1] / 1e9:.3g} GPa, "
-             f"mu {b['friction_range'][0]:g}-{b['friction_range'][1]:g}"
-             + (f", e {b['restitution_range'][0]:g}-{b['restitution_range'][1]:g} (best e = **{b['restitution']:g}**)"
-                if three else "")
-             + (f" (one cell: narrower than the grid, so the best pair is known only to lie between the neighbouring "
-                f"values, E {_between(b['young_pa_bracket'], 1e9, '.3g')} GPa and mu "
-                f"{_between(b['friction_bracket'])}). " if b["region_cells"] == 1 else ". ")
-             + ("One pair explains both records within the seed's 5 %." if b["explains_both"] else
-                "No pair on the grid explains both records within the seed's 5 %."), "",
+             f"Fitted: {', '.join(_SYMBOLS[k] for k in axes)} ({len(axes)} parameters; the one-sigma region is chi2 "
+             f"within {DELTA_CHI2_1SIGMA[len(axes)]:g} of its least)"
+             + ("; held at the model's own value: " + ", ".join(f"{_SYMBOLS[k]} = {v:g}" for k, v in held.items())
+                if held else "") + ".", "",
+             f"Best cell E = **{b['young_pa'] / 1e9:.3g} GPa**, mu = **{b['friction']:g}**"
+             + "".join(f", {_SYMBOLS[k]} = **{b[k]:g}**" for k in extra)
+             + f": chi2 {b['chi2']:.1f} on {b['dof']} degrees of freedom ({_f(b['chi2_per_dof'])} per degree). "
+             f"One-sigma region of the grid ({b['region_cells']} cells): {region}"
+             + (f" (one cell: narrower than the grid, so the best set is known only to lie between the neighbouring "
+                f"values, {brackets}). " if b["region_cells"] == 1 else ". ")
+             + ("One set explains both records within the seed's 5 %." if b["explains_both"] else
+                "No set on the grid explains both records within the seed's 5 %."), "",
              f"Every cell is scored on the Table 1 twists all cells measured "
              f"({', '.join(f'{n:g}' for n in r['table1_twists_scored'])} turns) and on the three swings, so that no "
              "cell gains by failing to measure a twist; chi2 on the twists the cell itself measured is beside it.", "",
-             "| E (GPa) | mu | e | speeds 1-4 turns (m/s) | swings (turns, mean +- std) | chi2 (n) | per number "
-             "| chi2 on its own twists (n) |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "| E (GPa) | mu | e | eta | speeds 1-4 turns (m/s) | swings (turns, mean +- std) | chi2 (n) "
+             "| per number | chi2 on its own twists (n) |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for c in r["cells"]:
         sw = ", ".join(f"{_f(abs(m) if m is not None else None)} +- {_f(s)}" for m, s in c["swings_turns"])
         lines.append(f"| {c['young_pa'] / 1e9:.3g} | {c['friction']:g} | {_f(c.get('restitution'), 'g')} "
+                     f"| {_f(c.get('loss_factor'), 'g')} "
                      f"| {', '.join(_f(v) for v in c['speeds_m_s'])} "
                      f"| {sw} | {c['chi2']:.1f} ({c['n']}) | {_f(c['chi2_per_number'], '.1f')} "
                      f"| {c['chi2_own_twists']:.1f} ({c['n_own_twists']}) |")
