@@ -35,12 +35,15 @@ CHORD_RATIO_TOLERANCE = 0.003
 12 a turn, -0.02 % at 24 (the edges' and the hub's compliance do not scale with the moduli)."""
 SWING_TOLERANCE = 0.03
 """The rod's first swing (twist less the first extremum) against the chain's at 2 turns, the rod at
-`rod.SEGMENTS_PER_TURN`, the chain at 12 a turn: measured +1.8 % (3.487 against 3.427 turns; +2.6 % with the rod
+`rod.SEGMENTS_PER_TURN`, the chain at 12 a turn: measured +1.8 % (3.487 against 3.425 turns; +2.6 % with the rod
 at 12 a turn, +1.4 % at 24). The rod is released from its servo's twist, the chain from its computed
-equilibrium; the chain's hinges carry the wire's loss factor, the rod only the discrete integrator's damping."""
+equilibrium; the chain's hinges carry the wire's loss factor, the rod only the discrete integrator's damping,
+which falls with the step: at 5e-4 s the rod swings +2.5 %, at 2.5e-4 s +2.9 % (its energy at release the same
+to 0.03 %; studies/rod_against_chain.md)."""
 ENERGY_TOLERANCE = 0.02
-"""The rod's elastic energy at release against the chain's at 2 turns, as above: measured +1.0 % (the chain at
--0.19 % of 1/2 k_t Theta^2, the rod at +0.80 %; the rod at 12 a turn +3.1 %, at 24 +0.56 %)."""
+"""The rod's elastic energy at release against the chain's at 2 turns, as above: measured +0.79 % (the chain at
++0.01 % of 1/2 k_t Theta^2 since the calibrated closing speeds, -0.19 % before; the rod at +0.80 %; the rod at
+12 a turn +2.9 %, at 24 +0.36 %)."""
 ENERGY_TERMS_TOLERANCE = 0.01
 """The rod's elastic energy at release against 1/2 k_t Theta^2 times `rod.curvature_nonlinearity` (the one bias
 left): measured -0.13 % at 12 a turn, -0.27 % at 20, -0.36 % at 24; the rest is the wire's torsion (+0.14 %) less

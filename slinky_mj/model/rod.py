@@ -49,8 +49,9 @@ SEGMENTS_PER_TURN = 20
 """The rod's resolution where none is asked for (the preview's): the coarsest at which its elastic energy at
 release is within 2 % of 1/2 k_t Theta^2 at 2 turns of the mini, with the linear biases corrected and the
 curvature measure's convexity left (`curvature_nonlinearity`; measured against the closed form at 2 turns:
-+2.9 % at 12 a turn, +1.5 % at 16, +0.80 % at 20, +0.37 % at 24, where the chain at 12 a turn holds -0.19 %).
-A step costs about 1.6 times 12 a turn's, 24 a turn's 2.5 times."""
++2.9 % at 12 a turn, +1.5 % at 16, +0.80 % at 20, +0.37 % at 24, where the chain at 12 a turn holds +0.01 %).
+On the released 3-turn dance a step costs 2.2 times 12 a turn's, 24 a turn's 2.9 times (3.2, 7.0 and 9.0 s of
+wall time per simulated s at 12, 20 and 24 a turn, alternated in one process on 2 busy cores, 2026-12-24)."""
 # The edge equalities' time constant in steps: at about two steps they hold the wire's length without
 # adding stiffness of their own (the issue's trial).
 EDGE_SOLREF_STEPS = 2.0

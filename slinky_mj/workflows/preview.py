@@ -69,8 +69,12 @@ IS = ("MuJoCo's discrete elastic rod (a 1D flex) of the same spring with IPC con
 IS_NOT = ("the reference model: that is the capsule chain, `slinky-mj demo`",
           "damped like the wire: it has no loss factor, only the discrete integrator's numerical damping "
           "(half the energy in 1 s in free space at 1e-3 s) and friction",
-          "bouncing like the wire: IPC contact takes no restitution, and the wires overlap during the dance (5-11 % "
-          "of the diameter in the trial of issue 35)",
+          "bouncing like the wire: IPC contact takes no restitution",
+          "inextensible or intersection-free during the dance: at its 1e-3 s step the unwinding front stretches the "
+          "wire up to 22 % and the wires overlap up to 27 % of the diameter (6 % and 21 % at 5e-4 s; "
+          "studies/rod_against_chain.md)",
+          "converged in its step: its first swing grows 1.3 % from 1e-3 to 2.5e-4 s at 2 turns, as the integrator's "
+          "damping falls",
           "stiffened exactly at large twist: the curvature measure stores more than the linear rate when the coil "
           "winds tighter (`rod.curvature_nonlinearity`, reported here for the twist run)",
           "compared with the continuum models: the demo's report does that for the chain")
