@@ -178,11 +178,12 @@ def tiny_joint_grid(monkeypatch):
     return dataclasses.replace(presets.preset("mini"), turns=3), ModelOptions(segments_per_turn=6)
 
 
-def test_the_loss_factor_axis_reaches_every_run_of_its_cell(tmp_path, monkeypatch, tiny_joint_grid):
-    """Each cell's Table 1 runs and ensemble members run under its own eta: their recorded options say so, and
-    the wire's loss is in their energy budget exactly where eta > 0 (and takes a share of the first swing)."""
+def test_the_loss_factor_axis_reaches_every_run_of_its_cell(tmp_path, monkeypatch, capsys, tiny_joint_grid):
+    """`--loss-factors` through the CLI: each cell's Table 1 runs and ensemble members run under its own eta (their
+    recorded options say so, and the wire's loss is in their energy budget exactly where eta > 0, taking a share
+    of the first swing), and joint.json, joint.md and the printed line name eta as fitted."""
     from slinky_mj import runfile
-    from slinky_mj.workflows import calibrate_joint, calibrate_speeds
+    from slinky_mj.workflows import calibrate_speeds
 
     slinky, options = tiny_joint_grid
     table_runs = []
@@ -194,36 +195,39 @@ def test_the_loss_factor_axis_reaches_every_run_of_its_cell(tmp_path, monkeypatc
         return outcomes
 
     monkeypatch.setattr(calibrate_speeds, "run_jobs", recorded)
-    result = calibrate_joint.calibrate(slinky, options, tmp_path / "cells", young_factors=(1.0, 1.5), frictions=(0.3,),
-                                       members=2, loss_factors=TINY_ETAS, workers=1)
-    cells = result["cells"]
+    out = tmp_path / "fit"
+    assert cli.main(["calibrate", "--example", "seed-joint", "--preset", "mini", "--turns", f"{slinky.turns:g}",
+                     "--segments-per-turn", str(options.segments_per_turn), "--young-factors", "1,1.5",
+                     "--frictions", "0.3", "--members", "2", "--loss-factors", ",".join(f"{e:g}" for e in TINY_ETAS),
+                     "--workers", "1", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    doc = json.loads((out / "joint.json").read_text())
+    cells = doc["cells"]
     assert [(c["young_pa"] / slinky.material.young_pa, c["loss_factor"]) for c in cells] == [
         (1.0, 0.0), (1.0, 0.2), (1.5, 0.0), (1.5, 0.2)]
     assert len({c["folder"] for c in cells}) == 4  # cells differing only in eta never share a folder
+    assert len(table_runs) == len(cells)  # one Table 1 twist a cell
     for cell, table_run in zip(cells, table_runs):
         eta = cell["loss_factor"]
         assert table_run.job.options.loss_factor == eta
         assert (table_run.summary["energy_budget"]["joint_damping_j"] > 0) == (eta > 0)
-        ens = json.loads((tmp_path / "cells" / cell["folder"] / "ensemble.json").read_text())
+        ens = json.loads((out / "cells" / cell["folder"] / "ensemble.json").read_text())
         assert ens["options"]["loss_factor"] == eta
-        for member in sorted((tmp_path / "cells" / cell["folder"] / "members").iterdir()):
+        for member in sorted((out / "cells" / cell["folder"] / "members").iterdir()):
             run = runfile.Run(member)
             assert run.params["options"]["loss_factor"] == eta
             assert (run.summary["energy_budget"]["joint_damping_j"] > 0) == (eta > 0)
     for undamped, damped in ((cells[0], cells[1]), (cells[2], cells[3])):
         assert abs(damped["swings_turns"][0][0]) < (1 - ETA_SWING_LOSS_MIN) * abs(undamped["swings_turns"][0][0])
 
-    b = result["best"]
+    b = doc["best"]
     assert b["fitted_axes"] == ["young_pa", "friction", "loss_factor"] and b["fitted_parameters"] == 3
     assert b["held"] == {"restitution": slinky.material.restitution}
     assert b["loss_factor"] in TINY_ETAS and b["loss_factor_range"][0] <= b["loss_factor"] <= b["loss_factor_range"][1]
     assert b["dof"] == cells[0]["n"] - 3
-    assert result["grid"]["loss_factors"] == list(TINY_ETAS) and result["grid"]["restitutions"] is None
-    path = calibrate_joint.write(result, slinky, options, tmp_path / "out")
-    doc = json.loads(path.read_text())
-    assert doc["best"]["fitted_axes"][-1] == "loss_factor" and doc["units"]["loss_factor"]
-    assert all("loss_factor" in c for c in doc["cells"])
-    md = (tmp_path / "out" / "joint.md").read_text()
+    assert doc["grid"]["loss_factors"] == list(TINY_ETAS) and doc["grid"]["restitutions"] is None
+    assert doc["units"]["loss_factor"] and f"loss_factor = {b['loss_factor']:g} (" in printed
+    md = (out / "joint.md").read_text()
     assert "Fitted: E, mu, eta (3 parameters" in md and "held at the model's own value: e = 0.6" in md
     assert f"eta {b['loss_factor_range'][0]:.3g}-{b['loss_factor_range'][1]:.3g}" in md
 
@@ -310,6 +314,7 @@ def test_the_loss_factor_axis_reaches_the_joint_grid_from_the_cli(tmp_path, monk
     assert cli.main(["calibrate", "--example", "seed-joint", "--loss-factors", "0.02,0.05,0.1",
                      "--out", str(tmp_path)]) == 130
     assert asked[-1]["loss_factors"] == (0.02, 0.05, 0.1)
-    assert asked[-1]["young_factors"] == calibrate_joint.E_FACTORS and asked[-1]["frictions"] == calibrate_joint.FRICTIONS
+    assert (asked[-1]["young_factors"], asked[-1]["frictions"]) == (calibrate_joint.E_FACTORS,
+                                                             calibrate_joint.FRICTIONS)
     assert cli.main(["calibrate", "--example", "seed-joint", "--out", str(tmp_path)]) == 130
     assert asked[-1]["loss_factors"] is None and asked[-1]["restitutions"] is None
