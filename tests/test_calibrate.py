@@ -273,17 +273,24 @@ def test_four_fitted_parameters_bound_the_region_at_4_72_with_a_range_of_each():
     assert "within 4.72" in md and "eta 0.02-0.05 (best eta = **0.05**)" in md and "E 1-2 GPa" in md
 
 
-@pytest.mark.parametrize("flag, message", [
-    ("--loss-factors=-0.1,0.05", "loss factor must be >= 0"),
-    ("--loss-factors=0.05,nan", "loss factor must be >= 0"),
-    ("--loss-factors=inf", "loss factor must be >= 0"),
-    ("--loss-factors=", "needs at least one loss factor"),
-    ("--loss-factors=,", "needs at least one loss factor"),
-    ("--loss-factors=0.02,x", "--loss-factors takes comma-separated numbers"),
+@pytest.mark.parametrize("flags, message", [
+    (["--loss-factors=-0.1,0.05"], "loss factor must be >= 0"),
+    (["--loss-factors", "-0.1"], "loss factor must be >= 0"),
+    # argparse takes "-0.1,0.05" after a space for an option: its own one line, exit 2.
+    (["--loss-factors", "-0.1,0.05"], "argument --loss-factors: expected one argument"),
+    (["--loss-factors=0.05,nan"], "loss factor must be >= 0"),
+    (["--loss-factors=inf"], "loss factor must be >= 0"),
+    (["--loss-factors="], "needs at least one loss factor"),
+    (["--loss-factors=,"], "needs at least one loss factor"),
+    (["--loss-factors=0.02,x"], "--loss-factors takes comma-separated numbers"),
 ])
-def test_a_bad_loss_factor_axis_is_one_line_and_writes_nothing(tmp_path, capsys, flag, message):
+def test_a_bad_loss_factor_axis_is_one_line_and_writes_nothing(tmp_path, capsys, flags, message):
     out = tmp_path / "out"
-    assert cli.main(["calibrate", "--example", "seed-joint", flag, "--out", str(out)]) == 2
+    try:
+        code = cli.main(["calibrate", "--example", "seed-joint", *flags, "--out", str(out)])
+    except SystemExit as exc:  # argparse's own refusal exits from the parser
+        code = exc.code
+    assert code == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1 and "--loss-factors" in err
     assert not out.exists()
