@@ -468,7 +468,7 @@ def _cmd_calibrate(args) -> int:
     if args.stop_margin_s is not None and args.example in calibrate_speeds.EXAMPLES:
         raise SlinkyInputError(f"--example {args.example} reads front speeds from a fixed "
                                f"{calibrate_speeds.RECORD_S:g} s record; drop --stop-margin-s")
-    for flag in ("young_factors", "frictions", "restitutions", "members"):
+    for flag in ("young_factors", "frictions", "restitutions", "loss_factors", "members"):
         if getattr(args, flag) is not None and args.example != JOINT_EXAMPLE:
             raise SlinkyInputError(f"--{flag.replace('_', '-')} sets the grid of --example {JOINT_EXAMPLE} only; drop it")
     if args.example in calibrate_speeds.EXAMPLES:
@@ -532,7 +532,12 @@ def _calibrate_joint(args, stop_margin_s: Optional[float]) -> int:
     grid = {"young_factors": _floats(args.young_factors, "--young-factors", "1,1.5,2.25") if args.young_factors else calibrate_joint.E_FACTORS,
             "frictions": _floats(args.frictions, "--frictions", "0.15,0.3,0.6") if args.frictions else calibrate_joint.FRICTIONS,
             "members": calibrate_joint.MEMBERS if args.members is None else args.members,
-            "restitutions": _floats(args.restitutions, "--restitutions", "0.3,0.6,0.9") if args.restitutions else None}
+            "restitutions": _floats(args.restitutions, "--restitutions", "0.3,0.6,0.9") if args.restitutions else None,
+            # An empty --loss-factors is an error (check_grid), not the default.
+            "loss_factors": None if args.loss_factors is None else _floats(args.loss_factors, "--loss-factors",
+                                                                            "0.02,0.05,0.1")}
+    if grid["loss_factors"] is not None and args.loss_factor is not None:
+        raise SlinkyInputError("--loss-factor and --loss-factors both given; pass one of them")
     calibrate_joint.check_grid(**grid)
     out = _calibration_folder(args)
     result = calibrate_joint.calibrate(slinky, options, out / "cells", workers=args.workers, progress=True,
@@ -541,8 +546,8 @@ def _calibrate_joint(args, stop_margin_s: Optional[float]) -> int:
     b = result["best"]
     print(f"young = {b['young_pa']:.4g} Pa ({b['young_pa_range'][0]:.3g}-{b['young_pa_range'][1]:.3g}), "
           f"friction = {b['friction']:g} ({b['friction_range'][0]:g}-{b['friction_range'][1]:g}), "
-          + (f"restitution = {b['restitution']:g} ({b['restitution_range'][0]:g}-{b['restitution_range'][1]:g}), "
-             if b.get("fitted_parameters") == 3 else "")
+          + "".join(f"{k} = {b[k]:g} ({b[k + '_range'][0]:g}-{b[k + '_range'][1]:g}), "
+                    for k in ("restitution", "loss_factor") if k in b["fitted_axes"])
           + f"chi2/dof = {b['chi2_per_dof'] if b['chi2_per_dof'] is None else round(b['chi2_per_dof'], 2)}")
     print(path)
     return 0
@@ -814,6 +819,8 @@ def build_parser() -> argparse.ArgumentParser:
     cal.add_argument("--frictions", help="--example seed-joint: coil frictions of the grid (default 0.15,0.3,0.6)")
     cal.add_argument("--restitutions", help="--example seed-joint: coefficients of restitution as a third axis of "
                                             "the grid, e.g. 0.3,0.6,0.9 (default: the material's, not fitted)")
+    cal.add_argument("--loss-factors", help="--example seed-joint: the wire's loss factors eta as a further axis of "
+                                            "the grid, e.g. 0.02,0.05,0.1 (default: --loss-factor's, not fitted)")
     cal.add_argument("--members", type=int, help="--example seed-joint: members of each cell's 1080 degree ensemble "
                                                  "(default 3)")
     add_model_arguments(cal)
