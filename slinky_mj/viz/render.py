@@ -17,6 +17,7 @@ frames show it (slow motion), and one GL context serves every frame of a video.
 Files are written whole or not at all: to a temporary file beside the target, renamed at the end.
 """
 
+import contextlib
 import copy
 import dataclasses
 import functools
@@ -340,12 +341,21 @@ def _check_times(recorded_times_s: np.ndarray, times_s: np.ndarray) -> np.ndarra
 
 def _caption(run: runfile.Run) -> Callable[[int], str]:
     """Overlay text for recorded frame i: time since release, the protocol's twist and the phase."""
-    protocol = run.params.get("protocol", {})
+    text = caption_text(run.params, run.attrs)
+    times, released = run["time_s"], run.released
+    return lambda i: text(times[i], released[i])
+
+
+def caption_text(params: dict, attrs: dict) -> Callable[[float, bool], str]:
+    """The overlay text of a frame from its time since release (s) and whether the fixture had let go, for a
+    run whose parameter record is `params` (`runfile.Run.params`) and attributes `attrs` (`Run.attrs`; its
+    "protocol" names the protocol where `params` does not): what `_caption` writes on a recorded run's frames,
+    for frames that are not yet in a run file (`live`)."""
+    protocol = params.get("protocol", {})
     turns = protocol.get("twist_turns")
     what = (f"twist {turns:g} turn{'' if abs(turns) == 1 else 's'}" if turns is not None
-            else str(protocol.get("name", run.attrs.get("protocol", ""))))
-    times, released = run["time_s"], run.released
-    return lambda i: f"t = {times[i]:.3f} s   {what}   {'released' if released[i] else 'held'}"
+            else str(protocol.get("name", attrs.get("protocol", ""))))
+    return lambda time_s, released: f"t = {time_s:.3f} s   {what}   {'released' if released else 'held'}"
 
 
 def _ghost_source(run: runfile.Run, ghost: Optional[GhostSource], model: mujoco.MjModel):
@@ -436,19 +446,30 @@ class Frames:
             for i in self.frame_indices:
                 if i != last:
                     t0 = time.perf_counter()
-                    data.qpos[:] = qpos[i]
-                    mujoco.mj_kinematics(model, data)
-                    mujoco.mj_camlight(model, data)
-                    tiles = [gl.render(data, camera_id=cam, text_left=caption(i),
-                                       text_right=view if len(self.views) > 1 and self._overlay else "",
-                                       text_bottom=self.label if k == 0 else "", ghosts=ghosts(i))
-                             for k, (cam, view) in enumerate(zip(cameras, self.views))]
-                    image = tiles[0] if len(tiles) == 1 else np.concatenate(tiles, axis=1)
+                    image = draw_state(gl, data, qpos[i], cameras=cameras, views=self.views, caption=caption(i),
+                                       overlay=self._overlay, label=self.label, ghosts=ghosts(i))
                     self.render_s += time.perf_counter() - t0
                     self.rendered += 1
                     last = i
                 bar.update(1)
                 yield image
+
+
+def draw_state(gl: _Offscreen, data: mujoco.MjData, qpos: np.ndarray, *, cameras: Sequence[int],
+               views: Sequence[str], caption: str, overlay: bool, label: str,
+               ghosts: Sequence[tuple] = ()) -> np.ndarray:
+    """(height, len(views) * width, 3) uint8 image of one recorded state: `qpos` (gl.model.nq,) set in `data`
+    (an MjData of `gl.model`), its kinematics and lights, drawn from each camera id of `cameras` (one per
+    view, tiled left to right) with `caption` top left, the view's name top right where several are tiled
+    and `overlay` is on, and `label` bottom left of the first view. What `Frames` draws for each recorded frame."""
+    model = gl.model
+    data.qpos[:] = qpos
+    mujoco.mj_kinematics(model, data)
+    mujoco.mj_camlight(model, data)
+    tiles = [gl.render(data, camera_id=cam, text_left=caption, text_right=view if len(views) > 1 and overlay else "",
+                       text_bottom=label if k == 0 else "", ghosts=ghosts)
+             for k, (cam, view) in enumerate(zip(cameras, views))]
+    return tiles[0] if len(tiles) == 1 else np.concatenate(tiles, axis=1)
 
 
 def _bar(enabled: bool, total: int):
@@ -534,26 +555,37 @@ def write_video(frames: Iterator[np.ndarray], path: os.PathLike, *, fps: float) 
     The path is checked before the first frame is taken from `frames`. ffmpeg is imageio-ffmpeg's own
     binary. Returns the path; on any failure or Ctrl-C nothing is left at it.
     """
+    path = check_output_path(path, suffixes=VIDEO_SUFFIXES)
+    fps = _positive("fps", fps)
+    frames = iter(frames)
+    try:
+        first = next(frames)
+    except StopIteration:
+        raise SlinkyInputError("no frames to write; check the times asked for") from None
+    with video_writer(path, shape=first.shape[:2], fps=fps) as writer:
+        writer.add_image(first)
+        for image in frames:
+            writer.add_image(image)
+    return path
+
+
+@contextlib.contextmanager
+def video_writer(path: os.PathLike, *, shape: tuple, fps: float) -> Iterator:
+    """The encoder `write_video` writes with, open on a temporary file beside `path` (.mp4: H.264 at
+    `H264_CRF`; .gif): a `mediapy.VideoWriter` of (height, width) `shape` at `fps`; `add_image` each (H, W, 3)
+    uint8 frame. On leaving the block the file replaces `path`; on any error or Ctrl-C inside it nothing is
+    left there (`atomic.replacing`)."""
     import imageio_ffmpeg
     import mediapy
 
     path = check_output_path(path, suffixes=VIDEO_SUFFIXES)
     fps = _positive("fps", fps)
     mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
-    frames = iter(frames)
-    try:
-        first = next(frames)
-    except StopIteration:
-        raise SlinkyInputError("no frames to write; check the times asked for") from None
     gif = path.suffix.lower() == ".gif"
     rate = {} if gif else {"crf": H264_CRF}
     with atomic.replacing(path) as tmp:
-        with mediapy.VideoWriter(tmp, shape=first.shape[:2], fps=fps, codec="gif" if gif else "h264",
-                                 **rate) as writer:
-            writer.add_image(first)
-            for image in frames:
-                writer.add_image(image)
-    return path
+        with mediapy.VideoWriter(tmp, shape=tuple(shape), fps=fps, codec="gif" if gif else "h264", **rate) as writer:
+            yield writer
 
 
 def render_video(run: runfile.Run, *, path: os.PathLike, views: Union[str, Sequence[str]] = ("side",),
