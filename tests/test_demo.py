@@ -198,6 +198,10 @@ class _Recorder(live.LiveRender):
 
     def __init__(self, protocol):
         self.protocol, self.messages, self.sent, self.failed = protocol, [], 0, None
+        self.settings = live.Settings(path="side.mp4", slowmo=demo.SLOWMO, after_stop_s=demo.HOLD_S)
+
+    def _fail(self, reason):
+        raise AssertionError(reason)
 
     def _send(self, message):
         self.messages.append(message)
@@ -231,21 +235,16 @@ def recorded_stream(tmp_path_factory, backend):
     return out, recorder.messages
 
 
-@pytest.mark.parametrize("max_held_images", [None, 3])
-def test_the_live_video_is_the_post_hoc_render_frame_for_frame(recorded_stream, tmp_path, max_held_images):
-    """The live renderer fed the recorded frames one at a time, its end held back and cut (`HELD_BACK_S`,
-    `VIDEO_END_S`), with its held images in memory or, past 3 of them, kept as states and drawn when encoded: its
-    video decodes to the frames `render.render_frames` draws from the finished recording with the same span, bit for
-    bit, and the recording is the one the simulation writes without it."""
+def test_the_live_video_is_the_post_hoc_render_frame_for_frame(recorded_stream, tmp_path):
+    """The live renderer fed the recorded frames one at a time, the video's end held back and cut (`HELD_BACK_S`,
+    `VIDEO_END_S`): its video decodes to the frames `render.render_frames` draws from the finished recording with
+    the same span, bit for bit, and the recording is the one the simulation writes without it."""
     run_dir, messages = recorded_stream
     run = runfile.Run(run_dir / demo.RUN_DIR)
     header = dict(messages[0][1], hold_back_s=HELD_BACK_S)
     stream = [("header", header), *messages[1:], ("finish", VIDEO_END_S)]
     assert [m[0] for m in stream].count("frame") == len(run["time_s"])
-    image_bytes = SMALL["width"] * SMALL["height"] * 3
-    settings = live.Settings(path=str(tmp_path / "live.mp4"), slowmo=demo.SLOWMO, start_s=-demo.LEAD_IN_S,
-                             max_held_bytes=live.MAX_HELD_BYTES if max_held_images is None
-                             else max_held_images * image_bytes, **SMALL)
+    settings = live.Settings(path=str(tmp_path / "live.mp4"), slowmo=demo.SLOWMO, start_s=-demo.LEAD_IN_S, **SMALL)
     stats = live._Renderer(settings, _Said()).run(_OneAtATime(stream))
     span = (-demo.LEAD_IN_S, VIDEO_END_S)
     post_hoc = render.render_frames(run, views="side", slowmo=demo.SLOWMO, span_s=span, **SMALL)
@@ -254,12 +253,12 @@ def test_the_live_video_is_the_post_hoc_render_frame_for_frame(recorded_stream, 
     assert drawn.shape == expected.shape and len(drawn) == stats["written"] == len(post_hoc)
     assert np.array_equal(drawn, expected)
     assert (tmp_path / "live.mp4").read_bytes() == (tmp_path / "post_hoc.mp4").read_bytes()
-    # The schedule was live: every frame was drawn before the record ended (but those kept as states, drawn as they
-    # were encoded), and some past the video's end.
-    assert (stats["deferred"] > 0) == (max_held_images is not None)
-    assert 0 <= stats["drawn_after_simulation"] <= stats["deferred"]
-    assert stats["drawn"] > post_hoc.frame_indices[-1] - post_hoc.frame_indices[0] + 1
-    assert stats["held_max_mb"] * 2**20 <= settings.max_held_bytes
+    # The schedule was live: the frames up to `HELD_BACK_S` before the record's end were drawn while it ran, the
+    # rest once the end was known, and none past it.
+    shown = post_hoc.frame_indices
+    assert stats["drawn"] == len(np.unique(shown))
+    held = post_hoc.times_s > run["time_s"][-1] - HELD_BACK_S
+    assert 0 < stats["drawn_after_simulation"] == len(set(shown[held]) - set(shown[~held]))
     # The tee passed the recording on unchanged: the run file is the one a plain simulation writes.
     plain = tmp_path / "plain"
     simulate.run_to_dir(conftest.shared_slinky(), conftest.FREE_OPTIONS, PROTOCOL, plain)

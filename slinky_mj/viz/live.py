@@ -1,7 +1,8 @@
 """The demo's side video drawn while the spring is simulated: a renderer in a second process, fed frame by frame.
 
 On two cores the simulation keeps one busy and leaves the other idle; drawing the video there, as the frames are
-recorded, takes the render (about 120 ms a frame quiet, 230 frames) off the demo's critical path. The video is
+recorded, takes the render (about 120 ms a frame quiet, 266 frames for the default dance) off the demo's critical
+path. The video is
 the one `render.render_video` draws from the finished recording, frame for frame: the same output times
 (`render.output_times_s` cut to the span), the same recorded frame for each (`render.nearest_frame_indices`),
 the same model (the binary copy the run file keeps), caption, label, renderer and quality (`render.draw_state`
@@ -9,12 +10,12 @@ on a `render._Offscreen`), and the same encoder (`render.video_writer`). What is
 moves is handled so:
 
 - Times are release-relative, and the release is known only when it comes: until then the frames of the last
-  `lead_in_s` (and the one before) are kept, as recorded states, not drawn.
-- The video's end (`HOLD_S` after summary.json's `stopping_time_s`) is known only once the run is summarised:
-  the frames of the last `hold_back_s` of record are drawn but not encoded (`hold_back_s`: the stopping rule's
-  stillness, the margin and the record's end check, a run ends at most that long after its top stopped); at the
-  end those up to the video's end are encoded and the rest dropped. Held images beyond `MAX_HELD_BYTES` are kept
-  as recorded states and drawn when they are encoded.
+  `-Settings.start_s` (the lead-in, and the one before) are kept, as recorded states, not drawn.
+- The video's end (`HOLD_S` after summary.json's `stopping_time_s`) is known only once the run is summarised: an
+  output frame is drawn and encoded as soon as it is certainly in the video, no later than `hold_back_s` before the
+  latest recorded frame (a twist's record ends at most its stopping rule's stillness, the margin and the end
+  check's interval after its top stopped). Those later are kept as their times and recorded states (kB each, no
+  images), and drawn once the end is known, up to it; none is drawn only to be dropped, and no image is held.
 - At the end the frames written are checked against what the post-hoc render would choose on the whole record
   (times and recorded frames, exactly); any difference fails the live render, and the demo renders post hoc.
 
@@ -28,6 +29,7 @@ the video ends; `result` waits for the renderer's outcome, `LiveRenderError` whe
 
 import collections
 import dataclasses
+import json
 import math
 import multiprocessing
 import pathlib
@@ -44,9 +46,8 @@ from slinky_mj.errors import SlinkyInputError
 from slinky_mj.viz import render
 
 PROCESS_NAME = "slinky-mj live render"
-MAX_HELD_BYTES = 320 * 2**20
-"""Drawn, not yet encoded images the renderer keeps at most (bytes): the default demo holds about 0.3 s of record,
-75 images of 1280 x 720 (210 MB). Past this the rest is kept as recorded states (kB each) and drawn at the end."""
+HEARD_EVERY_FRAMES = 8
+"""The renderer tells the demo it is alive every this many frames drawn (about a second)."""
 POLL_S = 0.5
 """How often a waiting side looks whether the other is still alive (s)."""
 STALL_S = 120.0
@@ -78,7 +79,7 @@ class Settings:
       slowmo, fps: slow-motion factor and output frame rate (`render.render_frames`).
       start_s: the span's start, s from release (the demo's -`LEAD_IN_S`).
       width, height, views, quality, backends: as `render.render_frames`.
-      max_held_bytes: `MAX_HELD_BYTES` unless told otherwise.
+      after_stop_s: how long after the top's stop the video ends (the demo's `HOLD_S`).
     """
 
     path: str
@@ -90,15 +91,18 @@ class Settings:
     views: tuple = ("side",)
     quality: render.Quality = render.Quality()
     backends: Optional[tuple] = None
-    max_held_bytes: int = MAX_HELD_BYTES
+    after_stop_s: float = 0.0
 
 
-def hold_back_s(built, protocol) -> Optional[float]:
-    """How much of the latest record (s) may still fall after the video's end, and is drawn but not encoded:
-    for a twist that ends its record once the top has stopped, the stopping rule's stillness
-    (`measures.stop_still_s`, on the free wire as `TwistRelease.record_end_reason` reads it), the margin, the end
-    check's interval and `END_CHECK_FRAMES` frames; None (all of it, the stop may come anywhere) for a twist
-    recorded for its whole duration; 0 for other protocols, which have no stopping time."""
+def hold_back_s(built, protocol, *, after_stop_s: float = 0.0) -> Optional[float]:
+    """How long before the latest recorded frame the video's end may yet fall (s), for a video that ends
+    `after_stop_s` after the top's stop: output frames later than that are not drawn until the end is known.
+
+    For a twist that ends its record once its top has stopped (`stop_margin_s`), the record goes on for the stopping
+    rule's stillness (`measures.stop_still_s`, on the free wire as `TwistRelease.record_end_reason` reads it), the
+    margin, and up to the end check's interval and `END_CHECK_FRAMES` frames past the stop, less `after_stop_s`
+    (not below 0); None (the stop may come anywhere) for a twist recorded for its whole duration; 0 for other
+    protocols, which have no stopping time."""
     from slinky_mj.analysis import extract, measures
     from slinky_mj.sim import protocols, simulate
 
@@ -111,7 +115,8 @@ def hold_back_s(built, protocol) -> Optional[float]:
         wave_speed_wire_m_s=slinky.wire_wave_speed_m_s,
         wire_length_m=extract.free_wire_length_m(slinky, fixed_base_turns=built.options.fixed_base_turns,
                                                  num_segments=built.helix.num_segments))
-    return still_s + protocol.stop_margin_s + simulate.RECORD_END_CHECK_S + END_CHECK_FRAMES / protocol.fps
+    after_s = still_s + protocol.stop_margin_s + simulate.RECORD_END_CHECK_S + END_CHECK_FRAMES / protocol.fps
+    return max(0.0, after_s - after_stop_s)
 
 
 class LiveRender:
@@ -154,7 +159,8 @@ class LiveRender:
                 mjb = np.zeros(mujoco.mj_sizeModel(built.model), dtype=np.uint8)
                 mujoco.mj_saveModel(built.model, None, mjb)
                 header = {"model_mjb": mjb.tobytes(), "params_json": attrs["params_json"],
-                          "protocol": attrs.get("protocol", ""), "hold_back_s": hold_back_s(built, self.protocol)}
+                          "protocol": attrs.get("protocol", ""),
+                          "hold_back_s": hold_back_s(built, self.protocol, after_stop_s=self.settings.after_stop_s)}
             except Exception as exc:  # the run goes on without the live render
                 self._fail(f"no header for the renderer ({type(exc).__name__}: {exc})")
             else:
@@ -286,7 +292,9 @@ def _interrupted(signum, frame) -> None:
 
 
 class _Renderer:
-    """Draws and encodes as the frames come (module docstring). Frame i is the i-th the run recorded."""
+    """Draws and encodes as the frames come (module docstring). Frame i is the i-th the run recorded; output frame k
+    is the video's k-th at its rate from the record's first frame (`render.output_times_s`), of which those before
+    the span's start are skipped."""
 
     def __init__(self, settings: Settings, results):
         self.s, self.results = settings, results
@@ -295,17 +303,16 @@ class _Renderer:
         self.states = {}  # frame index -> qpos, of the frames that may still be drawn
         self.release_index = None
         self.rel_times = []
-        self.k = 0  # the next output frame: its time is t0 + k * step
-        self.held = collections.deque()  # [k, time, frame index, image or None]
-        self.held_bytes = 0
+        self.k = 0  # the next output frame whose recorded frame is not yet chosen
+        self.pending = collections.deque()  # (time, frame index) of the output frames chosen, not yet drawn
         self.written = []  # (time, frame index) of every frame encoded
         self.ended = self.finished = False
         self.end_s = None
-        self.frames_total = self.nout = None
+        self.nout = None
         self.ended_at = None
         self.last_index, self.last_image = None, None
-        self.stats = {"drawn": 0, "drawn_after_simulation": 0, "deferred": 0, "held_max_mb": 0.0,
-                      "setup_s": 0.0, "render_s": 0.0, "after_simulation_s": None}
+        self.stats = {"drawn": 0, "drawn_after_simulation": 0, "setup_s": 0.0, "render_s": 0.0,
+                      "after_simulation_s": None}
 
     # -- the loop ------------------------------------------------------------------------------------------
     def run(self, frames) -> dict:
@@ -315,8 +322,6 @@ class _Renderer:
         t0 = time.perf_counter()
         model = mujoco.MjModel.from_binary_path("model.mjb", {"model.mjb": header["model_mjb"]})
         render._check_size(model, self.s.width, self.s.height)
-        import json
-
         self.caption = render.caption_text(json.loads(header["params_json"]), {"protocol": header["protocol"]})
         self.hold_back_s = header["hold_back_s"]
         self.label = render.speed_label(self.s.slowmo)
@@ -330,14 +335,17 @@ class _Renderer:
                 self.writer = writer
                 self.stats["setup_s"] = time.perf_counter() - t0
                 while True:
+                    # Every message that has come is taken before a frame is drawn: the record's end, once it has
+                    # come, spares drawing frames past the video's.
                     message = self._get(frames, block=not self._ready() and not self.finished)
                     if message is not None:
                         self._take(message)
                     elif self._ready():
-                        self._draw_next()
+                        self._encode(*self.pending.popleft())
                     elif self.finished:
                         break
-                self._close()
+                self._check()
+        self.stats["written"] = len(self.written)
         self.stats["after_simulation_s"] = time.time() - self.ended_at
         return self.stats
 
@@ -368,6 +376,8 @@ class _Renderer:
                     self._forget_before_lead_in()
             else:
                 self.rel_times.append(time_s - self.t_release)
+            if self.release_index is not None:
+                self._choose()
         elif kind == "end":
             _, sent, time_offset_s, truncated, ended_at = message
             if truncated:
@@ -382,6 +392,7 @@ class _Renderer:
             t = self.rel_times
             # `render.output_times_s`'s count, on the whole record.
             self.nout = int(math.floor((t[-1] - t[0]) / self.step_s + 1e-9)) + 1
+            self._choose()
         elif kind == "finish":
             if not self.ended:
                 raise SlinkyInputError("the video's end came before the record's")
@@ -412,84 +423,51 @@ class _Renderer:
     def _time(self, k: int) -> float:
         return self.t0 + self.step_s * k
 
-    def _ready(self) -> bool:
-        """Whether output frame k can be drawn now: its nearest recorded frame is known (a frame at or after its
-        time has come), and, once the record has ended, it is in the video."""
-        if self.release_index is None:
-            return False
-        q = self._time(self.k)
-        if not self.ended:
-            return len(self.rel_times) >= 2 and self.rel_times[-1] >= q
-        if not self.finished or self.k >= self.nout:
-            return False
-        return self.end_s is None or q <= self.end_s + TIME_SLACK_S
-
-    def _draw_next(self) -> None:
-        q = self._time(self.k)
+    def _choose(self) -> None:
+        """Chooses the recorded frame of each output frame whose nearest one is known: a frame at or after its time
+        has come (`render.nearest_frame_indices` then gives what it gives on the whole record), or the record has
+        ended; drops the states no later output frame can show."""
         times = np.asarray(self.rel_times)
-        i = int(render.nearest_frame_indices(times, [q])[0])
-        # Later output times are later, and so are their frames: none will show a frame before this one's pair,
-        # and the held frames not yet drawn keep theirs.
-        keep_from = min([i, max(0, int(np.searchsorted(times, q)) - 1)]
-                        + [item[2] for item in self.held if item[3] is None])
+        while (self.k < self.nout if self.ended else len(times) >= 2 and self._time(self.k) <= times[-1]):
+            q = self._time(self.k)
+            self.pending.append((q, int(render.nearest_frame_indices(times, [q])[0])))
+            self.k += 1
+        # Later output times are later, and so are their frames: none will show a frame before the pair around the
+        # next one's time, and the output frames chosen keep theirs.
+        keep_from = min([max(0, int(np.searchsorted(times, self._time(self.k))) - 1)]
+                        + [i for _, i in self.pending])
         for old in [j for j in self.states if j < keep_from]:
             del self.states[old]
-        held_image = self.s.max_held_bytes - self.held_bytes >= self._image_bytes()
-        if held_image:
-            image = self._draw(i)
-            self.held_bytes += image.nbytes
-            self.stats["held_max_mb"] = max(self.stats["held_max_mb"], self.held_bytes / 2**20)
-        else:
-            image = None
-            self.stats["deferred"] += 1
-        self.held.append([self.k, q, i, image])
-        self.k += 1
-        self._encode_safe()
 
-    def _image_bytes(self) -> int:
-        return self.s.height * len(self.s.views) * self.s.width * 3
+    def _ready(self) -> bool:
+        """Whether the first output frame chosen is certainly in the video, and so may be drawn and encoded: at or
+        before its end once that is known, else no later than `hold_back_s` before the latest recorded frame (the
+        earliest the video's end can be)."""
+        if not self.pending:
+            return False
+        q = self.pending[0][0]
+        if self.finished:
+            return self.end_s is None or q <= self.end_s + TIME_SLACK_S
+        return not self.ended and self.hold_back_s is not None and q <= self.rel_times[-1] - self.hold_back_s
 
-    def _draw(self, i: int) -> np.ndarray:
-        if i == self.last_index:
-            return self.last_image
-        t0 = time.perf_counter()
-        image = render.draw_state(self.gl, self.data, self.states[i], cameras=self.cameras, views=self.s.views,
-                                  caption=self.caption(self.rel_times[i], self.released[i]), overlay=True,
-                                  label=self.label)
-        self.stats["render_s"] += time.perf_counter() - t0
-        self.stats["drawn"] += 1
-        if self.ended:
-            self.stats["drawn_after_simulation"] += 1
-        self.last_index, self.last_image = i, image
-        if self.stats["drawn"] % 8 == 0:
-            self.results.send(("drawn", self.stats["drawn"]))
-        return image
-
-    def _encode_safe(self) -> None:
-        """Encodes the held frames that no end of the video can cut: those more than `hold_back_s` before the
-        latest recorded frame (none where that is None, or once the record has ended: `_close` decides)."""
-        if self.hold_back_s is None or self.ended:
-            return
-        newest = self.rel_times[-1]
-        while self.held and self.held[0][1] <= newest - self.hold_back_s:
-            self._encode(self.held.popleft())
-
-    def _encode(self, item: list) -> None:
-        _, q, i, image = item
-        if image is None:
-            image = self._draw(i)
-        else:
-            self.held_bytes -= image.nbytes
-        self.writer.add_image(image)
+    def _encode(self, q: float, i: int) -> None:
+        if i != self.last_index:
+            t0 = time.perf_counter()
+            self.last_image = render.draw_state(
+                self.gl, self.data, self.states[i], cameras=self.cameras, views=self.s.views,
+                caption=self.caption(self.rel_times[i], self.released[i]), overlay=True, label=self.label)
+            self.last_index = i
+            self.stats["render_s"] += time.perf_counter() - t0
+            self.stats["drawn"] += 1
+            self.stats["drawn_after_simulation"] += self.ended
+            if self.stats["drawn"] % HEARD_EVERY_FRAMES == 0:
+                self.results.send(("drawn", self.stats["drawn"]))
+        self.writer.add_image(self.last_image)
         self.written.append((q, i))
 
-    def _close(self) -> None:
-        """The end: the held frames within the video are encoded, the rest dropped; then what was written is
-        checked against the post-hoc render's choice on the whole record."""
-        while self.held:
-            item = self.held.popleft()
-            if self.end_s is None or item[1] <= self.end_s + TIME_SLACK_S:
-                self._encode(item)
+    def _check(self) -> None:
+        """What was written against the post-hoc render's choice on the whole record: the same output times and
+        recorded frames, exactly."""
         times = np.asarray(self.rel_times)
         expected = render.cut_to_span(render.output_times_s(times, fps=self.s.fps, slowmo=self.s.slowmo),
                                       (self.s.start_s, self.end_s))
@@ -499,5 +477,4 @@ class _Renderer:
         if not (len(got_times) == len(expected) and np.array_equal(got_times, expected)
                 and np.array_equal(got_indices, indices)):
             raise SlinkyInputError(f"the live video's {len(got_times)} frames are not the {len(expected)} the "
-                                   "recording gives (an output frame past the video's end was encoded)")
-        self.stats["written"] = len(self.written)
+                                   "recording gives (a frame past the video's end was encoded)")

@@ -84,7 +84,7 @@ def demo(slinky: Slinky, options: ModelOptions, protocol: simulate.Protocol, out
     try:
         if live:
             renderer = live_lib.LiveRender(live_lib.Settings(path=str(out / VIDEO_FILE), slowmo=slowmo,
-                                                             start_s=-LEAD_IN_S), protocol)
+                                                             start_s=-LEAD_IN_S, after_stop_s=HOLD_S), protocol)
         beside = "; the side video is drawn beside it" if renderer is not None else ""
         say(f"1/3 simulating {slinky.name} ({protocol.name}, {getattr(protocol, 'twist_turns', 0):g} turns) -> {out}"
             f"{beside}")
@@ -185,8 +185,8 @@ def _finish_video(run_dir, video, renderer: Optional[live_lib.LiveRender], *, pr
         except live_lib.LiveRenderError as exc:
             say(f"   the live render failed ({exc}); rendering the side view from the recording")
         else:
-            say(f"   side view drawn live: {stats['written']} frames, {stats['drawn']} drawn, "
-                f"{stats['drawn_after_simulation']} of them after the simulation ended "
+            say(f"   side view drawn live: {stats['written']} frames ({stats['drawn']} drawn), "
+                f"{stats['drawn_after_simulation']} of them waiting when the simulation ended "
                 f"({stats['after_simulation_s']:.1f} s more)")
             return
     _render(run_dir, video, progress=progress, slowmo=slowmo)
