@@ -17,7 +17,7 @@ of README.md's "Gallery" and "Walking down stairs":
   run's parent folder.
 
 About half a minute on 2 shared cores from an existing demo folder (six rendered stills, a page screenshot);
-the demo it runs when the folder is missing takes about 3.5 minutes more (BENCHMARKS.md, "The demo").
+the demo it runs when the folder is missing takes about 3.5 minutes more (BENCHMARKS.md, "The main job's targets on 0.4.0").
 """
 
 import argparse

@@ -12,7 +12,7 @@ their names: reference, dt, 8, 12, reach); results already in `--out` are kept a
 the merged one.
 
 About 25 minutes on 2 shared cores for all five runs: the reference and the reach's about 3 minutes each
-(BENCHMARKS.md, "The walk down stairs": 188 s), half the step about 6, 8 a turn about 5, 12 a turn about 10.
+(BENCHMARKS.md, "Not re-measured on the current defaults": 188 s under 0.1.0), half the step about 6, 8 a turn about 5, 12 a turn about 10.
 """
 
 import argparse
