@@ -32,6 +32,7 @@ import dataclasses
 import json
 import math
 import multiprocessing
+import os
 import pathlib
 import queue
 import signal
@@ -46,6 +47,11 @@ from slinky_mj.errors import SlinkyInputError
 from slinky_mj.viz import render
 
 PROCESS_NAME = "slinky-mj live render"
+RASTER_THREADS = 1
+"""Software Mesa's (llvmpipe's) rasterising threads in the renderer: one, so that it keeps to the core the simulation
+leaves and does not take turns with it on the other (by default llvmpipe starts one a core). The same pixels and
+the same CPU time a frame either way (40 frames of the 3-turn test spring at 1280 x 720: identical SHA-256, 57 and
+56-59 ms of CPU a frame with 2 threads and 1)."""
 HEARD_EVERY_FRAMES = 8
 """The renderer tells the demo it is alive every this many frames drawn (about a second)."""
 POLL_S = 0.5
@@ -271,9 +277,11 @@ class _Tee:
 # -- the renderer's process ---------------------------------------------------------------------------------
 def _serve(frames, results, settings: Settings) -> None:
     """The renderer process: Ctrl-C is the demo's to decide (it stops this process with SIGTERM, which, like a
-    dead demo, removes the temporary video and ends it); says "done" with the figures or "failed" with why."""
+    dead demo, removes the temporary video and ends it); says "done" with the figures or "failed" with why.
+    Software Mesa draws on `RASTER_THREADS` threads unless the user chose (`LP_NUM_THREADS`)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _interrupted)
+    os.environ.setdefault("LP_NUM_THREADS", str(RASTER_THREADS))
     try:
         stats = _Renderer(settings, results).run(frames)
     except BaseException as exc:  # noqa: B036 (reported, then this process ends)

@@ -83,8 +83,7 @@ def demo(slinky: Slinky, options: ModelOptions, protocol: simulate.Protocol, out
     renderer = None
     try:
         if live:
-            renderer = live_lib.LiveRender(live_lib.Settings(path=str(out / VIDEO_FILE), slowmo=slowmo,
-                                                             start_s=-LEAD_IN_S, after_stop_s=HOLD_S), protocol)
+            renderer = _start_live(out, protocol, slowmo=slowmo, say=say)
         beside = "; the side video is drawn beside it" if renderer is not None else ""
         say(f"1/3 simulating {slinky.name} ({protocol.name}, {getattr(protocol, 'twist_turns', 0):g} turns) -> {out}"
             f"{beside}")
@@ -103,6 +102,18 @@ def demo(slinky: Slinky, options: ModelOptions, protocol: simulate.Protocol, out
     render_and_compare(out, progress=progress, parallel=parallel, say=say, pool=pool, slowmo=slowmo,
                        renderer=renderer)
     return outputs(out)
+
+
+def _start_live(out: pathlib.Path, protocol, *, slowmo: float, say) -> Optional[live_lib.LiveRender]:
+    """The live renderer of `out/side.mp4`, started (its process imports while the spring is prepared), or None
+    where it cannot start (said in one line: the video is then rendered from the recording)."""
+    try:
+        return live_lib.LiveRender(live_lib.Settings(path=str(out / VIDEO_FILE), slowmo=slowmo, start_s=-LEAD_IN_S,
+                                                     after_stop_s=HOLD_S), protocol)
+    except Exception as exc:
+        say(f"   the live render did not start ({type(exc).__name__}: {exc}); the side view will be rendered from "
+            "the recording")
+        return None
 
 
 def _simulate(slinky, options, protocol, run_dir: pathlib.Path, *, progress: bool,
