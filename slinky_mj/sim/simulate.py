@@ -716,11 +716,13 @@ def _summary(built, protocol, frames, prepared, steps_after, wall_after, truncat
 
 
 def run_to_dir(slinky: Slinky, options: ModelOptions, protocol: Protocol, out_dir, *,
-               progress: bool = False, use_cache: bool = True) -> RunResult:
+               progress: bool = False, use_cache: bool = True,
+               wrap_writer: Optional[Callable[[Callable], Callable]] = None) -> RunResult:
     """`run`, writing `out_dir/run.h5` and `out_dir/summary.json` (the folder is created if needed).
 
     Nothing is half-written: the recording is `run.h5.partial` until it closes, and an interrupted run
-    closes it as a valid recording marked truncated.
+    closes it as a valid recording marked truncated. `wrap_writer`, if given, takes the run file's writer factory
+    and returns the one the run uses (a tee that also feeds a live render, `viz.live`); the run file stays the same.
     """
     out = pathlib.Path(out_dir)
     options_for(protocol, options, slinky).check_against(slinky)  # fail before anything touches the disk
@@ -730,7 +732,8 @@ def run_to_dir(slinky: Slinky, options: ModelOptions, protocol: Protocol, out_di
         raise SlinkyInputError(f"cannot create output folder {str(out)!r}: {exc.strerror}; choose another --out") \
             from exc
 
-    result = run(slinky, options, protocol, writer_factory=writer_to(out), progress=progress, use_cache=use_cache)
+    factory = writer_to(out) if wrap_writer is None else wrap_writer(writer_to(out))
+    result = run(slinky, options, protocol, writer_factory=factory, progress=progress, use_cache=use_cache)
     recording.write_summary(out, result.summary)
     return result
 

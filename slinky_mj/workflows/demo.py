@@ -29,9 +29,8 @@ import signal
 from typing import Callable, Optional
 
 from slinky_mj import runfile, stopping
-from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions, Slinky
-from slinky_mj.sim import recording, simulate
+from slinky_mj.sim import simulate
 from slinky_mj.viz import live as live_lib, render
 from slinky_mj.workflows import compare
 
@@ -120,19 +119,8 @@ def _simulate(slinky, options, protocol, run_dir: pathlib.Path, *, progress: boo
               renderer: Optional[live_lib.LiveRender]) -> simulate.RunResult:
     """`simulate.run_to_dir`, its recording tee'd to `renderer` where there is one (`LiveRender.writer_factory`:
     the run file is the same)."""
-    if renderer is None:
-        return simulate.run_to_dir(slinky, options, protocol, run_dir, progress=progress)
-    # As `run_to_dir`, which takes no writer of its own: the options checked before anything touches the disk.
-    simulate.options_for(protocol, options, slinky).check_against(slinky)
-    try:
-        run_dir.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise SlinkyInputError(f"cannot create output folder {str(run_dir)!r}: {exc.strerror}; choose another "
-                               "--out") from exc
-    writer_factory = renderer.writer_factory(simulate.writer_to(run_dir))
-    result = simulate.run(slinky, options, protocol, writer_factory=writer_factory, progress=progress)
-    recording.write_summary(run_dir, result.summary)
-    return result
+    return simulate.run_to_dir(slinky, options, protocol, run_dir, progress=progress,
+                               wrap_writer=None if renderer is None else renderer.writer_factory)
 
 
 def comparer() -> multiprocessing.pool.Pool:
