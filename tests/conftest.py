@@ -76,3 +76,22 @@ def visible_run_dir(tmp_path_factory):
     out = tmp_path_factory.mktemp("shared_visible_run")
     simulate.run_to_dir(shared_slinky(), FREE_OPTIONS, VISIBLE_TWIST, out)
     return out
+
+
+# The ensemble's statistics are numpy's on the same numbers: equal to round-off.
+STATS_EXACT = 1e-12
+
+
+def assert_statistics_of(stats: dict, values) -> bool:
+    """`ensemble.statistics`' n, mean, std (ddof 1) and 5-95 % quantiles against numpy's on `values`; returns
+    whether there were enough values (two) to check more than n."""
+    import numpy as np
+
+    x = np.asarray(values, dtype=float)
+    assert stats["n"] == x.size
+    if x.size < 2:
+        return False
+    assert stats["mean"] == pytest.approx(x.mean(), abs=STATS_EXACT)
+    assert stats["std"] == pytest.approx(x.std(ddof=1), abs=STATS_EXACT)
+    assert [stats["p05"], stats["p95"]] == pytest.approx(list(np.quantile(x, [0.05, 0.95])), abs=STATS_EXACT)
+    return True

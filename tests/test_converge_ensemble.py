@@ -8,6 +8,8 @@ import math
 
 import numpy as np
 import pytest
+
+import conftest
 from scipy import stats as sps
 
 from slinky_mj import cli
@@ -17,7 +19,7 @@ from slinky_mj.workflows import converge_ensemble as ce
 from slinky_mj.workflows import ensemble
 
 # members.csv holds Python's repr of each float, so statistics recomputed from it are exact.
-STATS_EXACT = 1e-12
+STATS_EXACT = conftest.STATS_EXACT
 # The p-values are recomputed by scipy on the same numbers (exact tests at these sizes): equal to round-off.
 P_EXACT = 1e-12
 # A tiny dance: 2 turns of the mini at 12 segments a turn (6 at segments_half), a soft contact (tau 0.8 ms, a
@@ -91,13 +93,8 @@ def test_the_statistics_are_those_of_the_members_rows(study_dir):
         assert len(rows) == MEMBERS
         for q in ce.QUANTITIES:
             x, st = _column(rows, q), level["statistics"][q]
-            assert st["n"] == x.size and level["missing"][q] == MEMBERS - x.size
-            if x.size < 2:
-                continue
-            assert st["mean"] == pytest.approx(x.mean(), abs=STATS_EXACT)
-            assert st["std"] == pytest.approx(x.std(ddof=1), abs=STATS_EXACT)
-            assert [st["p05"], st["p95"]] == pytest.approx(list(np.quantile(x, [0.05, 0.95])), abs=STATS_EXACT)
-            checked += 1
+            assert level["missing"][q] == MEMBERS - x.size
+            checked += conftest.assert_statistics_of(st, x)
     assert checked >= 10
     # Each level draws its own perturbations, from its own seed.
     factors = {name: [(r["factor_twist"], r["factor_friction"]) for r in level["members"]]

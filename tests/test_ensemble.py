@@ -4,8 +4,9 @@ table, identical members that never part, and one-line errors."""
 import csv
 import json
 
-import numpy as np
 import pytest
+
+import conftest
 
 from slinky_mj import cli
 from slinky_mj.workflows import ensemble
@@ -14,8 +15,7 @@ from slinky_mj.sim import resume, simulate
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions
 
-# Statistics are recomputed from members.csv, which holds Python's repr of each float: exact.
-STATS_EXACT = 1e-12
+# Statistics are recomputed from members.csv, which holds Python's repr of each float: exact (`conftest.STATS_EXACT`).
 
 SMALL = dict(segments_per_turn=12)
 PROTOCOL = simulate.TwistRelease(twist_turns=1.0, duration_s=0.3, fps=240)
@@ -39,14 +39,7 @@ def test_statistics_equal_a_direct_computation_from_the_members(tmp_path):
     on_disk = json.loads((tmp_path / ensemble.ENSEMBLE_FILE).read_text())
     checked = 0
     for q, st in on_disk["statistics"].items():
-        x = np.array([float(r[q]) for r in rows if r[q] != ""])
-        assert st["n"] == x.size
-        if x.size < 2:
-            continue
-        assert st["mean"] == pytest.approx(x.mean(), abs=STATS_EXACT)
-        assert st["std"] == pytest.approx(x.std(ddof=1), abs=STATS_EXACT)
-        assert [st["p05"], st["p95"]] == pytest.approx(list(np.quantile(x, [0.05, 0.95])), abs=STATS_EXACT)
-        checked += 1
+        checked += conftest.assert_statistics_of(st, [float(r[q]) for r in rows if r[q] != ""])
     assert checked >= 5
     # Each member ran with the friction it drew.
     for row, member in zip(rows, on_disk["members"]):
