@@ -7,7 +7,8 @@ runs the seed's dance (mini, 3 turns, the defaults) for `--after-s` after releas
 chain backend, each prepared anew (the cache of prepared springs does not key the piece length), alternating
 the order over `--repeats`, and prints each one's microseconds per step after release (median), its rows
 (welds, contacts and friction, total) and its dofs, with the ratio against the default piece length measured
-in the same run. The first swing needs a longer record: run with `--after-s 0.25` for it.
+in the same run. The first swing needs a longer record: run with `--after-s 0.25` for it. The microseconds a step
+come from the summary of a short record: on a loaded machine use `--repeats 3` or more and read the ratios.
 
 Run from the repository root:
     python studies/piece_length.py [--pieces 2,4,8,16] [--after-s 0.1] [--repeats 2]
@@ -34,11 +35,12 @@ def one(piece, after_s: float) -> dict:
     try:
         protocol = simulate.TwistRelease(twist_turns=3.0, duration_s=after_s, fps=480)
         result = simulate.run(presets.preset("mini"), ModelOptions(backend=backend), protocol, use_cache=False)
+        # The rows of the model this piece length builds (so inside the patch).
+        m = simulate.build_for(presets.preset("mini"), simulate.options_for(
+            protocol, ModelOptions(backend=backend), presets.preset("mini")), protocol)[0].model
     finally:
         subtree.PIECE_SEGMENTS = saved
     s = result.summary
-    m = simulate.build_for(presets.preset("mini"), simulate.options_for(protocol, ModelOptions(backend=backend),
-                                                                        presets.preset("mini")), protocol)[0].model
     dance = measures.dance(result.frames, s)
     released = result.frames["released"].astype(bool)
     return {"piece": piece, "us_per_step": s["us_per_step"], "dofs": s["dofs"], "weld_rows": 6 * int(m.neq),
