@@ -156,11 +156,14 @@ def test_release_options_share_a_batch_and_a_new_step_or_condim_does_not():
                     dict(restitution=0.5), dict(contact_dampratio=1.5)):
         assert _batch_key(dataclasses.replace(OPTIONS, **changed)) == key, changed
     assert _batch_key(twist=dataclasses.replace(TWIST, twist_turns=0.5)) == key
-    # Batches of their own: a twist whose closing speed shortens the step, an underdamped contact (its step
-    # resolves the oscillation: 5.2e-5 s against 6.1e-5), friction 0 (condim 1), another integrator, another
-    # frame rate.
-    assert _batch_key(twist=dataclasses.replace(TWIST, twist_turns=2.0)) != key
-    assert _batch_key(dataclasses.replace(OPTIONS, contact_dampratio=0.5)) != key
+    # Batches of their own: a twist whose closing speed shortens the step (at the calibrated closing speed, 0.15 of
+    # the rim speed, this model's step is the contact's from about 6 turns on: 2-5 turns share the batch), a
+    # strongly underdamped contact (its step resolves the oscillation: at damping ratio 0.1, 3.5e-5 s against the
+    # fundamental's 6.1e-5; at 0.2 and above the step stays, tau being 346 us), friction 0 (condim 1), another
+    # integrator, another frame rate.
+    assert _batch_key(twist=dataclasses.replace(TWIST, twist_turns=2.0)) == key
+    assert _batch_key(twist=dataclasses.replace(TWIST, twist_turns=6.0)) != key
+    assert _batch_key(dataclasses.replace(OPTIONS, contact_dampratio=0.1)) != key
     assert _batch_key(dataclasses.replace(OPTIONS, friction=0.0)) != key
     assert _batch_key(dataclasses.replace(OPTIONS, integrator="implicitfast")) != key
     assert _batch_key(twist=dataclasses.replace(TWIST, fps=100)) != key
