@@ -587,19 +587,28 @@ def stairs_free_fall_m_s(slinky: Slinky, step_height_m: float) -> float:
     return math.sqrt(2.0 * generator.GRAVITY_M_S2 * (slinky.axial_length_m + step_height_m))
 
 
-def stairs_impact_speed_m_s(slinky: Slinky, step_height_m: float, options: ModelOptions) -> float:
-    """The walking spring's closing speed on a step: `STAIRS_IMPACT_FACTOR` times the free fall
-    (`UNCALIBRATED_STAIRS_IMPACT_FACTOR` where `contact.closing_speed_calibrated` is False)."""
+def stairs_impact_factor(slinky: Slinky, options: ModelOptions) -> float:
+    """The stairs' closing speed over the free fall: `STAIRS_IMPACT_FACTOR`, or `UNCALIBRATED_STAIRS_IMPACT_FACTOR`
+    where `contact.closing_speed_calibrated` is False."""
     calibrated = contact_lib.closing_speed_calibrated(slinky, options)
-    factor = STAIRS_IMPACT_FACTOR if calibrated else UNCALIBRATED_STAIRS_IMPACT_FACTOR
-    return factor * stairs_free_fall_m_s(slinky, step_height_m)
+    return STAIRS_IMPACT_FACTOR if calibrated else UNCALIBRATED_STAIRS_IMPACT_FACTOR
+
+
+def stairs_impact_speed_m_s(slinky: Slinky, step_height_m: float, options: ModelOptions) -> float:
+    """The walking spring's closing speed on a step: `stairs_impact_factor` times the free fall."""
+    return stairs_impact_factor(slinky, options) * stairs_free_fall_m_s(slinky, step_height_m)
+
+
+def drop_impact_factor(slinky: Slinky, options: ModelOptions) -> float:
+    """The drop's closing speed over the ideal collapse speed: `DROP_IMPACT_FACTOR`, or
+    `UNCALIBRATED_DROP_IMPACT_FACTOR` where `contact.closing_speed_calibrated` is False."""
+    calibrated = contact_lib.closing_speed_calibrated(slinky, options)
+    return DROP_IMPACT_FACTOR if calibrated else UNCALIBRATED_DROP_IMPACT_FACTOR
 
 
 def drop_impact_speed_m_s(slinky: Slinky, options: ModelOptions) -> float:
-    """The drop's closing speed: `DROP_IMPACT_FACTOR` times the ideal collapse speed
-    (`UNCALIBRATED_DROP_IMPACT_FACTOR` where `contact.closing_speed_calibrated` is False)."""
-    calibrated = contact_lib.closing_speed_calibrated(slinky, options)
-    return (DROP_IMPACT_FACTOR if calibrated else UNCALIBRATED_DROP_IMPACT_FACTOR) * collapse_speed_m_s(slinky)
+    """The drop's closing speed: `drop_impact_factor` times the ideal collapse speed."""
+    return drop_impact_factor(slinky, options) * collapse_speed_m_s(slinky)
 
 
 def closing_speed_record(protocol, slinky: Slinky, options: ModelOptions) -> dict:
@@ -608,13 +617,11 @@ def closing_speed_record(protocol, slinky: Slinky, options: ModelOptions) -> dic
     (`contact.closing_speed_calibrated`), and whether the value is the rule's or was set by the user."""
     calibrated = contact_lib.closing_speed_calibrated(slinky, options)
     if isinstance(protocol, TwistRelease):
-        fraction = contact_lib.rim_speed_fraction(slinky, options)
-        rule = f"{fraction:g} of the released top's rim speed"
+        rule = f"{contact_lib.rim_speed_fraction(slinky, options):g} of the released top's rim speed"
     elif isinstance(protocol, HangDrop):
-        rule = f"{DROP_IMPACT_FACTOR if calibrated else UNCALIBRATED_DROP_IMPACT_FACTOR:g} of the collapse speed"
+        rule = f"{drop_impact_factor(slinky, options):g} of the collapse speed"
     elif isinstance(protocol, StairsWalk):
-        factor = STAIRS_IMPACT_FACTOR if calibrated else UNCALIBRATED_STAIRS_IMPACT_FACTOR
-        rule = f"{factor:g} of the free fall onto the next step"
+        rule = f"{stairs_impact_factor(slinky, options):g} of the free fall onto the next step"
     else:
         rule = None
     ruled = protocol.model_options(dataclasses.replace(options, closing_speed_m_s=None), slinky).closing_speed_m_s
