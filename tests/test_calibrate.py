@@ -325,3 +325,50 @@ def test_the_loss_factor_axis_reaches_the_joint_grid_from_the_cli(tmp_path, monk
                                                              calibrate_joint.FRICTIONS)
     assert cli.main(["calibrate", "--example", "seed-joint", "--out", str(tmp_path)]) == 130
     assert asked[-1]["loss_factors"] is None and asked[-1]["restitutions"] is None
+
+
+# --- the joint fit in reproduce's claims table (issue 34, item 4) -----------------------------------------------
+
+def test_a_written_joint_fit_is_read_for_the_claims_table_and_refused_for_another_spring(tmp_path, tiny_joint_grid):
+    """`calibrate_joint.read_summary` on a real tiny fit: the best cell's parameters and chi2 are the file's, the
+    seed's numbers carry the best cell's terms (summing to its chi2) and each number's least term over the grid, the
+    handbook check names exactly the values outside the material's span, and `claims.joint_fit` judges it. The same
+    file given for another spring, or a file that is not a joint fit, is a one-line error."""
+    from slinky_mj.analysis import claims
+    from slinky_mj.errors import SlinkyInputError
+    from slinky_mj.workflows import calibrate_joint
+
+    slinky, options = tiny_joint_grid
+    result = calibrate_joint.calibrate(slinky, options, tmp_path / "fit", workers=1, young_factors=(1.0, 1.5),
+                                       frictions=(0.3,), members=2, loss_factors=(0.0,))
+    path = calibrate_joint.write(result, slinky, options, tmp_path / "fit")
+    summary = calibrate_joint.read_summary(path, slinky)
+    best_cell = min(result["cells"], key=lambda c: c["chi2"])
+    assert summary["chi2"] == pytest.approx(best_cell["chi2"]) and summary["dof"] == result["best"]["dof"]
+    assert summary["best"]["young_pa"] == best_cell["young_pa"] and summary["best"]["loss_factor"] == 0.0
+    terms = [r["chi2_term"] for r in summary["numbers"] if r["chi2_term"] is not None]
+    assert sum(terms) == pytest.approx(best_cell["chi2"])
+    assert all(r["least_chi2_term"] <= r["chi2_term"] + 1e-12 for r in summary["numbers"] if r["chi2_term"] is not None)
+    spans = presets.HANDBOOK_RANGES["pp"]
+    expected_outside = {k for k in ("young_pa", "loss_factor", "restitution")
+                        if not spans[k][0] <= summary["best"][k] <= spans[k][1]}
+    assert {o["parameter"] for o in summary["outside_handbook"]} == expected_outside
+    assert "loss_factor" in expected_outside  # eta 0, held, is below PP's 0.05-0.1
+    row = claims.joint_fit({"joint_fit": summary})
+    assert row["verdict"] == claims.FAILS and "eta 0 outside 0.05-0.1" in row["simulation"]
+
+    with pytest.raises(SlinkyInputError, match="of another spring"):
+        calibrate_joint.read_summary(path, presets.preset("mini"))
+    other = tmp_path / "other.json"
+    other.write_text(json.dumps({"format": "something else"}))
+    with pytest.raises(SlinkyInputError, match="is not a joint fit"):
+        calibrate_joint.read_summary(other, slinky)
+
+
+def test_reproduce_refuses_a_joint_fit_that_is_not_one_before_it_writes_anything(tmp_path, capsys):
+    bad = tmp_path / "joint.json"
+    bad.write_text("{not json")
+    out = tmp_path / "rep"
+    assert cli.main(["reproduce", "--quick", "--joint-fit", str(bad), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "cannot read the joint fit" in err and len(err.strip().splitlines()) == 1 and not out.exists()

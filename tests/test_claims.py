@@ -136,3 +136,24 @@ def test_the_seed_crest_speeds_are_read_in_steps_of_a_twenty_first():
     assert claims.common_denominator([0.42857, 0.66667, 0.76190]) == 21
     assert claims.common_denominator([0.39, 0.52, 0.65, 0.75]) is None  # hundredths: no grid up to 50
     assert claims.common_denominator([0.5, 0.25]) == 4
+
+
+def _joint(chi2_per_dof, outside=(), explains_bound=2.0, unreached=("swing 2 (turns)",)):
+    return {"joint_fit": {
+        "cells": 8, "best": {"young_pa": 1.8e9, "friction": 0.05, "loss_factor": 0.02, "restitution": 0.6},
+        "chi2": 4 * chi2_per_dof, "dof": 4, "chi2_per_dof": chi2_per_dof, "explains_both": chi2_per_dof <= explains_bound,
+        "explains_chi2_per_dof": explains_bound, "unreached": list(unreached),
+        "outside_handbook": [{"parameter": p, "value": v, "handbook_range": r, "symbol": sym, "unit": unit,
+                              "unit_in_si": scale} for p, v, r, sym, unit, scale in outside],
+        "numbers": [{"what": "Table 1, 1 turns (m/s)", "seed": 0.39, "best": 0.38, "chi2_term": 0.3},
+                    {"what": "swing 2 (turns)", "seed": 3.75, "best": 2.1, "chi2_term": 3.0}]}}
+
+
+def test_the_joint_fit_holds_only_within_its_bound_and_the_handbook_and_names_what_no_cell_reaches():
+    assert claims.joint_fit({})["verdict"] == claims.CANNOT_TELL
+    assert claims.joint_fit(_joint(1.5))["verdict"] == claims.HOLDS
+    outside = claims.joint_fit(_joint(1.5, outside=[("young_pa", 1.8e9, [1.0e9, 1.5e9], "E", "GPa", 1e9)]))
+    assert outside["verdict"] == claims.FAILS and "E 1.8 outside 1-1.5 GPa" in outside["why"]
+    misfit = claims.joint_fit(_joint(9.0))
+    assert misfit["verdict"] == claims.FAILS and "swing 2 (turns)" in misfit["why"]
+    assert "worst fitted: swing 2 (turns) 2.1 against 3.75" in misfit["simulation"]

@@ -421,6 +421,42 @@ def fundamental(numbers: dict) -> dict:
     return _row("fundamental", "7, eqs. 9 and 22", "f1 = c / 4L", seed, sim, models, verdict, why)
 
 
+def _outside(o: dict) -> str:
+    """"E 1.8 outside 1-1.5 GPa": a value outside its handbook span, in the unit the fit names."""
+    lo, hi = (x / o["unit_in_si"] for x in o["handbook_range"])
+    return f"{o['symbol']} {o['value'] / o['unit_in_si']:.3g} outside {lo:.3g}-{hi:.3g}" + (f" {o['unit']}" if o["unit"] else "")
+
+
+def joint_fit(numbers: dict) -> dict:
+    """§5.7.1 and §9.1 together: one physical set of E, coil friction and loss factor, each inside its handbook
+    span, explains both of the seed's records of one spring (Table 1's speeds and the 1080 degree swings). Judged
+    from a joint fit (`calibrate --example seed-joint`, read by `calibrate_joint.read_summary`): it holds when the
+    best cell's chi2 per degree of freedom is within the fit's own bound and every fitted value is inside its
+    span."""
+    fit = numbers.get("joint_fit")
+    seed = "Table 1's front speeds and the 1080 degree swings (5, 3.75, 2.5 turns), one spring"
+    claim = "one physical parameter set explains both records"
+    if not fit:
+        return _row("joint_fit", "5.7.1, 9.1", claim, seed, "-", "-", CANNOT_TELL,
+                    "no joint fit was given (slinky-mj calibrate --example seed-joint, then reproduce --joint-fit)")
+    b = fit["best"]
+    worst = max((r for r in fit["numbers"] if r.get("chi2_term") is not None), key=lambda r: r["chi2_term"])
+    sim = (f"best of {fit['cells']} cells: E {b['young_pa'] / 1e9:.3g} GPa, mu {b['friction']:g}, eta "
+           f"{b['loss_factor']:g}, e {b['restitution']:g}; chi2 {fit['chi2']:.1f} on {fit['dof']} degrees of freedom "
+           f"({_fmt(fit['chi2_per_dof'], '.2f')} per degree); worst fitted: {worst['what']} {_fmt(worst['best'], '.3g')} "
+           f"against {worst['seed']:g}")
+    outside = ", ".join(_outside(o) for o in fit["outside_handbook"])
+    if not fit["explains_both"]:
+        unreached = ", ".join(fit["unreached"]) or "none alone (the misfit is spread)"
+        verdict, why = FAILS, (f"no cell of the grid explains both (least chi2 per degree {_fmt(fit['chi2_per_dof'], '.2f')}"
+                               f" > {fit['explains_chi2_per_dof']:g}); no cell comes within two sigma of: {unreached}")
+    elif outside:
+        verdict, why = FAILS, f"the best set explains both only outside the handbook: {outside}"
+    else:
+        verdict, why = HOLDS, "the best set explains both, every fitted value inside its handbook span"
+    return _row("joint_fit", "5.7.1, 9.1", claim, seed, sim + (f"; {outside}" if outside else ""), "-", verdict, why)
+
+
 def visibility(numbers: dict) -> dict:
     """The smallest twist whose dance is visible (the seed names the geometry's part, not a number)."""
     vis = numbers.get("visibility", {})
@@ -433,7 +469,7 @@ def visibility(numbers: dict) -> dict:
 
 
 CLAIMS = (speed, table1, method, radius, wavelength, damping, linear_limit, friction, peak_speeds, swings_1080,
-          fundamental, visibility)
+          joint_fit, fundamental, visibility)
 
 
 def claims(numbers: dict) -> list:

@@ -28,6 +28,13 @@ MATERIALS = {
     "sbc": Material(name="sbc", young_pa=1.8e9, shear_pa=0.65e9, density_kg_m3=1010.0, loss_factor=0.03,
                     restitution=0.6),
 }
+HANDBOOK_RANGES = {
+    "steel": {"young_pa": (200e9, 210e9), "loss_factor": (1e-4, 1e-3), "restitution": (0.8, 0.95)},
+    "pp": {"young_pa": (1.0e9, 1.5e9), "loss_factor": (0.05, 0.1), "friction": (0.2, 0.4), "restitution": (0.5, 0.8)},
+}
+"""Each material's handbook span of every parameter a calibration fits (the sources above; the coil friction of PP
+on PP dry: `calibrate_joint.FRICTIONS`). A parameter without a span has none stated here (steel on steel's coil
+friction), and a fit's value of it is reported, not judged. `reproduce` judges a joint fit's best set by these."""
 MATERIAL_ALIASES = {"65mn": "steel", "spring-steel": "steel", "pp-copolymer": "pp", "k-resin": "sbc",
                     "styrene-butadiene": "sbc"}
 

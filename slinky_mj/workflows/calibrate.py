@@ -41,14 +41,12 @@ import dataclasses
 import json
 import math
 import pathlib
-import platform
 from typing import Optional, Sequence
 
-import mujoco
 import numpy as np
 import scipy.optimize
 
-from slinky_mj import __version__, atomic, engine_versions
+from slinky_mj import atomic, engine_versions
 from slinky_mj.sim import batch, simulate, warp_batch
 from slinky_mj.analysis import measures
 from slinky_mj.analysis.continuum import fitting
@@ -424,7 +422,7 @@ def write(calibration: Calibration, slinky: Slinky, options: ModelOptions, out_d
                   "options": dataclasses.asdict(fitted_options)},
         "units": {"damping": "1/s (gamma of seed eq. 19)", "friction": "Coulomb coefficient", "young": "Pa",
                   "swings_rad": "rad", "time": "s"},
-        "versions": {"slinky_mj": __version__, "mujoco": mujoco.__version__, "python": platform.python_version()},
+        "versions": engine_versions.output_versions(),
         "physics_stack": engine_versions.physics_stack(),
     }
     png = _overlay_png(calibration)

@@ -34,18 +34,16 @@ import dataclasses
 import json
 import math
 import pathlib
-import platform
 import time
 from typing import Optional
 
-import mujoco
 import numpy as np
 
-from slinky_mj import __version__, atomic, engine_versions
+from slinky_mj import atomic, engine_versions
 from slinky_mj.analysis import claims as claims_lib
 from slinky_mj.analysis.continuum import seed as seed_data
 from slinky_mj.errors import SlinkyInputError
-from slinky_mj.model import dissipation
+from slinky_mj.model import dissipation, presets
 from slinky_mj.model.params import ModelOptions, Slinky
 from slinky_mj.sim import protocols, simulate, warp_batch
 from slinky_mj.workflows import calibrate_speeds, ensemble as ensemble_lib
@@ -72,6 +70,12 @@ and that unit in SI."""
 EXPLAINS_CHI2_PER_DOF = 2.0
 """Least chi2 per degree of freedom at or below this: one (E, mu) explains both records within the seed's
 stated accuracy (about one sigma per number, with room for a grid cell's step)."""
+
+UNREACHED_CHI2_TERM = 4.0
+"""A seed number no cell reaches: its chi2 term exceeds this (two sigma: the seed's 5 % combined with the members'
+spread) in every cell of the grid."""
+JOINT_FORMAT = "slinky_mj joint calibration 1"
+"""joint.json's `format`: what `read_summary` accepts."""
 
 
 def cell_misfit(speeds, swings_stats, target_speeds, target_swings, scored=None) -> dict:
@@ -268,16 +272,77 @@ def write(result: dict, slinky: Slinky, options: ModelOptions, out_dir) -> pathl
     versions) and joint.md in out_dir."""
     out = pathlib.Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    doc = {"format": "slinky_mj joint calibration 1", **result,
+    doc = {"format": JOINT_FORMAT, **result,
            "model": {"slinky": simulate.slinky_dict(slinky), "options": dataclasses.asdict(options)},
            "units": {"young_pa": "Pa", "friction": "Coulomb coefficient", "restitution": "1 (rebound over approach speed)",
                      "loss_factor": "1 (tan delta)", "speeds_m_s": "m/s", "swings": "turns"},
-           "versions": {"slinky_mj": __version__, "mujoco": mujoco.__version__, "python": platform.python_version()},
+           "versions": engine_versions.output_versions(),
            "physics_stack": engine_versions.physics_stack()}
     atomic.write_text(out / "joint.md", markdown(result))
     path = out / "joint.json"
     atomic.write_text(path, json.dumps(doc, indent=2) + "\n")
     return path
+
+
+def _terms(cell: dict) -> list:
+    """A scored cell's chi2 terms in `read_summary`'s order: Table 1's scored twists, then swings 1-3 (None where
+    the cell has no term)."""
+    later = list(cell["later_swing_terms"] or [])
+    return (list(cell["table_terms"]) + [cell["first_swing_term"]]
+            + [later[k] if k < len(later) else None for k in range(len(cell["swings_turns"]) - 1)])
+
+
+def read_summary(path, slinky: Slinky) -> dict:
+    """What `reproduce`'s claims table needs of a written joint.json (`write`): the best cell's every parameter,
+    its chi2, degrees of freedom and verdict, the seed's numbers with the best cell's beside them and each one's
+    chi2 term, the grid asked for, and which of the best set's fitted values lie outside the material's handbook
+    span (`presets.HANDBOOK_RANGES`). Raises SlinkyInputError (one line) for a file that is not a joint fit of
+    `slinky` (same geometry and material at the start)."""
+    path = pathlib.Path(path)
+    try:
+        doc = json.loads(path.read_text())
+    except (OSError, ValueError) as exc:
+        raise SlinkyInputError(f"cannot read the joint fit {str(path)!r} ({exc.__class__.__name__}); give the "
+                               f"joint.json that `slinky-mj calibrate --example seed-joint` wrote") from None
+    if not isinstance(doc, dict) or doc.get("format") != JOINT_FORMAT:
+        raise SlinkyInputError(f"{str(path)!r} is not a joint fit ({JOINT_FORMAT!r}); give the joint.json that "
+                               f"`slinky-mj calibrate --example seed-joint` wrote")
+    start = (doc.get("model") or {}).get("slinky")
+    if start != simulate.slinky_dict(slinky):
+        name = (start or {}).get("name", "?")
+        raise SlinkyInputError(f"the joint fit {str(path)!r} is of another spring ({name!r}, or its material), not "
+                               f"this plan's {slinky.name!r} in {slinky.material.name}; fit this one")
+    best = doc["best"]
+    scored_cells = [c for c in doc["cells"] if math.isfinite(c["chi2"])]
+    cell = min(scored_cells, key=lambda c: c["chi2"])
+    spans = presets.HANDBOOK_RANGES.get(slinky.material.name, {})
+    outside = [{"parameter": k, "value": cell[k], "handbook_range": list(spans[k]), "symbol": symbol, "unit": unit,
+                "unit_in_si": scale}
+               for k, symbol, unit, scale in AXES
+               if k in best["fitted_axes"] + list(best["held"]) and k in spans and not spans[k][0] <= cell[k] <= spans[k][1]]
+    target = doc["target"]
+    scored = [n in doc["table1_twists_scored"] for n in target["table1_twist_turns"]]
+    table = [{"what": f"Table 1, {n:g} turns (m/s)", "seed": t, "best": v}
+             for n, t, v, use in zip(target["table1_twist_turns"], target["table1_m_s"], cell["speeds_m_s"], scored)
+             if use and v is not None and math.isfinite(v)]
+    swings = [{"what": f"swing {k + 1} (turns)", "seed": t, "best": None if m is None else abs(m)}
+              for k, (t, (m, _)) in enumerate(zip(target["swings_1080_turns"], cell["swings_turns"]))]
+    numbers = table + swings
+    for row, term in zip(numbers, _terms(cell)):
+        row["chi2_term"] = term
+    grid_terms = [_terms(c) for c in scored_cells]
+    for i, row in enumerate(numbers):
+        # The smallest term this number has in any cell: above UNREACHED_CHI2_TERM, no cell of the grid reaches it.
+        row["least_chi2_term"] = min((terms[i] for terms in grid_terms if terms[i] is not None), default=None)
+    unreached = [r["what"] for r in numbers if r["least_chi2_term"] is not None
+                 and r["least_chi2_term"] > UNREACHED_CHI2_TERM]
+    return {"file": str(path), "cells": len(doc["cells"]), "grid": doc["grid"], "members": doc["members"],
+            "best": {k: cell[k] for k in ("young_pa", "friction", "restitution", "loss_factor")},
+            "fitted_axes": best["fitted_axes"], "held": best["held"], "chi2": best["chi2"], "dof": best["dof"],
+            "chi2_per_dof": best["chi2_per_dof"], "explains_both": best["explains_both"],
+            "explains_chi2_per_dof": EXPLAINS_CHI2_PER_DOF, "numbers": numbers, "outside_handbook": outside,
+            "unreached": unreached, "unreached_chi2_term": UNREACHED_CHI2_TERM,
+            "versions": doc.get("versions"), "wall_s": doc.get("wall_s")}
 
 
 def _f(x, spec=".2f"):

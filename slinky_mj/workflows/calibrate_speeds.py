@@ -21,13 +21,11 @@ import dataclasses
 import json
 import math
 import pathlib
-import platform
 from typing import Optional, Sequence
 
-import mujoco
 import numpy as np
 
-from slinky_mj import __version__, atomic, engine_versions
+from slinky_mj import atomic, engine_versions
 from slinky_mj.analysis.continuum import seed as seed_data
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions, Slinky
@@ -201,7 +199,7 @@ def write(result: dict, slinky: Slinky, options: ModelOptions, out_dir) -> pathl
            "model": {"slinky": simulate.slinky_dict(with_young(slinky, result["fit"]["young_pa"])),
                      "options": dataclasses.asdict(options)},
            "units": {"young_pa": "Pa", "speeds": "m/s (5 % front, along the axis)", "twist_turns": "turns"},
-           "versions": {"slinky_mj": __version__, "mujoco": mujoco.__version__, "python": platform.python_version()},
+           "versions": engine_versions.output_versions(),
            "physics_stack": engine_versions.physics_stack()}
     atomic.write_text(out / "calibration.md", markdown(result))
     path = out / "calibration.json"
