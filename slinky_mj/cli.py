@@ -451,7 +451,7 @@ def _cmd_reproduce(args) -> int:
     plan = reproduce.Plan.quick(args.material) if args.quick else reproduce.Plan(material=args.material)
     plan = dataclasses.replace(plan, workers=args.workers,
                                **({} if args.stop_margin_s is None else {"stop_margin_s": args.stop_margin_s}))
-    reproduce.run(plan, args.out, progress=True, resume=args.resume)
+    reproduce.run(plan, args.out, progress=True, resume=args.resume, joint_fit=args.joint_fit)
     print(f"{args.out}/reproduce.md")
     print(f"{args.out}/reproduce.html")
     return 0
@@ -791,6 +791,10 @@ def build_parser() -> argparse.ArgumentParser:
                      help="end each ensemble member's record S seconds after its top has stopped, the plan's "
                           f"duration being the longest (default {protocols.DEFAULT_STOP_MARGIN_S:g} s); the single "
                           "runs record their whole durations, which their time series and fits need")
+    rep.add_argument("--joint-fit", metavar="JOINT_JSON",
+                     help="a joint.json from `slinky-mj calibrate --example seed-joint` of this spring: the claims "
+                          "table judges whether one physical parameter set explains Table 1 and the 1080 degree "
+                          "record (without it that claim cannot be told)")
     rep.set_defaults(func=_cmd_reproduce)
     cal = sub.add_parser("calibrate", help="fit damping and friction (and optionally E) to a measured top-angle record")
     cal.add_argument("data", nargs="?", help="CSV with a time (s) column and an angle column (Appendix E style)")

@@ -77,6 +77,17 @@ def locked_versions(path: pathlib.Path = LOCK_PATH) -> dict:
     return pins
 
 
+def output_versions() -> dict:
+    """The versions an output file names beside its numbers: {"slinky_mj", "mujoco", "python"}."""
+    import platform
+
+    import mujoco
+
+    from slinky_mj import __version__
+
+    return {"slinky_mj": __version__, "mujoco": mujoco.__version__, "python": platform.python_version()}
+
+
 def physics_stack() -> dict:
     """What an output records of the stack it ran on: {"versions": {distribution: version or None},
     "lock_sha256": the lock's hash or None, "matches_lock": whether each of `STACK` that the lock pins is

@@ -7,9 +7,11 @@ import math
 import pathlib
 import shutil
 
+import mujoco
 import numpy as np
 import pytest
 
+import slinky_mj
 from slinky_mj import cli, runfile
 from slinky_mj.model import derived, presets
 from slinky_mj.analysis import programme
@@ -85,8 +87,12 @@ def test_every_part_is_in_the_json_and_the_report(quick):
         for name in ("seed_coupled", "coupled"):
             assert row[name]["axial_length_rms_error_m"] is not None and row[name]["top_angle_rms_over_twist"] > 0
     assert all(part in numbers for part in PARTS)
+    written = json.loads((out / "reproduce.json").read_text())  # self-describing: versions and units inside
+    assert written["versions"]["slinky_mj"] == slinky_mj.__version__ and written["versions"]["mujoco"] == mujoco.__version__
+    assert written["units"]["_m_s"] == "m/s" and written["units"]["_turns"] == "turns"
     text = (out / "reproduce.md").read_text()
     assert all(heading in text for heading in HEADINGS)
+    assert f"slinky_mj {slinky_mj.__version__}, MuJoCo {mujoco.__version__}" in text
     for name in reproduce.FIGURE_FILES.values():
         assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert f"]({name})" in text

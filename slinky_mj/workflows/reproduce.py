@@ -40,16 +40,16 @@ there that are this plan's runs (`slinky_mj.sim.resume`).
 
 import concurrent.futures
 import dataclasses
+import datetime
 import json
 import math
 import os
 import pathlib
 from typing import Optional
 
-
-from slinky_mj import atomic, runfile
+from slinky_mj import atomic, engine_versions, runfile
 from slinky_mj.sim import batch, protocols, resume, simulate
-from slinky_mj.workflows import compare, ensemble as ensemble_lib, html_report
+from slinky_mj.workflows import calibrate_joint, compare, ensemble as ensemble_lib, html_report
 from slinky_mj.analysis import claims as claims_lib, programme
 from slinky_mj.analysis.continuum import seed as seed_data
 from slinky_mj.analysis.reproduction import (  # noqa: F401  (limits_table, penetration_table: the old names)
@@ -64,6 +64,11 @@ from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions
 
 HTML_FILE = "reproduce.html"
+UNITS = {"_m_s": "m/s", "_turns": "turns", "_rad": "rad", "_m": "m", "_mm": "mm", "_s": "s", "_hz": "Hz", "_j": "J",
+         "_pa": "Pa", "plan.twists, plan.limit_twists, plan.visible_twists, twist": "turns", "fps": "frames per second",
+         "joint_fit.numbers[].seed, .best": "the unit named in the row's `what`",
+         "everything else": "1 (counts, coefficients, ratios, fractions, R^2, chi2)"}
+"""reproduce.json's `units`: a key's suffix names its unit; the few keys without one are listed."""
 
 MATERIALS = ("pp", "steel")
 
@@ -108,7 +113,7 @@ class Plan:
     visible_twists: tuple = (0.1, 0.25, 0.5, 1.0)
     visible_duration_s: float = 2.0
     visible_min_s: float = programme.VISIBLE_MIN_S
-    ensemble_members: int = 8
+    ensemble_members: int = 16
     ensemble_perturb: tuple = (("twist", 1e-3), ("friction", 0.02))
     friction_members: int = 4
     stop_margin_s: Optional[float] = protocols.DEFAULT_STOP_MARGIN_S
@@ -324,13 +329,16 @@ def run_jobs(tasks: list, workers: Optional[int], *, progress: bool = False,
     return results
 
 
-def run(plan: Plan, out_dir, *, progress: bool = False, resume: bool = False) -> dict:
+def run(plan: Plan, out_dir, *, progress: bool = False, resume: bool = False, joint_fit=None) -> dict:
     """Runs the plan into `out_dir` (one folder per run, with its comparison report), writes
     `table1.json`, `experiment3.json`, `reproduce.json`, `reproduce.md` and the figures. Returns the
     numbers. `progress` shows a bar over the finished runs (and the ensembles' members). `resume` reuses
     the recordings already in `out_dir` that are the runs this plan makes (`slinky_mj.sim.resume`) and
-    simulates only the rest; every measure and report is made again."""
+    simulates only the rest; every measure and report is made again. `joint_fit`: a joint.json of this plan's
+    spring (`slinky-mj calibrate --example seed-joint`), which the claims table judges (`claims.joint_fit`); it is
+    read and checked before anything runs."""
     check_plan(plan)
+    joint = None if joint_fit is None else calibrate_joint.read_summary(joint_fit, _slinky(plan))
     out = pathlib.Path(out_dir)
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -343,7 +351,7 @@ def run(plan: Plan, out_dir, *, progress: bool = False, resume: bool = False) ->
                                                        base=ModelOptions(segments_per_turn=plan.segments_per_turn))))
     long_ensemble = run_ensemble(plan, out, progress=progress, resume=resume)
     frictions = run_friction_ensembles(plan, out, long_ensemble, progress=progress, resume=resume)
-    return write_outputs(plan, out, keys, results, long_ensemble, frictions)
+    return write_outputs(plan, out, keys, results, long_ensemble, frictions, joint)
 
 
 def _long_protocol(plan: Plan) -> simulate.TwistRelease:
@@ -412,10 +420,16 @@ def plan_tasks(plan: Plan, out: pathlib.Path) -> tuple:
 
 
 def write_outputs(plan: Plan, out: pathlib.Path, keys: dict, results: dict, ensemble: Optional[dict] = None,
-                  friction_ensembles: Optional[dict] = None) -> dict:
+                  friction_ensembles: Optional[dict] = None, joint: Optional[dict] = None) -> dict:
     """Tables, figures and files from the per-run results (RunKey -> `_run_one`'s dict), the 1080 degree
-    run's ensemble (`run_ensemble`) and the friction sweep's (`run_friction_ensembles`). Returns the numbers."""
+    run's ensemble (`run_ensemble`), the friction sweep's (`run_friction_ensembles`) and a joint fit's summary
+    (`calibrate_joint.read_summary`; None: the claim it judges cannot be told). Returns the numbers."""
     numbers = assemble(plan, keys, results, _slinky(plan))
+    numbers["versions"] = {**engine_versions.output_versions(), "physics_stack": engine_versions.physics_stack(),
+                           "date": datetime.date.today().isoformat()}
+    numbers["units"] = UNITS
+    if joint is not None:
+        numbers["joint_fit"] = joint
     numbers["long_run"]["ensemble"] = ensemble_judgement(ensemble)
     friction_ensembles = friction_ensembles or {}
     add_friction_ensembles(numbers["friction"], friction_ensembles)

@@ -85,6 +85,10 @@ def markdown(numbers: dict) -> str:
         "every measurement: `slinky_mj.analysis.programme`.",
         "",
     ]
+    versions = numbers.get("versions")
+    if versions:
+        lines += [f"slinky_mj {versions['slinky_mj']}, MuJoCo {versions['mujoco']}, Python {versions['python']}, "
+                  f"{versions['date']}.", ""]
     if numbers["run_errors"]:
         lines += ["**Runs that failed** (their rows are empty):", ""]
         lines += [f"- `{name}`: {err}" for name, err in numbers["run_errors"].items()] + [""]
