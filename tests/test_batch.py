@@ -114,6 +114,14 @@ print("recorded" if stopping.requested() else "not recorded")
 """
 
 
+def _default_sigint() -> None:
+    # The child starts with Ctrl-C at its default, as a worker of an interactive command does. A suite started in
+    # the background by a shell without job control (`cmd &`, nohup) has SIGINT ignored, and children inherit that.
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 @pytest.mark.parametrize("pool_child", [True, False])
 def test_a_starting_pool_worker_records_a_stop_and_another_process_does_not(pool_child):
     import os
@@ -126,7 +134,7 @@ def test_a_starting_pool_worker_records_a_stop_and_another_process_does_not(pool
     if pool_child:
         env[stopping.POOL_WORKER_ENV] = str(os.getpid())  # as `batch.executor` sets it for its workers
     proc = subprocess.run([sys.executable, "-c", _WORKER_STARTING], env=env, capture_output=True, text=True,
-                          timeout=120)
+                          timeout=120, preexec_fn=_default_sigint)
     if pool_child:
         assert proc.returncode == 0 and proc.stdout.strip() == "recorded", proc.stderr
         assert "Traceback" not in proc.stderr

@@ -186,8 +186,7 @@ def test_segment_scale_kinetic_energy_is_the_filtered_body_velocities():
 
 
 # The budget closes at the defaults (issue acceptance: the unnamed remainder within 5 % of the loss, with friction
-# and without). Measured 0.0 % at 3 turns, friction 0.3 and friction 0 (VALIDATION.md, "The budget at the
-# defaults").
+# and without). Measured 0.0-0.05 % at 1-4 turns, friction 0.3 and friction 0 (VALIDATION.md, "The budget").
 DEFAULT_REMAINDER_SHARE = 0.05
 
 
