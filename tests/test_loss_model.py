@@ -1,6 +1,8 @@
 """The constant loss model (`slinky_mj.model.loss`) against its closed form: the Prony fit is flat, a short chain's
 free vibration loses the set loss factor at every mode from the fundamental to the segments' own, the budget
 names the loss, and the branches' state is carried from the start through the preparation to the release.
+Where others step the model (a written MJCF, an attached spring, the dm_env task) the branches' passive form
+(`loss.make_passive`) does the same with no control at all.
 
 The decay test's chain: the mini's wire, 2 turns at 24 segments a turn (48 segments, 144 hinges), fixed base, free
 top, in free space with friction 0 and nothing else dissipating, under the default integrator (`implicitfast`) and
@@ -62,13 +64,22 @@ def _chain(loss_model: str):
     return slinky, options, generator.build(slinky, options, scene=False)
 
 
+def _passive_branches(m: mujoco.MjModel) -> tuple:
+    """(actuator ids, k_i = K^2 / L (N m / rad), tau_i = L / R (s)) of a model's passive branches (`loss.make_passive`):
+    gainprm holds (R, K), dynprm[0] L / R."""
+    ids = np.flatnonzero(m.actuator_dyntype == mujoco.mjtDyn.mjDYN_DCMOTOR)
+    resistance, motorconst, tau = m.actuator_gainprm[ids, 0], m.actuator_gainprm[ids, 1], m.actuator_dynprm[ids, 0]
+    return ids, motorconst**2 / (resistance * tau), tau
+
+
 class _Modes:
     """A built chain and its linear modes: `shapes` (nv, nv) M-orthonormal columns, `omega_rad_s` (nv,) at the
-    hinges' static stiffness, `prony` the hinges' series (None under Kelvin-Voigt)."""
+    hinges' static stiffness, `prony` the hinges' series (None under Kelvin-Voigt). With `written`, the model is
+    that MJCF file as plain MuJoCo loads it (its branches passive, stepped with no control)."""
 
-    def __init__(self, loss_model: str):
+    def __init__(self, loss_model: str, *, written=None):
         self.slinky, self.options, built = _chain(loss_model)
-        m = self.m = built.model
+        m = self.m = built.model if written is None else mujoco.MjModel.from_xml_path(str(written))
         self.d = mujoco.MjData(m)
         mujoco.mj_forward(m, self.d)
         mass = np.zeros((m.nv, m.nv))
@@ -101,6 +112,11 @@ class _Modes:
         if b:
             # Each node at its place in the mode's steady oscillation at the turning point: theta / (1 + (w tau)^2).
             d.act[:b.count] = d.qpos[b.qpos] / (1.0 + (w * m.actuator_dynprm[:b.count, 0]) ** 2)
+        ids, k, tau = _passive_branches(m)
+        if ids.size:
+            # The same start as a passive branch's current (K = 1): k_i (act - theta) = -k_i theta x / (1 + x).
+            x = (w * tau) ** 2
+            d.act[m.actuator_actadr[ids]] = -k * d.qpos[m.jnt_qposadr[m.actuator_trnid[ids, 0]]] * x / (1.0 + x)
         mujoco.mj_forward(m, d)
         weight = self.mass @ self.shapes[:, n]
         steps = int(DECAY_PERIODS * 2.0 * math.pi / w / m.opt.timestep)
@@ -294,20 +310,127 @@ def test_the_cli_refuses_an_unknown_loss_model_with_exit_2(capsys):
     assert "--loss-model: invalid choice: 'maxwell'" in capsys.readouterr().err
 
 
-def test_where_others_step_the_model_the_constant_loss_is_refused_in_one_line(tmp_path, capsys):
-    """A written MJCF, an attached spring and the dm_env task have no `Branches.follow` before each step."""
+# -- where others step the model: the passive branches --------------------------------------------------------------
+PASSIVE_FORM_RTOL = 0.02
+"""The written model's eta against the filterexact form's at the same mode. The two are one discrete scheme
+(`loss` module docstring; 2e-14 apart on one hinge under `euler`); under `implicitfast` the dcmotor's velocity
+derivative enters the step's implicit part, and the written file rounds k_i and tau_i to 6 digits: measured
+0.04 % apart at the fundamental, 0.5 % at mode 9 (w h = 0.17)."""
+REST_DRIFT_RAD = 1e-9
+"""A written spring left at its rest shape, no gravity, no contact, stays there: measured 2.3e-12 rad after 2000
+steps (round-off in the hinges' own springs), against the rest angles' scale of 1 rad."""
+REST_STEPS = 2000
+STATIC_DEFLECTION_RAD = 1e-3
+"""Every hinge of the written spring turned by this, still, its branches relaxed: the torque is the static
+spring's alone, k0 theta, to round-off (relative 1e-12) and the text's 6 digits (the stiffness is read back
+from the same file)."""
+SERVO_TRACKING_REL = 2e-2
+"""The dm_env task's clamp tracks the integrated rate within this fraction of the twist (as test_task.TRACKING_REL:
+its servo is 1000 x the spring's rate, and the turning is slow)."""
+
+
+@pytest.fixture(scope="module")
+def written(tmp_path_factory):
+    """The decay test's chain as `generate` writes it, loaded back by plain MuJoCo."""
+    slinky, options, _ = _chain("constant")
+    path = tmp_path_factory.mktemp("written") / "chain.xml"
+    generator.write_mjcf(slinky, options, path)
+    return _Modes("constant", written=path)
+
+
+def test_a_written_chain_stepped_by_plain_mujoco_loses_the_set_loss_factor_with_no_control(written, constant):
+    m = written.m
+    ids, k, tau = _passive_branches(m)
+    assert m.nu == 0 and not written.branches  # nothing to set before a step: no ctrl at all
+    assert ids.size == m.na == m.nactuator == m.njnt * written.prony.relaxation_times_s.size
+    np.testing.assert_allclose(k, constant.m.actuator_gainprm[:, 0], rtol=1e-5)  # the fit's k_i and tau_i
+    np.testing.assert_allclose(tau, constant.m.actuator_dynprm[:, 0], rtol=1e-5)
+    w1 = written.fundamental_rad_s
+    for k_mode in ROTATIONAL_MODES:
+        n = written.nearest((2 * k_mode - 1) * w1)
+        eta, reference = written.measured_eta(n), constant.measured_eta(n)
+        print(f"rotational mode {k_mode} (chain mode {n + 1}, {written.frequency_rad_s(n) / w1:.2f} w1): written "
+              f"{eta / LOSS_FACTOR:.4f}, filterexact {reference / LOSS_FACTOR:.4f} of the set value")
+        assert _within(eta), k_mode
+        assert eta == pytest.approx(reference, rel=PASSIVE_FORM_RTOL), k_mode
+
+
+def test_generate_writes_a_constant_loss_spring_that_holds_its_rest_shape_with_the_static_spring_alone(tmp_path):
+    """A relaxed branch has no current and no force, whatever the angle: at rest the written spring stays put,
+    and its static stiffness is k0 and nothing more (the filterexact form stepped with ctrl at 0 adds sum k_i)."""
     from slinky_mj import cli
+
+    path = tmp_path / "m.xml"
+    args = ["--preset", "mini", "--turns", "2", "--segments-per-turn", "12", "--no-gravity", "--no-contact",
+            "--loss-model", "constant"]
+    assert cli.main(["generate", *args, "-o", str(path)]) == 0
+    parsed = cli.build_parser().parse_args(["generate", *args, "-o", str(path)])
+    built = generator.build(cli.slinky_from_args(parsed), cli.options_from_args(parsed), scene=False)
+    text = path.read_text()
+    assert "passive dcmotor" in text.split("<compiler", 1)[0]  # the comment at the top names the form
+    m = mujoco.MjModel.from_xml_path(str(path))
+    mujoco.MjModel.from_xml_path(str(tmp_path / "scene.xml"))
+    assert m.nu == 0 and m.na == _passive_branches(m)[0].size > 0
+    d = mujoco.MjData(m)
+    for _ in range(REST_STEPS):
+        mujoco.mj_step(m, d)
+    assert np.abs(d.qpos - m.qpos0).max() < REST_DRIFT_RAD
+    hinges = np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_HINGE)
+    dofs = m.jnt_dofadr[hinges]
+    mujoco.mj_resetData(m, d)
+    d.qpos[m.jnt_qposadr[hinges]] += STATIC_DEFLECTION_RAD
+    mujoco.mj_forward(m, d)
+    np.testing.assert_array_equal(d.actuator_force, 0.0)
+    torque = d.qfrc_passive[dofs] + d.qfrc_actuator[dofs]
+    np.testing.assert_allclose(torque, -m.jnt_stiffness[hinges] * STATIC_DEFLECTION_RAD, rtol=1e-9)
+    # ... and the hinge springs are k0 = k static_ratio, the series' static stiffness.
+    series = common.SegmentProperties.of(built.slinky, built.options, built.helix)
+    np.testing.assert_allclose(m.jnt_stiffness[hinges[:3]], series.spring_stiffness_n_m_per_rad, rtol=1e-5)
+    # The filterexact form, stepped elsewhere with ctrl at 0, would pull every hinge by sum k_i more.
+    fe = built.model
+    d = mujoco.MjData(fe)
+    d.qpos[fe.jnt_qposadr[hinges]] += STATIC_DEFLECTION_RAD
+    mujoco.mj_forward(fe, d)
+    extra = d.qfrc_actuator[dofs] / (-m.jnt_stiffness[hinges] * STATIC_DEFLECTION_RAD)
+    ratio = series.prony.instantaneous_ratio / series.prony.static_ratio - 1.0
+    np.testing.assert_allclose(extra, ratio, rtol=1e-5)
+
+
+def test_an_attached_constant_loss_spring_adds_passive_branches_and_no_control():
     from slinky_mj.model import attachment
+
+    scene = mujoco.MjSpec()
+    scene.option.gravity = [0.0, 0.0, 0.0]  # the spring's (OPTIONS): no conflict for MuJoCo to warn about
+    scene.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[1, 1, 0.1])
+    cart = scene.worldbody.add_body(name="cart", pos=[0.5, 0, 0.1])
+    cart.add_joint(name="slide", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
+    cart.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.05, 0, 0])
+    scene.add_actuator(name="scene_motor", target="slide", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+    result = attachment.attach(scene, SPRING, OPTIONS)
+    m = scene.compile()
+    ids, k, _ = _passive_branches(m)
+    assert m.nu == 1 and ids.size == m.na > 0 and np.all(k > 0)  # the scene's own control, nothing added
+    assert all(m.actuator(int(a)).name.startswith(result.prefix) for a in ids)
+    d = mujoco.MjData(m)
+    d.qvel[m.jnt_dofadr[m.actuator_trnid[ids[0], 0]]] = 1.0
+    mujoco.mj_step(m, d)
+    assert d.actuator_force[ids[0]] < 0.0  # a branch opposes its hinge's motion at once, with no control
+
+
+def test_the_dm_env_task_runs_the_constant_loss_with_its_servo_the_only_control():
     from slinky_mj.sim import task
 
-    constant = dataclasses.replace(OPTIONS, loss_model="constant")
-    assert cli.main(["generate", "--preset", "mini", "--loss-model", "constant", "-o", str(tmp_path / "m.xml")]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "--loss-model kelvin-voigt" in err[0] and not list(tmp_path.iterdir())
-    for make in (lambda: attachment.attach(mujoco.MjSpec(), SPRING, constant),
-                 lambda: task.environment(SPRING, constant)):
-        with pytest.raises(SlinkyInputError, match="constant loss model"):
-            make()
+    env = task.environment(SPRING, dataclasses.replace(OPTIONS, segments_per_turn=8), time_limit_s=0.5,
+                           control_timestep_s=0.01)
+    physics = env.physics
+    assert physics.model.ptr.nu == 1 and _passive_branches(physics.model.ptr)[0].size == physics.model.ptr.na > 0
+    policy = task.seed_policy(twist_turns=0.25, turn_rate_turns_s=1.0, hold_s=1.0)
+    step, t = env.reset(), 0.0
+    while t < 0.45 - 1e-9:  # turned for 0.25 s, then held
+        step = env.step(policy(t))
+        t += 0.01
+    assert float(step.observation["top_angle_rad"]) == pytest.approx(math.pi / 2, rel=SERVO_TRACKING_REL)
+    assert np.abs(physics.data.act).max() > 0.0  # the branches carry current: the loss acts
 
 
 def test_a_recording_made_before_the_loss_model_is_reused_as_the_kelvin_voigt_run():

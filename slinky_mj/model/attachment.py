@@ -20,6 +20,10 @@ Contact mixes the solref/solimp of a contact's two geoms (`slinky_mj.model.conta
 touch the spring (contype/conaffinity bit 1) and still carry MuJoCo's default solref/solimp get the
 spring's SI values; a geom that carries values of its own is left alone and named in the result.
 
+The scene is stepped by others, so the spring is built `standalone` (`generator.build_spec`): under the constant
+loss model its branches are passive dcmotor actuators with no control inputs (`loss.make_passive`), which add
+nothing to the scene's ctrl vector and lose the set loss factor in any loop that calls `mj_step`.
+
 Nothing is changed in the scene on bad input: the attachment is first made and compiled on a copy.
 """
 
@@ -168,9 +172,6 @@ def attach(parent: mujoco.MjSpec, slinky: Slinky, options: ModelOptions, *, fram
       that does not exist or is not in the scene, a prefix already used, options the spring cannot run
       under with `set_options=False`, or an attachment MuJoCo rejects.
     """
-    from slinky_mj.model import loss
-
-    loss.check_standalone(options, "a spring attached to a scene")
     if not isinstance(parent, mujoco.MjSpec):
         raise SlinkyInputError(f"the scene must be a mujoco.MjSpec (got {type(parent).__name__}); "
                                "load it with mujoco.MjSpec.from_file or slinky_mj.model.attachment.load_scene")
@@ -267,7 +268,7 @@ def _compile(spec: mujoco.MjSpec, what: str) -> tuple:
 
 
 def _spring(slinky: Slinky, options: ModelOptions):
-    spec, _, layout, step = generator.build_spec(slinky, options, scene=False)
+    spec, _, layout, step = generator.build_spec(slinky, options, scene=False, standalone=True)
     return spec, layout, step
 
 

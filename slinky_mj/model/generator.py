@@ -10,6 +10,11 @@ the same way for all backends.
 Files: `write_mjcf` writes `NAME.xml` (the spring, its markers, cameras and simulation options) and
 `scene.xml` beside it (menagerie style: includes the spring, adds floor, lights and sky). Both load as
 they are in `python -m mujoco.viewer --mjcf PATH`.
+
+A written file is stepped by others, with no slinky_mj loop around `mj_step`: it is built `standalone`, so the
+constant loss model's branches are in their passive form (`loss.make_passive`: dcmotor actuators with no control
+inputs), and it loses the set loss factor as it is; a comment at its top names the form
+(`standalone_comment`). The in-memory model that `simulate` steps keeps the cheaper filterexact form.
 """
 
 import colorsys
@@ -22,7 +27,7 @@ import mujoco
 import numpy as np
 
 from slinky_mj import atomic
-from slinky_mj.model import backends, contact as contact_lib, helix as helix_lib, timestep as timestep_lib
+from slinky_mj.model import backends, contact as contact_lib, helix as helix_lib, loss, timestep as timestep_lib
 from slinky_mj.model.backends import common
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions, Slinky
@@ -52,8 +57,11 @@ class BuiltModel:
     step: timestep_lib.StepChoice
 
 
-def build_spec(slinky: Slinky, options: ModelOptions, *, scene: bool = True):
-    """Returns (spec, helix, layout, step choice) for the spring, with floor and lights if `scene`."""
+def build_spec(slinky: Slinky, options: ModelOptions, *, scene: bool = True, standalone: bool = False):
+    """Returns (spec, helix, layout, step choice) for the spring, with floor and lights if `scene`.
+
+    `standalone`: for a model that others step (module docstring): the loss branches in their passive form
+    (`loss.make_passive`), and `standalone_comment` at the top of its MJCF."""
     options.check_against(slinky)
     helix = helix_lib.discretise(slinky, options.segments_per_turn)
     step = timestep_lib.choose(slinky, options, helix)
@@ -86,7 +94,19 @@ def build_spec(slinky: Slinky, options: ModelOptions, *, scene: bool = True):
     if step.contact is not None:
         # After the scene: a contact mixes its two geoms' solref, so the floor needs the same values.
         contact_lib.apply(spec, step.contact)
+    if standalone and loss.make_passive(spec):
+        spec.comment = standalone_comment(common.loss_series(slinky, options, helix))
     return spec, helix, layout, step
+
+
+def standalone_comment(series: "loss.PronySeries") -> str:
+    """What a written model's loss branches are, for whoever opens the file (`build_spec`'s `standalone`)."""
+    return (f" slinky_mj loss model constant: loss factor {series.loss_factor:g} flat over "
+            f"{series.band_rad_s[0]:.4g}..{series.band_rad_s[1]:.4g} rad/s, a Prony series of "
+            f"{series.relaxation_times_s.size} Maxwell branches on every hinge (hinge springs k0 = "
+            f"{series.static_ratio:.4g} k), written as passive dcmotor actuators (input none, K = 1, L = 1/k_i, "
+            "R = 1/(k_i tau_i), the current the branch force); they need no control: step with mj_step alone "
+            "(slinky_mj/model/loss.py) ")
 
 
 def build(slinky: Slinky, options: ModelOptions, *, scene: bool = True) -> BuiltModel:
@@ -129,7 +149,7 @@ SCENE_XML = """<mujoco model="{model} scene">
 
 def to_xml(slinky: Slinky, options: ModelOptions) -> tuple[str, str]:
     """MJCF text of the spring file and of its scene.xml (which includes the spring by file name)."""
-    spec, _, _, step = build_spec(slinky, options, scene=False)
+    spec, _, _, step = build_spec(slinky, options, scene=False, standalone=True)
     spring_xml = spec.to_xml()
     return spring_xml, _scene_xml(slinky, spec.modelname, f"{spec.modelname}.xml", step.contact, options.friction)
 
@@ -151,15 +171,12 @@ def write_mjcf(slinky: Slinky, options: ModelOptions, path: os.PathLike) -> list
 
     Returns the paths written.
     """
-    from slinky_mj.model import loss
-
-    loss.check_standalone(options, "a written MJCF")
     path = pathlib.Path(path)
     if path.suffix.lower() != ".xml":
         raise SlinkyInputError(f"output {str(path)!r} must end in .xml; pass -o NAME.xml")
     if path.parent and not path.parent.exists():
         raise SlinkyInputError(f"output folder {str(path.parent)!r} does not exist; create it or choose another -o")
-    spec, _, _, step = build_spec(slinky, options, scene=False)
+    spec, _, _, step = build_spec(slinky, options, scene=False, standalone=True)
     spring_xml = spec.to_xml()
     scene_path = path.parent / "scene.xml"
     if scene_path.resolve() == path.resolve():

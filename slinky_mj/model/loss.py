@@ -52,17 +52,30 @@ g_i = tau_i + h - h / (1 - exp(-h / tau_i)) (h / 2 for tau_i >> h, tau_i for tau
 branch's discrete loss is its continuous one within 1 % up to w h = 0.18 and 3 % at w h = 0.6, whatever
 tau_i / h (the z-transform of the scheme; measured on the chain: tests/test_loss_model.py).
 
-MuJoCo's `dcmotor` actuator with `input="none"` and an inductance is the same branch with no control at all:
-its current obeys L i' = -R i - K theta', the force is K i, so K^2 / L = k_i and L / R = tau_i; the current is
-integrated exactly and its force taken from the step's new current, and a relaxed branch has i = 0, so neither
-a per-step copy nor a start state is needed, and a written MJCF file carries the whole model. It was not chosen
-because it costs more: on the 10-turn mini's default model (720 hinges, 6 branches a hinge), its actuation and its
-velocity derivatives under `implicitfast` made a bare step 1.43-1.48x the Kelvin-Voigt one, against 1.15-1.19x for
-the filterexact branches (`studies/loss_model_cost.py --raw`, studies/loss_model.md).
+Two forms of the same branches. Beside the filterexact actuators, MuJoCo's `dcmotor` actuator with
+`input="none"` and an inductance is the same branch with no control at all (`make_passive`): its current obeys
+L i' = V - R i - K theta' with the terminal voltage V = 0 (shorted, "none" has no control inputs), the force is
+K i, so with K = 1, L = 1 / k_i and R = 1 / (k_i tau_i) the force F = K i obeys F' = -F / tau_i - k_i theta', the
+branch's (a spring k_i in series with a damper k_i tau_i: F = k_i (act - theta)). A relaxed branch has i = 0,
+whatever the angle, so neither a per-step control nor a start state is needed, and a written MJCF file carries
+the whole model. MuJoCo integrates the current exactly over the step with the step's start velocity v_n
+(`mj_nextActivation`: i <- i + i' te (1 - exp(-h / te)), te = L / R) and takes the force from the new current
+(a dcmotor is always `actearly`), so F_n = e F_(n-1) - (1 - e) k_i tau_i v_n, e = exp(-h / tau_i); the
+filterexact branch with ctrl = theta_n - g_i v_n gives, with theta_n - theta_(n-1) = h v_n, the same recursion
+(e h + (1 - e) g_i = (1 - e) tau_i): one discrete scheme. Measured on one hinge under `euler`, the two forms'
+forces agree to 2e-14. Under `implicitfast` MuJoCo also puts the dcmotor's d force / d v = -(1 - e) k_i tau_i
+into the step's implicit velocity derivatives, where the filterexact branch's velocity enters through ctrl,
+outside them: on one hinge the trajectories then differ by 3e-5, and on the decay test's chain the modal loss
+by at most 0.5 % (measured: tests/test_loss_model.py, on the written file).
 
-So the branches' control is slinky_mj's own loop's (`simulate`): a model written to MJCF and stepped elsewhere (a
-viewer, a dm_control loop) with ctrl left at 0 has every branch pulling its hinge towards the rest angle, a static
-stiffness of k0 + sum k_i (1.43 k on the mini) and not the loss it was fitted for.
+slinky_mj's own loop (`simulate`) keeps the filterexact form because it costs less: on the 10-turn mini's
+default model (720 hinges, 6 branches a hinge), the dcmotor's actuation and its velocity derivatives under
+`implicitfast` made a bare step 1.43-1.48x the Kelvin-Voigt one, against 1.15-1.19x for the filterexact
+branches (`studies/loss_model_cost.py --raw`, studies/loss_model.md). A model that leaves that loop (a written
+MJCF, a spring attached to a user's scene, the dm_env task) has the passive form, which loses the set eta
+with no control at all (the branches have no ctrl entries) in any loop that calls `mj_step`. The filterexact form stepped elsewhere with ctrl at 0
+would have every branch pulling its hinge towards the rest angle, a static stiffness of k0 + sum k_i (1.43 k
+on the mini) and not the loss it was fitted for.
 """
 
 import dataclasses
@@ -104,15 +117,6 @@ BRANCH_SUFFIX = "_loss"
 def check_loss_model(value, flag: str) -> None:
     if value not in LOSS_MODELS:
         raise SlinkyInputError(f"unknown loss model {value!r}; choose one of {', '.join(LOSS_MODELS)} ({flag})")
-
-
-def check_standalone(options, what: str) -> None:
-    """Refuses the constant loss model where the model leaves slinky_mj's own stepping (a written MJCF, a user's
-    scene, the dm_env task): its branches need their control set before every step (`Branches.follow`), and
-    without it each would pull its hinge towards rest, a stiffer and wrongly damped spring."""
-    if options.loss_model == "constant":
-        raise SlinkyInputError(f"{what} is stepped by others, and the constant loss model's branches need slinky_mj "
-                               "to set their control before every step; use --loss-model kelvin-voigt")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -218,6 +222,21 @@ def add_branches(spec: mujoco.MjSpec, joint_name: str, stiffness_n_m_per_rad: fl
         act.actearly = True
 
 
+def make_passive(spec: mujoco.MjSpec) -> int:
+    """Rewrites the spec's branches (`add_branches`) in place as passive `dcmotor` actuators that need no control
+    (module docstring): same names, order and joints, K = 1, L = 1 / k_i, R = 1 / (k_i tau_i), `input="none"`.
+    For a model that others step (a written MJCF, an attached spring, the dm_env task). Returns how many."""
+    count = 0
+    for act in spec.actuators:
+        if BRANCH_SUFFIX not in act.name or act.dyntype != mujoco.mjtDyn.mjDYN_FILTEREXACT:
+            continue
+        k, tau = float(act.gainprm[0]), float(act.dynprm[0])
+        act.set_to_dcmotor(motorconst=[1.0, 1.0], resistance=1.0 / (k * tau), inductance=[1.0 / k, 0.0])
+        act.ctrlspec = int(mujoco.mjtCtrlInput.mjINPUT_NONE)
+        count += 1
+    return count
+
+
 def lead_s(relaxation_times_s: np.ndarray, timestep_s: float) -> np.ndarray:
     """g_i (s): ctrl = theta - g_i v makes the filter's exact step the node's exact motion for an angle linear
     over the step before (module docstring), tau + h - h / (1 - exp(-h / tau)), in (0, h / 2)."""
@@ -229,14 +248,17 @@ class Branches:
     """The Maxwell branches of a compiled model: which actuators, the hinges they act on, their springs.
 
     The branches are the model's first `count` actuators (`add_branches`), each with one activation, so their
-    ctrl and act are the slices [:count]; `qpos` (count,) and `dofs` (count,) are their hinges' addresses,
+    ctrl and act are the slices [:count]; a model with passive branches (`make_passive`) has none of these
+    (count 0: nothing to follow); `qpos` (count,) and `dofs` (count,) are their hinges' addresses,
     `stiffness` (count,) their k_i (N m / rad) and `lead` (count,) the g_i of `lead_s` at the model's step.
     """
 
     def __init__(self, model: mujoco.MjModel):
-        names = [model.actuator(a).name for a in range(model.nu)]
+        # Only the filterexact form needs the loop; the passive one (`make_passive`) has no control to set.
+        names = [model.actuator(a).name if model.actuator_dyntype[a] == mujoco.mjtDyn.mjDYN_FILTEREXACT else ""
+                 for a in range(model.nactuator)]
         count = 0
-        while count < model.nu and BRANCH_SUFFIX in names[count]:
+        while count < model.nactuator and BRANCH_SUFFIX in names[count]:
             count += 1
         if any(BRANCH_SUFFIX in n for n in names[count:]):
             raise SlinkyInputError("the loss branches must be the model's first actuators; rebuild the model")

@@ -11,6 +11,10 @@ The seed's experiment is one policy of it, `seed_policy`: turn n turns at a rate
 The three concerns stay apart as in dm_control's suite: the model is built by `simulate.build_for`
 (the same clamp the protocol uses), the physics state is read by `observe.SpringObserver`, and this
 module is only the task.
+
+dm_control steps the physics itself, so under the constant loss model the branches are in their passive form
+(`loss.make_passive`: dcmotor actuators with no control inputs); the clamp's servo is then the physics' only
+ctrl, found by its address (`actuator_ctrladr`), not by its actuator id.
 """
 
 import os
@@ -26,6 +30,7 @@ from dm_control.rl import control  # noqa: E402
 from dm_control.suite import base  # noqa: E402
 from dm_env import specs  # noqa: E402
 
+from slinky_mj.model import loss  # noqa: E402
 from slinky_mj.sim import simulate  # noqa: E402
 from slinky_mj.sim.observe import AngleUnwrapper, SpringObserver  # noqa: E402
 from slinky_mj.model.params import ModelOptions, Slinky  # noqa: E402
@@ -64,7 +69,7 @@ class DancingSlinky(base.Task):
             physics.data.eq_active[self._fixture["equality"]] = 0
         if not self._released:
             self._target += float(action[0]) * self._control_timestep_s
-            physics.data.ctrl[self._fixture["servo"]] = self._target
+            physics.data.ctrl[self._fixture["servo_ctrl"]] = self._target
 
     def after_step(self, physics):
         # Once per control step: keep the control step short enough that the top turns by < pi in one.
@@ -83,18 +88,19 @@ class DancingSlinky(base.Task):
 
 def environment(slinky: Slinky, options: ModelOptions = ModelOptions(), *, time_limit_s: float = 5.0,
                 control_timestep_s: float = 0.01) -> control.Environment:
-    """A dm_env environment of the spring, with the twist clamp of `simulate.TwistRelease`."""
-    from slinky_mj.model import loss
-
-    loss.check_standalone(options, "the dm_env task")
+    """A dm_env environment of the spring, with the twist clamp of `simulate.TwistRelease`; under the constant
+    loss model its branches are the passive ones (module docstring)."""
     # dm_control needs the control step to be a whole number of physics steps: round the chosen step down.
     chosen = simulate.build_for(slinky, options, simulate.TwistRelease())[0].step.timestep_s
     substeps = math.ceil(control_timestep_s / chosen - 1e-9)
     options = dataclasses.replace(options, timestep_s=control_timestep_s / substeps)
     built, fixture = simulate.build_for(slinky, options, simulate.TwistRelease())
+    spec = built.spec.copy()
+    loss.make_passive(spec)
     # dm_control 1.0's Physics.from_model does not wrap MuJoCo 4's MjModel; the MJCF text loads fine.
-    physics = dm_mujoco.Physics.from_xml_string(built.spec.to_xml())
+    physics = dm_mujoco.Physics.from_xml_string(spec.to_xml())
     physics.model.opt.timestep = built.model.opt.timestep  # MJCF text rounds it to 6 digits
+    fixture = {**fixture, "servo_ctrl": int(physics.model.ptr.actuator_ctrladr[fixture["servo"]])}
     return control.Environment(physics, DancingSlinky(built, fixture, control_timestep_s=control_timestep_s),
                                time_limit=time_limit_s,
                                control_timestep=control_timestep_s)
