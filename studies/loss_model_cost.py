@@ -6,7 +6,8 @@ state cannot serve both). Both are released in one process, alternated, `--repea
 medians of the run's own microseconds per step (`summary.us_per_step`: the release loop, recording included).
 Compare the ratios, not the absolute times (a shared machine). `--raw` adds bare `mj_step` timings on the
 built models at rest, alternated: none, the filterexact branches with their control, and the same branches as
-MuJoCo `dcmotor` actuators with an inductance (the formulation `slinky_mj.model.loss` did not choose).
+MuJoCo `dcmotor` actuators with an inductance and no control (`loss.make_passive`: the form a written MJCF has;
+studies/written_loss_cost.py times the written files themselves).
 
 About 2 minutes on 2 shared cores at the defaults (two preparations of about 20 s each, 2 x 3 releases of
 0.05 s); --first-swing adds two releases of 0.5 s (about a minute each).
@@ -66,10 +67,7 @@ def raw_cost(slinky, base: ModelOptions) -> None:
                 "constant (filterexact + control)": generator.build(slinky, dataclasses.replace(
                     base, loss_model="constant")).model}
     spec = generator.build_spec(slinky, dataclasses.replace(base, loss_model="constant"))[0]
-    for act in spec.actuators:
-        k, tau = float(act.gainprm[0]), float(act.dynprm[0])
-        # K = 1: L = 1 / k, R = 1 / (k tau) (`loss` module docstring); the voltage input left at 0.
-        act.set_to_dcmotor(motorconst=[1.0, 1.0], resistance=1.0 / (k * tau), inductance=[1.0 / k, 0.0])
+    loss.make_passive(spec)
     variants["constant as dcmotor"] = spec.compile()
     cases = {}
     for name, m in variants.items():
@@ -92,7 +90,8 @@ def raw_cost(slinky, base: ModelOptions) -> None:
     print("| variant | actuators | us per step | against kelvin-voigt (pairwise median) |")
     print("| --- | --- | --- | --- |")
     for name, (m, _, _, times) in cases.items():
-        print(f"| {name} | {m.nu} | {1e6 * np.median(times):.0f} | {np.median(np.array(times) / base_times):.2f}x |")
+        ratio = np.median(np.array(times) / base_times)
+        print(f"| {name} | {m.nactuator} | {1e6 * np.median(times):.0f} | {ratio:.2f}x |")
 
 
 def first_swing(prepared: dict, args) -> None:

@@ -68,14 +68,17 @@ into the step's implicit velocity derivatives, where the filterexact branch's ve
 outside them: on one hinge the trajectories then differ by 3e-5, and on the decay test's chain the modal loss
 by at most 0.5 % (measured: tests/test_loss_model.py, on the written file).
 
-slinky_mj's own loop (`simulate`) keeps the filterexact form because it costs less: on the 10-turn mini's
-default model (720 hinges, 6 branches a hinge), the dcmotor's actuation and its velocity derivatives under
-`implicitfast` made a bare step 1.43-1.48x the Kelvin-Voigt one, against 1.15-1.19x for the filterexact
-branches (`studies/loss_model_cost.py --raw`, studies/loss_model.md). A model that leaves that loop (a written
-MJCF, a spring attached to a user's scene, the dm_env task) has the passive form, which loses the set eta
-with no control at all (the branches have no ctrl entries) in any loop that calls `mj_step`. The filterexact form stepped elsewhere with ctrl at 0
-would have every branch pulling its hinge towards the rest angle, a static stiffness of k0 + sum k_i (1.43 k
-on the mini) and not the loss it was fitted for.
+slinky_mj's own loop (`simulate`) keeps the filterexact form because it costs less. On the 10-turn mini's default
+model (720 hinges, 6 branches a hinge), a bare step from rest settling onto the floor costs 1.30-1.36x the
+Kelvin-Voigt one with the passive branches (the written files, `studies/written_loss_cost.py`; 1.43-1.48x in
+memory, `studies/loss_model_cost.py --raw`) against 1.06-1.17x with the filterexact ones and their control; without
+gravity, where every variant steps the same still state and the ratio is the branches' alone, 2.0x against
+1.42-1.49x. Of the dcmotor's extra 780 us a step there, 250 us are its actuation and the rest its velocity
+derivatives under `implicitfast` (under `euler` the passive step is 1.42x). A model that leaves that loop (a
+written MJCF, a spring attached to a user's scene, the dm_env task) has the passive form, which loses the set eta
+with no control at all (the branches have no ctrl entries) in any loop that calls `mj_step`. The filterexact form
+stepped elsewhere with ctrl at 0 would have every branch pulling its hinge towards the rest angle, a static
+stiffness of k0 + sum k_i (1.43 k on the mini) and not the loss it was fitted for.
 """
 
 import dataclasses
