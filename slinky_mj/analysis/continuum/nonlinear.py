@@ -58,7 +58,10 @@ import math
 from typing import Callable
 
 import numpy as np
-from scipy.linalg import solve_banded
+import scipy.linalg.lapack
+
+_GTSV = scipy.linalg.lapack.dgtsv
+"""LAPACK's tridiagonal solver (the one scipy.linalg.solve_banded uses for one band each side)."""
 
 __all__ = [
     "NonlinearSolution",
@@ -351,11 +354,16 @@ def solve_release(
     mass[-1] = 0.5 * h  # the top node's half cell
 
     def strains(th):
-        return np.diff(th, prepend=0.0) / h
+        # np.diff(th, prepend=0.0) / h without its concatenation: the same differences, the same numbers.
+        w = np.empty_like(th)
+        w[0] = th[0]
+        np.subtract(th[1:], th[:-1], out=w[1:])
+        w /= h
+        return w
 
-    def acceleration(th):
-        sig = _sigma(strains(th), kappa0, c0_sq, linearized)
-        acc = np.empty_like(th)
+    def acceleration(w):
+        sig = _sigma(w, kappa0, c0_sq, linearized)
+        acc = np.empty_like(w)
         acc[:-1] = (sig[1:] - sig[:-1]) / h
         acc[-1] = -sig[-1] / (0.5 * h)
         return acc
@@ -373,13 +381,15 @@ def solve_release(
     dt = output_interval_s / substeps
 
     decay = math.exp(-0.5 * damping_per_s * dt)
+    a = 0.25 * dt
 
-    def damp_half_step(th, vel):
-        # gamma commutes with the Kelvin-Voigt operator, so its exact factor can be applied once here.
-        vel = vel * decay
+    def kelvin_voigt_system(w):
+        """The Kelvin-Voigt operator at the strains w: its diagonals (lower, main, upper) and the three
+        diagonals (sub, main, super) of the Crank-Nicolson half step's matrix 1 - (dt / 4) B, or None
+        without Kelvin-Voigt damping. The half steps on either side of a drift see the same theta, so
+        each system serves two of them."""
         if kelvin_voigt_time_s == 0.0:
-            return vel
-        w = strains(th)
+            return None
         kappa_nodes = np.full(n_cells, kappa0)
         if not linearized:
             kappa_nodes[:-1] += 0.5 * (w[:-1] + w[1:])
@@ -390,15 +400,23 @@ def solve_release(
         main = -2.0 * g
         upper = g.copy()
         lower[-1] = 2.0 * g[-1]
-        a = 0.25 * dt
+        return lower, main, upper, -a * lower[1:], 1.0 - a * main, -a * upper[:-1]
+
+    def damp_half_step(system, vel):
+        # gamma commutes with the Kelvin-Voigt operator, so its exact factor can be applied once here.
+        vel = vel * decay
+        if system is None:
+            return vel
+        lower, main, upper, sub, diag, sup = system
         bv = main * vel
         bv[1:] += lower[1:] * vel[:-1]
         bv[:-1] += upper[:-1] * vel[1:]
-        banded = np.zeros((3, n_cells))
-        banded[0, 1:] = -a * upper[:-1]
-        banded[1] = 1.0 - a * main
-        banded[2, :-1] = -a * lower[1:]
-        return solve_banded((1, 1), banded, vel + a * bv, check_finite=False)
+        # LAPACK's tridiagonal solver, as scipy.linalg.solve_banded((1, 1), ...) calls it, without that
+        # wrapper's per-call checks (the inputs are not overwritten: the system is used twice).
+        _, _, _, x, info = _GTSV(sub, diag, sup, vel + a * bv)
+        if info != 0:
+            raise np.linalg.LinAlgError(f"the Kelvin-Voigt half step met a singular matrix (LAPACK info {info})")
+        return x
 
     damped = damping_per_s > 0 or kelvin_voigt_time_s > 0
     thetas = np.empty((n_out, n_cells + 1))
@@ -406,19 +424,23 @@ def solve_release(
     invariants = np.empty(n_out)
     thetas[:, 0] = 0.0
     velocities[:, 0] = 0.0
-    acc = acceleration(theta)
+    w = strains(theta)
+    acc = acceleration(w)
+    system = kelvin_voigt_system(w) if damped else None
     for k in range(n_out):
         if k > 0:
             for _ in range(substeps):
                 if damped:
-                    v = damp_half_step(theta, v)
+                    v = damp_half_step(system, v)
                 v += 0.5 * dt * acc
                 theta += dt * v
-                acc = acceleration(theta)
+                w = strains(theta)
+                acc = acceleration(w)
                 v += 0.5 * dt * acc
                 if damped:
-                    v = damp_half_step(theta, v)
-            _check_state(theta, strains(theta), kappa0, linearized, max_speed(theta) * dt / h, k * output_interval_s)
+                    system = kelvin_voigt_system(w)
+                    v = damp_half_step(system, v)
+            _check_state(theta, w, kappa0, linearized, max_speed(theta) * dt / h, k * output_interval_s)
         thetas[k, 1:] = theta
         velocities[k, 1:] = v
         invariants[k] = invariant(theta, v)
