@@ -67,10 +67,12 @@ dissipative); it is stable for eta >= 1/2. The nonlinear force is linearised abo
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from typing import Callable
 
 import numpy as np
+import scipy.linalg.lapack
 import scipy.sparse
 import scipy.sparse.linalg
 
@@ -122,48 +124,59 @@ class HelixEnergy:
     bending_n_m2: float
     torsion_n_m2: float
 
-    @property
+    # The constants of the geometry are cached (the dataclass is frozen, so they cannot go stale): the
+    # coupled solver evaluates the force and the stiffness thousands of times a run.
+    @functools.cached_property
     def wire_length_m(self) -> float:
         return math.hypot(2.0 * math.pi * self.radius_m * self.turns, self.length_m)
 
-    @property
+    @functools.cached_property
     def sigma(self) -> float:
         """S / L: wire per axial length."""
         return self.wire_length_m / self.length_m
 
-    @property
+    @functools.cached_property
     def omega0_per_m(self) -> float:
         """Azimuth per axial length at rest, 2 pi N0 / L."""
         return 2.0 * math.pi * self.turns / self.length_m
+
+    @functools.cached_property
+    def _rest_curvatures(self) -> tuple:
+        """(kappa0, tau0), the curvature and twist of the wire at rest."""
+        return self._curvatures(0.0, 0.0)[3:]
 
     @property
     def helix_angle_rad(self) -> float:
         return math.asin(1.0 / self.sigma)
 
-    def geometry(self, epsilon, beta) -> tuple:
-        """(sin a, cos a, R) at the strains (seed eq. 3 at epsilon = 0 for R)."""
+    def _angle(self, epsilon) -> tuple:
+        """(sin a, cos a) at the axial strain."""
         s = (1.0 + np.asarray(epsilon, dtype=float)) / self.sigma
         if np.any(np.abs(s) >= 1.0):
             raise SlinkyInputError("the axial strain stretches the wire straight (sin a >= 1); "
                                    "the helix model holds below that")
-        c = np.sqrt(1.0 - s * s)
+        return s, np.sqrt(1.0 - s * s)
+
+    def geometry(self, epsilon, beta) -> tuple:
+        """(sin a, cos a, R) at the strains (seed eq. 3 at epsilon = 0 for R)."""
+        s, c = self._angle(epsilon)
         omega = self.omega0_per_m + np.asarray(beta, dtype=float)
         return s, c, self.sigma * c / omega
 
     def _curvatures(self, epsilon, beta):
-        s, c, _ = self.geometry(epsilon, beta)
+        s, c = self._angle(epsilon)
         omega = self.omega0_per_m + np.asarray(beta, dtype=float)
         return s, c, omega, c * omega / self.sigma, s * omega / self.sigma
 
     def energy_j_per_m(self, epsilon, beta):
         _, _, _, kappa, tau = self._curvatures(epsilon, beta)
-        _, _, _, k0, t0 = self._curvatures(0.0, 0.0)
+        k0, t0 = self._rest_curvatures
         return 0.5 * self.sigma * (self.bending_n_m2 * (kappa - k0) ** 2 + self.torsion_n_m2 * (tau - t0) ** 2)
 
     def force_torque(self, epsilon, beta) -> tuple:
         """(F, T) = (dW / d epsilon, dW / d beta): axial force (N) and torque about the axis (N m)."""
         s, c, omega, kappa, tau = self._curvatures(epsilon, beta)
-        _, _, _, k0, t0 = self._curvatures(0.0, 0.0)
+        k0, t0 = self._rest_curvatures
         sg, ei, gj = self.sigma, self.bending_n_m2, self.torsion_n_m2
         dk_de, dt_de = -(s / c) * omega / sg**2, omega / sg**2
         dk_db, dt_db = c / sg, s / sg
@@ -223,18 +236,23 @@ class StackedHelix:
     def length_m(self) -> float:
         return self.helix.length_m
 
-    @property
+    # Constants of the frozen geometry, cached as in `HelixEnergy`.
+    @functools.cached_property
     def contact_stiffness_n(self) -> float:
         return STACK_STIFFNESS_FACTOR * float(self.helix.small_strain_stiffness()[0, 0])
 
-    @property
+    @functools.cached_property
     def solid_slope_m(self) -> float:
         """d epsilon_solid / d beta = (h / p0) / omega0."""
         return (self.thickness_m * self.helix.turns / self.helix.length_m) / self.helix.omega0_per_m
 
+    @functools.cached_property
+    def _solid_strain0(self) -> float:
+        """epsilon_solid at beta = 0 plus 1: h / p0."""
+        return self.thickness_m / (self.helix.length_m / self.helix.turns)
+
     def solid_strain(self, beta):
-        pitch0 = self.helix.length_m / self.helix.turns
-        return self.thickness_m / pitch0 + self.solid_slope_m * np.asarray(beta, dtype=float) - 1.0
+        return self._solid_strain0 + self.solid_slope_m * np.asarray(beta, dtype=float) - 1.0
 
     def _overlap(self, epsilon, beta):
         return np.minimum(0.0, np.asarray(epsilon, dtype=float) - self.solid_strain(beta))
@@ -293,6 +311,35 @@ class Solution:
         return self.x_m[-1] + np.sum(0.5 * (self.u_x[:, 1:] + self.u_x[:, :-1]) * dx, axis=1)
 
 
+_GBSV = scipy.linalg.lapack.dgbsv
+"""LAPACK's banded solver, called directly: the Newton step solves a small banded system thousands of times a
+run, and scipy.linalg.solve_banded's checks cost more than the solve."""
+
+
+@dataclasses.dataclass(frozen=True)
+class _Pattern:
+    """`GalerkinSolver._pattern`: A's entries (rows, cols, derivative coefficient, which stiffness entry
+    scales it or -1, its column's node) in CSR order with that CSR's indices and indptr; the Dirichlet rows;
+    the constant B; the weight's load; the block-to-interleaved index map, the bandwidths and the banded
+    B and positions of A in the interleaved system matrix."""
+
+    rows: np.ndarray
+    cols: np.ndarray
+    coef: np.ndarray
+    which: np.ndarray
+    node: np.ndarray
+    indices: np.ndarray
+    indptr: np.ndarray
+    dirichlet: np.ndarray
+    b: scipy.sparse.csr_matrix
+    weight: np.ndarray
+    interleaved: np.ndarray
+    lower: int
+    upper: int
+    band_b: np.ndarray
+    band_a: tuple
+
+
 class GalerkinSolver:
     """Linear elements, four unknowns per node, the eta-weighted time scheme (module docstring).
 
@@ -335,9 +382,9 @@ class GalerkinSolver:
                                        format="csr")
 
     # State q = [u_t, u_x, v_t, v_x], each (n + 1,).
-    def _pattern(self):
-        """The fixed sparsity of A (COO rows, columns, the derivative coefficient, which stiffness entry
-        scales it, and its column's node) and the constant B, built once."""
+    def _pattern(self) -> "_Pattern":
+        """The fixed sparsity of A, in the order of its CSR storage, the constant B, and where both sit in
+        the banded storage of the node-interleaved system matrix, built once."""
         if self._cached_pattern is None:
             nn = self.n + 1
             g = self.grad.tocoo()
@@ -355,16 +402,37 @@ class GalerkinSolver:
             node = cols % nn
             dirichlet = np.array([0, 2 * nn, 2 * nn - 1, 4 * nn - 1])
             keep = ~np.isin(rows, dirichlet)
+            rows, cols, coef, which, node = rows[keep], cols[keep], coef[keep], which[keep], node[keep]
+            # The order in which csr_matrix((data, (rows, cols))) stores the entries (by row, then column):
+            # A's data are kept in that order, so that A q sums each row as the CSR product does.
+            label = scipy.sparse.csr_matrix((np.arange(1.0, rows.size + 1.0), (rows, cols)), shape=(4 * nn, 4 * nn))
+            order = label.data.astype(np.intp) - 1
             b = scipy.sparse.block_diag([self.m * self.mass, self.mass, self.j * self.mass, self.mass], format="lil")
             for row in dirichlet:
                 b.rows[row], b.data[row] = [row], [1.0]
-            self._cached_pattern = (rows[keep], cols[keep], coef[keep], which[keep], node[keep], dirichlet,
-                                    b.tocsr())
+            b = b.tocsr()
+            # B - eta dt A in LAPACK's banded storage, with the unknowns interleaved node by node (u_t, u_x,
+            # v_t, v_x of node 0, then of node 1, ...): the element couples neighbouring nodes only, so the
+            # bandwidths are a few entries, not n.
+            interleaved = (np.arange(4 * nn) % nn) * 4 + np.arange(4 * nn) // nn  # block index -> interleaved
+            b_coo = b.tocoo()
+            ir_a, ic_a = interleaved[rows[order]], interleaved[cols[order]]
+            ir_b, ic_b = interleaved[b_coo.row], interleaved[b_coo.col]
+            lower = int(max(np.max(ir_a - ic_a), np.max(ir_b - ic_b), 0))
+            upper = int(max(np.max(ic_a - ir_a), np.max(ic_b - ir_b), 0))
+            band_b = np.zeros((2 * lower + upper + 1, 4 * nn))
+            np.add.at(band_b, (lower + upper + ir_b - ic_b, ic_b), b_coo.data)
+            self._cached_pattern = _Pattern(
+                rows=rows[order], cols=cols[order], coef=coef[order], which=which[order], node=node[order],
+                indices=label.indices, indptr=label.indptr, dirichlet=dirichlet, b=b,
+                weight=self.m * self.gravity_m_s2 * (self.mass @ np.ones(nn)),  # int N_i m g dx
+                interleaved=interleaved, lower=lower, upper=upper, band_b=band_b,
+                band_a=(lower + upper + ir_a - ic_a, ic_a))
         return self._cached_pattern
 
-    def _operators(self, q: np.ndarray):
-        """B and A of B dq/dt = A q + r, linearised about q (r: the force's offset). Dirichlet rows: u_t =
-        v_t = 0 at the base, u_x = v_x = 0 (no force, no torque) at the top."""
+    def _linearisation(self, q: np.ndarray) -> tuple:
+        """(A's data in the pattern's CSR order, r) of B dq/dt = A q + r, linearised about q (r: the force's
+        offset). Dirichlet rows: u_t = v_t = 0 at the base, u_x = v_x = 0 (no force, no torque) at the top."""
         nn = self.n + 1
         ut, ux, vt, vx = q.reshape(4, nn)
         k = self.stiffness(ux, vx)
@@ -372,14 +440,39 @@ class GalerkinSolver:
         # F ~ F(q) + K (strain - strain(q)): the offset r = G (F(q) - K strain(q)).
         f0 = f - k[:, 0, 0] * ux - k[:, 0, 1] * vx
         t0 = t - k[:, 1, 0] * ux - k[:, 1, 1] * vx
-        rows, cols, coef, which, node, dirichlet, b = self._pattern()
+        p = self._pattern()
         flat = k.reshape(nn, 4)
-        scale = np.where(which < 0, 1.0, flat[node, np.maximum(which, 0)])
-        a = scipy.sparse.csr_matrix((coef * scale, (rows, cols)), shape=(4 * nn, 4 * nn))
-        weight = self.m * self.gravity_m_s2 * (self.mass @ np.ones(nn))  # int N_i m g dx
-        r = np.concatenate([self.grad @ f0 - weight, np.zeros(nn), self.grad @ t0, np.zeros(nn)])
-        r[dirichlet] = 0.0
-        return b, a, r
+        scale = np.where(p.which < 0, 1.0, flat[p.node, np.maximum(p.which, 0)])
+        r = np.concatenate([self.grad @ f0 - p.weight, np.zeros(nn), self.grad @ t0, np.zeros(nn)])
+        r[p.dirichlet] = 0.0
+        return p.coef * scale, r
+
+    def _operators(self, q: np.ndarray):
+        """B and A (sparse) and r of B dq/dt = A q + r, linearised about q (`_linearisation`)."""
+        nn = self.n + 1
+        p = self._pattern()
+        a_data, r = self._linearisation(q)
+        a = scipy.sparse.csr_matrix((a_data, p.indices, p.indptr), shape=(4 * nn, 4 * nn))
+        return p.b, a, r
+
+    def _rate(self, a_data: np.ndarray, q: np.ndarray, r: np.ndarray) -> np.ndarray:
+        """A q + r, A from its data in the pattern's CSR order: each row summed in the CSR product's order."""
+        p = self._pattern()
+        return np.bincount(p.rows, weights=a_data * q[p.cols], minlength=q.size) + r
+
+    def _solve(self, a_data: np.ndarray, dt_s: float, rhs: np.ndarray) -> np.ndarray:
+        """(B - eta dt A)^-1 rhs by LAPACK's banded LU with partial pivoting (dgbsv) on the interleaved
+        unknowns."""
+        p = self._pattern()
+        band = p.band_b.copy()
+        band[p.band_a] -= (self.eta * dt_s) * a_data
+        z = np.empty_like(rhs)
+        z[p.interleaved] = rhs
+        _, _, z, info = _GBSV(p.lower, p.upper, band, z, overwrite_ab=1, overwrite_b=1)
+        if info != 0:
+            raise SlinkyInputError(f"the coupled model's implicit step met a singular matrix at dt {dt_s:g} s "
+                                   f"(LAPACK info {info}); use a smaller step")
+        return z[p.interleaved]
 
     def _implicit_step(self, q_prev: np.ndarray, rate_prev: np.ndarray, dt_s: float) -> tuple:
         """One step of the eta-scheme, B (q - q_prev) = dt (eta N(q) + (1 - eta) N(q_prev)), solved by
@@ -387,19 +480,20 @@ class GalerkinSolver:
         unstable: a gap that opens would keep its penalty)."""
         q = q_prev.copy()
         scale = max(float(np.abs(q_prev).max()), 1e-30)
+        b = self._pattern().b
         for _ in range(NEWTON_MAX_ITERATIONS):
-            b, a, r = self._operators(q)
-            rate = a @ q + r
+            a_data, r = self._linearisation(q)
+            rate = self._rate(a_data, q, r)
             residual = b @ (q - q_prev) - dt_s * (self.eta * rate + (1.0 - self.eta) * rate_prev)
-            dq = scipy.sparse.linalg.spsolve((b - self.eta * dt_s * a).tocsc(), -residual)
+            dq = self._solve(a_data, dt_s, -residual)
             q = q + dq
             if float(np.abs(dq).max()) <= NEWTON_TOLERANCE * scale:
                 break
         else:
             raise SlinkyInputError(f"the coupled model's implicit step did not converge at dt {dt_s:g} s; "
                                    "use a smaller step")
-        b, a, r = self._operators(q)
-        return q, a @ q + r
+        a_data, r = self._linearisation(q)
+        return q, self._rate(a_data, q, r)
 
     def run(self, *, u_x0, v_x0, t_end_s: float, dt_s: float, u_t0=None, v_t0=None, every: int = 1) -> Solution:
         """Integrates from the initial nodal strains (and velocities, default 0) to `t_end_s`. The top's
