@@ -17,6 +17,9 @@ HAND_RTOL = 1e-9
 HESSIAN_RTOL = 1e-6
 """Central differences against analytic values: 6.5e-9 for the Hessian at step 1e-4, 6e-10 for the energy's
 gradient at step 1e-3 (measured)."""
+CLOSED_FORM_RTOL = 1e-12
+"""The closed-form Hessian at rest against the open-coiled spring's closed form: the same quantity by two
+routes, so round-off only."""
 FLEXIBILITY_RTOL = 1e-9
 """K (L C^-1 in closed form) times Castigliano's flexibility C / L: the identity to round-off."""
 EQ3_RTOL = 1e-12
@@ -75,7 +78,14 @@ def test_force_and_torque_are_the_energy_gradient_and_the_stiffness_its_hessian(
     dw_db = (energy.energy_j_per_m(eps, beta + hb) - energy.energy_j_per_m(eps, beta - hb)) / (2 * hb)
     assert float(f) == pytest.approx(float(dw_de), rel=HESSIAN_RTOL)
     assert float(t) == pytest.approx(float(dw_db), rel=HESSIAN_RTOL)
-    assert energy.stiffness(0.0, 0.0) == pytest.approx(energy.small_strain_stiffness(), rel=HESSIAN_RTOL, abs=1e-12)
+    assert energy.stiffness(0.0, 0.0) == pytest.approx(energy.small_strain_stiffness(), rel=CLOSED_FORM_RTOL, abs=1e-12)
+    # Off the linear point the closed-form Hessian against central differences of the analytic (F, T).
+    he, hb = 1e-4, 1e-4 * energy.omega0_per_m
+    fd = np.empty((2, 2))
+    fd[:, 0] = np.subtract(energy.force_torque(eps + he, beta), energy.force_torque(eps - he, beta)) / (2 * he)
+    fd[:, 1] = np.subtract(energy.force_torque(eps, beta + hb), energy.force_torque(eps, beta - hb)) / (2 * hb)
+    assert energy.stiffness(eps, beta) == pytest.approx(fd, rel=HESSIAN_RTOL)
+    assert energy.stiffness(np.array([0.0, eps]), np.array([0.0, beta]))[1] == pytest.approx(fd, rel=HESSIAN_RTOL)
     assert energy.force_torque(0.0, 0.0) == (pytest.approx(0.0, abs=1e-15), pytest.approx(0.0, abs=1e-15))
 
 

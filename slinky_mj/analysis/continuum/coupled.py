@@ -185,17 +185,24 @@ class HelixEnergy:
         return f, t
 
     def stiffness(self, epsilon=0.0, beta=0.0) -> np.ndarray:
-        """The tangent stiffness [[dF/de, dF/db], [dT/de, dT/db]] (..., 2, 2), by central differences of
-        the analytic (F, T), step 1e-4 of the strain scale (6.5e-9 from the closed form at rest; 1e-7
-        loses 4e-6 to round-off in the small coupling term)."""
-        h_e, h_b = 1e-4, 1e-4 * self.omega0_per_m
-        e, b = np.asarray(epsilon, dtype=float), np.asarray(beta, dtype=float)
-        fe = [self.force_torque(e + h_e, b), self.force_torque(e - h_e, b)]
-        fb = [self.force_torque(e, b + h_b), self.force_torque(e, b - h_b)]
-        k = np.empty(np.broadcast(e, b).shape + (2, 2))
-        for i in range(2):
-            k[..., i, 0] = (fe[0][i] - fe[1][i]) / (2.0 * h_e)
-            k[..., i, 1] = (fb[0][i] - fb[1][i]) / (2.0 * h_b)
+        """The tangent stiffness [[dF/de, dF/db], [dT/de, dT/db]] (..., 2, 2): the Hessian of W in closed
+        form. kappa and tau are linear in omega = omega0 + beta, and d(sin a / cos a)/d epsilon =
+        1 / (sigma cos^3 a), so the only second derivatives are
+        d2 kappa / d epsilon2 = -omega / (sigma^3 cos^3 a), d2 kappa / d epsilon d beta = -tan a / sigma^2 and
+        d2 tau / d epsilon d beta = 1 / sigma^2; the matrix is symmetric. (Central differences of
+        `force_torque` at step 1e-4 of the strain scale agree to about 1e-8: `tests/test_continuum_coupled.py`.)"""
+        s, c, omega, kappa, tau = self._curvatures(epsilon, beta)
+        k0, t0 = self._rest_curvatures
+        sg, ei, gj = self.sigma, self.bending_n_m2, self.torsion_n_m2
+        dk_de, dt_de = -(s / c) * omega / sg**2, omega / sg**2
+        dk_db, dt_db = c / sg, s / sg
+        d2k_de2, d2k_dedb, d2t_dedb = -omega / (sg**3 * c**3), -(s / c) / sg**2, 1.0 / sg**2
+        k = np.empty(np.shape(kappa) + (2, 2))
+        k[..., 0, 0] = sg * (ei * (dk_de * dk_de + (kappa - k0) * d2k_de2) + gj * dt_de * dt_de)
+        k[..., 0, 1] = sg * (ei * (dk_de * dk_db + (kappa - k0) * d2k_dedb)
+                             + gj * (dt_de * dt_db + (tau - t0) * d2t_dedb))
+        k[..., 1, 0] = k[..., 0, 1]
+        k[..., 1, 1] = sg * (ei * dk_db * dk_db + gj * dt_db * dt_db)
         return k
 
     def small_strain_stiffness(self) -> np.ndarray:
