@@ -12,6 +12,7 @@ radius and length) and the pictures (mesh export, `slinky_mj.viz.mesh`). Units a
 """
 
 import dataclasses
+import functools
 import re
 
 import mujoco
@@ -37,13 +38,21 @@ def spring_geom_ids(model: mujoco.MjModel) -> np.ndarray:
     return ids
 
 
+@functools.lru_cache(maxsize=256)
+def _centred_capsule(height: float, radius: float) -> trimesh.Trimesh:
+    """The capsule of a segment in its own frame, built once per size: a spring's segments share one or a few
+    sizes, and trimesh's tessellation costs far more than copying it. Callers copy it before moving it."""
+    piece = trimesh.creation.capsule(height=height, radius=radius, count=list(CAPSULE_COUNT))
+    # Centre it whatever trimesh's convention (the capsule is symmetric about its centre).
+    piece.apply_translation(-piece.bounds.mean(axis=0))
+    return piece
+
+
 def _piece(model: mujoco.MjModel, data: mujoco.MjData, geom_id: int) -> trimesh.Trimesh:
     size = model.geom_size[geom_id]
     kind = model.geom_type[geom_id]
     if kind == mujoco.mjtGeom.mjGEOM_CAPSULE:
-        piece = trimesh.creation.capsule(height=2.0 * size[1], radius=size[0], count=list(CAPSULE_COUNT))
-        # Centre it whatever trimesh's convention (the capsule is symmetric about its centre).
-        piece.apply_translation(-piece.bounds.mean(axis=0))
+        piece = _centred_capsule(float(2.0 * size[1]), float(size[0])).copy(include_cache=True)
     elif kind == mujoco.mjtGeom.mjGEOM_BOX:
         piece = trimesh.creation.box(extents=2.0 * size)
     else:
