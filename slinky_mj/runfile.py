@@ -11,7 +11,8 @@ npz cannot append and holds no attributes; zarr is a folder of many files.
 
 Layout of `run.h5` (frames along the first axis; time is 0 at release, negative while preparing):
   attrs: format, slinky_mj_version, mujoco_version, protocol, params_json, step_json, units_json,
-         model_xml (the scene that was simulated, as MJCF, for people and other tools),
+         model_xml (the scene that was simulated, as MJCF, for people and other tools; a constant
+         loss's branches in their passive form, `loss.make_passive`, which needs no control),
          truncated (True if the run was interrupted), complete, release_time_in_model_s,
          engine_json (the engine that stepped the run after release and its device: C MuJoCo on the CPU, or
          MuJoCo Warp, `slinky_mj.sim.warp_batch`).

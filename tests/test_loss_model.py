@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 import scipy.linalg
 
+from slinky_mj import runfile
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model import generator, loss, presets, timestep
 from slinky_mj.model.backends import common
@@ -234,6 +235,15 @@ def test_with_every_other_loss_off_the_wire_takes_the_energy_lost(prepared):
     after = r.frames["released"].astype(bool)
     taken = r.frames["energy_joint_damping_j"][after]
     assert np.all(np.diff(taken) >= -FRAME_LOSS_SLACK * taken[-1])
+
+
+def test_the_recordings_model_is_the_passive_form_that_needs_no_control(tmp_path):
+    r = simulate.run_to_dir(SPRING, OPTIONS, dataclasses.replace(PROTOCOL, duration_s=0.02), tmp_path / "run")
+    m = mujoco.MjModel.from_xml_string(runfile.Run(tmp_path / "run").attrs["model_xml"])
+    branches = [a for a in range(m.nactuator) if loss.BRANCH_SUFFIX in m.actuator(a).name]
+    assert len(branches) == loss.Branches(r.built.model).count > 0  # every branch of the run, passive
+    assert not any(m.actuator_dyntype[a] == mujoco.mjtDyn.mjDYN_FILTEREXACT for a in branches)
+    assert m.nu == m.nactuator - len(branches)  # the branches take no control
 
 
 def test_the_elastic_energy_counts_the_branches_springs(prepared):
