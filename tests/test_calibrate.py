@@ -38,6 +38,7 @@ def _record(tmp_path, slinky, options, *, duration_s=0.6):
     return path
 
 
+@pytest.mark.slow  # 85 s: up to 8 iterations of 2-parameter fits; the loss-factor axis test runs calibrate's grid by default
 def test_recovers_damping_and_young_from_a_simulated_record(tmp_path):
     slinky = dataclasses.replace(presets.preset("mini"), turns=3)
     truth = ModelOptions(air_damping_per_s=TRUE_DAMPING_PER_S, **FREE)

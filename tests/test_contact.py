@@ -201,6 +201,7 @@ def test_round_wire_in_the_seed_setup_sinks_by_at_most_a_tenth_of_its_diameter()
     assert s["max_penetration_m"] <= contact.PENETRATION_LIMIT_FRACTION * presets.preset("mini").section.axial_thickness_m
 
 
+@pytest.mark.slow  # 25 s; the ribbon's contact also runs by default in test_report's edge-wound ribbon
 def test_ribbon_sinks_by_at_most_a_tenth_of_its_thickness():
     ribbon = Slinky(name="ribbon", mean_radius_m=35e-3, turns=6,
                     section=RibbonSection(radial_width_m=5e-3, axial_thickness_m=1.4e-3),

@@ -127,6 +127,7 @@ def test_a_found_but_broken_warp_is_the_same_one_line_error(monkeypatch):
         warp_batch.device_name()
 
 
+@pytest.mark.slow  # 90 s on 2 cores (Warp's CPU device); the default suite's Warp batch test runs the engine end to end
 @needs_warp
 def test_worlds_match_the_c_engine_over_the_first_swing(tmp_path):
     prepared = simulate.prepare(SPRING, OPTIONS, TWIST, use_cache=False)
