@@ -240,6 +240,14 @@ def make_passive(spec: mujoco.MjSpec) -> int:
     return count
 
 
+def passive_xml(spec: mujoco.MjSpec) -> str:
+    """The MJCF text of `spec` with its branches in the passive form (`make_passive` on a copy; `spec` is left as it
+    is): the model that others step (run.h5's `model_xml`, the dm_env task's physics)."""
+    passive = spec.copy()
+    make_passive(passive)
+    return passive.to_xml()
+
+
 def lead_s(relaxation_times_s: np.ndarray, timestep_s: float) -> np.ndarray:
     """g_i (s): ctrl = theta - g_i v makes the filter's exact step the node's exact motion for an angle linear
     over the step before (module docstring), tau + h - h / (1 - exp(-h / tau)), in (0, h / 2)."""

@@ -665,20 +665,9 @@ def _run_attrs(built: BuiltModel, protocol: Protocol, engine: Optional[dict] = N
         "protocol": protocol.name, "engine_json": json.dumps(C_ENGINE if engine is None else engine),
         "params_json": json.dumps(params_dict(built, protocol), default=str),
         "step_json": json.dumps(built.step.as_dict()),
-        "model_xml": _portable_xml(built.spec),
+        # For people and other tools: a constant loss's branches in the passive form, which needs no control.
+        "model_xml": loss_lib.passive_xml(built.spec),
     }
-
-
-def _portable_xml(spec: mujoco.MjSpec) -> str:
-    """run.h5's model, for people and other tools: under the constant loss model its branches in the passive form
-    (`loss.make_passive`), which loses the set eta in any loop that calls `mj_step`; the filterexact form this run
-    was stepped with needs slinky_mj's control before every step (`loss.Branches.follow`), and without it would
-    pull every hinge towards its rest angle."""
-    if not any(loss_lib.BRANCH_SUFFIX in actuator.name for actuator in spec.actuators):
-        return spec.to_xml()
-    passive = spec.copy()
-    loss_lib.make_passive(passive)
-    return passive.to_xml()
 
 
 def params_dict(built: BuiltModel, protocol: Protocol) -> dict:

@@ -95,10 +95,8 @@ def environment(slinky: Slinky, options: ModelOptions = ModelOptions(), *, time_
     substeps = math.ceil(control_timestep_s / chosen - 1e-9)
     options = dataclasses.replace(options, timestep_s=control_timestep_s / substeps)
     built, fixture = simulate.build_for(slinky, options, simulate.TwistRelease())
-    spec = built.spec.copy()
-    loss.make_passive(spec)
     # dm_control 1.0's Physics.from_model does not wrap MuJoCo 4's MjModel; the MJCF text loads fine.
-    physics = dm_mujoco.Physics.from_xml_string(spec.to_xml())
+    physics = dm_mujoco.Physics.from_xml_string(loss.passive_xml(built.spec))
     physics.model.opt.timestep = built.model.opt.timestep  # MJCF text rounds it to 6 digits
     fixture = {**fixture, "servo_ctrl": int(physics.model.ptr.actuator_ctrladr[fixture["servo"]])}
     return control.Environment(physics, DancingSlinky(built, fixture, control_timestep_s=control_timestep_s),
