@@ -20,8 +20,16 @@ from slinky_mj.sim import protocols, simulate
 
 # (preset, segments per turn, twist turns, record cap (s)): the mini at the model's default resolution to its
 # stop (0.77 s at 3 turns, measured); the ribbon presets for their first swing and beyond (the plastic
-# preset's first turning point comes after 0.3 s).
-TWISTS = [("mini", None, 3.0, 1.5), ("plastic", 8, 3.0, 0.6), ("metal", 8, 3.0, 0.4)]
+# preset's first turning point comes after 0.3 s). The ribbon presets are twisted 2 turns, which their stacks
+# hold straight; at 3 turns both buckle while settling. The plastic preset's 39-coil stack (61 mm tall) first
+# settles at 3 turns holding k_t Theta (0.5424 J stored against the closed form's 0.5437 J), then a sideways mode
+# grows out of it (kinetic energy x 16 in 0.36 s) until the stack kinks (108 mm long, its coils 110 mm off the
+# axis, the clamp holding 0.50 k_t Theta): a twisted column's buckling (Greenhill's), which the settling test
+# reports as "buckled" or, where it calls the stack still before the mode has grown, "settled" (it did with the
+# box contact made for 0.35 and 0.40 of the rim speed). The metal preset's 80 coils ended their 3-turn
+# preparation buckled too. At 2 turns both settled stacks' kinetic energy falls below 2e-9 J and keeps falling, the
+# clamp holding 1.000 k_t Theta (`python studies/twist_stability.py --preset plastic|metal --turns 2,3`).
+TWISTS = [("mini", None, 3.0, 1.5), ("plastic", 8, 2.0, 0.6), ("metal", 8, 2.0, 0.4)]
 # (preset, segments per turn, record (s)): past the collapse (the mini's at 0.07 s, the plastic ribbon's at
 # 0.28 s, measured).
 DROPS = [("mini", None, 0.3), ("plastic", 6, 0.4), ("metal", 6, 0.4)]
