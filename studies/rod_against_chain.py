@@ -54,6 +54,7 @@ import json
 import math
 import pathlib
 import sys
+import tempfile
 import time
 
 import mujoco
@@ -67,7 +68,7 @@ from slinky_mj.analysis.continuum import fitting  # noqa: E402
 from slinky_mj.model import presets, rod  # noqa: E402
 from slinky_mj.model.params import ModelOptions  # noqa: E402
 from slinky_mj.sim import rod_twist, simulate  # noqa: E402
-from slinky_mj.workflows import ensemble, preview, rod_bench  # noqa: E402
+from slinky_mj.workflows import compare, ensemble, preview, rod_bench  # noqa: E402
 
 DURATION_S = 0.4
 """Recorded after release: past the first swing at 1-4 turns (0.19-0.24 s at 3 turns)."""
@@ -234,6 +235,8 @@ FREE_ENERGY_TWISTS = (0.1, 1.0)
 """free_energy's twists: f1's linear one, and one a dance starts from (the coils pass through each other
 there, with no contact, but nothing in the energy reads that)."""
 FREE_ENERGY_STEPS = (1e-3, 5e-4, 2.5e-4)
+FREE_ENERGY_READ_S = 0.5
+"""The energy kept is read here (`energy_kept_half`) and at the record's end (`energy_kept_end`)."""
 
 
 def _free_options(n: int, timestep_s: float) -> ModelOptions:
@@ -242,7 +245,7 @@ def _free_options(n: int, timestep_s: float) -> ModelOptions:
 
 def free_row(n: int, timestep_s: float, twist: float = FREE_TWIST_TURNS, duration_s: float = FREE_DURATION_S) -> dict:
     """The rod in free space, twisted by its hub (over `FREE_RAMP_S`, settled `FREE_SETTLE_S`) and released for
-    `FREE_DURATION_S`: its f1 and front against fe3d's, and the total energy it keeps (module docstring).
+    `duration_s`: its f1 and front against fe3d's, and the total energy it keeps (module docstring).
 
     The rod's geometry at release is handed to `extract.predict_fe3d` as a `RunGeometry` of all 10 turns (the
     rod's base is pinned at the helix's vertex 0, its top free), S the wire's length, L the top's height
@@ -297,7 +300,7 @@ def free_row(n: int, timestep_s: float, twist: float = FREE_TWIST_TURNS, duratio
     fe3d_spectral = fitting.dominant_frequency_hz(fe3d.top_angle_rad - fe3d.top_angle_rad.mean(),
                                                   sample_interval_s=fitting.sample_interval_s(t))
     total = run.frames["energy_elastic_j"] + run.frames["energy_kinetic_j"]
-    half = int(np.searchsorted(t, 0.5 * FREE_DURATION_S))
+    half = int(np.searchsorted(t, FREE_ENERGY_READ_S))
     return {"model": "rod", "segments_per_turn": n, "timestep_s": timestep_s, "twist_turns": twist,
             "top_angle_after_twist_turns": twist_rad / (2 * math.pi),
             "energy_over_closed_form": run.summary["elastic_energy_at_release_j"] / _closed_form_j(mini, twist_rad),
@@ -324,10 +327,6 @@ def chain_free_row(n: int, duration_s: float) -> dict:
     """The chain's f1 against fe3d exactly as `studies/f1_against_fe3d.py` measures it (free space, 0.1 turn,
     2e-4 s, 250 fps, `compare`), at a record of `duration_s`: VALIDATION quotes its 1 s, and the rod's f1 on
     1 s is 1 % off its f1 on 3, 6 or 10 s, so the chain's is read on both."""
-    import tempfile
-
-    from slinky_mj.workflows import compare
-
     mini = presets.preset("mini")
     protocol = simulate.TwistRelease(twist_turns=FREE_TWIST_TURNS, duration_s=duration_s, fps=FREE_FPS)
     options = ModelOptions(segments_per_turn=n, gravity=False, contact=False, timestep_s=CHAIN_FREE_TIMESTEP_S)
@@ -365,6 +364,28 @@ many times its value at release has diverged: nothing in the rod adds energy aft
 DIVERGED_JUMP_RAD = math.pi
 """... or whose top angle jumps by more than this between frames (1,500 rad/s at 480 fps, ten times the
 top's fastest unwinding): MuJoCo resets a diverged state to the rest pose, and the unwrapped angle jumps."""
+
+
+LATER_STOP_MARGIN_S = 0.1
+"""VALIDATION's chain ensembles ended each record this long after its top had stopped (`--stop-margin-s 0.1`,
+`protocols.DEFAULT_STOP_MARGIN_S`), asked every `simulate.RECORD_END_CHECK_S` of the record: the rod's record is
+cut where that rule would have ended it (`_chain_record_end`), and its swings and stop are read on both."""
+
+
+def _chain_record_end(time_s: np.ndarray, top: np.ndarray, slinky) -> int:
+    """The frames a chain ensemble's record would have kept: up to the first check (every
+    `simulate.RECORD_END_CHECK_S`) at which `measures.stopped_for_s` reaches `LATER_STOP_MARGIN_S`."""
+    next_check = simulate.RECORD_END_CHECK_S
+    for k in range(1, len(time_s)):
+        if time_s[k] < next_check:
+            continue
+        next_check += simulate.RECORD_END_CHECK_S
+        still = measures.stopped_for_s(time_s[:k + 1], top[:k + 1], twist_rad=float(top[0]),
+                                       wave_speed_wire_m_s=slinky.wire_wave_speed_m_s,
+                                       wire_length_m=slinky.wire_length_m)
+        if still is not None and still >= LATER_STOP_MARGIN_S:
+            return k + 1
+    return len(time_s)
 
 
 def _member_prepared(prepared: rod_twist.RodPrepared, timestep_s: float, factors: dict) -> rod_twist.RodPrepared:
@@ -424,12 +445,22 @@ def _later_member(prepared, timestep_s: float, i: int, factors: dict, buckled: b
     if failed:
         return {**row, "failed": failed, "wall_s": time.perf_counter() - t0}
     twist_rad = float(top[0])
-    stop = measures.stopping_time_for_s(f["time_s"], top, twist_rad=twist_rad,
-                                        wave_speed_wire_m_s=mini.wire_wave_speed_m_s, wire_length_m=mini.wire_length_m)
-    dance = measures.dance(f, dict(run.summary, stopping_time_s=stop, top_angle_after_twist_rad=twist_rad))
-    return {**row, "failed": None, "twist_turns": twist_rad / (2 * math.pi),
-            **{q: dance[q] for q in LATER_QUANTITIES if q != "stopping_time_s"}, "stopping_time_s": stop,
-            "extremum_3_turns": dance["extremum_3_turns"], "energy_kept_end": float(total[-1] / e0),
+    # energy_kept_end below: the energy at the record's end over that at release, gravity's counted from its
+    # value at release; the stack settles lower, so it is no fraction kept (it falls to 0 and below): in the
+    # JSON only, not in the table.
+    read = {}
+    for name, end in (("", len(top)), ("cut_", _chain_record_end(f["time_s"], top, mini))):
+        cut = {key: value[:end] for key, value in f.items()}
+        stop = measures.stopping_time_for_s(cut["time_s"], cut["top_angle_rad"], twist_rad=twist_rad,
+                                            wave_speed_wire_m_s=mini.wire_wave_speed_m_s,
+                                            wire_length_m=mini.wire_length_m)
+        dance = measures.dance(cut, dict(run.summary, stopping_time_s=stop, top_angle_after_twist_rad=twist_rad))
+        read.update({f"{name}{q}": dance[q] for q in LATER_QUANTITIES if q != "stopping_time_s"})
+        read.update({f"{name}stopping_time_s": stop, f"{name}record_s": float(cut["time_s"][-1]),
+                     **{f"{name}extremum_{k}_{w}": dance[f"extremum_{k}_{w}"] for k in (1, 2, 3)
+                        for w in ("turns", "time_s")}})
+    return {**row, "failed": None, "twist_turns": twist_rad / (2 * math.pi), **read,
+            "energy_kept_end": float(total[-1] / e0),
             "wall_s_per_sim_s_release": run.summary["wall_s_per_sim_s_release"], "wall_s": time.perf_counter() - t0}
 
 
@@ -459,7 +490,8 @@ def later_rows(steps, members: int, keep) -> None:
         ok = [r for r in rows if not r["failed"]]
         keep({"kind": "later_statistics", "timestep_s": dt, "segments_per_turn": rod.SEGMENTS_PER_TURN,
               "members": members, "failed": members - len(ok),
-              **{q: ensemble.statistics(r[q] for r in ok) for q in LATER_QUANTITIES + ("energy_kept_end",)},
+              **{q: ensemble.statistics(r.get(q) for r in ok)
+                 for q in LATER_QUANTITIES + tuple("cut_" + q for q in LATER_QUANTITIES) + ("energy_kept_end",)},
               "wall_s": sum(r.get("wall_s", 0.0) for r in rows)})
 def _tables(rows: list) -> str:
     out = []
@@ -497,9 +529,9 @@ def _tables(rows: list) -> str:
 
 
 CHAIN_LATER_NOMINAL = ("| chain, 24 a turn, 4.71e-5 s (VALIDATION, quoted) | 8 of 8 | 4.992 +- 0.009 | 2.030 +- 0.011 "
-                       "[2.017, 2.045] | 1 of 8 (1.27) | 0.877 +- 0.056 | - |")
+                       "[2.017, 2.045] | 1 of 8 (1.27) | 0.877 +- 0.056 |")
 CHAIN_LATER_HALF_STEP = ("| chain, half the step (VALIDATION, quoted) | 8 of 8 | 4.986 +- 0.006 | 2.13 +- 0.17 "
-                         "[2.03, 2.40] | 0 of 8 | 0.799 +- 0.066 | - |")
+                         "[2.03, 2.40] | 0 of 8 | 0.799 +- 0.066 |")
 CHAIN_F1_AGAINST_FE3D = {12: -0.0021, 24: -0.0011}
 """The chain's free-space f1 against fe3d (VALIDATION, "Convergence of the first swing, the front and f1",
 `studies/f1_against_fe3d.py`, 2e-4 s): quoted, not rerun."""
@@ -540,7 +572,8 @@ def _item3_tables(rows: list) -> list:
     if free:
         out += ["| a turn | dt (s) | twist (turns) | record (s) | E at release / (1/2 k_t Theta^2) | KE / E at release "
                 "| f1 (Hz) | f1 against fe3d's mode (2.4858 Hz) | chain's, the same (quoted) | against fe3d's "
-                "spectral f1 on the same record | front against fe3d's | energy kept at half the record | at its end "
+                f"spectral f1 on the same record | front against fe3d's | energy kept at {FREE_ENERGY_READ_S:g} s "
+                "| at the record's end "
                 "| wall s / sim s |",
                 "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
         for r in sorted(free, key=lambda r: (r["twist_turns"], r.get("duration_s", 1.0), r["segments_per_turn"],
@@ -573,23 +606,30 @@ def _item3_tables(rows: list) -> list:
                        f"stated nonlinearity ({'buckled' if r['buckled'] else 'not buckled'}), KE / E "
                        f"{r['kinetic_over_elastic_at_release']:.2e} at release.")
             out.append("")
-        out += ["| model, step | members that ran | swing 1 (turns) | swing 2, mean +- sd [5-95 %] | third swing in "
-                "| stopping time (s) | energy kept at 2 s |", "| --- | --- | --- | --- | --- | --- | --- |"]
+        out += [f"Swings and stop on the record a chain ensemble would have kept (ended {LATER_STOP_MARGIN_S:g} s after "
+                f"the stop), and on the whole {LATER_DURATION_S:g} s:", "",
+                "| model, step | members that ran | swing 1 (turns) | swing 2, mean +- sd [5-95 %] | third swing in "
+                "| stopping time (s) | whole record: third swing in | its stop (s) |",
+                "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+
+        def third(stat, n_ok):
+            return f"{stat['n']} of {n_ok}" + ("" if not stat["n"] else f" ({_pm(stat, '.2f', quantiles=False)})")
+
         for r in sorted(stats, key=lambda r: -r["timestep_s"]):
             n_ok = r["members"] - r["failed"]
-            s3 = r["swing_3_turns"]
-            third = f"{s3['n']} of {n_ok}" + ("" if not s3["n"] else f" ({_pm(s3, '.2f', quantiles=False)})")
+            c = "cut_" if "cut_swing_2_turns" in r else ""
             out.append(f"| rod, {r['segments_per_turn']} a turn, {r['timestep_s']:.3g} s | {n_ok} of {r['members']} | "
-                       f"{_pm(r['swing_1_turns'], quantiles=False)} | {_pm(r['swing_2_turns'])} | {third} | "
-                       f"{_pm(r['stopping_time_s'])} | {_pm(r['energy_kept_end'], '.3f', quantiles=False)} |")
-        out += [CHAIN_LATER_NOMINAL, CHAIN_LATER_HALF_STEP, ""]
+                       f"{_pm(r[c + 'swing_1_turns'], quantiles=False)} | {_pm(r[c + 'swing_2_turns'])} | "
+                       f"{third(r[c + 'swing_3_turns'], n_ok)} | {_pm(r[c + 'stopping_time_s'])} | "
+                       f"{third(r['swing_3_turns'], n_ok)} | {_pm(r['stopping_time_s'], quantiles=False)} |")
+        out += [CHAIN_LATER_NOMINAL + " - | - |", CHAIN_LATER_HALF_STEP + " - | - |", ""]
         failed = [r for r in rows if r.get("kind") == "later" and r["failed"]]
         for r in failed:
             out.append(f"- member {r['member']} at {r['timestep_s']:.3g} s failed: {r['failed']}")
         stopped = [r for r in rows if r.get("kind") == "later" and not r["failed"] and r["stopping_time_s"] is None]
         for r in stopped:
             out.append(f"- member {r['member']} at {r['timestep_s']:.3g} s: the top had not stopped by "
-                       f"{LATER_DURATION_S:g} s")
+                       f"{LATER_DURATION_S:g} s (no stopping time; its swings are read on the whole record)")
         out.append("")
     return out
 
