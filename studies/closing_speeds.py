@@ -225,9 +225,9 @@ class _FrameTap:
                 "penetration_m": [float(f"{self.penetration_m[i]:.5g}") for i in after]}
 
 
-def _setup(case: Case, speed_over_base: Optional[float] = None):
+def _setup(case: Case, speed_over_base: Optional[float] = None, loss_model: Optional[str] = None):
     """(slinky, options, protocol) of a case: tau_factor applied to the tau the model would choose, or the design
-    speed set to `speed_over_base` times the base speed."""
+    speed set to `speed_over_base` times the base speed; `loss_model` (`--loss-model`) instead of the default."""
     from slinky_mj.model import contact as contact_lib, presets
     from slinky_mj.model.params import ModelOptions
     from slinky_mj.sim import protocols, simulate
@@ -236,6 +236,8 @@ def _setup(case: Case, speed_over_base: Optional[float] = None):
     if case.turns is not None:
         slinky = dataclasses.replace(slinky, turns=case.turns)
     options = ModelOptions() if case.segments_per_turn is None else ModelOptions(segments_per_turn=case.segments_per_turn)
+    if loss_model is not None:
+        options = dataclasses.replace(options, loss_model=loss_model)
     if case.protocol == "twist":
         protocol = protocols.TwistRelease(twist_turns=case.twist_turns, duration_s=case.duration_s, fps=FPS)
     elif case.protocol == "drop":
@@ -277,7 +279,8 @@ def _early_motion(result) -> dict:
     return {"early_end_s": result.summary.get("collapse_time_s"), "first_swing_turns": None}
 
 
-def measure_case(name: str, case: Case, *, cap_s: float, use_cache: bool, speed_over_base: Optional[float] = None) -> dict:
+def measure_case(name: str, case: Case, *, cap_s: float, use_cache: bool, speed_over_base: Optional[float] = None,
+                 loss_model: Optional[str] = None) -> dict:
     """Runs one case and returns its row. Past `cap_s` of wall time the run is stopped as Ctrl-C stops it (its
     frames so far are kept, the row says `truncated`); an error (a divergence) gives a row with `error` and the
     frames up to it."""
@@ -289,7 +292,7 @@ def measure_case(name: str, case: Case, *, cap_s: float, use_cache: bool, speed_
     from slinky_mj.sim import simulate
 
     t0 = time.perf_counter()
-    slinky, options, protocol = _setup(case, speed_over_base)
+    slinky, options, protocol = _setup(case, speed_over_base, loss_model)
     taps = []
 
     def tap(built, attrs):
@@ -316,7 +319,8 @@ def measure_case(name: str, case: Case, *, cap_s: float, use_cache: bool, speed_
     contact = built.step.contact.as_dict()
     row = {"case": name, "preset": case.preset, "section": type(slinky.section).__name__, "turns": slinky.turns,
            "protocol": protocol.name, "twist_turns": case.twist_turns, "tau_factor": case.tau_factor,
-           "speed_over_base": speed_over_base, "segments_per_turn": built.options.segments_per_turn,
+           "speed_over_base": speed_over_base, "loss_model": built.options.loss_model,
+           "segments_per_turn": built.options.segments_per_turn,
            "window_s": case.duration_s, "integrator": built.step.integrator_name,
            "timestep_s": float(built.model.opt.timestep), "v_design_m_s": contact["impact_speed_m_s"],
            "timeconst_s": contact["timeconst_s"], "reach": reach_of(contact), "form": contact["form"],
@@ -349,7 +353,7 @@ def rederive(r: dict) -> dict:
         return r
     r = {**r, **closing_row(r)}
     if r["case"] in CASES:
-        slinky, options, protocol = _setup(CASES[r["case"]], r.get("speed_over_base"))
+        slinky, options, protocol = _setup(CASES[r["case"]], r.get("speed_over_base"), r.get("loss_model"))
         from slinky_mj.sim import simulate
 
         r["timestep_at_needed_s"] = timestep_at_s(slinky, simulate.options_for(protocol, options, slinky), protocol,
@@ -358,11 +362,13 @@ def rederive(r: dict) -> dict:
 
 
 # -- the study: each case in a subprocess, the rows to JSON, the tables to stdout -----------------------------------
-def _run_child(name: str, *, cap_s: float, use_cache: bool, quick: bool, speed_over_base: Optional[float]) -> dict:
+def _run_child(name: str, *, cap_s: float, use_cache: bool, quick: bool, speed_over_base: Optional[float],
+               loss_model: Optional[str] = None) -> dict:
     """One case in a fresh interpreter (a divergence, a crash or a hang stays there); its row, or one saying why not."""
     cmd = [sys.executable, os.path.abspath(__file__), "--child", name, "--cap-s", str(cap_s)]
     cmd += ([] if use_cache else ["--no-cache"]) + (["--quick"] if quick else [])
     cmd += [] if speed_over_base is None else ["--speed-over-base", str(speed_over_base)]
+    cmd += [] if loss_model is None else ["--loss-model", loss_model]
     t0 = time.perf_counter()
     try:
         done = subprocess.run(cmd, capture_output=True, text=True, timeout=cap_s + KILL_GRACE_S)
@@ -444,6 +450,7 @@ def main() -> None:
     parser.add_argument("--from-json", type=pathlib.Path, metavar="PATH",
                         help="print the tables of rows saved by --out (their numbers derived again) and stop")
     parser.add_argument("--no-cache", action="store_true", help="prepare every spring, even one the cache holds")
+    parser.add_argument("--loss-model", default=None, help="the wire's loss model (default: the model's)")
     parser.add_argument("--child", metavar="NAME", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.speed_over_base is not None and not (math.isfinite(args.speed_over_base) and args.speed_over_base > 0):
@@ -451,7 +458,7 @@ def main() -> None:
     table = QUICK if args.quick else CASES
     if args.child:
         print(json.dumps(measure_case(args.child, table[args.child], cap_s=args.cap_s, use_cache=not args.no_cache,
-                                      speed_over_base=args.speed_over_base)))
+                                      speed_over_base=args.speed_over_base, loss_model=args.loss_model)))
         return
     if args.list:
         for name, case in CASES.items():
@@ -470,7 +477,7 @@ def main() -> None:
     for name in names:
         print(f"{name}: running (cap {args.cap_s:g} s)", file=sys.stderr, flush=True)
         rows.append(_run_child(name, cap_s=args.cap_s, use_cache=not args.no_cache, quick=args.quick,
-                               speed_over_base=args.speed_over_base))
+                               speed_over_base=args.speed_over_base, loss_model=args.loss_model))
         r = rows[-1]
         print(f"{name}: {r.get('wall_s', 0):.0f} s wall, free worst {_pct(r.get('x_free_fraction'))} of h, "
               f"v_eff / v_design {_num(r.get('v_eff_over_design'), '.3g')}"

@@ -14,6 +14,10 @@ About 2 minutes on 2 shared cores at the defaults (two preparations of about 20 
 
 Run from the repository root:
   python studies/loss_model_cost.py [--twist-turns 3] [--release-s 0.05] [--repeats 3] [--raw] [--first-swing]
+                                    [--constant-speed-over-rim X]
+
+`--constant-speed-over-rim X` makes the constant model's contact for X times the rim speed, its own calibrated
+closing speed where that differs from Kelvin-Voigt's (then the steps differ: compare wall s per simulated s).
 """
 
 import argparse
@@ -24,7 +28,7 @@ import mujoco
 import numpy as np
 
 from slinky_mj.analysis import measures
-from slinky_mj.model import generator, loss, presets
+from slinky_mj.model import contact, generator, loss, presets
 from slinky_mj.model.params import ModelOptions
 from slinky_mj.sim import simulate
 
@@ -38,7 +42,12 @@ def released_cost(slinky, base: ModelOptions, args) -> dict:
     prepared = {}
     for model in MODELS:
         t0 = time.perf_counter()
-        prepared[model] = simulate.prepare(slinky, dataclasses.replace(base, loss_model=model), protocol)
+        options = dataclasses.replace(base, loss_model=model)
+        if model == "constant" and args.constant_speed_over_rim is not None:
+            # The contact made for another closing speed under this model (its own calibration), so its step differs.
+            options = dataclasses.replace(options, closing_speed_m_s=args.constant_speed_over_rim
+                                          * contact.rim_speed_m_s(slinky, args.twist_turns))
+        prepared[model] = simulate.prepare(slinky, options, protocol)
         print(f"prepared {model} in {time.perf_counter() - t0:.1f} s (from cache: {prepared[model].from_cache})",
               flush=True)
     rows = {model: [] for model in MODELS}
@@ -49,12 +58,14 @@ def released_cost(slinky, base: ModelOptions, args) -> dict:
     pairs = np.array([a[0] / b[0] for a, b in zip(rows["constant"], rows["kelvin-voigt"])])
     print(f"\nmini, {args.twist_turns:g} turns released, {args.release_s:g} s after release, {args.repeats} alternated "
           "repeats (medians):")
-    print("| loss model | step (s) | us per step | against kelvin-voigt |")
-    print("| --- | --- | --- | --- |")
+    print("| loss model | step (s) | us per step | against kelvin-voigt | wall s per simulated s | against kelvin-voigt |")
+    print("| --- | --- | --- | --- | --- | --- |")
     base_us = np.median([v[0] for v in rows["kelvin-voigt"]])
+    base_rate = np.median([v[0] / v[1] for v in rows["kelvin-voigt"]])
     for model, values in rows.items():
-        us = np.median([v[0] for v in values])
-        print(f"| {model} | {values[0][1]:.3g} | {us:.0f} | {us / base_us:.2f}x |")
+        us, rate = np.median([v[0] for v in values]), np.median([v[0] / v[1] for v in values])
+        print(f"| {model} | {values[0][1]:.3g} | {us:.0f} | {us / base_us:.2f}x | {1e-6 * rate:.1f} | "
+              f"{rate / base_rate:.2f}x |")
     print(f"pairwise ratios constant / kelvin-voigt: {', '.join(f'{p:.2f}' for p in pairs)}; median {np.median(pairs):.2f}")
     # On a shared machine a run is only ever slowed by the others: the fastest of each is the least disturbed.
     fastest = min(v[0] for v in rows["constant"]) / min(v[0] for v in rows["kelvin-voigt"])
@@ -112,6 +123,9 @@ def main() -> None:
     parser.add_argument("--release-s", type=float, default=0.05)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--raw", action="store_true", help="bare mj_step timings of the three formulations too")
+    parser.add_argument("--constant-speed-over-rim", type=float, default=None,
+                        help="the constant model's contact made for this fraction of the rim speed (default: the "
+                             "protocol's calibrated one, as for Kelvin-Voigt)")
     parser.add_argument("--first-swing", action="store_true", help="the dance's first swing under both models")
     parser.add_argument("--swing-s", type=float, default=0.5, help="record after release for --first-swing")
     args = parser.parse_args()
