@@ -3,7 +3,7 @@
     python studies/f1_against_fe3d.py 8,12,16,24
 
 A 10-turn mini slinky in free space (no gravity, no contact, dt 2e-4 s), twisted 0.1 turn and released
-for 1 s at 250 fps, once per segment count; `compare` gives the simulation's spectral f1 and tracked front
+for 1 s (`--duration-s`) at 250 fps, once per segment count; `compare` gives the simulation's spectral f1 and tracked front
 and fe3d's (24 elements a turn). Prints one JSON line per segment count. `--loss-factor` and `--integrator`
 set those two options (default: the current defaults), to tell which default moves f1 (studies/remeasure_033.md).
 
@@ -23,9 +23,9 @@ from slinky_mj.sim import simulate
 from slinky_mj.workflows import compare
 
 
-def main(segments: str, loss_factor=None, integrator=None) -> None:
+def main(segments: str, loss_factor=None, integrator=None, duration_s: float = 1.0) -> None:
     slinky = dataclasses.replace(presets.preset("mini"), turns=10)
-    protocol = simulate.TwistRelease(twist_turns=0.1, duration_s=1.0, fps=250)
+    protocol = simulate.TwistRelease(twist_turns=0.1, duration_s=duration_s, fps=250)
     for spt in (int(s) for s in segments.split(",")):
         options = ModelOptions(segments_per_turn=spt, gravity=False, contact=False, timestep_s=2e-4,
                                loss_factor=loss_factor)
@@ -39,7 +39,7 @@ def main(segments: str, loss_factor=None, integrator=None) -> None:
                           "f1_fe3d_hz": metrics["fe3d"]["f1_hz"],
                           "f1_sim_vs_fe3d": 1.0 / (1.0 + fe3d["f1_hz"]) - 1.0,
                           "front_sim_vs_fe3d": 1.0 / (1.0 + fe3d["front_speed_axial_m_s"]) - 1.0,
-                          "loss_factor": options.loss_factor_of(slinky), "integrator": options.integrator,
+                          "duration_s": duration_s, "loss_factor": options.loss_factor_of(slinky), "integrator": options.integrator,
                           "us_per_step": result.summary["us_per_step"]}), flush=True)
 
 
@@ -49,5 +49,8 @@ if __name__ == "__main__":
                         help="comma-separated segments per turn (default 8,12,16,24)")
     parser.add_argument("--loss-factor", type=float, help="the wire's loss factor (default: the material's)")
     parser.add_argument("--integrator", help="MuJoCo integrator (default: ModelOptions' default)")
+    parser.add_argument("--duration-s", type=float, default=1.0,
+                        help="recorded after release (default 1 s, 2.5 periods; the spectral f1 of so short a record "
+                             "is biased: 3 s reads it closer to the mode)")
     args = parser.parse_args()
-    main(args.segments, args.loss_factor, args.integrator)
+    main(args.segments, args.loss_factor, args.integrator, args.duration_s)
