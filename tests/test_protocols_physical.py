@@ -4,8 +4,10 @@ The physical defaults: `implicitfast`, the contact in SI units with the calibrat
 (`contact.RIM_SPEED_FRACTION_ROUND` and `_BOX`, `protocols.DROP_IMPACT_FACTOR`, `protocols.STAIRS_IMPACT_FACTOR`),
 the wire's loss factor and the material's restitution. Each run must end as its protocol ends (the twist when its
 top has stopped, the drop past the collapse), stable, at the step its own closing speed chose, with the
-step-resolved penetration within `contact.PENETRATION_LIMIT_FRACTION` of the axial thickness. The stairs' walk is
-`tests/test_stairs.py::test_the_plastic_preset_walks_down_three_steps_end_over_end` (the only preset that walks
+step-resolved penetration within `contact.PENETRATION_LIMIT_FRACTION` of the axial thickness. The stairs run here
+to the end of their record on the defaults, walking or not (under the default Kelvin-Voigt loss the plastic preset
+goes down one step and stops, VALIDATION.md "The walk down stairs"); the walk itself, under the constant loss model,
+is `tests/test_stairs.py::test_the_plastic_preset_walks_down_three_steps_end_over_end` (the only preset that walks
 the default flight).
 
 The presets' ribbons run at few segments a turn so that each run takes minutes: their coils are many (39 and 80
@@ -64,3 +66,15 @@ def test_each_preset_hangs_and_collapses_on_the_physical_defaults(preset, spt, d
     s = simulate.run(slinky, options, simulate.HangDrop(duration_s=duration_s, fps=500)).summary
     _judge(s, None)
     assert s["collapse_time_s"] is not None and s["collapse_time_s"] < duration_s
+
+
+# (preset, segments per turn): the stairs' own preset at the stairs' default resolution.
+STAIRS = [("plastic", 6)]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("preset, spt", STAIRS, ids=[p[0] for p in STAIRS])
+def test_each_stairs_preset_goes_down_the_default_flight_to_the_end_on_the_physical_defaults(preset, spt):
+    s = simulate.run(presets.preset(preset), ModelOptions(segments_per_turn=spt), simulate.StairsWalk()).summary
+    _judge(s, None)
+    assert s["steps_descended"] >= 1, "the spring never left the top step"
