@@ -638,6 +638,7 @@ def _cmd_converge_ensemble(args) -> int:
 
 
 def _cmd_ensemble(args) -> int:
+    from slinky_mj.analysis import modes
     from slinky_mj.sim import warp_batch
     from slinky_mj.workflows import ensemble
 
@@ -650,6 +651,8 @@ def _cmd_ensemble(args) -> int:
         st = summary["statistics"][q]
         if st["n"]:
             print(f"{q}: {st['mean']:.3g} +- {st['std'] or 0:.2g} (5-95 %: {st['p05']:.3g}-{st['p95']:.3g}, n={st['n']})")
+            if st.get("two_modes"):
+                print(f"  {modes.describe(st['two_modes'])}")
     print(f"{args.out}/{ensemble.ENSEMBLE_FILE}")
     return 0
 

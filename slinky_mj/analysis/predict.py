@@ -15,7 +15,7 @@ import json
 import pathlib
 from typing import Optional
 
-from slinky_mj.analysis import measures
+from slinky_mj.analysis import measures, modes
 from slinky_mj.errors import SlinkyInputError
 
 
@@ -124,5 +124,7 @@ def markdown(rows: list, *, horizon_s: Optional[float], ensemble: Optional[dict]
             f"{_fmt(st['mean'])} +- {_fmt(st['std'], '.2g')}", f"{_fmt(st['p05'])} to {_fmt(st['p95'])}", str(st["n"]))
         lines.append(f"| {r['quantity']} | {_fmt(r['value'])} | {_fmt(r['settled_at_s'], '.3f')} | {r['kind']} | "
                      f"{dist[0]} | {dist[1]} | {dist[2]} |")
+    lines += [f"- {r['quantity']}: {modes.describe(r['ensemble']['two_modes'])}." for r in rows
+              if r["ensemble"] and r["ensemble"].get("two_modes")]
     lines.append("")
     return lines

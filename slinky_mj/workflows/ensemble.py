@@ -19,7 +19,9 @@ that long after its top has stopped: the quantities below are those of the longe
 moves again after that (`protocols.DEFAULT_STOP_MARGIN_S`).
 
 Statistics per quantity (`measures.dance`): members with a value (n), mean, standard deviation (ddof 1),
-and the 5 and 95 % quantiles (numpy's linear interpolation). Quantities: the first three swing extrema
+and the 5 and 95 % quantiles (numpy's linear interpolation); where the values fall into two groups
+(`modes.two_modes`: a chaotic later dance can send members to two outcomes) the two groups, which the report
+names, since a mean and sd then describe neither. Quantities: the first three swing extrema
 and swings, the stopping time, the decay law's R^2, the front speed, f1, the energy lost by 0.25 s and
 the worst penetration.
 """
@@ -38,7 +40,7 @@ import numpy as np
 
 from slinky_mj import __version__, atomic, engine_versions
 from slinky_mj.sim import batch, resume as resume_lib, simulate, warp_batch
-from slinky_mj.analysis import measures
+from slinky_mj.analysis import measures, modes
 from slinky_mj.errors import SlinkyInputError
 from slinky_mj.model.params import ModelOptions, Slinky
 
@@ -92,9 +94,10 @@ def member_setup(slinky: Slinky, options: ModelOptions, protocol: simulate.Twist
 
 
 def statistics(values) -> dict:
-    """{n, mean, std, p05, p95} of the finite values (None where there are too few)."""
+    """{n, mean, std, p05, p95, two_modes} of the finite values (None where there are too few; two_modes: the
+    two groups where the values fall into two, `modes.two_modes`)."""
     x = np.asarray([v for v in values if v is not None and math.isfinite(v)], dtype=float)
-    out = {"n": int(x.size), "mean": None, "std": None, "p05": None, "p95": None}
+    out = {"n": int(x.size), "mean": None, "std": None, "p05": None, "p95": None, "two_modes": modes.two_modes(x)}
     if x.size:
         out["mean"] = float(x.mean())
         lo, hi = np.quantile(x, QUANTILES)
@@ -264,6 +267,10 @@ def markdown(summary: dict) -> str:
              "| quantity | n | mean | std | 5 % | 95 % |", "| --- | --- | --- | --- | --- | --- |"]
     for q, s in summary["statistics"].items():
         lines.append(f"| {q} | {s['n']} | {_fmt(s['mean'])} | {_fmt(s['std'])} | {_fmt(s['p05'])} | {_fmt(s['p95'])} |")
+    split = [f"- **{q}**: {modes.describe(s['two_modes'])}." for q, s in summary["statistics"].items()
+             if s.get("two_modes")]
+    if split:
+        lines += ["", "Quantities whose members fall into two groups:", *split]
     lines += ["", f"Members parted from member 0 (top angles {hz['threshold_turns']:g} turn apart): {hz['parted']} of "
               f"{summary['members_n'] - 1}, the earliest at {_fmt(hz['earliest_s'], '.3f')} s.", ""]
     return "\n".join(lines)

@@ -2,7 +2,7 @@
 
 from typing import Optional
 
-from slinky_mj.analysis import measures, programme
+from slinky_mj.analysis import measures, modes, programme
 from slinky_mj.analysis.reproduction import _first
 from slinky_mj.formats import num, pct
 from slinky_mj.viz.reproduce_figures import FIGURE_FILES
@@ -42,6 +42,8 @@ def _ensemble_markdown(ens: Optional[dict]) -> list:
         lines.append(f"| {r['swing']} | {r['seed_turns']:g} | {_num(r['ensemble_mean'], '.2f')} +- "
                      f"{_num(r['ensemble_std'], '.2f')} | {_num(r['ensemble_p05'], '.2f')} to "
                      f"{_num(r['ensemble_p95'], '.2f')} | {r['ensemble_n']} | {inside} |")
+    lines += [f"- Swing {r['swing']}: {modes.describe(r['ensemble_two_modes'], '.2f')}." for r in ens["swings"]
+              if r.get("ensemble_two_modes")]
     st = ens["statistics"]["stopping_time_s"]
     lines += ["", f"Stopping time over the ensemble: {st['n']} of {ens['members_n']} members stopped within the "
               "record" + (f", mean {_num(st['mean'], '.2f')} s (5-95 %: {_num(st['p05'], '.2f')} to "
