@@ -164,11 +164,16 @@ def test_the_closing_speed_is_the_calibrated_fraction_by_section_and_the_earlier
     mini, plastic = presets.preset("mini"), presets.preset("plastic")
     twist = simulate.TwistRelease(twist_turns=3.0)
     rim = contact.rim_speed_m_s(mini, 3.0)
-    # Round wire with friction and an inelastic impact: the calibrated 0.15; a box section: 0.35.
+    # Round wire with friction and an inelastic impact: the calibrated 0.15; a box section: 0.45.
     assert simulate.options_for(twist, ModelOptions(), mini).closing_speed_m_s == pytest.approx(
         contact.RIM_SPEED_FRACTION_ROUND * rim)
     assert simulate.options_for(twist, ModelOptions(), plastic).closing_speed_m_s == pytest.approx(
         contact.RIM_SPEED_FRACTION_BOX * contact.rim_speed_m_s(plastic, 3.0))
+    # The constant loss model's round wire has its own, stiffer calibration; box sections share one.
+    assert simulate.options_for(twist, ModelOptions(loss_model="constant"), mini).closing_speed_m_s == pytest.approx(
+        contact.RIM_SPEED_FRACTION_ROUND_CONSTANT_LOSS * rim)
+    assert simulate.options_for(twist, ModelOptions(loss_model="constant"), plastic).closing_speed_m_s == \
+        pytest.approx(contact.RIM_SPEED_FRACTION_BOX * contact.rim_speed_m_s(plastic, 3.0))
     # Frictionless or fully elastic: not what the calibration measured, so the earlier, stiffer rule.
     for uncalibrated in (ModelOptions(friction=0.0), ModelOptions(restitution=1.0)):
         assert not contact.closing_speed_calibrated(mini, uncalibrated)

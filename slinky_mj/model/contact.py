@@ -66,6 +66,13 @@ DEFAULT_IMPACT_SPEED_M_S = 2.0
 # tau^2 (a load, x 2.13 for tau x 1.43), so 0.45 puts it at about 2.0 %, inside the margin of 2.
 RIM_SPEED_FRACTION_ROUND = 0.15
 RIM_SPEED_FRACTION_BOX = 0.45
+# Round wire under `--loss-model constant`, whose segment-scale modes are not over-damped as under Kelvin-Voigt:
+# at 0.15 the 3-turn dance's worst free penetration was 1.9-3.6 % of h over 16 members (median 2.4 %), past the
+# 2.5 % margin above; at 0.2 it is 1.35-2.47 % over 8 (median 1.5 %), and the calibration's cases at 1 / 2 / 3
+# turns 0.69 / 0.71 / 1.99 % (VALIDATION.md, "The constant loss model"; `studies/closing_speeds.md`). At 4 turns it
+# stays 3.5-3.6 % at either (its effective closing speed rises with the stiffness): within the 10 % limit, past the
+# margin. The step this needs costs 1.33 times as many steps as Kelvin-Voigt's (BENCHMARKS.md).
+RIM_SPEED_FRACTION_ROUND_CONSTANT_LOSS = 0.2
 # Runs the calibration above did not cover keep the earlier rule, half the rim speed: frictionless or fully
 # elastic contact, whose coils slide and rebound freely and hit harder (the 3-turn dance sank 3.2 % of h with
 # friction 0 at 0.5, where 0.15 would give about three times that; with friction 0 and e = 1 it sank 18.5 % at
@@ -154,10 +161,13 @@ def closing_speed_calibrated(slinky: Slinky, options: ModelOptions) -> bool:
 
 
 def rim_speed_fraction(slinky: Slinky, options: ModelOptions) -> float:
-    """The twist's closing speed over the top's rim speed: by section where calibrated, else the earlier 0.5."""
+    """The twist's closing speed over the top's rim speed: by section (and for round wire by loss model) where
+    calibrated, else the earlier 0.5."""
     if not closing_speed_calibrated(slinky, options):
         return UNCALIBRATED_RIM_SPEED_FRACTION
-    return RIM_SPEED_FRACTION_ROUND if isinstance(slinky.section, CircularSection) else RIM_SPEED_FRACTION_BOX
+    if not isinstance(slinky.section, CircularSection):
+        return RIM_SPEED_FRACTION_BOX
+    return RIM_SPEED_FRACTION_ROUND_CONSTANT_LOSS if options.loss_model == "constant" else RIM_SPEED_FRACTION_ROUND
 
 
 def rim_speed_m_s(slinky: Slinky, twist_turns: float) -> float:
