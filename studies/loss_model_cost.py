@@ -16,8 +16,10 @@ Run from the repository root:
   python studies/loss_model_cost.py [--twist-turns 3] [--release-s 0.05] [--repeats 3] [--raw] [--first-swing]
                                     [--constant-speed-over-rim X]
 
-`--constant-speed-over-rim X` makes the constant model's contact for X times the rim speed, its own calibrated
-closing speed where that differs from Kelvin-Voigt's (then the steps differ: compare wall s per simulated s).
+Each model gets its own calibrated contact (`contact.rim_speed_fraction`): round wire closes at 0.15 of the rim speed
+under Kelvin-Voigt and 0.2 under the constant model, so their steps differ: compare wall s per simulated s, and us
+per step for the branches' own cost. `--constant-speed-over-rim X` makes the constant model's contact for X times the
+rim speed instead (0.15: both at Kelvin-Voigt's contact and step).
 """
 
 import argparse
@@ -44,7 +46,7 @@ def released_cost(slinky, base: ModelOptions, args) -> dict:
         t0 = time.perf_counter()
         options = dataclasses.replace(base, loss_model=model)
         if model == "constant" and args.constant_speed_over_rim is not None:
-            # The contact made for another closing speed under this model (its own calibration), so its step differs.
+            # The contact made for another closing speed than this model's own calibration.
             options = dataclasses.replace(options, closing_speed_m_s=args.constant_speed_over_rim
                                           * contact.rim_speed_m_s(slinky, args.twist_turns))
         prepared[model] = simulate.prepare(slinky, options, protocol)
@@ -124,8 +126,8 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--raw", action="store_true", help="bare mj_step timings of the three formulations too")
     parser.add_argument("--constant-speed-over-rim", type=float, default=None,
-                        help="the constant model's contact made for this fraction of the rim speed (default: the "
-                             "protocol's calibrated one, as for Kelvin-Voigt)")
+                        help="the constant model's contact made for this fraction of the rim speed (default: its own "
+                             "calibrated one, contact.rim_speed_fraction)")
     parser.add_argument("--first-swing", action="store_true", help="the dance's first swing under both models")
     parser.add_argument("--swing-s", type=float, default=0.5, help="record after release for --first-swing")
     args = parser.parse_args()
