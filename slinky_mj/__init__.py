@@ -18,7 +18,7 @@ The flat names of earlier versions (``slinky_mj.simulate``, ``slinky_mj.report``
 see :mod:`slinky_mj._aliases`.
 """
 
-__version__ = "0.4.3"
+__version__ = "0.4.4"
 
 from slinky_mj import _aliases, stopping as _stopping
 
