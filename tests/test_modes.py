@@ -56,7 +56,9 @@ def test_too_few_identical_or_missing_values_are_not_two_moded():
     assert modes.two_modes([2.0] * 16) is None
     assert modes.two_modes([None, float("nan"), *np.linspace(0, 1, 16)]) is None
     # Two exact values, no spread within either group: an infinite separation, two modes.
-    assert [g["n"] for g in modes.two_modes([0.0] * 3 + [1.0] * 5)["modes"]] == [3, 5]
+    exact = modes.two_modes([0.0] * 3 + [1.0] * 5)
+    assert [g["n"] for g in exact["modes"]] == [3, 5] and exact["separation"] is None
+    assert "no spread within either group" in modes.describe(exact)
 
 
 def test_the_ensemble_report_names_a_two_moded_quantity():

@@ -33,8 +33,8 @@ MIN_VALUES = 6
 # fall with n, so that is conservative).
 SEPARATION_THRESHOLDS = ((6, 12.0), (8, 10.0), (10, 8.8), (12, 8.5), (16, 6.8), (20, 6.6), (24, 6.0), (32, 5.6),
                          (48, 5.1), (64, 4.9))
-# What it catches (the same study, --mixtures): equal mixtures of two unit normals 8 apart are flagged in 27 % of
-# samples of 8, 85 % of 16 and all of 32; 6 apart, 34 % of 16 and 77 % of 32. A flag is evidence; no flag is not
+# What it catches (the same study, --mixtures): equal mixtures of two unit normals 8 apart are flagged in 30 % of
+# samples of 8, 83 % of 16 and all of 32; 6 apart, 32 % of 16 and 72 % of 32. A flag is evidence; no flag is not
 # evidence of one mode.
 
 
@@ -71,7 +71,8 @@ def threshold(n: int) -> float:
 
 def two_modes(values):
     """The two groups of the values where they fall into two (`{separation, threshold, modes: [{n, mean, min,
-    max}, ...]}`, lower group first), else None. Values that are None or not finite are left out."""
+    max}, ...]}`, lower group first; separation None where neither group has any spread), else None. Values that
+    are None or not finite are left out."""
     x = np.sort(np.asarray([v for v in values if v is not None and math.isfinite(v)], dtype=float))
     if x.size < MIN_VALUES:
         return None
@@ -81,7 +82,8 @@ def two_modes(values):
     if not sep > limit:
         return None
     groups = (x[:k], x[k:])
-    return {"separation": sep, "threshold": limit,
+    # No spread within either group gives an infinite separation; JSON has no infinity, so it is written as None.
+    return {"separation": sep if math.isfinite(sep) else None, "threshold": limit,
             "modes": [{"n": int(g.size), "mean": float(g.mean()), "min": float(g[0]), "max": float(g[-1])}
                       for g in groups]}
 
@@ -90,5 +92,7 @@ def describe(found: dict, spec: str = ".3g") -> str:
     """One line for a report: the two groups of `two_modes`, and that a mean and sd describe neither."""
     groups = "; ".join(f"{g['n']} members {format(g['min'], spec)} to {format(g['max'], spec)} "
                        f"(mean {format(g['mean'], spec)})" for g in found["modes"])
-    return (f"two modes ({groups}; separation {found['separation']:.3g} pooled sd against a one-mode threshold of "
-            f"{found['threshold']:.3g}): the mean and std describe neither")
+    sep = found["separation"]
+    sep = "no spread within either group" if sep is None else f"separation {sep:.3g} pooled sd"
+    return (f"two modes ({groups}; {sep} against a one-mode threshold of {found['threshold']:.3g}): the mean and "
+            "std describe neither")
