@@ -68,10 +68,10 @@ RIM_SPEED_FRACTION_ROUND = 0.15
 RIM_SPEED_FRACTION_BOX = 0.45
 # Round wire under `--loss-model constant`, whose segment-scale modes are not over-damped as under Kelvin-Voigt:
 # at 0.15 the 3-turn dance's worst free penetration was 1.9-3.6 % of h over 16 members (median 2.4 %), past the
-# 2.5 % margin above; at 0.2 it is 1.35-2.47 % over 8 (median 1.5 %), and the calibration's cases at 1 / 2 / 3
+# 2.5 % margin above; at 0.2 it is 1.34-2.47 % over 16 (median 1.54 %), and the calibration's cases at 1 / 2 / 3
 # turns 0.69 / 0.71 / 1.99 % (VALIDATION.md, "The constant loss model"; `studies/closing_speeds.md`). At 4 turns it
 # stays 3.5-3.6 % at either (its effective closing speed rises with the stiffness): within the 10 % limit, past the
-# margin. The step this needs costs 1.33 times as many steps as Kelvin-Voigt's (BENCHMARKS.md).
+# margin. Its step is then 1.33 times shorter than Kelvin-Voigt's; what that costs over a dance: BENCHMARKS.md.
 RIM_SPEED_FRACTION_ROUND_CONSTANT_LOSS = 0.2
 # Runs the calibration above did not cover keep the earlier rule, half the rim speed: frictionless or fully
 # elastic contact, whose coils slide and rebound freely and hit harder (the 3-turn dance sank 3.2 % of h with
