@@ -39,7 +39,7 @@ def _lower_modules():
             yield pytest.param(path, forbidden, id=str(path.relative_to(PACKAGE)))
 
 
-@pytest.mark.parametrize("path, forbidden", _lower_modules())
+@pytest.mark.parametrize("path, forbidden", list(_lower_modules()))
 def test_imports_run_one_way(path, forbidden):
     upward = sorted(n for n in _imported(path) if any(n == f or n.startswith(f + ".") for f in forbidden))
     assert not upward, (f"{path.relative_to(PACKAGE)} imports {upward}: move what it needs below it "
