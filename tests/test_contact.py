@@ -206,6 +206,17 @@ def test_round_wire_in_the_seed_setup_sinks_by_at_most_a_tenth_of_its_diameter()
     assert s["max_penetration_m"] <= contact.PENETRATION_LIMIT_FRACTION * presets.preset("mini").section.axial_thickness_m
 
 
+def test_round_wire_under_the_constant_loss_model_sinks_by_at_most_a_tenth_of_its_diameter_at_its_own_contact():
+    # Its own closing speed (`RIM_SPEED_FRACTION_ROUND_CONSTANT_LOSS`), whose shorter time constant this run must use.
+    mini = presets.preset("mini")
+    s = _penetration_run(mini, ModelOptions(segments_per_turn=12, loss_model="constant"), 2.0, 0.4)
+    kv = contact.choose(mini, simulate.options_for(simulate.TwistRelease(twist_turns=2.0), ModelOptions(), mini))
+    assert s["contact"]["timeconst_s"] == pytest.approx(
+        kv.timeconst_s * contact.RIM_SPEED_FRACTION_ROUND / contact.RIM_SPEED_FRACTION_ROUND_CONSTANT_LOSS)
+    assert s["penetration_ok"] is True
+    assert s["max_penetration_m"] <= contact.PENETRATION_LIMIT_FRACTION * mini.section.axial_thickness_m
+
+
 @pytest.mark.slow  # 25 s; the ribbon's contact also runs by default in test_report's edge-wound ribbon
 def test_ribbon_sinks_by_at_most_a_tenth_of_its_thickness():
     ribbon = Slinky(name="ribbon", mean_radius_m=35e-3, turns=6,
